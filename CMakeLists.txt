@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.22)
+project(safe-ite VERSION 0.1.0 DESCRIPTION "Safety-aware robot damage recovery" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# The libraries gp, bo and qd never need MuJoCo: with SAFEITE_WITH_SIM=OFF they
+# build and test on their own in seconds.
+option(SAFEITE_WITH_SIM "Build the MuJoCo-based libraries (sim, ite, apps)" ON)
+option(SAFEITE_WITH_MPI "Build the MPI evaluation backend" ON)
+option(SAFEITE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SAFEITE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(SAFEITE_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address;undefined' or 'thread'")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SafeIteOptions)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+if(SAFEITE_WITH_SIM)
+  find_package(mujoco REQUIRED)
+endif()
+if(SAFEITE_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "SAFEITE_WITH_MPI=ON but no MPI found: install libopenmpi-dev or pass -DSAFEITE_WITH_MPI=OFF")
+  endif()
+endif()
+
+# Python with numpy/matplotlib/h5py (Debian's interpreter, not a pyenv one).
+find_program(SAFEITE_PYTHON NAMES python3 HINTS /usr/bin NO_DEFAULT_PATH)
+if(NOT SAFEITE_PYTHON)
+  find_program(SAFEITE_PYTHON NAMES python3)
+endif()
+
+set(SAFEITE_LIBS core gp bo qd)
+if(SAFEITE_WITH_SIM)
+  list(APPEND SAFEITE_LIBS sim ite)
+endif()
+foreach(lib IN LISTS SAFEITE_LIBS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${lib}/CMakeLists.txt)
+    add_subdirectory(src/${lib})
+  endif()
+endforeach()
+
+if(SAFEITE_WITH_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
+  add_subdirectory(apps)
+endif()
+
+if(SAFEITE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(SAFEITE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+include(SafeIteInstall)

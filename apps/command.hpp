@@ -1,0 +1,39 @@
+#pragma once
+// Self-registering subcommands of the `safe-ite` CLI. Each cmd_*.cpp file adds
+// its subcommand(s) with SAFEITE_REGISTER_COMMAND, so that areas of the CLI
+// (eval, map, adapt, bench, ...) live in their own files.
+//
+// A command's callback throws safeite::Error (or a subclass) on bad input or
+// failure; main() prints "safe-ite: error: <message>" and exits with 1.
+// Command-line syntax errors exit with 2.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace safeite::app {
+
+// `parent` is "" for a top-level subcommand or "bench" for `safe-ite bench <name>`.
+// `order` sorts commands in --help.
+struct CommandSpec {
+  std::string parent;
+  int order;
+  std::function<void(CLI::App&)> setup;
+};
+
+std::vector<CommandSpec>& command_registry();
+
+struct CommandRegistration {
+  CommandRegistration(std::string parent, int order, std::function<void(CLI::App&)> setup) {
+    command_registry().push_back({std::move(parent), order, std::move(setup)});
+  }
+};
+
+}  // namespace safeite::app
+
+#define SAFEITE_CONCAT_INNER(a, b) a##b
+#define SAFEITE_CONCAT(a, b) SAFEITE_CONCAT_INNER(a, b)
+#define SAFEITE_REGISTER_COMMAND(parent, order, setup_fn) \
+  static ::safeite::app::CommandRegistration SAFEITE_CONCAT(safeite_command_, __LINE__)(parent, order, setup_fn)

@@ -1,0 +1,52 @@
+// safe-ite: the command-line entry point. Subcommands register themselves
+// (see command.hpp); this file only builds the parser and maps errors to exit codes.
+
+#include <algorithm>
+#include <iostream>
+
+#include "command.hpp"
+#include "safeite/core/error.hpp"
+#include "safeite/core/log.hpp"
+#include "safeite/core/version.hpp"
+
+namespace safeite::app {
+std::vector<CommandSpec>& command_registry() {
+  static std::vector<CommandSpec> registry;
+  return registry;
+}
+}  // namespace safeite::app
+
+int main(int argc, char** argv) {
+  using namespace safeite;
+  CLI::App app{
+      "safe-ite: safety-aware damage recovery for robots (IT&E, MO-IT&E, sIT&E).\n"
+      "Build a behavior-performance map in simulation, then adapt on the damaged robot."};
+  app.set_version_flag("--version", std::string("safe-ite ") + kVersion);
+  app.require_subcommand(1);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "Log verbosity: trace, debug, info, warn, error, off")
+      ->capture_default_str();
+  app.parse_complete_callback([&] { log::init(log_level); });
+
+  CLI::App* bench = app.add_subcommand("bench", "Measure speed on this machine (gp, qd, eval)");
+  bench->require_subcommand(1);
+
+  auto& registry = app::command_registry();
+  std::stable_sort(registry.begin(), registry.end(),
+                   [](const app::CommandSpec& a, const app::CommandSpec& b) { return a.order < b.order; });
+  for (const auto& spec : registry) spec.setup(spec.parent == "bench" ? *bench : app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const Error& e) {
+    std::cerr << "safe-ite: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "safe-ite: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

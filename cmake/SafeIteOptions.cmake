@@ -1,0 +1,52 @@
+# Compiler warnings and sanitizer flags shared by every target.
+add_library(safeite_options INTERFACE)
+add_library(safeite::options ALIAS safeite_options)
+target_compile_options(safeite_options INTERFACE -Wall -Wextra -Wpedantic)
+
+if(SAFEITE_SANITIZE)
+  string(REPLACE ";" "," _san "${SAFEITE_SANITIZE}")
+  message(STATUS "safe-ite: building with -fsanitize=${_san}")
+  add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${_san})
+endif()
+
+# safeite_add_library(NAME core SOURCES a.cpp b.cpp DEPS Eigen3::Eigen ...)
+# Defines target safeite_<NAME>, alias safeite::<NAME>, public headers in
+# src/<NAME>/include/safeite/<NAME>/.
+function(safeite_add_library)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  set(tgt safeite_${ARG_NAME})
+  add_library(${tgt} STATIC ${ARG_SOURCES})
+  add_library(safeite::${ARG_NAME} ALIAS ${tgt})
+  set_target_properties(${tgt} PROPERTIES EXPORT_NAME ${ARG_NAME} OUTPUT_NAME safeite_${ARG_NAME})
+  target_include_directories(${tgt} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(${tgt} PUBLIC ${ARG_DEPS} PRIVATE safeite::options ${ARG_PRIVATE_DEPS})
+  set_property(GLOBAL APPEND PROPERTY SAFEITE_EXPORTED_TARGETS ${tgt})
+endfunction()
+
+# safeite_add_test(NAME test_gp_kernel SOURCES a.cpp LIBS safeite::gp LABELS unit)
+# One GoogleTest binary, each TEST registered with CTest with the given labels.
+function(safeite_add_test)
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main safeite::options)
+  target_compile_definitions(${ARG_NAME} PRIVATE
+    SAFEITE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SAFEITE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${ARG_NAME}
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# safeite_add_bench(NAME bench_gp SOURCES a.cpp LIBS safeite::gp)
+function(safeite_add_bench)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} benchmark::benchmark safeite::options)
+  target_compile_definitions(${ARG_NAME} PRIVATE SAFEITE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()

@@ -1,0 +1,5 @@
+foreach(lib IN LISTS SAFEITE_LIBS ITEMS apps bad_inputs)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
+    add_subdirectory(${lib})
+  endif()
+endforeach()
