@@ -15,7 +15,8 @@
 
 namespace safeite::app {
 
-// `parent` is "" for a top-level subcommand or "bench" for `safe-ite bench <name>`.
+// `parent` is "" for a top-level subcommand, or a group created in main.cpp:
+// "map" (`safe-ite map <name>`) or "bench" (`safe-ite bench <name>`).
 // `order` sorts commands in --help.
 struct CommandSpec {
   std::string parent;

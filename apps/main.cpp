@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <map>
 
 #include "command.hpp"
 #include "safeite/core/error.hpp"
@@ -28,13 +29,25 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.parse_complete_callback([&] { log::init(log_level); });
 
-  CLI::App* bench = app.add_subcommand("bench", "Measure speed on this machine (gp, qd, eval)");
-  bench->require_subcommand(1);
+  // Command groups whose subcommands live in several cmd_*.cpp files.
+  std::map<std::string, CLI::App*> groups;
+  groups["map"] = app.add_subcommand("map", "Build, inspect and export behavior-performance maps");
+  groups["bench"] = app.add_subcommand("bench", "Measure speed on this machine");
+  for (auto& [name, group] : groups) group->require_subcommand(1);
 
   auto& registry = app::command_registry();
   std::stable_sort(registry.begin(), registry.end(),
                    [](const app::CommandSpec& a, const app::CommandSpec& b) { return a.order < b.order; });
-  for (const auto& spec : registry) spec.setup(spec.parent == "bench" ? *bench : app);
+  for (const auto& spec : registry) {
+    if (spec.parent.empty()) {
+      spec.setup(app);
+    } else if (groups.count(spec.parent) != 0) {
+      spec.setup(*groups[spec.parent]);
+    } else {
+      std::cerr << "safe-ite: internal error: unknown command group '" << spec.parent << "'\n";
+      return 3;
+    }
+  }
 
   try {
     app.parse(argc, argv);
