@@ -16,6 +16,7 @@ option(SAFEITE_WITH_SIM "Build the MuJoCo-based libraries (sim, ite, apps)" ON)
 option(SAFEITE_WITH_MPI "Build the MPI evaluation backend" ON)
 option(SAFEITE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SAFEITE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SAFEITE_BUILD_FUZZ "Build the libFuzzer targets (clang only, see scripts/fuzz)" OFF)
 set(SAFEITE_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address;undefined' or 'thread'")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -65,6 +66,10 @@ endif()
 if(SAFEITE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(SAFEITE_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(SafeIteInstall)

@@ -87,7 +87,10 @@ std::vector<Node> Node::items() const {
 std::vector<std::string> Node::keys() const {
   if (!node_.IsMap()) fail("expected a mapping, got " + scalar_text(node_));
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) fail("keys must be plain strings, got " + scalar_text(kv.first) + " as a key");
+    out.push_back(kv.first.Scalar());
+  }
   return out;
 }
 

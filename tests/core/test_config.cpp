@@ -47,3 +47,10 @@ TEST(Config, RejectsUnknownKeysMalformedYamlAndNaN) {
   EXPECT_THROW(Node::parse("- 1\n- 2\n", "seq.yaml"), ConfigError);
   EXPECT_THROW(Node::load_file("/nonexistent/file.yaml"), ConfigError);
 }
+
+TEST(Config, NonScalarKeysAreAConfigErrorNotACrash) {
+  // Found by fuzz_config: a complex key used to escape as a YAML exception.
+  const Node n = Node::parse("? [a, b]\n: 1\n", "k.yaml");
+  EXPECT_NE(message_of([&] { n.keys(); }).find("keys must be plain strings"), std::string::npos);
+  EXPECT_THROW(n.expect_keys({"a"}), ConfigError);
+}
