@@ -1,0 +1,150 @@
+#include "safeite/ite/adapt_config.hpp"
+
+#include <cmath>
+
+#include "safeite/core/error.hpp"
+
+namespace safeite::ite {
+
+Algorithm parse_algorithm(const std::string& name) {
+  if (name == "ite") return Algorithm::kIte;
+  if (name == "moite") return Algorithm::kMoIte;
+  if (name == "site") return Algorithm::kSite;
+  if (name == "site-delta") return Algorithm::kSiteDelta;
+  throw InvalidArgument("unknown algorithm '" + name + "' (expected ite, moite, site or site-delta)");
+}
+
+std::string to_string(Algorithm algorithm) {
+  switch (algorithm) {
+    case Algorithm::kIte: return "ite";
+    case Algorithm::kMoIte: return "moite";
+    case Algorithm::kSite: return "site";
+    case Algorithm::kSiteDelta: return "site-delta";
+  }
+  return "?";
+}
+
+StoppingConfig AdaptConfig::paper_stopping() {
+  StoppingConfig s;
+  s.max_trials = 30;
+  s.ratio_rule = false;
+  s.alpha = 0.9;
+  return s;
+}
+
+namespace {
+void require(bool ok, const std::string& message) {
+  if (!ok) throw InvalidArgument("adaptation config: " + message);
+}
+bool positive(double v) { return std::isfinite(v) && v > 0; }
+}  // namespace
+
+void AdaptConfig::validate() const {
+  require(kernel == "squared_exponential" || kernel == "matern52",
+          "kernel must be squared_exponential or matern52, got '" + kernel + "'");
+  require(positive(length_scale), "length_scale must be > 0");
+  require(positive(signal_variance), "signal_variance must be > 0");
+  require(std::isfinite(noise) && noise >= 0, "noise must be >= 0");
+  require(std::isfinite(speed_scale) && speed_scale >= 0, "speed_scale must be >= 0 (0: the map's best speed)");
+  require(!constraint_scale.empty(), "constraint_scale needs at least one value");
+  for (double s : constraint_scale) require(positive(s), "constraint_scale values must be > 0");
+  for (double t : thresholds) require(std::isfinite(t), "thresholds must be finite");
+  require(std::isfinite(kappa) && kappa >= 0, "kappa must be >= 0");
+  require(std::isfinite(delta) && delta >= 0 && delta <= 1, "delta must be in [0, 1]");
+  require(std::isfinite(reference_speed), "reference.speed must be finite");
+  require(!reference_safety || std::isfinite(*reference_safety), "reference.safety must be finite");
+  stopping.validate();
+}
+
+AdaptConfig parse_adapt_config(const config::Node& node) {
+  AdaptConfig c;
+  node.expect_keys({"algorithm", "kernel", "length_scale", "signal_variance", "noise", "speed_scale",
+                    "constraint_scale", "thresholds", "kappa", "delta", "reference", "allow_repeats",
+                    "stopping"});
+  try {
+    if (node.has("algorithm")) c.algorithm = parse_algorithm(node.get<std::string>("algorithm"));
+    c.kernel = node.get<std::string>("kernel", c.kernel);
+    c.length_scale = node.get<double>("length_scale", c.length_scale);
+    c.signal_variance = node.get<double>("signal_variance", c.signal_variance);
+    c.noise = node.get<double>("noise", c.noise);
+    c.speed_scale = node.get<double>("speed_scale", c.speed_scale);
+    if (node.has("constraint_scale")) {
+      const auto n = node.at("constraint_scale");
+      c.constraint_scale = n.is_sequence() ? n.as<std::vector<double>>() : std::vector<double>{n.as<double>()};
+    }
+    if (node.has("thresholds")) {
+      const auto n = node.at("thresholds");
+      c.thresholds = n.is_sequence() ? n.as<std::vector<double>>() : std::vector<double>{n.as<double>()};
+    }
+    c.kappa = node.get<double>("kappa", c.kappa);
+    c.delta = node.get<double>("delta", c.delta);
+    if (node.has("reference")) {
+      const auto r = node.at("reference");
+      r.expect_keys({"speed", "safety"});
+      c.reference_speed = r.get<double>("speed", c.reference_speed);
+      if (r.has("safety")) c.reference_safety = r.get<double>("safety");
+    }
+    c.allow_repeats = node.get<bool>("allow_repeats", c.allow_repeats);
+    if (node.has("stopping")) {
+      const auto s = node.at("stopping");
+      s.expect_keys({"max_trials", "ratio_rule", "alpha"});
+      c.stopping.max_trials = s.get<int>("max_trials", c.stopping.max_trials);
+      c.stopping.ratio_rule = s.get<bool>("ratio_rule", c.stopping.ratio_rule);
+      c.stopping.alpha = s.get<double>("alpha", c.stopping.alpha);
+    }
+    c.validate();
+  } catch (const InvalidArgument& e) {
+    node.fail(e.what());
+  }
+  return c;
+}
+
+nlohmann::json to_json(const AdaptConfig& c) {
+  nlohmann::json j = {
+      {"algorithm", to_string(c.algorithm)},
+      {"kernel", c.kernel},
+      {"length_scale", c.length_scale},
+      {"signal_variance", c.signal_variance},
+      {"noise", c.noise},
+      {"speed_scale", c.speed_scale},
+      {"constraint_scale", c.constraint_scale},
+      {"thresholds", c.thresholds},
+      {"kappa", c.kappa},
+      {"delta", c.delta},
+      {"reference", {{"speed", c.reference_speed}}},
+      {"allow_repeats", c.allow_repeats},
+      {"stopping",
+       {{"max_trials", c.stopping.max_trials}, {"ratio_rule", c.stopping.ratio_rule}, {"alpha", c.stopping.alpha}}},
+  };
+  j["reference"]["safety"] = c.reference_safety ? nlohmann::json(*c.reference_safety) : nlohmann::json(nullptr);
+  return j;
+}
+
+AdaptConfig adapt_config_from_json(const nlohmann::json& j) {
+  AdaptConfig c;
+  try {
+    c.algorithm = parse_algorithm(j.at("algorithm").get<std::string>());
+    c.kernel = j.at("kernel").get<std::string>();
+    c.length_scale = j.at("length_scale").get<double>();
+    c.signal_variance = j.at("signal_variance").get<double>();
+    c.noise = j.at("noise").get<double>();
+    c.speed_scale = j.at("speed_scale").get<double>();
+    c.constraint_scale = j.at("constraint_scale").get<std::vector<double>>();
+    c.thresholds = j.at("thresholds").get<std::vector<double>>();
+    c.kappa = j.at("kappa").get<double>();
+    c.delta = j.at("delta").get<double>();
+    c.reference_speed = j.at("reference").at("speed").get<double>();
+    const auto& rs = j.at("reference").at("safety");
+    if (!rs.is_null()) c.reference_safety = rs.get<double>();
+    c.allow_repeats = j.at("allow_repeats").get<bool>();
+    c.stopping.max_trials = j.at("stopping").at("max_trials").get<int>();
+    c.stopping.ratio_rule = j.at("stopping").at("ratio_rule").get<bool>();
+    c.stopping.alpha = j.at("stopping").at("alpha").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidArgument(std::string("adaptation config (JSON): ") + e.what());
+  }
+  c.validate();
+  return c;
+}
+
+}  // namespace safeite::ite

@@ -1,0 +1,225 @@
+#include "safeite/ite/adapter.hpp"
+
+#include <cmath>
+
+#include "safeite/bo/argmax.hpp"
+#include "safeite/bo/constrained_ei.hpp"
+#include "safeite/bo/ehvi.hpp"
+#include "safeite/bo/feasibility.hpp"
+#include "safeite/bo/incumbent.hpp"
+#include "safeite/bo/ucb.hpp"
+#include "safeite/core/error.hpp"
+
+namespace safeite::ite {
+
+Adapter::~Adapter() = default;
+Adapter::Adapter(Adapter&&) noexcept = default;
+Adapter& Adapter::operator=(Adapter&&) noexcept = default;
+
+Adapter::Adapter(MapPrior prior, AdaptConfig config) : prior_(std::move(prior)), config_(std::move(config)) {
+  prior_.validate();
+  config_.validate();
+  const auto m = static_cast<std::size_t>(prior_.num_constraints());
+  thresholds_ = config_.thresholds.empty() ? prior_.thresholds : config_.thresholds;
+  if (thresholds_.size() != m) {
+    throw InvalidArgument("adaptation: " + std::to_string(thresholds_.size()) + " thresholds given for " +
+                          std::to_string(m) + " safety measures");
+  }
+  if (config_.constraint_scale.size() == 1) {
+    constraint_scale_.assign(m, config_.constraint_scale[0]);
+  } else if (config_.constraint_scale.size() == m) {
+    constraint_scale_ = config_.constraint_scale;
+  } else {
+    throw InvalidArgument("adaptation: constraint_scale has " + std::to_string(config_.constraint_scale.size()) +
+                          " values; give 1 or one per safety measure (" + std::to_string(m) + ")");
+  }
+  // Speed units: the map's best speed is 1, so the signal variance of 1 covers the map's range.
+  const double best = prior_.speed.maxCoeff();
+  speed_scale_ = config_.speed_scale > 0 ? config_.speed_scale
+                                         : (best > 0 ? best : std::max(1e-6, prior_.speed.cwiseAbs().maxCoeff()));
+
+  const double spread = prior_.safety.col(0).maxCoeff() - prior_.safety.col(0).minCoeff();
+  safety_range_ = spread > 0 ? spread : 1.0;
+
+  const gp::Kernel kernel(gp::parse_kernel_type(config_.kernel), Eigen::VectorXd::Constant(1, config_.length_scale),
+                          config_.signal_variance);
+  gp::GpOptions options;
+  options.noise_variance = config_.noise;
+  speed_gp_ = std::make_unique<gp::CandidateGp>(kernel, prior_.inputs, prior_.speed / speed_scale_, options);
+  speed_gp_->reserve(config_.stopping.max_trials);
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto col = static_cast<Eigen::Index>(i);
+    Eigen::VectorXd c = (thresholds_[i] - prior_.safety.col(col).array()) / constraint_scale_[i];
+    constraint_gps_.push_back(std::make_unique<gp::CandidateGp>(kernel, prior_.inputs, std::move(c), options));
+    constraint_gps_.back()->reserve(config_.stopping.max_trials);
+  }
+  tried_.assign(static_cast<std::size_t>(prior_.size()), false);
+}
+
+const Proposal& Adapter::ask() {
+  if (pending_) throw StateError("adaptation: ask() called twice; tell() the outcome of trial " +
+                                 std::to_string(pending_->trial) + " first");
+  if (done()) throw StateError("adaptation: the run is finished (" + stop_.reason + ")");
+  choose();
+  return *pending_;
+}
+
+void Adapter::choose() {
+  const auto n = prior_.size();
+  const std::vector<bool> none;
+  const std::vector<bool>& excluded = config_.allow_repeats ? none : tried_;
+  const gp::Posterior& speed = speed_gp_->posterior();
+  std::vector<const gp::Posterior*> constraints;
+  for (const auto& g : constraint_gps_) constraints.push_back(&g->posterior());
+  const Eigen::VectorXd log_pf = bo::log_probability_of_feasibility(constraints, n);
+
+  Proposal p;
+  bo::Selection sel;
+  switch (config_.algorithm) {
+    case Algorithm::kIte: {
+      sel = bo::argmax(bo::upper_confidence_bound(speed, config_.kappa), excluded);
+      break;
+    }
+    case Algorithm::kSite:
+    case Algorithm::kSiteDelta: {
+      Eigen::VectorXd observed(static_cast<Eigen::Index>(trials_.size()));
+      std::vector<bool> feasible;
+      Eigen::Index k = 0;
+      for (const auto& t : trials_) {
+        if (!t.ok) continue;
+        observed(k++) = t.speed / speed_scale_;
+        feasible.push_back(t.safe);
+      }
+      observed.conservativeResize(k);
+      const bo::Incumbent incumbent = bo::Incumbent::best_feasible(observed, feasible);
+      bo::ConstrainedSelectionOptions options;
+      if (config_.algorithm == Algorithm::kSiteDelta) options.delta = config_.delta;
+      sel = bo::select_constrained_expected_improvement(speed, constraints, incumbent, options, excluded);
+      break;
+    }
+    case Algorithm::kMoIte: {
+      // Two maximised objectives: f1 = speed / speed_scale and f2 = (threshold - safety) / range, where
+      // range is the spread of the map's safety values, so that both span about [0, 1] over the map and
+      // the hypervolume weighs them alike. f2 is the first constraint GP rescaled (exact: a linear map).
+      const double k = constraint_scale_[0] / safety_range_;
+      Eigen::MatrixXd observed(static_cast<Eigen::Index>(trials_.size()), 2);
+      Eigen::Index row = 0;
+      for (const auto& t : trials_) {
+        if (!t.ok) continue;
+        observed(row, 0) = t.speed / speed_scale_;
+        observed(row, 1) = (thresholds_[0] - t.safety[0]) / safety_range_;
+        ++row;
+      }
+      observed.conservativeResize(row, 2);
+      const double ref_safety = config_.reference_safety ? *config_.reference_safety : prior_.safety.col(0).maxCoeff();
+      const Eigen::Vector2d reference(config_.reference_speed / speed_scale_,
+                                      (thresholds_[0] - ref_safety) / safety_range_);
+      gp::Posterior f2 = *constraints[0];
+      f2.mean *= k;
+      f2.variance *= k * k;
+      const bo::ExpectedHypervolumeImprovement2d ehvi(observed, reference);
+      sel = bo::argmax(ehvi(speed, f2), excluded);
+      break;
+    }
+  }
+  const Eigen::Index c = sel.index;
+  p.trial = static_cast<int>(trials_.size()) + 1;
+  p.candidate = c;
+  p.cell = prior_.cells[static_cast<std::size_t>(c)];
+  p.params = prior_.solutions[static_cast<std::size_t>(c)];
+  p.descriptor = prior_.descriptors[static_cast<std::size_t>(c)];
+  p.acquisition = sel.score;
+  p.p_feasible = std::exp(log_pf(c));
+  p.feasibility_only = sel.feasibility_only;
+  p.threshold_fallback = sel.threshold_fallback;
+  p.predictions["speed"] = {speed.mean(c) * speed_scale_, std::sqrt(speed.variance(c)) * speed_scale_};
+  for (std::size_t i = 0; i < constraints.size(); ++i) {
+    const auto& post = *constraints[i];
+    p.predictions[prior_.safety_names[i]] = {thresholds_[i] - post.mean(c) * constraint_scale_[i],
+                                             std::sqrt(post.variance(c)) * constraint_scale_[i]};
+  }
+  pending_ = std::move(p);
+}
+
+TrialRecord Adapter::tell(const Observation& obs) {
+  if (!pending_) throw StateError("adaptation: tell() without a pending ask()");
+  const auto m = thresholds_.size();
+  if (obs.ok) {
+    if (!std::isfinite(obs.speed)) throw InvalidArgument("observation: speed is not finite");
+    if (obs.safety.size() != m) {
+      throw InvalidArgument("observation: " + std::to_string(obs.safety.size()) + " safety values, expected " +
+                            std::to_string(m) + " (" + prior_.safety_names[0] + (m > 1 ? ", ..." : "") + ")");
+    }
+    for (double s : obs.safety) {
+      if (!std::isfinite(s)) throw InvalidArgument("observation: a safety value is not finite");
+    }
+  }
+  const Proposal& p = *pending_;
+  TrialRecord r;
+  r.trial = p.trial;
+  r.cell = p.cell;
+  r.params = p.params;
+  r.descriptor = p.descriptor;
+  r.predictions = p.predictions;
+  r.acquisition = std::isfinite(p.acquisition) ? p.acquisition : -1e300;  // log scores may be -inf
+  r.ok = obs.ok;
+  r.speed = obs.ok ? obs.speed : 0.0;
+  r.safety = obs.ok ? obs.safety : std::vector<double>{};
+  r.safe = obs.ok && is_safe(obs.safety, thresholds_);
+  r.message = obs.message;
+  r.wall_time = obs.wall_time;
+  r.extra = {{"p_feasible", p.p_feasible},
+             {"feasibility_only", p.feasibility_only},
+             {"threshold_fallback", p.threshold_fallback},
+             {"candidate", p.candidate}};
+  if (obs.ok) {
+    speed_gp_->observe(p.candidate, obs.speed / speed_scale_);
+    for (std::size_t i = 0; i < m; ++i) {
+      constraint_gps_[i]->observe(p.candidate, (thresholds_[i] - obs.safety[i]) / constraint_scale_[i]);
+    }
+  }
+  // A trial the robot could not run still marks its cell as tried, so a faulty cell is not retried forever.
+  tried_[static_cast<std::size_t>(p.candidate)] = true;
+  trials_.push_back(r);
+  pending_.reset();
+  update_stop();
+  return r;
+}
+
+void Adapter::replay(const TrialRecord& record) {
+  const Proposal& p = ask();
+  if (p.trial != record.trial || p.cell != record.cell) {
+    const std::string proposed = std::to_string(p.cell);
+    pending_.reset();
+    throw StateError("trial log diverges at trial " + std::to_string(record.trial) + ": the log has cell " +
+                     std::to_string(record.cell) + " but this run proposes cell " + proposed +
+                     " (different map, config or software version?)");
+  }
+  Observation obs;
+  obs.ok = record.ok;
+  obs.speed = record.speed;
+  obs.safety = record.safety;
+  obs.message = record.message;
+  obs.wall_time = record.wall_time;
+  tell(obs);
+}
+
+void Adapter::update_stop() {
+  StopInput in;
+  in.trials_done = static_cast<int>(trials_.size());
+  const bool safe_only = config_.algorithm != Algorithm::kIte;
+  for (const auto& t : trials_) {
+    if (!t.ok || (safe_only && !t.safe)) continue;
+    if (!in.best_observation || t.speed > *in.best_observation) in.best_observation = t.speed;
+  }
+  in.max_predicted = speed_gp_->posterior().mean.maxCoeff() * speed_scale_;
+  stop_ = should_stop(config_.stopping, in);
+  if (!stop_.stop() && !config_.allow_repeats && trials_.size() >= static_cast<std::size_t>(prior_.size())) {
+    stop_.kind = StopKind::kBudget;
+    stop_.reason = "every one of the map's " + std::to_string(prior_.size()) + " cells was tried";
+  }
+}
+
+Summary Adapter::summary() const { return summarize(trials_, stop_.reason); }
+
+}  // namespace safeite::ite

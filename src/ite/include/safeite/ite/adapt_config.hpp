@@ -1,0 +1,73 @@
+#pragma once
+// Settings of one adaptation (safe-ite adapt, and each run of an experiment). Parsed once from YAML
+// into this plain struct; every default is documented in docs/adaptation.md.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "safeite/core/config.hpp"
+#include "safeite/ite/stopping.hpp"
+
+namespace safeite::ite {
+
+enum class Algorithm {
+  kIte,        // IT&E: speed GP + UCB (Cully et al. 2015)
+  kMoIte,      // MO-IT&E: speed and safety GPs + EHVI
+  kSite,       // sIT&E: speed GP + one GP per constraint, ECI (Papaspyros et al. 2016)
+  kSiteDelta,  // sIT&E restricted to candidates with P(safe) >= 1 - delta (beyond the paper)
+};
+
+// "ite", "moite", "site", "site-delta"; parse throws InvalidArgument listing them.
+Algorithm parse_algorithm(const std::string& name);
+std::string to_string(Algorithm algorithm);
+
+struct AdaptConfig {
+  Algorithm algorithm = Algorithm::kSite;
+
+  // GP models (all of them share these; the paper: SE kernel, length-scale 0.1, noise 0.01).
+  std::string kernel = "squared_exponential";  // or "matern52"
+  double length_scale = 0.1;                   // in the [0,1]-scaled descriptor space
+  double signal_variance = 1.0;                // of the normalised GP units
+  double noise = 0.01;                         // observation noise variance, normalised GP units
+
+  // Normalisation. Speed GP units: speed / speed_scale (0 = the map's best speed, so the map's
+  // values lie in [.., 1]). Constraint GP units: (threshold - safety) / constraint_scale, i.e.
+  // constraint_scale is the force margin (BW) per GP unit: it decides how cautious ECI is
+  // (REFERENCE.md section 5). One value applies to every constraint, or one per constraint.
+  double speed_scale = 0.0;
+  std::vector<double> constraint_scale = {0.25};
+  // Safety thresholds; empty = the thresholds stored in the map's metadata.
+  std::vector<double> thresholds;
+
+  double kappa = 0.05;  // ite: UCB exploration weight (IT&E's 0.05)
+  double delta = 0.1;   // site-delta: eligible iff P(all constraints) >= 1 - delta
+
+  // moite: EHVI reference point (speed in m/s, safety in the safety unit). Unset safety reference:
+  // the highest safety value in the map.
+  double reference_speed = 0.0;
+  std::optional<double> reference_safety;
+
+  bool allow_repeats = false;  // propose cells already tried
+  StoppingConfig stopping = paper_stopping();
+
+  // The paper's protocol: a fixed budget of 30 trials, IT&E's ratio rule off.
+  static StoppingConfig paper_stopping();
+  // Throws InvalidArgument naming the field.
+  void validate() const;
+};
+
+// Parses an `adapt:` YAML mapping (every key optional):
+//   algorithm: site      kernel: squared_exponential   length_scale: 0.1   signal_variance: 1.0
+//   noise: 0.01          speed_scale: 0                constraint_scale: 0.25 (or a list)
+//   thresholds: [..]     kappa: 0.05                   delta: 0.1
+//   reference: {speed: 0.0, safety: 2.5}               allow_repeats: false
+//   stopping: {max_trials: 30, ratio_rule: false, alpha: 0.9}
+AdaptConfig parse_adapt_config(const config::Node& node);
+// The resolved config (every field), for logs and results.
+nlohmann::json to_json(const AdaptConfig& config);
+AdaptConfig adapt_config_from_json(const nlohmann::json& json);
+
+}  // namespace safeite::ite

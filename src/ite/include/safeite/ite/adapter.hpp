@@ -1,0 +1,104 @@
+#pragma once
+// The adaptation loop as ask/tell over a behavior-performance map (IT&E, MO-IT&E, sIT&E):
+//   ask()  -> the next candidate (cell, controller, predictions, acquisition value);
+//   tell() -> the measured speed and safety of that trial; every model is updated.
+// The caller runs the trial on whatever robot it has (simulator, bridge, operator) and appends
+// the returned TrialRecord to the trial log before the next ask().
+//
+// Models (all over the map's candidates, inputs = descriptors scaled to [0,1]^d, prior mean = the
+// map's value, Cully et al. 2015):
+//   speed GP         on speed / speed_scale;
+//   constraint GP i  on c_i = (threshold_i - safety_i) / constraint_scale_i   (safe iff c_i >= 0).
+// Acquisitions: ite = UCB on speed; site = ECI (Gardner et al. 2014; Papaspyros et al. 2016) with
+// the best safe observation as incumbent; site-delta = ECI among candidates with P(safe) >= 1 - delta;
+// moite = 2-D EHVI on (speed, -safety_1) (Emmerich et al. 2006), i.e. fast and low force, both scaled
+// to span about [0, 1] over the map.
+// There is no randomness: the same map, config and observations give the same trials.
+
+#include <Eigen/Core>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "safeite/gp/candidate_gp.hpp"
+#include "safeite/ite/adapt_config.hpp"
+#include "safeite/ite/map_prior.hpp"
+#include "safeite/ite/robot.hpp"
+#include "safeite/ite/stopping.hpp"
+#include "safeite/ite/summary.hpp"
+#include "safeite/ite/trial_record.hpp"
+
+namespace safeite::ite {
+
+struct Proposal {
+  int trial = 0;                 // number of the trial this proposal is for (1, 2, ...)
+  Eigen::Index candidate = -1;   // row in the MapPrior
+  std::int64_t cell = -1;        // archive cell index
+  std::vector<double> params;
+  std::vector<double> descriptor;
+  // Predictions at the candidate in physical units: "speed" in m/s, each safety name in its unit.
+  std::map<std::string, ModelPrediction> predictions;
+  double acquisition = 0.0;      // score at the candidate (log ECI for site / site-delta)
+  double p_feasible = 1.0;       // model probability that every constraint holds
+  bool feasibility_only = false; // site: no safe observation yet, so the score was P(safe) alone
+  bool threshold_fallback = false;  // site-delta: no candidate reached 1 - delta; the safest was chosen
+
+  TrialRequest request() const { return {trial, cell, params, descriptor}; }
+};
+
+class Adapter {
+ public:
+  // Thresholds: config.thresholds if set, else prior.thresholds. Throws InvalidArgument on a bad config
+  // or a map prior that does not fit it.
+  Adapter(MapPrior prior, AdaptConfig config);
+  ~Adapter();
+  Adapter(Adapter&&) noexcept;
+  Adapter& operator=(Adapter&&) noexcept;
+
+  // The next trial. Throws StateError if a proposal is pending (tell() first) or the run is done.
+  const Proposal& ask();
+  // The outcome of the pending proposal's trial; returns its record (to be logged).
+  // Throws StateError without a pending ask(), InvalidArgument if the observation is malformed
+  // (wrong number of safety values, non-finite numbers); nothing changes then.
+  TrialRecord tell(const Observation& observation);
+  // Replays a logged trial (resume): asks, checks that the proposal is the logged cell, tells the
+  // logged observation. Throws StateError naming the trial if the log and this run disagree.
+  void replay(const TrialRecord& record);
+
+  bool done() const { return stop_.stop(); }
+  const StopDecision& stop_decision() const { return stop_; }
+  const std::vector<TrialRecord>& trials() const { return trials_; }
+  Summary summary() const;
+
+  const AdaptConfig& config() const { return config_; }
+  const MapPrior& prior() const { return prior_; }
+  const std::vector<double>& thresholds() const { return thresholds_; }
+  double speed_scale() const { return speed_scale_; }
+  // Models (speed first, then one per constraint), for inspection and tests.
+  const gp::CandidateGp& speed_model() const { return *speed_gp_; }
+  const gp::CandidateGp& constraint_model(std::size_t i) const { return *constraint_gps_.at(i); }
+  // Candidates excluded from the next proposal (tried cells), one flag per candidate.
+  const std::vector<bool>& excluded() const { return tried_; }
+
+ private:
+  void choose();
+  void update_stop();
+
+  MapPrior prior_;
+  AdaptConfig config_;
+  std::vector<double> thresholds_;
+  std::vector<double> constraint_scale_;
+  double speed_scale_ = 1.0;
+  double safety_range_ = 1.0;  // spread of the map's first safety measure (moite's objective scale)
+  std::unique_ptr<gp::CandidateGp> speed_gp_;
+  std::vector<std::unique_ptr<gp::CandidateGp>> constraint_gps_;
+  std::vector<bool> tried_;
+  std::vector<TrialRecord> trials_;
+  std::optional<Proposal> pending_;
+  StopDecision stop_;
+};
+
+}  // namespace safeite::ite

@@ -1,0 +1,244 @@
+// The adaptation algorithms on synthetic maps whose true (damaged) functions are known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "safeite/bo/expected_improvement.hpp"
+#include "safeite/core/error.hpp"
+#include "safeite/gp/gaussian_process.hpp"
+#include "safeite/ite/adapter.hpp"
+
+using namespace safeite;
+using namespace safeite::ite;
+
+namespace {
+
+// A 2-D map on a side x side grid. Map speed: a bump at (0.7, 0.7); map safety: 1 + 1.5 x0.
+// The "damaged robot" below moves the bump and scales the speed.
+struct Synthetic {
+  MapPrior prior;
+  double threshold = 1.75;
+};
+
+double true_speed(const Eigen::RowVectorXd& x) {
+  const double d2 = (x(0) - 0.8) * (x(0) - 0.8) + (x(1) - 0.4) * (x(1) - 0.4);
+  return 0.3 * std::exp(-d2 / 0.08) + 0.02;
+}
+double true_safety(const Eigen::RowVectorXd& x) { return 1.0 + 1.5 * x(0) + 0.1 * x(1); }
+
+Synthetic make_map(int side, double threshold) {
+  Synthetic s;
+  s.threshold = threshold;
+  const int n = side * side;
+  auto& p = s.prior;
+  p.inputs.resize(n, 2);
+  p.speed.resize(n);
+  p.safety.resize(n, 1);
+  p.safety_names = {"safety"};
+  p.thresholds = {threshold};
+  p.map_hash = "synthetic";
+  for (int i = 0; i < n; ++i) {
+    const double x0 = (i / side + 0.5) / side, x1 = (i % side + 0.5) / side;
+    p.inputs.row(i) << x0, x1;
+    const double d2 = (x0 - 0.7) * (x0 - 0.7) + (x1 - 0.6) * (x1 - 0.6);
+    p.speed(i) = 0.4 * std::exp(-d2 / 0.08) + 0.02;
+    p.safety(i, 0) = threshold > 10 ? 1.2 : 1.0 + 1.5 * x0;
+    p.solutions.push_back({x0, x1});
+    p.descriptors.push_back({x0, x1});
+    p.cells.push_back(1000 + i);
+  }
+  return s;
+}
+
+Observation observe(const MapPrior& prior, Eigen::Index candidate) {
+  Observation o;
+  o.ok = true;
+  o.speed = true_speed(prior.inputs.row(candidate));
+  o.safety = {true_safety(prior.inputs.row(candidate))};
+  return o;
+}
+
+std::vector<TrialRecord> run(const Synthetic& s, AdaptConfig config) {
+  Adapter a(s.prior, config);
+  while (!a.done()) {
+    const Proposal& p = a.ask();
+    a.tell(observe(s.prior, p.candidate));
+  }
+  return a.trials();
+}
+
+AdaptConfig config_for(Algorithm algo) {
+  AdaptConfig c;
+  c.algorithm = algo;
+  return c;
+}
+
+double best_possible_safe_speed(const Synthetic& s) {
+  double best = 0;
+  for (Eigen::Index i = 0; i < s.prior.size(); ++i) {
+    if (true_safety(s.prior.inputs.row(i)) <= s.threshold) best = std::max(best, true_speed(s.prior.inputs.row(i)));
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(Adapter, EveryAlgorithmFindsTheOptimumWhenEverythingIsSafe) {
+  // Threshold far above every safety value, and the same safety everywhere so that MO-IT&E's
+  // second objective does not pull it away from speed: a single-objective problem for all four.
+  const Synthetic s = make_map(20, 100.0);
+  const double optimum = best_possible_safe_speed(s);
+  for (auto algo : {Algorithm::kIte, Algorithm::kMoIte, Algorithm::kSite, Algorithm::kSiteDelta}) {
+    Adapter a(s.prior, config_for(algo));
+    while (!a.done()) {
+      const Proposal& p = a.ask();
+      Observation o = observe(s.prior, p.candidate);
+      o.safety = {1.2};
+      a.tell(o);
+    }
+    const auto& trials = a.trials();
+    ASSERT_EQ(trials.size(), 30u) << to_string(algo);
+    const Summary sum = summarize(trials, "");
+    ASSERT_TRUE(sum.best_safe.has_value()) << to_string(algo);
+    EXPECT_GE(sum.best_safe->speed, 0.93 * optimum) << to_string(algo);
+    EXPECT_EQ(sum.unsafe_trials, 0) << to_string(algo);
+  }
+}
+
+TEST(Adapter, SafetyAwareTakesFewerUnsafeTrialsWhenTheFastRegionIsUnsafe) {
+  const Synthetic s = make_map(20, 1.75);  // x0 above 0.5 is unsafe; the true optimum is at x0 = 0.8
+  const auto ite = summarize(run(s, config_for(Algorithm::kIte)), "");
+  const auto site = summarize(run(s, config_for(Algorithm::kSite)), "");
+  const auto delta = summarize(run(s, config_for(Algorithm::kSiteDelta)), "");
+  EXPECT_GE(ite.unsafe_trials, 15);
+  EXPECT_LT(site.unsafe_trials, ite.unsafe_trials / 2);
+  EXPECT_LE(delta.unsafe_trials, site.unsafe_trials);
+  ASSERT_TRUE(site.best_safe.has_value());
+  if (ite.best_safe) EXPECT_GE(site.best_safe->speed, ite.best_safe->speed);
+  EXPECT_GE(site.best_safe->speed, 0.5 * best_possible_safe_speed(s));
+}
+
+TEST(Adapter, ChosenCellIsTheArgmaxOfTheAcquisitionRecomputedFromTheLog) {
+  // Recompute sIT&E's choice at every trial with a dense GP fitted from scratch on the logged
+  // observations (not the incremental CandidateGp), EI and PF computed here by hand.
+  const Synthetic s = make_map(12, 1.75);
+  AdaptConfig c = config_for(Algorithm::kSite);
+  c.stopping.max_trials = 15;
+  const auto trials = run(s, c);
+  Adapter reference(s.prior, c);
+  const double sscale = reference.speed_scale(), cscale = c.constraint_scale[0];
+  const auto& p = s.prior;
+  for (std::size_t t = 1; t < trials.size(); ++t) {
+    const auto n = static_cast<Eigen::Index>(t);
+    Eigen::MatrixXd x(n, 2);
+    Eigen::VectorXd ys(n), ms(n), yc(n), mc(n);
+    double incumbent = -INFINITY;
+    std::vector<bool> tried(static_cast<std::size_t>(p.size()), false);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const auto& r = trials[static_cast<std::size_t>(j)];
+      const Eigen::Index cand = p.candidate_of_cell(r.cell);
+      tried[static_cast<std::size_t>(cand)] = true;
+      x.row(j) = p.inputs.row(cand);
+      ys(j) = r.speed / sscale;
+      ms(j) = p.speed(cand) / sscale;
+      yc(j) = (s.threshold - r.safety[0]) / cscale;
+      mc(j) = (s.threshold - p.safety(cand, 0)) / cscale;
+      if (r.safe) incumbent = std::max(incumbent, ys(j));
+    }
+    gp::GpOptions opt;
+    opt.noise_variance = c.noise;
+    gp::GaussianProcess gs(gp::Kernel::squared_exponential(c.length_scale), opt);
+    gp::GaussianProcess gc(gp::Kernel::squared_exponential(c.length_scale), opt);
+    gs.fit(x, ys, ms);
+    gc.fit(x, yc, (mc));
+    const auto ps = gs.predict(p.inputs, p.speed / sscale);
+    const Eigen::VectorXd prior_c = (s.threshold - p.safety.col(0).array()) / cscale;
+    const auto pc = gc.predict(p.inputs, prior_c);
+    Eigen::Index best = -1;
+    double best_score = -INFINITY;
+    for (Eigen::Index i = 0; i < p.size(); ++i) {
+      if (tried[static_cast<std::size_t>(i)]) continue;
+      const double sc = std::sqrt(std::max(0.0, pc.variance(i)));
+      const double pf = 0.5 * std::erfc(-(pc.mean(i) / sc) / std::sqrt(2.0));
+      const double score = std::isfinite(incumbent)
+                               ? std::log(bo::expected_improvement(ps.mean(i), std::sqrt(ps.variance(i)), incumbent)) +
+                                     std::log(pf)
+                               : std::log(pf);
+      if (score > best_score + 1e-9) {
+        best_score = score;
+        best = i;
+      }
+    }
+    EXPECT_EQ(p.cells[static_cast<std::size_t>(best)], trials[t].cell) << "trial " << t + 1;
+  }
+}
+
+TEST(Adapter, ReplayOfALogContinuesIdentically) {
+  const Synthetic s = make_map(15, 1.75);
+  for (auto algo : {Algorithm::kIte, Algorithm::kMoIte, Algorithm::kSite, Algorithm::kSiteDelta}) {
+    const auto full = run(s, config_for(algo));
+    Adapter resumed(s.prior, config_for(algo));
+    for (int t = 0; t < 11; ++t) resumed.replay(full[static_cast<std::size_t>(t)]);
+    while (!resumed.done()) {
+      const Proposal& p = resumed.ask();
+      resumed.tell(observe(s.prior, p.candidate));
+    }
+    ASSERT_EQ(resumed.trials().size(), full.size());
+    for (std::size_t t = 0; t < full.size(); ++t) EXPECT_EQ(resumed.trials()[t].cell, full[t].cell) << t;
+  }
+}
+
+TEST(Adapter, ReplayDetectsADivergingLog) {
+  const Synthetic s = make_map(10, 1.75);
+  auto trials = run(s, config_for(Algorithm::kSite));
+  trials[2].cell = trials[5].cell;
+  Adapter a(s.prior, config_for(Algorithm::kSite));
+  a.replay(trials[0]);
+  a.replay(trials[1]);
+  EXPECT_THROW(a.replay(trials[2]), StateError);
+}
+
+TEST(Adapter, NeverProposesATriedCellAndStopsWhenAllAreTried) {
+  const Synthetic s = make_map(4, 1.75);  // 16 cells, budget 30
+  const auto trials = run(s, config_for(Algorithm::kSiteDelta));
+  ASSERT_EQ(trials.size(), 16u);
+  std::set<std::int64_t> cells;
+  for (const auto& t : trials) EXPECT_TRUE(cells.insert(t.cell).second) << "cell " << t.cell << " repeated";
+}
+
+TEST(Adapter, MisuseAndBadObservationsAreErrors) {
+  const Synthetic s = make_map(5, 1.75);
+  Adapter a(s.prior, config_for(Algorithm::kSite));
+  EXPECT_THROW(a.tell(observe(s.prior, 0)), StateError);
+  a.ask();
+  EXPECT_THROW(a.ask(), StateError);
+  Observation bad = observe(s.prior, 0);
+  bad.safety = {1.0, 2.0};
+  EXPECT_THROW(a.tell(bad), InvalidArgument);
+  bad.safety = {NAN};
+  EXPECT_THROW(a.tell(bad), InvalidArgument);
+  Observation failed;
+  failed.ok = false;
+  failed.message = "operator abort";
+  const TrialRecord r = a.tell(failed);
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.safe);
+  EXPECT_EQ(a.speed_model().num_observations(), 0);
+
+  AdaptConfig c;
+  c.thresholds = {1.0, 2.0};
+  EXPECT_THROW(Adapter(s.prior, c), InvalidArgument);
+  c = AdaptConfig{};
+  c.length_scale = -1;
+  EXPECT_THROW(Adapter(s.prior, c), InvalidArgument);
+}
+
+TEST(Adapter, PredictionsAreInPhysicalUnits) {
+  const Synthetic s = make_map(6, 1.75);
+  Adapter a(s.prior, config_for(Algorithm::kSite));
+  const Proposal& p = a.ask();
+  // Before any observation the posterior mean is the map's value, in m/s and BW.
+  EXPECT_NEAR(p.predictions.at("speed").mean, s.prior.speed(p.candidate), 1e-9);
+  EXPECT_NEAR(p.predictions.at("safety").mean, s.prior.safety(p.candidate, 0), 1e-9);
+  EXPECT_GT(p.predictions.at("speed").sigma, 0.0);
+}
