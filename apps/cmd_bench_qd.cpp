@@ -1,0 +1,65 @@
+// `safe-ite bench qd [--evals N] [--json]`: MAP-Elites speed on the planar-arm task (10 joints,
+// 64x64 grid, batches of 128, iso+line-dd) on one thread, including the arm's evaluation.
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "safeite/core/error.hpp"
+#include "safeite/qd/planar_arm_benchmark.hpp"
+
+namespace {
+
+using namespace safeite;
+
+struct BenchQdOptions {
+  std::uint64_t evals = 2'000'000;
+  std::uint64_t seed = 1;
+  std::string variation = "iso_line_dd";
+  bool json = false;
+};
+
+void run_bench_qd(const BenchQdOptions& o) {
+  qd::PlanarArmBenchmarkConfig c;
+  c.evaluations = o.evals;
+  c.seed = o.seed;
+  c.variation = qd::parse_variation_kind(o.variation);
+  if (o.evals < c.batch_size) throw InvalidArgument("--evals must be >= " + std::to_string(c.batch_size));
+  const qd::PlanarArmBenchmarkResult r = qd::run_planar_arm_benchmark(c);
+  if (o.json) {
+    nlohmann::json j = {{"task", "planar_arm"},      {"joints", c.joints},       {"grid", {c.bins, c.bins}},
+                        {"batch_size", c.batch_size}, {"variation", o.variation}, {"threads", 1},
+                        {"evaluations", r.evaluations}, {"seconds", r.seconds},   {"evals_per_s", r.evals_per_s},
+                        {"cpu_seconds", r.cpu_seconds}, {"evals_per_cpu_s", r.evals_per_cpu_s},
+                        {"filled_cells", r.filled_cells}, {"coverage", r.coverage}, {"qd_score", r.qd_score}};
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::printf("planar arm, %zu joints, %dx%d grid, batches of %zu, %s, 1 thread\n", c.joints, c.bins, c.bins,
+              c.batch_size, o.variation.c_str());
+  std::printf("evaluations:   %llu in %.3f s wall, %.3f s CPU\n", static_cast<unsigned long long>(r.evaluations),
+              r.seconds, r.cpu_seconds);
+  std::printf("evals/s:       %.3fM per wall-clock second, %.3fM per CPU second\n", r.evals_per_s / 1e6,
+              r.evals_per_cpu_s / 1e6);
+  std::printf("filled cells:  %zu (coverage %.1f%%), QD-score %.1f\n", r.filled_cells, 100.0 * r.coverage,
+              r.qd_score);
+}
+
+void setup_bench_qd(CLI::App& app) {
+  auto opts = std::make_shared<BenchQdOptions>();
+  CLI::App* cmd = app.add_subcommand("qd", "MAP-Elites evaluations/s on the planar-arm task (one thread)");
+  cmd->add_option("--evals", opts->evals, "Number of evaluations")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", opts->seed, "Seed")->capture_default_str();
+  cmd->add_option("--variation", opts->variation, "Variation operator")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"iso_line_dd", "gaussian", "polynomial"}));
+  cmd->add_flag("--json", opts->json, "Print one JSON object instead of text");
+  cmd->callback([opts] { run_bench_qd(*opts); });
+}
+
+}  // namespace
+
+SAFEITE_REGISTER_COMMAND("bench", 20, setup_bench_qd);

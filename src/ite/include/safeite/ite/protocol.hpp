@@ -1,0 +1,41 @@
+#pragma once
+// The bridge wire protocol (docs/robot-bridge.md): JSON lines, one request
+// {"trial", "cell", "params", "descriptor"} answered by one line
+// {"speed", "safety", "ok"[, "message"][, "trial"]}. A bridge may first send
+// an optional hello line {"hello": ..., "protocol": 1[, "robot": NAME]}.
+// These functions are pure (no I/O) so every malformed answer is testable.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "safeite/ite/robot.hpp"
+
+namespace safeite::ite {
+
+// The protocol version this side speaks (the "protocol" key of a hello line).
+inline constexpr int kBridgeProtocol = 1;
+
+// One request line, without the trailing newline.
+std::string encode_request(const TrialRequest& request);
+
+// Parses the answer line to `request`. `safety_count` (>= 1) is how many safety
+// values the map expects; a bare number is accepted as a one-element list.
+// Unknown keys are ignored; an optional "trial" key must equal request.trial.
+// Throws RobotError "trial N: <problem>" for anything else: not JSON, not an
+// object, missing or mistyped keys, non-finite numbers, wrong safety count.
+// ok = false answers need no speed/safety; their "message" is kept.
+// Observation::wall_time is left at 0 (the caller measures it).
+Observation parse_answer(const std::string& line, const TrialRequest& request, std::size_t safety_count);
+
+struct BridgeHello {
+  int protocol = 0;
+  std::string robot;  // empty when the bridge did not name itself
+};
+
+// If `line` is a hello line (a JSON object with a "hello" key), returns it;
+// otherwise nullopt. Throws RobotError if it is a hello with a missing or
+// unsupported "protocol".
+std::optional<BridgeHello> parse_hello(const std::string& line);
+
+}  // namespace safeite::ite

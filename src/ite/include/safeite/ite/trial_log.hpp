@@ -1,0 +1,81 @@
+#pragma once
+// Durable trial logs: append-only JSON lines, one header line, one line per
+// trial (each fsynced before the next trial starts), an optional summary
+// line last. A crash can only cut the last line; the reader ignores such a
+// line (and says so), the resume truncates it away. Anything else that does
+// not parse is corruption: an IoError naming the file and line number.
+//
+//   {"type": "header", "format": "safe-ite-trial-log", "version": 1, "map_hash": ..., "algorithm": ...,
+//    "config": {...} | "yaml text", "seed": N, "start_time": ..., "software_version": ..., "robot": ...,
+//    "extra": {}}
+//   {"type": "trial", "trial": 1, "cell": 42, "params": [...], "descriptor": [...],
+//    "predictions": {"speed": {"mean": m, "sigma": s}, ...}, "acquisition": a, "ok": true,
+//    "speed": v, "safety": [...], "safe": true, "message": "", "wall_time": t[, "extra": {...}]}
+//   {"type": "summary", ...}
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "safeite/core/io.hpp"
+#include "safeite/ite/trial_record.hpp"
+
+namespace safeite::ite {
+
+struct TrialLogContents {
+  LogHeader header;
+  std::vector<TrialRecord> trials;        // trial numbers 1, 2, ... in order
+  std::optional<nlohmann::json> summary;  // the summary line (without "type"), if the run finished
+  bool truncated_last_line = false;       // a partial last line (no newline) was ignored
+  std::string warning;                    // says what was ignored, empty otherwise
+  std::uint64_t valid_bytes = 0;          // length of the complete lines (where a resume continues)
+};
+
+// Reads and validates a whole log: header first, trial numbers consecutive
+// from 1, types and finite numbers, nothing after a summary. Throws IoError
+// "<path>: line N: <problem>" for anything but a partial last line.
+TrialLogContents read_trial_log(const std::string& path);
+
+class TrialLogWriter {
+ public:
+  struct Resumed;
+
+  // Starts a new log with `header`. Refuses a file that exists and is not
+  // empty unless `overwrite` (an old run is never clobbered by accident).
+  static TrialLogWriter create(const std::string& path, const LogHeader& header, bool overwrite = false);
+  // Continues an interrupted run: reads the log, checks its header against
+  // `expected` (map hash, algorithm, seed, config; IoError saying what differs),
+  // refuses a finished log (StateError: it has a summary), cuts a partial last
+  // line, and appends after the recorded trials, which it returns for replay.
+  static Resumed resume(const std::string& path, const LogHeader& expected);
+
+  TrialLogWriter(TrialLogWriter&&) noexcept;
+  TrialLogWriter& operator=(TrialLogWriter&&) noexcept;
+  ~TrialLogWriter();
+
+  // Appends one trial and fsyncs it. Its number must be next_trial()
+  // (InvalidArgument otherwise); StateError after the summary.
+  void append_trial(const TrialRecord& record);
+  // Appends the final summary line (a JSON object; "type" is added). After it, the log is complete.
+  void append_summary(const nlohmann::json& summary);
+
+  int next_trial() const { return next_trial_; }
+  const std::string& path() const { return writer_.path(); }
+  void close();
+
+ private:
+  TrialLogWriter(io::JsonLinesWriter writer, int lock_fd, int next_trial);
+  io::JsonLinesWriter writer_;
+  int lock_fd_ = -1;  // holds an exclusive flock so two runs never append to one log
+  int next_trial_ = 1;
+  bool finished_ = false;
+};
+
+struct TrialLogWriter::Resumed {
+  TrialLogWriter writer;
+  TrialLogContents contents;  // what was recorded before (the trials to replay into the models)
+};
+
+}  // namespace safeite::ite

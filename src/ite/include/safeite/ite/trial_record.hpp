@@ -1,0 +1,81 @@
+#pragma once
+// The records of a trial log (format "safe-ite-trial-log", version 1; see
+// trial_log.hpp for the file). Conversions to JSON validate eagerly: a record
+// that would not read back (NaN, negative sigma, wrong trial number) is
+// refused when written, not discovered on resume.
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "safeite/ite/robot.hpp"
+
+namespace safeite::ite {
+
+inline constexpr const char* kTrialLogFormat = "safe-ite-trial-log";
+inline constexpr int kTrialLogVersion = 1;
+
+// First line of a log: what the run was, so a resume can check it continues
+// the same run. `config` is the resolved configuration, either a JSON object
+// or a string of YAML text; it must be equal for a resume.
+struct LogHeader {
+  std::string map_hash;   // fingerprint of the map file (e.g. io::hex64 of its bytes)
+  std::string algorithm;  // "ite", "moite", "site", "site-delta", ...
+  nlohmann::json config;  // resolved config (object or YAML text)
+  std::uint64_t seed = 0;
+  std::string start_time;        // ISO 8601 UTC, e.g. utc_timestamp()
+  std::string software_version;  // safeite::kVersion by default when created with make_header()
+  std::string robot;             // Robot::name(), informative only (not checked on resume)
+  nlohmann::json extra = nlohmann::json::object();  // free-form, not checked on resume
+};
+
+// A model's prediction at the chosen cell before the trial (in the model's own units).
+struct ModelPrediction {
+  double mean = 0.0;
+  double sigma = 0.0;  // standard deviation, >= 0
+};
+
+struct TrialRecord {
+  int trial = 0;  // 1, 2, 3, ... without gaps
+  std::int64_t cell = -1;
+  std::vector<double> params;
+  std::vector<double> descriptor;
+  std::map<std::string, ModelPrediction> predictions;  // by model name ("speed", "safety", ...)
+  double acquisition = 0.0;                            // value of the acquisition function at the chosen cell
+  bool ok = true;              // false: the robot could not run the trial (speed/safety unused)
+  double speed = 0.0;          // observed, m/s
+  std::vector<double> safety;  // observed, one per safety measure
+  bool safe = false;           // every safety value within its threshold (false when !ok)
+  std::string message;         // from the robot, may be empty
+  double wall_time = 0.0;      // time the robot took, s
+  nlohmann::json extra = nlohmann::json::object();  // algorithm-specific numbers (e.g. "p_feasible")
+};
+
+// The record of a trial from what was asked and what the robot observed:
+// trial, cell, params, descriptor, ok, speed, safety, message, wall_time, and
+// safe = is_safe(observation.safety, thresholds) when the trial ran (false
+// otherwise). The caller adds predictions, acquisition and extra. Throws
+// InvalidArgument if a ran trial's safety count differs from the thresholds'.
+TrialRecord make_trial_record(const TrialRequest& request, const Observation& observation,
+                              const std::vector<double>& thresholds);
+
+// Header with start_time = now and software_version = safeite::kVersion.
+LogHeader make_header(std::string map_hash, std::string algorithm, nlohmann::json config, std::uint64_t seed);
+// Current UTC time as "YYYY-MM-DDTHH:MM:SSZ".
+std::string utc_timestamp();
+
+// To and from the log's JSON lines ("type": "header" / "trial"). to_json
+// throws InvalidArgument naming the field; from_json throws InvalidArgument
+// naming the key and what was expected.
+nlohmann::json to_json(const LogHeader& header);
+nlohmann::json to_json(const TrialRecord& record);
+LogHeader header_from_json(const nlohmann::json& line);
+TrialRecord trial_from_json(const nlohmann::json& line);
+
+// Empty if `recorded` may be continued by a run described by `expected`,
+// otherwise a sentence saying what differs (map hash, algorithm, seed, config keys).
+std::string header_mismatch(const LogHeader& recorded, const LogHeader& expected);
+
+}  // namespace safeite::ite

@@ -1,0 +1,188 @@
+#include "safeite/ite/trial_log.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <utility>
+
+#include "safeite/core/error.hpp"
+
+namespace safeite::ite {
+
+using nlohmann::json;
+
+namespace {
+
+// An exclusive, non-blocking lock on the log file (released when the fd closes).
+int lock_log(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw IoError(path + ": cannot open trial log: " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int saved = errno;
+    ::close(fd);
+    if (saved == EWOULDBLOCK) throw IoError(path + ": trial log is in use by another process");
+    throw IoError(path + ": cannot lock trial log: " + std::strerror(saved));
+  }
+  return fd;
+}
+
+}  // namespace
+
+TrialLogContents read_trial_log(const std::string& path) {
+  const std::string text = io::read_file(path);
+  TrialLogContents out;
+  bool have_header = false;
+  std::size_t pos = 0;
+  int line_number = 0;
+  while (pos < text.size()) {
+    ++line_number;
+    const std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) {
+      // Only the last line can lack its newline, and only after a crash mid-write.
+      out.truncated_last_line = true;
+      out.warning = path + ": line " + std::to_string(line_number) + " is incomplete (" +
+                    std::to_string(text.size() - pos) +
+                    " bytes without a newline, a crash mid-write?); ignored";
+      break;
+    }
+    const std::string where = path + ": line " + std::to_string(line_number) + ": ";
+    json line;
+    try {
+      line = json::parse(text.begin() + static_cast<std::ptrdiff_t>(pos),
+                         text.begin() + static_cast<std::ptrdiff_t>(eol));
+    } catch (const json::exception& e) {
+      throw IoError(where + "corrupt line (not JSON): " + e.what());
+    }
+    try {
+      if (!line.is_object() || !line.contains("type") || !line["type"].is_string()) {
+        throw InvalidArgument("a log line must be a JSON object with a string \"type\"");
+      }
+      const std::string type = line["type"].get<std::string>();
+      if (!have_header) {
+        if (type != "header")
+          throw InvalidArgument("the first line must be the header, got a \"" + type + "\" line");
+        out.header = header_from_json(line);
+        have_header = true;
+      } else if (out.summary) {
+        throw InvalidArgument("a \"" + type + "\" line after the summary (the summary must be last)");
+      } else if (type == "trial") {
+        TrialRecord record = trial_from_json(line);
+        const int expected = static_cast<int>(out.trials.size()) + 1;
+        if (record.trial != expected) {
+          throw InvalidArgument("trial " + std::to_string(record.trial) + " where trial " +
+                                std::to_string(expected) +
+                                " was expected (trial numbers are consecutive from 1)");
+        }
+        out.trials.push_back(std::move(record));
+      } else if (type == "summary") {
+        line.erase("type");
+        out.summary = std::move(line);
+      } else {
+        throw InvalidArgument("unknown line type \"" + type + "\" (expected header, trial or summary)");
+      }
+    } catch (const InvalidArgument& e) {
+      throw IoError(where + e.what());
+    }
+    pos = eol + 1;
+    out.valid_bytes = pos;
+  }
+  if (!have_header) throw IoError(path + ": not a trial log: it has no complete header line");
+  return out;
+}
+
+TrialLogWriter::TrialLogWriter(io::JsonLinesWriter writer, int lock_fd, int next_trial)
+    : writer_(std::move(writer)), lock_fd_(lock_fd), next_trial_(next_trial) {}
+
+TrialLogWriter::TrialLogWriter(TrialLogWriter&& other) noexcept
+    : writer_(std::move(other.writer_)),
+      lock_fd_(std::exchange(other.lock_fd_, -1)),
+      next_trial_(other.next_trial_),
+      finished_(other.finished_) {}
+
+TrialLogWriter& TrialLogWriter::operator=(TrialLogWriter&& other) noexcept {
+  if (this != &other) {
+    close();
+    writer_ = std::move(other.writer_);
+    lock_fd_ = std::exchange(other.lock_fd_, -1);
+    next_trial_ = other.next_trial_;
+    finished_ = other.finished_;
+  }
+  return *this;
+}
+
+TrialLogWriter::~TrialLogWriter() { close(); }
+
+void TrialLogWriter::close() {
+  writer_.close();
+  if (lock_fd_ >= 0) ::close(std::exchange(lock_fd_, -1));
+}
+
+TrialLogWriter TrialLogWriter::create(const std::string& path, const LogHeader& header, bool overwrite) {
+  const json line = to_json(header);  // validate before touching the file
+  std::error_code ec;
+  if (!overwrite && io::file_exists(path) && std::filesystem::file_size(path, ec) > 0 && !ec) {
+    throw IoError(path + ": trial log already exists (resume it, or choose another path)");
+  }
+  const int lock = lock_log(path);
+  try {
+    io::JsonLinesWriter writer(path, /*truncate=*/true);
+    writer.append(line);
+    return TrialLogWriter(std::move(writer), lock, 1);
+  } catch (...) {
+    ::close(lock);
+    throw;
+  }
+}
+
+TrialLogWriter::Resumed TrialLogWriter::resume(const std::string& path, const LogHeader& expected) {
+  if (!io::file_exists(path)) throw IoError(path + ": cannot resume: no such trial log");
+  const int lock = lock_log(path);
+  try {
+    TrialLogContents contents = read_trial_log(path);
+    const std::string mismatch = header_mismatch(contents.header, expected);
+    if (!mismatch.empty())
+      throw IoError(path + ": cannot resume: the log belongs to another run: " + mismatch);
+    if (contents.summary) {
+      throw StateError(path + ": cannot resume: the run is finished (the log ends with its summary)");
+    }
+    if (contents.truncated_last_line) {
+      // Cut the partial line so the file stays valid JSON lines before appending.
+      if (::ftruncate(lock, static_cast<off_t>(contents.valid_bytes)) != 0 || ::fsync(lock) != 0) {
+        throw IoError(path + ": cannot cut the incomplete last line: " + std::strerror(errno));
+      }
+    }
+    io::JsonLinesWriter writer(path, /*truncate=*/false);
+    const int next = static_cast<int>(contents.trials.size()) + 1;
+    return Resumed{TrialLogWriter(std::move(writer), lock, next), std::move(contents)};
+  } catch (...) {
+    ::close(lock);
+    throw;
+  }
+}
+
+void TrialLogWriter::append_trial(const TrialRecord& record) {
+  if (!writer_.is_open()) throw StateError("trial log: append_trial() on a closed log");
+  if (finished_) throw StateError(path() + ": append_trial() after the summary");
+  if (record.trial != next_trial_) {
+    throw InvalidArgument(path() + ": trial " + std::to_string(record.trial) + " appended where trial " +
+                          std::to_string(next_trial_) + " is next");
+  }
+  writer_.append(to_json(record));
+  ++next_trial_;
+}
+
+void TrialLogWriter::append_summary(const json& summary) {
+  if (!writer_.is_open()) throw StateError("trial log: append_summary() on a closed log");
+  if (finished_) throw StateError(path() + ": the summary is already written");
+  if (!summary.is_object()) throw InvalidArgument("trial log summary must be a JSON object");
+  json line = summary;
+  line["type"] = "summary";
+  writer_.append(line);
+  finished_ = true;
+}
+
+}  // namespace safeite::ite

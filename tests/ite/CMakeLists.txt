@@ -1,0 +1,24 @@
+safeite_add_test(NAME test_ite
+  SOURCES
+    test_protocol.cpp
+    test_bridge_robot.cpp
+    test_manual_robot.cpp
+    test_trial_log.cpp
+    test_stopping.cpp
+    test_summary.cpp
+    test_robustness.cpp
+  LIBS safeite::ite
+  LABELS unit)
+# The example bridge must run with a plain python3; prefer the one CMake found.
+if(SAFEITE_PYTHON)
+  set(_ite_python ${SAFEITE_PYTHON})
+else()
+  set(_ite_python python3)
+endif()
+target_compile_definitions(test_ite PRIVATE
+  SAFEITE_ITE_PYTHON="${_ite_python}"
+  SAFEITE_ITE_EXAMPLE_BRIDGE="${CMAKE_CURRENT_SOURCE_DIR}/../../scripts/example_bridge.py"
+  SAFEITE_ITE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/ite")
+
+# The adaptation algorithms on synthetic maps.
+safeite_add_test(NAME test_adapter SOURCES test_adapter.cpp LIBS safeite::ite LABELS unit)

@@ -1,0 +1,118 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "safeite/core/error.hpp"
+#include "safeite/ite/protocol.hpp"
+
+using namespace safeite;
+using namespace safeite::ite;
+
+namespace {
+
+TrialRequest request(int trial = 3) { return TrialRequest{trial, 42, {0.25, 0.5}, {0.1, 0.9}}; }
+
+// The RobotError message for an answer, or "" if it parsed.
+std::string error_of(const std::string& line, std::size_t safety_count = 1) {
+  try {
+    parse_answer(line, request(), safety_count);
+  } catch (const RobotError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Protocol, RequestHasTheFixedKeys) {
+  const auto line = nlohmann::json::parse(encode_request(request()));
+  EXPECT_EQ(line["trial"], 3);
+  EXPECT_EQ(line["cell"], 42);
+  EXPECT_EQ(line["params"], nlohmann::json({0.25, 0.5}));
+  EXPECT_EQ(line["descriptor"], nlohmann::json({0.1, 0.9}));
+  EXPECT_EQ(line.size(), 4u);
+  EXPECT_EQ(encode_request(request()).find('\n'), std::string::npos);
+}
+
+TEST(Protocol, RequestIsValidated) {
+  TrialRequest bad = request();
+  bad.params[1] = 1.5;
+  EXPECT_THROW(encode_request(bad), InvalidArgument);
+  bad = request(0);
+  EXPECT_THROW(encode_request(bad), InvalidArgument);
+  bad = request();
+  bad.cell = -1;
+  EXPECT_THROW(encode_request(bad), InvalidArgument);
+}
+
+TEST(Protocol, ParsesAGoodAnswer) {
+  const Observation obs =
+      parse_answer(R"({"speed": 0.12, "safety": [1.5, 0.25], "ok": true, "x": 1})", request(), 2);
+  EXPECT_TRUE(obs.ok);
+  EXPECT_DOUBLE_EQ(obs.speed, 0.12);
+  ASSERT_EQ(obs.safety.size(), 2u);
+  EXPECT_DOUBLE_EQ(obs.safety[1], 0.25);
+}
+
+TEST(Protocol, NumberForSafetyIsAOneElementList) {
+  const Observation obs = parse_answer(R"({"speed": -0.01, "safety": 1.25, "ok": true})", request(), 1);
+  ASSERT_EQ(obs.safety.size(), 1u);
+  EXPECT_DOUBLE_EQ(obs.safety[0], 1.25);
+  EXPECT_DOUBLE_EQ(obs.speed, -0.01);
+}
+
+TEST(Protocol, OkFalseNeedsNoMeasurements) {
+  Observation obs = parse_answer(R"({"ok": false, "message": "operator abort"})", request(), 1);
+  EXPECT_FALSE(obs.ok);
+  EXPECT_EQ(obs.message, "operator abort");
+  obs = parse_answer(R"({"ok": false})", request(), 1);
+  EXPECT_FALSE(obs.ok);
+  EXPECT_NE(obs.message.find("could not run"), std::string::npos);
+}
+
+TEST(Protocol, MatchingTrialEchoIsAccepted) {
+  EXPECT_EQ(error_of(R"({"trial": 3, "speed": 0.1, "safety": [1], "ok": true})"), "");
+}
+
+TEST(Protocol, MalformedAnswersNameTheProblemAndTheTrial) {
+  struct Case {
+    std::string line;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {"starting robot...", "not JSON (a bridge must write only protocol lines on stdout"},
+      {"", "not JSON"},
+      {R"({"speed": NaN, "safety": [1], "ok": true})", "NaN and Infinity are not JSON"},
+      {R"({"speed": 1e999, "safety": [1], "ok": true})", "number out of range"},
+      {"[1, 2]", "must be a JSON object, got a list"},
+      {R"({"speed": 0.1, "safety": [1]})", "no \"ok\" key"},
+      {R"({"speed": 0.1, "safety": [1], "ok": "yes"})", "\"ok\" must be true or false, got a string"},
+      {R"({"safety": [1], "ok": true})", "no \"speed\" key"},
+      {R"({"speed": "fast", "safety": [1], "ok": true})", "\"speed\" must be a number, got a string"},
+      {R"({"speed": true, "safety": [1], "ok": true})", "\"speed\" must be a number, got a boolean"},
+      {R"({"speed": 0.1, "ok": true})", "no \"safety\" key"},
+      {R"({"speed": 0.1, "safety": "low", "ok": true})", "\"safety\" must be a list of numbers"},
+      {R"({"speed": 0.1, "safety": [1, null], "ok": true})", "\"safety\"[1] must be a number, got null"},
+      {R"({"speed": 0.1, "safety": [], "ok": true})", "\"safety\" has 0 values, expected 1"},
+      {R"({"speed": 0.1, "safety": [1, 2], "ok": true})", "\"safety\" has 2 values, expected 1"},
+      {R"({"speed": 0.1, "safety": [1], "ok": true, "message": 5})", "\"message\" must be a string"},
+      {R"({"trial": 2, "speed": 0.1, "safety": [1], "ok": true})", "answer is for trial 2, expected 3"},
+      {R"({"hello": "x", "protocol": 1})", "unexpected hello"},
+  };
+  for (const Case& c : cases) {
+    const std::string what = error_of(c.line);
+    EXPECT_NE(what.find(c.expected), std::string::npos) << "line " << c.line << " gave: " << what;
+    EXPECT_EQ(what.rfind("trial 3: ", 0), 0u) << what;
+  }
+}
+
+TEST(Protocol, Hello) {
+  EXPECT_FALSE(parse_hello(R"({"speed": 1})").has_value());
+  EXPECT_FALSE(parse_hello("garbage").has_value());
+  const auto hello = parse_hello(R"({"hello": "safe-ite-bridge", "protocol": 1, "robot": "icub"})");
+  ASSERT_TRUE(hello.has_value());
+  EXPECT_EQ(hello->protocol, 1);
+  EXPECT_EQ(hello->robot, "icub");
+  EXPECT_THROW(parse_hello(R"({"hello": "x", "protocol": 2})"), RobotError);
+  EXPECT_THROW(parse_hello(R"({"hello": "x"})"), RobotError);
+}
