@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "safeite/qd/archive.hpp"
 #include "safeite/qd/archive_file.hpp"
 #include "safeite/qd/evaluator.hpp"
@@ -69,6 +71,19 @@ class SimMapEvaluator : public qd::BatchEvaluator {
 
 // The calibrated threshold (ThresholdRule) of an archive; throws InvalidArgument if it is empty.
 double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule);
+struct MapBuildRequest {
+  std::string out;         // output map; also the checkpoint
+  bool resume = false;     // continue the checkpoint in `out`
+  bool overwrite = false;  // replace an existing `out`
+  bool quiet = false;      // no progress line
+};
+
+// Builds (or, with resume, continues) a map as `config` says; writes `out`, <stem>.config.yaml and
+// <stem>.stats.jsonl. Under mpirun every rank calls it: rank 0 returns the summary (the keys of
+// `safe-ite map build --json`), worker ranks {"mpi_worker": rank}. SIGINT/SIGTERM end it cleanly at a
+// batch boundary with a final checkpoint ("interrupted": true).
+nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& request);
+
 // Metadata of a map built from `config` (config YAML, robot hash, seed, threshold keys).
 qd::ArchiveMetadata map_metadata(const MapBuildConfig& config, const sim::Robot& robot);
 // Adds safety_threshold, safety_threshold_measure and safety_threshold_percentile to `metadata`.
