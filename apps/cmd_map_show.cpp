@@ -50,12 +50,17 @@ std::string scripts_dir() {
   return std::string(SAFEITE_SOURCE_DIR) + "/scripts";
 }
 
-// Runs /usr/bin/python3 (or $SAFEITE_PYTHON) on scripts/map_heatmap.py without a shell.
-void draw_heatmap(const std::string& map, const std::string& png) {
+std::string heatmap_script() {
   const std::string script = scripts_dir() + "/map_heatmap.py";
   if (!io::file_exists(script)) {
     throw IoError(script + ": heatmap script not found (set SAFEITE_SCRIPTS_DIR to the folder holding it)");
   }
+  return script;
+}
+
+// Runs /usr/bin/python3 (or $SAFEITE_PYTHON) on scripts/map_heatmap.py without a shell.
+void draw_heatmap(const std::string& map, const std::string& png) {
+  const std::string script = heatmap_script();
   const char* env_python = std::getenv("SAFEITE_PYTHON");
   const std::string python = env_python != nullptr && *env_python != '\0' ? env_python : "/usr/bin/python3";
   std::vector<std::string> args = {python, script, map, png};
@@ -76,6 +81,7 @@ void draw_heatmap(const std::string& map, const std::string& png) {
 }
 
 void run_show(const ShowOptions& o) {
+  if (!o.heatmap.empty()) heatmap_script();  // fail before printing anything
   const qd::ArchiveFile file = qd::load_archive(o.map);
   const qd::Archive& archive = file.archive;
   const qd::ArchiveStats stats = archive.stats();

@@ -27,7 +27,8 @@ function(safeite_add_library)
 endfunction()
 
 # safeite_add_test(NAME test_gp_kernel SOURCES a.cpp LIBS safeite::gp LABELS unit)
-# One GoogleTest binary, each TEST registered with CTest with the given labels.
+# One GoogleTest binary, each TEST registered with CTest with the given label:
+# unit (fast, no MuJoCo), sim (MuJoCo), slow (> 20 s), mpi (mpirun), threads (also run under TSan).
 function(safeite_add_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
@@ -37,9 +38,15 @@ function(safeite_add_test)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # One label per test binary: gtest_discover_tests flattens a list of labels.
+  list(LENGTH ARG_LABELS _n)
+  if(NOT _n EQUAL 1)
+    message(FATAL_ERROR "safeite_add_test(${ARG_NAME}): give exactly one label (unit, sim, slow, mpi or threads)")
+  endif()
+  set(_labels ${ARG_LABELS})
   gtest_discover_tests(${ARG_NAME}
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES LABELS "${_labels}" TIMEOUT ${ARG_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

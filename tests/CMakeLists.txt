@@ -1,5 +1,12 @@
-foreach(lib IN LISTS SAFEITE_LIBS ITEMS apps bad_inputs)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
-    add_subdirectory(${lib})
+# One folder of tests per library, plus the CLI-level suites (which need the safe-ite binary,
+# so only with SAFEITE_WITH_SIM): apps (experiments), cli (map build / adapt end to end),
+# bad_inputs (malformed input catalogue and crash/resume tests).
+set(_suites ${SAFEITE_LIBS})
+if(SAFEITE_WITH_SIM)
+  list(APPEND _suites apps cli bad_inputs)
+endif()
+foreach(suite IN LISTS _suites)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
   endif()
 endforeach()

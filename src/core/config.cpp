@@ -161,6 +161,10 @@ std::vector<int> Node::as<std::vector<int>>() const {
   return as_vector<int>(*this);
 }
 template <>
+std::vector<std::uint64_t> Node::as<std::vector<std::uint64_t>>() const {
+  return as_vector<std::uint64_t>(*this);
+}
+template <>
 std::vector<std::string> Node::as<std::vector<std::string>>() const {
   return as_vector<std::string>(*this);
 }

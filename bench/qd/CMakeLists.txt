@@ -1,0 +1,1 @@
+safeite_add_bench(NAME bench_qd SOURCES bench_qd.cpp LIBS safeite::qd)

@@ -1,0 +1,160 @@
+// bench_sim [robot.yaml] [evaluations]: speed figures of the simulation, measured in one run.
+//   1. `mujoco-testspeed <model> 20000 1` (if installed), MuJoCo's own steps/s for the model;
+//   2. a bare mj_step loop on the same model (posture held), steps/s;
+//   3. BatchEvaluator on 1 and 2 threads over the same random controllers: evaluations/s, physics
+//      steps/s, and the share of evaluation wall time spent inside mj_step.
+// Prints a table; targets: >= 85% inside mj_step, >= 1.8x with 2 threads.
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "safeite/core/rng.hpp"
+#include "safeite/sim/batch_evaluator.hpp"
+#include "safeite/sim/robot.hpp"
+
+namespace {
+
+using namespace safeite;
+using Clock = std::chrono::steady_clock;
+
+double cpu_seconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double process_cpu_seconds() { return cpu_seconds(RUSAGE_SELF); }
+
+// mujoco-testspeed's own steps/s (wall clock, as it prints it) and 20000 / its CPU time.
+struct Testspeed {
+  double steps_per_s = -1, steps_per_cpu_s = -1;
+};
+
+Testspeed run_testspeed(const std::string& model) {
+  Testspeed t;
+  const std::string cmd = "mujoco-testspeed '" + model + "' 20000 1 2>/dev/null";
+  const double cpu0 = cpu_seconds(RUSAGE_CHILDREN);
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return t;
+  char line[512];
+  while (std::fgets(line, sizeof(line), pipe) != nullptr) {
+    const std::string s(line);
+    const auto pos = s.find("Steps per second");
+    if (pos != std::string::npos) t.steps_per_s = std::atof(s.substr(s.find(':', pos) + 1).c_str());
+  }
+  pclose(pipe);
+  if (t.steps_per_s > 0) t.steps_per_cpu_s = 20000 / (cpu_seconds(RUSAGE_CHILDREN) - cpu0);
+  return t;
+}
+
+struct Bare {
+  double steps_per_s, steps_per_cpu_s;
+};
+
+Bare bare_step_loop(const sim::Robot& robot, int steps) {
+  const mjModel& m = *robot.model();
+  sim::DataPtr d = sim::make_data(m);
+  mj_resetDataKeyframe(&m, d.get(), std::max(robot.keyframe_id(), 0));
+  for (const auto& j : robot.config().joints) d->ctrl[j.actuator_id] = j.posture;
+  const double cpu0 = process_cpu_seconds();
+  const auto t0 = Clock::now();
+  for (int i = 0; i < steps; ++i) mj_step(&m, d.get());
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  return {steps / wall, steps / (process_cpu_seconds() - cpu0)};
+}
+
+struct BatchFigures {
+  double evals_per_s, steps_per_s, physics_share, valid_share;
+  double evals_per_cpu_s;  // per CPU-second of this process: robust to other load on the machine
+  double steps_per_cpu_s;
+};
+
+BatchFigures run_batch(const sim::Robot& robot, const std::vector<std::vector<double>>& xs, int threads) {
+  sim::BatchEvaluator batch(robot, sim::Damage(), threads);
+  batch.evaluate({xs[0]});  // warm-up
+  const double cpu0 = process_cpu_seconds();
+  const auto t0 = Clock::now();
+  const auto rs = batch.evaluate(xs);
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double cpu = process_cpu_seconds() - cpu0;
+  double steps = 0, physics = 0, eval_wall = 0, valid = 0;
+  for (const auto& r : rs) {
+    steps += static_cast<double>(r.steps);
+    physics += r.physics_time;
+    eval_wall += r.wall_time;
+    valid += r.valid ? 1 : 0;
+  }
+  return {xs.size() / wall,  steps / wall,    physics / eval_wall,
+          valid / xs.size(), xs.size() / cpu, steps / cpu};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const std::string path = argc > 1 ? argv[1] : sim::default_robot_path();
+    const int n = argc > 2 ? std::atoi(argv[2]) : 200;
+    const sim::Robot robot = sim::Robot::load(path);
+    std::vector<std::vector<double>> xs;
+    const Rng base(1);
+    for (int i = 0; i < n; ++i) {
+      Rng rng = base.split(static_cast<std::uint64_t>(i));
+      std::vector<double> x(robot.num_params());
+      for (double& v : x) v = rng.uniform();
+      xs.push_back(x);
+    }
+    std::printf("robot %s (%s), %d random controllers, episode %.1f s + %.1f s settling, dt %.4f s\n",
+                robot.name().c_str(), robot.config().model_file.c_str(), n, robot.config().episode.duration,
+                robot.config().episode.settle, robot.model()->opt.timestep);
+    double load[3] = {0, 0, 0};
+    if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+      if (std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3) load[0] = -1;
+      std::fclose(f);
+    }
+    std::printf("load average before the run: %.2f (1 min), %u hardware threads\n", load[0],
+                std::thread::hardware_concurrency());
+    const Testspeed ts = run_testspeed(robot.config().model_file);
+    const Bare bare = bare_step_loop(robot, 20000);
+    const BatchFigures one = run_batch(robot, xs, 1);
+    const BatchFigures two = run_batch(robot, xs, 2);
+    // Wall-clock figures need an idle machine; per-CPU-second figures do not (each thread's work
+    // is measured by the CPU time it got), so both are printed.
+    auto row = [](const char* what, double wall, double cpu, const char* unit) {
+      const int p = unit[0] == 'x' ? 2 : 1;
+      std::printf("%-46s %10.*f%s %10.*f%s\n", what, p, wall, unit, p, cpu, unit);
+    };
+    std::printf("%-46s %11s %11s\n", "measure", "wall-clock", "per CPU-s");
+    if (ts.steps_per_s > 0) {
+      row("mujoco-testspeed <model> 20000 1: steps/s", ts.steps_per_s, ts.steps_per_cpu_s, " ");
+    } else {
+      std::printf("%-46s %11s\n", "mujoco-testspeed <model> 20000 1: steps/s", "not found");
+    }
+    row("bare mj_step loop (posture held): steps/s", bare.steps_per_s, bare.steps_per_cpu_s, " ");
+    row("evaluations/s, 1 thread", one.evals_per_s, one.evals_per_cpu_s, " ");
+    row("physics steps/s in evaluations, 1 thread", one.steps_per_s, one.steps_per_cpu_s, " ");
+    row("evaluations/s, 2 threads", two.evals_per_s, 2 * two.evals_per_cpu_s, " ");
+    row("physics steps/s in evaluations, 2 threads", two.steps_per_s, 2 * two.steps_per_cpu_s, " ");
+    row("speed-up with 2 threads", two.evals_per_s / one.evals_per_s,
+        2 * two.evals_per_cpu_s / one.evals_per_cpu_s, "x");
+    if (ts.steps_per_s > 0) {
+      row("2-thread evaluation steps/s / testspeed", two.steps_per_s / ts.steps_per_s,
+          2 * two.steps_per_cpu_s / ts.steps_per_cpu_s, "x");
+    }
+    std::printf("%-46s %10.1f%%\n", "share of evaluation time inside mj_step", 100 * one.physics_share);
+    std::printf("%-46s %10.1f%%\n", "valid controllers", 100 * one.valid_share);
+    std::printf(
+        "(per CPU-s column for 2 threads: 2 x the figure per CPU-second, i.e. what 2 idle cores give)\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_sim: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,157 @@
+#!/usr/bin/python3
+# -*- coding: utf-8 -*-
+"""Nested 2-D heatmap of a safe-ite map (HDF5, docs/archive-format.md); colour = objective.
+
+Usage: /usr/bin/python3 scripts/map_heatmap.py MAP.h5 OUT.png [--title TEXT] [--measure NAME]
+
+Layout (as in Cully et al. 2015, Nature, Fig. 3): dimensions 1 and 2 of the grid index an outer
+grid of blocks (dim 1 along x, dim 2 along y), dimensions 3 and 4 the cells inside each block (dim 3
+along x, dim 4 along y); thick lines separate the blocks. A 1-D grid is drawn as one row, 2-D as a
+plain heatmap, 3-D with dim 3 nested along x.
+With 5 dimensions (e.g. 4 contact fractions + safety) the figure has one panel per bin of dim 5
+plus a first panel with the best objective over all of its bins, so that both "where is the map
+filled" and "how does it change with safety" are visible at a glance. Dimensions beyond the 5th
+are reduced by their maximum. Empty cells are light grey. --measure NAME colours by a measure
+instead of the objective.
+"""
+import argparse
+import math
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def text(v):
+    return v.decode() if isinstance(v, bytes) else str(v)
+
+
+def load(path, measure):
+    with h5py.File(path, "r") as f:
+        if text(f.attrs.get("format", "")) != "safe-ite-map":
+            sys.exit(f"{path}: not a safe-ite map")
+        names = [text(n) for n in f["grid/names"][:]]
+        bins = [int(b) for b in f["grid/bins"][:]]
+        lower, upper = f["grid/lower"][:], f["grid/upper"][:]
+        coords = f["elites/coords"][:]
+        if measure:
+            mnames = [text(n) for n in f["grid/measure_names"][:]]
+            if measure not in mnames:
+                sys.exit(f"{path}: no measure '{measure}' (measures: {', '.join(mnames) or 'none'})")
+            values = f["elites/measures"][:, mnames.index(measure)]
+        else:
+            values = f["elites/objective"][:]
+    grid = np.full(bins, np.nan)
+    if len(values):
+        grid[tuple(coords.T)] = values
+    return names, bins, lower, upper, grid
+
+
+def nanmax(a, axis):
+    with np.errstate(all="ignore"):
+        out = np.nanmax(np.where(np.isnan(a), -np.inf, a), axis=axis)
+    return np.where(np.isneginf(out), np.nan, out)
+
+
+def nested_image(grid4):
+    """(b1, b2, b3, b4) -> image rows = b2*b4 (y), cols = b1*b3 (x); origin at the bottom left."""
+    b1, b2, b3, b4 = grid4.shape
+    return grid4.transpose(1, 3, 0, 2).reshape(b2 * b4, b1 * b3)
+
+
+def as4(grid):
+    while grid.ndim < 4:
+        grid = grid[..., np.newaxis] if grid.ndim != 1 else grid[:, np.newaxis]
+    return grid
+
+
+def draw_panel(ax, grid4, names, bins, lower, upper, vmin, vmax, title):
+    b = list(grid4.shape)
+    img = nested_image(grid4)
+    cmap = plt.get_cmap("viridis").copy()
+    cmap.set_bad("#e6e6e6")
+    im = ax.imshow(np.ma.masked_invalid(img), origin="lower", cmap=cmap, vmin=vmin, vmax=vmax,
+                   interpolation="nearest", aspect="auto",
+                   extent=(0, img.shape[1], 0, img.shape[0]))
+    if b[2] > 1:
+        for i in range(1, b[0]):
+            ax.axvline(i * b[2], color="black", lw=1.2)
+    if b[3] > 1:
+        for j in range(1, b[1]):
+            ax.axhline(j * b[3], color="black", lw=1.2)
+    ax.set_title(title, fontsize=9)
+
+    def ticks(axis_len_outer, inner, k):
+        width = (upper[k] - lower[k]) / bins[k]
+        if inner == 1 and axis_len_outer > 8:
+            # A plain axis: a few bin edges in descriptor units.
+            step = math.ceil(axis_len_outer / 8)
+            edges = list(range(0, axis_len_outer + 1, step))
+            return edges, [f"{lower[k] + i * width:.3g}" for i in edges]
+        pos = [(i + 0.5) * inner for i in range(axis_len_outer)]
+        return pos, [f"{lower[k] + i * width:.2g}–{lower[k] + (i + 1) * width:.2g}" for i in range(axis_len_outer)]
+
+    d = len(names)
+    pos, labels = ticks(b[0], b[2], 0)
+    ax.set_xticks(pos)
+    ax.set_xticklabels(labels, fontsize=6, rotation=45 if b[0] > 4 and b[2] > 1 else 0)
+    xl = f"{names[0]} (blocks)" + (f", {names[2]} (inside)" if d >= 3 else "") if d >= 3 else names[0]
+    ax.set_xlabel(xl, fontsize=8)
+    if d >= 2:
+        pos, labels = ticks(b[1], b[3], 1)
+        ax.set_yticks(pos)
+        ax.set_yticklabels(labels, fontsize=6)
+        ax.set_ylabel(f"{names[1]} (blocks), {names[3]} (inside)" if d >= 4 else names[1], fontsize=8)
+    else:
+        ax.set_yticks([])
+    return im
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("map")
+    p.add_argument("out")
+    p.add_argument("--title", default=None)
+    p.add_argument("--measure", default=None)
+    a = p.parse_args()
+    names, bins, lower, upper, grid = load(a.map, a.measure)
+    label = a.measure or "objective"
+    d = len(bins)
+    if d > 5:
+        grid = nanmax(grid, axis=tuple(range(5, d)))
+        names, bins = names[:5], bins[:5]
+        d = 5
+    finite = grid[np.isfinite(grid)]
+    vmin, vmax = (finite.min(), finite.max()) if finite.size else (0.0, 1.0)
+    filled = int(np.isfinite(grid).sum())
+    title = a.title or f"{a.map}: {filled} of {grid.size} cells filled"
+    if d <= 4:
+        panels = [(as4(grid), f"colour = {label}")]
+    else:
+        k = 4
+        width = (upper[k] - lower[k]) / bins[k]
+        panels = [(nanmax(grid, axis=4), f"best over all {names[4]} bins")]
+        for i in range(bins[4]):
+            panels.append((grid[..., i], f"{names[4]} {lower[k] + i * width:.3g}–{lower[k] + (i + 1) * width:.3g}"))
+    n = len(panels)
+    cols = min(n, 4)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols + 1.0, 4.0 * rows + 0.6), squeeze=False,
+                             constrained_layout=True)
+    im = None
+    for idx, (g, t) in enumerate(panels):
+        im = draw_panel(axes[idx // cols][idx % cols], as4(g), names, bins, lower, upper, vmin, vmax, t)
+    for idx in range(n, rows * cols):
+        axes[idx // cols][idx % cols].axis("off")
+    fig.suptitle(title, fontsize=11)
+    fig.colorbar(im, ax=axes.ravel().tolist(), label=label, shrink=0.8)
+    fig.savefig(a.out, dpi=110)
+    print(f"wrote {a.out}")
+
+
+if __name__ == "__main__":
+    main()

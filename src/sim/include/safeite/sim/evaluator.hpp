@@ -1,0 +1,57 @@
+#pragma once
+// Runs one episode of a periodic controller on a robot (intact or damaged) and measures speed,
+// limb contacts and the contact-force safety measure. Owns its mjData (and, only when friction
+// noise is on, a private model copy); the model it is given is shared read-only.
+//
+// Episode: reset to the robot's initial state (keyframe), apply initial-state noise, hold the
+// posture for `settle` s (not measured), then run the controller for `duration` s. Every physics
+// step is a control step. The rollout stops early and is invalid when physics diverges (NaN/Inf,
+// MuJoCo's bad-acceleration warning, speeds above the validity limits) or the robot flips over or
+// collapses (validity settings of the robot file).
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "safeite/core/rng.hpp"
+#include "safeite/sim/evaluation_result.hpp"
+#include "safeite/sim/model_ptr.hpp"
+#include "safeite/sim/noise.hpp"
+#include "safeite/sim/robot.hpp"
+
+namespace safeite::sim {
+
+class Evaluator {
+ public:
+  // `model` is the robot's intact model or a damaged copy (Damage::apply); nullptr = intact.
+  // The Robot must outlive the Evaluator.
+  explicit Evaluator(const Robot& robot, ModelPtr model = nullptr);
+
+  // One episode. `seed` drives the noise draws only (unused when noise is off).
+  // Throws InvalidArgument if params is not a valid solution (size, range).
+  EvaluationResult evaluate(const std::vector<double>& params, const NoiseConfig& noise = {},
+                            std::uint64_t seed = 0);
+
+  // Called after every measured step (for tests and recording); empty by default.
+  using StepObserver = std::function<void(const mjModel&, const mjData&)>;
+  void set_step_observer(StepObserver observer) { observer_ = std::move(observer); }
+
+  // Episode duration override (s); <= 0 restores the robot file's value.
+  void set_duration(double seconds);
+
+  const Robot& robot() const { return *robot_; }
+  const mjModel& model() const { return *model_; }
+
+ private:
+  const mjModel& prepare_model(const NoiseConfig& noise, Rng& rng);
+
+  const Robot* robot_;
+  ModelPtr model_;
+  std::shared_ptr<mjModel> noisy_model_;  // friction noise only
+  DataPtr data_;
+  StepObserver observer_;
+  double duration_;
+  std::vector<double> force_;  // per-step summed normal force (N)
+};
+
+}  // namespace safeite::sim

@@ -1,0 +1,232 @@
+#include "safeite/sim/robot.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include "safeite/core/config.hpp"
+#include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
+
+namespace safeite::sim {
+
+namespace {
+
+std::string resolve(const std::string& base_file, const std::string& path) {
+  if (!path.empty() && path[0] == '/') return path;
+  return io::parent_directory(base_file) + "/" + path;
+}
+
+std::array<double, 3> unit_axis(const config::Node& node) {
+  const auto v = node.as<std::vector<double>>();
+  if (v.size() != 3) node.fail("expected 3 numbers (an axis), got " + std::to_string(v.size()));
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (n < 1e-9) node.fail("expected a non-zero axis");
+  return {v[0] / n, v[1] / n, v[2] / n};
+}
+
+double positive(const config::Node& node, const std::string& key, double fallback, bool allow_zero = false) {
+  const double v = node.get<double>(key, fallback);
+  if (v < 0 || (!allow_zero && v == 0)) {
+    node.at(key).fail(std::string("expected a number ") + (allow_zero ? ">= 0" : "> 0") + ", got " +
+                      std::to_string(v));
+  }
+  return v;
+}
+
+int find_id(const mjModel& m, int type, const config::Node& node, const std::string& what) {
+  const std::string name = node.as<std::string>();
+  const int id = mj_name2id(&m, type, name.c_str());
+  if (id < 0) node.fail("unknown " + what + " '" + name + "' in the MJCF model");
+  return id;
+}
+
+}  // namespace
+
+std::size_t Robot::num_params() const { return 3 * config_.joints.size() + 1; }
+
+Robot Robot::load(const std::string& yaml_path) {
+  const config::Node root = config::Node::load_file(yaml_path);
+  root.expect_keys({"name", "model", "keyframe", "speed_body", "forward_axis", "ground_geoms", "frequency",
+                    "joints", "contact_groups", "episode", "validity", "noise", "reference", "damages"});
+  Robot robot;
+  RobotConfig& c = robot.config_;
+  c.file = yaml_path;
+  c.name = root.get<std::string>("name");
+  c.model_file = resolve(yaml_path, root.get<std::string>("model"));
+  try {
+    robot.model_ = load_mjcf(c.model_file);
+  } catch (const ConfigError& e) {
+    throw ConfigError(yaml_path + ": model: " + e.what());
+  }
+  const mjModel& m = *robot.model_;
+  robot.hash_ = io::hex64(io::fnv1a64(io::read_file(c.model_file), io::fnv1a64(io::read_file(yaml_path))));
+
+  // initial state
+  c.keyframe = root.get<std::string>("keyframe", "");
+  if (!c.keyframe.empty()) robot.keyframe_id_ = find_id(m, mjOBJ_KEY, root.at("keyframe"), "keyframe");
+  const mjtNum* posture = robot.keyframe_id_ >= 0 ? m.key_qpos + robot.keyframe_id_ * m.nq : m.qpos0;
+
+  c.speed_body = root.get<std::string>("speed_body");
+  robot.speed_body_id_ = find_id(m, mjOBJ_BODY, root.at("speed_body"), "body");
+  if (m.body_jntnum[robot.speed_body_id_] < 1 ||
+      m.jnt_type[m.body_jntadr[robot.speed_body_id_]] != mjJNT_FREE) {
+    root.at("speed_body").fail("expected a body with a free joint (the floating base)");
+  }
+  c.forward_axis = unit_axis(root.at("forward_axis"));
+
+  robot.geom_is_ground_.assign(m.ngeom, 0);
+  for (const auto& g : root.at("ground_geoms").items()) {
+    c.ground_geoms.push_back(g.as<std::string>());
+    robot.geom_is_ground_[find_id(m, mjOBJ_GEOM, g, "geom")] = 1;
+  }
+  if (c.ground_geoms.empty()) root.at("ground_geoms").fail("expected at least one ground geom");
+
+  const config::Node freq = root.at("frequency");
+  const auto f = freq.as<std::vector<double>>();
+  if (f.size() != 2 || !(f[0] > 0) || f[1] < f[0]) {
+    freq.fail("expected [min_hz, max_hz] with 0 < min_hz <= max_hz");
+  }
+  c.frequency_min = f[0];
+  c.frequency_max = f[1];
+
+  // actuated joints
+  std::set<std::string> seen;
+  for (const auto& jn : root.at("joints").items()) {
+    jn.expect_keys({"name", "actuator", "amplitude", "offset"});
+    ControlledJoint j;
+    j.name = jn.get<std::string>("name");
+    if (!seen.insert(j.name).second) jn.at("name").fail("joint '" + j.name + "' listed twice");
+    j.joint_id = find_id(m, mjOBJ_JOINT, jn.at("name"), "joint");
+    if (m.jnt_type[j.joint_id] != mjJNT_HINGE && m.jnt_type[j.joint_id] != mjJNT_SLIDE) {
+      jn.at("name").fail("joint '" + j.name + "' must be a hinge or slide joint");
+    }
+    j.actuator = jn.get<std::string>("actuator", j.name);
+    const int a = mj_name2id(&m, mjOBJ_ACTUATOR, j.actuator.c_str());
+    if (a < 0) jn.fail("unknown actuator '" + j.actuator + "' in the MJCF model");
+    if (m.actuator_trntype[a] != mjTRN_JOINT || m.actuator_trnid[2 * a] != j.joint_id) {
+      jn.fail("actuator '" + j.actuator + "' does not drive joint '" + j.name + "'");
+    }
+    if (m.actuator_biastype[a] != mjBIAS_AFFINE || m.actuator_biasprm[10 * a + 1] >= 0) {
+      jn.fail("actuator '" + j.actuator + "' is not a position servo (<position> in MJCF)");
+    }
+    j.actuator_id = a;
+    j.qpos_adr = m.jnt_qposadr[j.joint_id];
+    j.dof_adr = m.jnt_dofadr[j.joint_id];
+    j.posture = posture[j.qpos_adr];
+    j.amplitude_max = positive(jn, "amplitude", 0.0, true);
+    j.offset_max = positive(jn, "offset", 0.0, true);
+    if (m.actuator_ctrllimited[a]) {
+      j.ctrl_min = m.actuator_ctrlrange[2 * a];
+      j.ctrl_max = m.actuator_ctrlrange[2 * a + 1];
+    } else if (m.jnt_limited[j.joint_id]) {
+      j.ctrl_min = m.jnt_range[2 * j.joint_id];
+      j.ctrl_max = m.jnt_range[2 * j.joint_id + 1];
+    } else {
+      j.ctrl_min = -1e9;
+      j.ctrl_max = 1e9;
+    }
+    if (j.posture < j.ctrl_min || j.posture > j.ctrl_max) {
+      jn.fail("the initial posture angle " + std::to_string(j.posture) + " of joint '" + j.name +
+              "' is outside its control range [" + std::to_string(j.ctrl_min) + ", " +
+              std::to_string(j.ctrl_max) + "]");
+    }
+    c.joints.push_back(j);
+  }
+  if (c.joints.empty()) root.at("joints").fail("expected at least one actuated joint");
+
+  // contact groups (the descriptor)
+  robot.geom_group_.assign(m.ngeom, -1);
+  const config::Node groups = root.at("contact_groups");
+  if (!groups.is_map() || groups.size() == 0) groups.fail("expected a mapping limb -> list of geoms");
+  for (const auto& name : groups.keys()) {
+    ContactGroup g;
+    g.name = name;
+    for (const auto& gn : groups.at(name).items()) {
+      const int id = find_id(m, mjOBJ_GEOM, gn, "geom");
+      if (robot.geom_group_[id] >= 0) gn.fail("geom '" + gn.as<std::string>() + "' is in two contact groups");
+      if (robot.geom_is_ground_[id]) gn.fail("a ground geom cannot be in a contact group");
+      robot.geom_group_[id] = static_cast<int>(c.contact_groups.size());
+      g.geoms.push_back(gn.as<std::string>());
+      g.geom_ids.push_back(id);
+    }
+    if (g.geoms.empty()) groups.at(name).fail("expected at least one geom");
+    c.contact_groups.push_back(g);
+  }
+
+  if (root.has("episode")) {
+    const config::Node e = root.at("episode");
+    e.expect_keys({"duration", "settle", "ramp", "safety_percentile"});
+    c.episode.duration = positive(e, "duration", c.episode.duration);
+    c.episode.settle = positive(e, "settle", c.episode.settle, true);
+    c.episode.ramp = positive(e, "ramp", c.episode.ramp, true);
+    c.episode.safety_percentile = e.get<double>("safety_percentile", c.episode.safety_percentile);
+    if (!(c.episode.safety_percentile > 0 && c.episode.safety_percentile <= 1)) {
+      e.at("safety_percentile").fail("expected a number in (0, 1]");
+    }
+  }
+  if (m.opt.timestep > 0.005 + 1e-12) {
+    root.fail("the model's timestep " + std::to_string(m.opt.timestep) + " s exceeds 0.005 s");
+  }
+
+  ValidityConfig& v = c.validity;
+  v.body = c.speed_body;
+  v.down_axis = {0, 0, -1};
+  if (root.has("validity")) {
+    const config::Node vn = root.at("validity");
+    vn.expect_keys(
+        {"body", "down_axis", "min_down_cos", "min_height", "max_height", "max_speed", "max_joint_speed"});
+    if (vn.has("body")) v.body = vn.get<std::string>("body");
+    if (vn.has("down_axis")) v.down_axis = unit_axis(vn.at("down_axis"));
+    v.min_down_cos = vn.get<double>("min_down_cos", v.min_down_cos);
+    if (v.min_down_cos < -1 || v.min_down_cos > 1) vn.at("min_down_cos").fail("expected a number in [-1, 1]");
+    v.min_height = vn.get<double>("min_height", v.min_height);
+    v.max_height = positive(vn, "max_height", v.max_height);
+    if (v.max_height <= v.min_height) vn.at("max_height").fail("expected max_height > min_height");
+    v.max_speed = positive(vn, "max_speed", v.max_speed);
+    v.max_joint_speed = positive(vn, "max_joint_speed", v.max_joint_speed);
+    if (vn.has("body")) robot.validity_body_id_ = find_id(m, mjOBJ_BODY, vn.at("body"), "body");
+  }
+  if (robot.validity_body_id_ < 0) robot.validity_body_id_ = robot.speed_body_id_;
+
+  if (root.has("noise")) c.noise = NoiseConfig::from_config(root.at("noise"));
+
+  if (root.has("reference")) {
+    const config::Node r = root.at("reference");
+    c.reference = r.as<std::vector<double>>();
+    if (c.reference.size() != robot.num_params()) {
+      r.fail("expected " + std::to_string(robot.num_params()) + " values (3 per joint + frequency), got " +
+             std::to_string(c.reference.size()));
+    }
+    for (double x : c.reference) {
+      if (!(x >= 0 && x <= 1)) r.fail("expected values in [0, 1], got " + std::to_string(x));
+    }
+  }
+
+  if (root.has("damages")) {
+    const config::Node d = root.at("damages");
+    if (!d.is_map()) d.fail("expected a mapping name -> damage YAML file");
+    for (const auto& name : d.keys()) {
+      const std::string path = resolve(yaml_path, d.get<std::string>(name));
+      if (!io::file_exists(path)) d.at(name).fail("damage file '" + path + "' not found");
+      c.damages[name] = path;
+      c.damage_order.push_back(name);
+    }
+  }
+
+  double mass = 0;
+  for (int b = 0; b < m.nbody; ++b) mass += m.body_mass[b];
+  robot.body_weight_ =
+      mass * std::sqrt(m.opt.gravity[0] * m.opt.gravity[0] + m.opt.gravity[1] * m.opt.gravity[1] +
+                       m.opt.gravity[2] * m.opt.gravity[2]);
+  if (!(robot.body_weight_ > 0)) root.fail("the model has no weight (zero mass or zero gravity)");
+  return robot;
+}
+
+std::string default_robot_path() {
+  const char* env = std::getenv("SAFEITE_DATA_DIR");
+  if (env != nullptr && env[0] != '\0') return std::string(env) + "/configs/icub_crawler.yaml";
+  return std::string(SAFEITE_SOURCE_DIR) + "/configs/icub_crawler.yaml";
+}
+
+}  // namespace safeite::sim

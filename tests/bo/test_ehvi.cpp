@@ -1,0 +1,118 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "safeite/bo/ehvi.hpp"
+#include "safeite/bo/expected_improvement.hpp"
+#include "safeite/bo/pareto.hpp"
+#include "safeite/core/error.hpp"
+#include "safeite/core/rng.hpp"
+
+namespace safeite::bo {
+namespace {
+
+Eigen::MatrixXd observed_points() {
+  Eigen::MatrixXd p(6, 2);
+  p << 1.0, 4.0,   // front
+      2.0, 3.0,    // front
+      3.0, 1.5,    // front
+      4.0, 0.5,    // front
+      1.5, 2.0,    // dominated by (2, 3)
+      2.0, 3.0;    // duplicate of row 1
+  return p;
+}
+
+TEST(Pareto, FrontAndHypervolumeByHand) {
+  const std::vector<Eigen::Index> front = pareto_front(observed_points());
+  EXPECT_EQ(front, (std::vector<Eigen::Index>{3, 2, 1, 0}));
+  // strips from the reference (0, 0): 4*0.5 + 3*1.0 + 2*1.5 + 1*1.0
+  EXPECT_DOUBLE_EQ(hypervolume_2d(observed_points(), Eigen::Vector2d(0.0, 0.0)), 9.0);
+  // reference (1.5, 1): (4, 0.5) and (1, 4) no longer count: (3-1.5)*0.5 + (2-1.5)*1.5
+  EXPECT_DOUBLE_EQ(hypervolume_2d(observed_points(), Eigen::Vector2d(1.5, 1.0)), 1.5);
+  EXPECT_THROW(pareto_front(Eigen::MatrixXd::Zero(3, 3)), InvalidArgument);
+}
+
+// Hypervolume improvement of one point y over the sorted front, by brute force on the union.
+double improvement(const Eigen::MatrixXd& observed, const Eigen::Vector2d& ref, double y1, double y2, double base) {
+  Eigen::MatrixXd all(observed.rows() + 1, 2);
+  all << observed, y1, y2;
+  return hypervolume_2d(all, ref) - base;
+}
+
+// Exact EHVI against a Monte Carlo estimate with 10^6 samples, within 1%.
+TEST(Ehvi, MatchesMonteCarlo) {
+  const Eigen::MatrixXd obs = observed_points();
+  const Eigen::Vector2d ref(0.0, 0.0);
+  const ExpectedHypervolumeImprovement2d ehvi(obs, ref);
+  EXPECT_DOUBLE_EQ(ehvi.hypervolume(), 9.0);
+  ASSERT_EQ(ehvi.front().rows(), 4);
+  const std::array<std::array<double, 4>, 4> cases{{
+      {2.5, 0.5, 2.5, 0.5},   // inside the dominated region, uncertain
+      {3.5, 1.0, 2.0, 1.0},   // near the front
+      {5.0, 0.3, 1.0, 0.8},   // right of the front
+      {1.0, 2.0, 1.0, 2.0},   // very uncertain
+  }};
+  // the sorted front, for a fast per-sample improvement (same strips as a sweep over the union)
+  Rng rng(2024);
+  for (const auto& c : cases) {
+    const double exact = ehvi(c[0], c[1], c[2], c[3]);
+    double sum = 0.0;
+    const int samples = 1000000;
+    for (int s = 0; s < samples; ++s) {
+      const double y1 = c[0] + c[1] * rng.normal();
+      const double y2 = c[2] + c[3] * rng.normal();
+      // improvement = area of [ref, y] not dominated by the front, by strips of the front
+      double gain = 0.0;
+      if (y1 > 0.0 && y2 > 0.0) {
+        // front sorted by f1 descending: (4, .5) (3, 1.5) (2, 3) (1, 4); strip edges in f1
+        const double xs[5] = {INFINITY, 4.0, 3.0, 2.0, 1.0};
+        const double hs[5] = {0.0, 0.5, 1.5, 3.0, 4.0};
+        for (int j = 0; j < 5; ++j) {
+          const double hi = std::min(y1, xs[j]);
+          const double lo = j < 4 ? xs[j + 1] : 0.0;
+          if (hi > lo && y2 > hs[j]) gain += (hi - lo) * (y2 - hs[j]);
+        }
+      }
+      sum += gain;
+    }
+    const double mc = sum / samples;
+    ASSERT_GT(mc, 1e-3);
+    EXPECT_NEAR(exact, mc, 0.01 * mc) << "candidate (" << c[0] << ", " << c[1] << ", " << c[2] << ", " << c[3] << ")";
+  }
+}
+
+TEST(Ehvi, PerSampleImprovementHelperAgreesWithHypervolume) {
+  // guards the Monte Carlo test's hand-written strips against the library's hypervolume
+  const Eigen::MatrixXd obs = observed_points();
+  const ExpectedHypervolumeImprovement2d ehvi(obs, Eigen::Vector2d(0.0, 0.0));
+  // sigma = 0: EHVI is the exact improvement of the point
+  for (const auto& y : {Eigen::Vector2d(2.5, 2.5), Eigen::Vector2d(5.0, 1.0), Eigen::Vector2d(0.5, 5.0),
+                        Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(-1.0, 7.0)}) {
+    EXPECT_NEAR(ehvi(y[0], 0.0, y[1], 0.0), improvement(obs, Eigen::Vector2d(0, 0), y[0], y[1], 9.0), 1e-12);
+  }
+}
+
+TEST(Ehvi, EmptyFrontIsAProductOfExpectedImprovements) {
+  const ExpectedHypervolumeImprovement2d ehvi(Eigen::MatrixXd(0, 2), Eigen::Vector2d(0.5, -1.0));
+  EXPECT_EQ(ehvi.hypervolume(), 0.0);
+  EXPECT_NEAR(ehvi(1.0, 0.4, 0.0, 2.0), expected_improvement(1.0, 0.4, 0.5) * expected_improvement(0.0, 2.0, -1.0),
+              1e-14);
+}
+
+TEST(Ehvi, BatchAndNegatedMinimisedObjective) {
+  // maximise speed, minimise force: the force enters negated, with a negated reference force
+  Eigen::MatrixXd obs(2, 2);
+  obs << 0.3, -1.8,  // speed 0.3 m/s at 1.8 body weights
+      0.1, -1.2;
+  const ExpectedHypervolumeImprovement2d ehvi(obs, Eigen::Vector2d(0.0, -2.5));
+  gp::Posterior speed{Eigen::Vector2d(0.35, 0.2), Eigen::Vector2d(0.01, 0.01)};
+  gp::Posterior force{Eigen::Vector2d(1.5, 2.4), Eigen::Vector2d(0.04, 0.04)};
+  const Eigen::VectorXd v = ehvi(speed, negated(force));
+  EXPECT_NEAR(v[0], ehvi(0.35, 0.1, -1.5, 0.2), 1e-15);
+  EXPECT_GT(v[0], v[1]);  // faster and gentler
+  EXPECT_THROW(ehvi(speed, gp::Posterior{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)}), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace safeite::bo

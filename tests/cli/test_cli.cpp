@@ -1,0 +1,96 @@
+// safe-ite map build and adapt, end to end through the binary: a small map, adaptations on the
+// simulated robot and through the example bridge, resume equivalence.
+#include "cli_fixture.hpp"
+
+using namespace cli;
+
+TEST_F(Cli, MapBuildWritesMapConfigAndStats) {
+  auto stem = map_;
+  stem.replace_extension("");
+  EXPECT_TRUE(fs::exists(stem.string() + ".config.yaml"));
+  EXPECT_FALSE(read_lines(stem.string() + ".stats.jsonl").empty());
+  const auto d = fresh("show");
+  const auto r = run(kBin + " map show " + map_.string() + " --json", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j.dump().find("safety_threshold"), 0u);
+  // Refuses to clobber the map without --overwrite.
+  const auto again = run(kBin + " map build --config " + map_config_.string() + " --out " + map_.string(), d);
+  EXPECT_NE(again.code, 0);
+  EXPECT_NE(again.err.find("--resume"), std::string::npos) << again.err;
+}
+
+TEST_F(Cli, AdaptOnTheSimulatedRobotLogsEveryTrial) {
+  const auto d = fresh("adapt_sim");
+  const auto log = d / "run.jsonl";
+  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo site --damage locked_hip --trials 5 --seed 2" +
+                         " --log " + log.string() + " --json",
+                     d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["trials"], 5);
+  EXPECT_EQ(j["algorithm"], "site");
+  const auto lines = read_lines(log);
+  ASSERT_EQ(lines.size(), 7u);  // header, 5 trials, summary
+  EXPECT_EQ(lines[0]["type"], "header");
+  EXPECT_EQ(lines[6]["type"], "summary");
+  for (int t = 1; t <= 5; ++t) {
+    EXPECT_EQ(lines[t]["trial"], t);
+    EXPECT_TRUE(lines[t]["predictions"].contains("speed"));
+    EXPECT_TRUE(lines[t]["predictions"].contains("safety"));
+  }
+  // A second run never overwrites the log.
+  const auto again = run(kBin + " adapt --map " + map_.string() + " --damage locked_hip --log " + log.string(), d);
+  EXPECT_NE(again.code, 0);
+  EXPECT_EQ(read_lines(log).size(), 7u);
+}
+
+TEST_F(Cli, ResumedAdaptationEqualsTheUninterruptedOne) {
+  for (const std::string algo : {"ite", "moite", "site", "site-delta"}) {
+    const auto d = fresh("resume_" + algo);
+    const std::string common =
+        kBin + " adapt --map " + map_.string() + " --algo " + algo + " --damage combined --trials 8 --seed 5 --quiet";
+    ASSERT_EQ(run(common + " --log " + (d / "full.jsonl").string(), d).code, 0);
+    // A crash after trial 3: the log holds the header, 3 trials and half of the 4th line.
+    const auto full = safeite::io::read_file((d / "full.jsonl").string());
+    std::size_t pos = 0;
+    for (int i = 0; i < 4; ++i) pos = full.find('\n', pos) + 1;
+    const auto cut = full.substr(0, pos) + full.substr(pos, 40);
+    std::ofstream(d / "cut.jsonl") << cut;
+    const auto r = run(common + " --resume " + (d / "cut.jsonl").string(), d);
+    ASSERT_EQ(r.code, 0) << algo << ": " << r.err;
+    const auto a = read_lines(d / "full.jsonl"), b = read_lines(d / "cut.jsonl");
+    ASSERT_EQ(a.size(), b.size()) << algo;
+    for (std::size_t i = 1; i + 1 < a.size(); ++i) {
+      EXPECT_EQ(a[i]["cell"], b[i]["cell"]) << algo << " trial " << i;
+      EXPECT_EQ(a[i]["speed"], b[i]["speed"]) << algo << " trial " << i;
+      EXPECT_EQ(a[i]["safety"], b[i]["safety"]) << algo << " trial " << i;
+    }
+  }
+}
+
+TEST_F(Cli, ExampleBridgeRunsEndToEnd) {
+  const auto d = fresh("bridge");
+  const std::string python = std::string(SAFEITE_PYTHON).empty() ? "python3" : SAFEITE_PYTHON;
+  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo site --trials 4 --robot bridge --robot-cmd '" +
+                         python + " " + kSrc + "/scripts/example_bridge.py' --log " + (d / "b.jsonl").string() +
+                         " --json",
+                     d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["trials"], 4);
+  EXPECT_EQ(read_lines(d / "b.jsonl").size(), 6u);
+}
+
+TEST_F(Cli, ADeadBridgeIsAClearErrorAndTheLogStaysValid) {
+  const auto d = fresh("dead_bridge");
+  std::ofstream(d / "dies.sh") << "read line; echo '{\"speed\": 0.1, \"safety\": [1.2], \"ok\": true}'; read line; exit 3\n";
+  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo ite --trials 5 --robot bridge --robot-cmd 'sh " +
+                         (d / "dies.sh").string() + "' --timeout 5 --log " + (d / "l.jsonl").string(),
+                     d);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("trial 2"), std::string::npos) << r.err;
+  const auto lines = read_lines(d / "l.jsonl");  // parses: nothing torn
+  ASSERT_EQ(lines.size(), 2u);                    // header + trial 1
+  EXPECT_EQ(lines[1]["trial"], 1);
+}
+

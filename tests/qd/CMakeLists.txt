@@ -1,0 +1,34 @@
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+safeite_add_test(NAME test_qd
+  SOURCES test_archive.cpp test_variation.cpp test_map_elites.cpp test_archive_file.cpp test_map_summary.cpp
+  LIBS safeite::qd LABELS unit)
+# The file tests craft foreign and future-version files with the HDF5 API directly.
+target_include_directories(test_qd PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(test_qd PRIVATE ${HDF5_LIBRARIES})
+
+# The h5py snippet of docs/archive-format.md, run on a map written by the C++ code.
+add_executable(qd_write_example_map write_example_map.cpp)
+target_link_libraries(qd_write_example_map PRIVATE safeite::qd safeite::options)
+add_test(NAME qd_h5py_snippet
+  COMMAND sh -c "\"$<TARGET_FILE:qd_write_example_map>\" \"$1\" && \"${SAFEITE_PYTHON}\" \"${CMAKE_CURRENT_SOURCE_DIR}/read_map_h5py.py\" \"$1\""
+          sh ${CMAKE_CURRENT_BINARY_DIR}/example_map.h5)
+set_tests_properties(qd_h5py_snippet PROPERTIES LABELS unit TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "elites: [0-9]+ .*safety_threshold: 0.5")
+
+# MPI backend: 3 ranks (rank 0 + 2 workers) on planar-arm MAP-Elites.
+if(TARGET safeite::qd_mpi)
+  add_executable(test_qd_mpi test_qd_mpi.cpp)
+  target_link_libraries(test_qd_mpi PRIVATE safeite::qd_mpi safeite::options)
+  add_test(NAME qd_mpi_planar_arm
+    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 3 $<TARGET_FILE:test_qd_mpi>
+            ${CMAKE_CURRENT_BINARY_DIR}/mpi_map.h5)
+  set_tests_properties(qd_mpi_planar_arm PROPERTIES LABELS mpi TIMEOUT 120
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
+
+# scripts/map_heatmap.py on a synthetic 5-D map shaped like the crawler's (`map show --heatmap`).
+add_test(NAME qd_heatmap_script
+  COMMAND sh -c "\"$<TARGET_FILE:qd_write_example_map>\" \"$1\" crawler5d && \"${SAFEITE_PYTHON}\" \"${PROJECT_SOURCE_DIR}/scripts/map_heatmap.py\" \"$1\" \"$2\" && test -s \"$2\""
+          sh ${CMAKE_CURRENT_BINARY_DIR}/crawler5d.h5 ${CMAKE_CURRENT_BINARY_DIR}/crawler5d.png)
+set_tests_properties(qd_heatmap_script PROPERTIES LABELS unit TIMEOUT 120)

@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include "safeite/core/error.hpp"
+#include "safeite/core/rng.hpp"
+#include "safeite/sim/batch_evaluator.hpp"
+#include "sim_test_util.hpp"
+
+namespace safeite::sim {
+namespace {
+
+using testing::icub;
+
+std::vector<std::vector<double>> random_batch(std::size_t n, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<std::vector<double>> xs(n, std::vector<double>(icub().num_params()));
+  for (auto& x : xs) {
+    for (double& v : x) v = rng.uniform();
+  }
+  return xs;
+}
+
+void expect_same(const std::vector<EvaluationResult>& a, const std::vector<EvaluationResult>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].valid, b[i].valid) << i;
+    EXPECT_EQ(a[i].steps, b[i].steps) << i;
+    EXPECT_EQ(a[i].contacts, b[i].contacts) << i;
+    if (a[i].valid) {
+      EXPECT_EQ(a[i].speed, b[i].speed) << i;
+      EXPECT_EQ(a[i].safety, b[i].safety) << i;
+    }
+  }
+}
+
+TEST(BatchEvaluator, ResultsDoNotDependOnThreadCount) {
+  const auto xs = random_batch(10, 3);
+  NoiseConfig noise = icub().config().noise;
+  ASSERT_TRUE(noise.enabled());
+  BatchEvaluator one(icub(), Damage::named(icub(), "locked_hip"), 1);
+  BatchEvaluator two(icub(), Damage::named(icub(), "locked_hip"), 2);
+  const auto r1 = one.evaluate(xs, 100, noise, 9);
+  const auto r2 = two.evaluate(xs, 100, noise, 9);
+  expect_same(r1, r2);
+  // the evaluation index, not the position in the batch, seeds the noise
+  const std::vector<std::vector<double>> tail(xs.begin() + 4, xs.end());
+  const auto r3 = two.evaluate(tail, 104, noise, 9);
+  expect_same(std::vector<EvaluationResult>(r1.begin() + 4, r1.end()), r3);
+}
+
+TEST(BatchEvaluator, MatchesTheSingleEvaluator) {
+  const auto xs = random_batch(3, 11);
+  BatchEvaluator batch(icub(), Damage(), 2);
+  Evaluator single(icub());
+  const auto rs = batch.evaluate(xs);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const auto r = single.evaluate(xs[i], {}, 0);
+    EXPECT_EQ(r.valid, rs[i].valid);
+    if (r.valid) {
+      EXPECT_EQ(r.speed, rs[i].speed);
+    }
+  }
+}
+
+TEST(BatchEvaluator, BadInputs) {
+  EXPECT_THROW(BatchEvaluator(icub(), Damage(), 0), InvalidArgument);
+  BatchEvaluator batch(icub(), Damage(), 2);
+  auto xs = random_batch(3, 1);
+  xs[2].pop_back();
+  try {
+    batch.evaluate(xs);
+    ADD_FAILURE() << "expected InvalidArgument";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("solution 2"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(batch.evaluate({}).empty());
+  const Damage bad = Damage::parse("name: x\nchanges:\n  - {type: passive_joint, joint: nope}\n", "inline");
+  EXPECT_THROW(BatchEvaluator(icub(), bad, 1), ConfigError);
+}
+
+}  // namespace
+}  // namespace safeite::sim
