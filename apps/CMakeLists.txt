@@ -1,6 +1,6 @@
 # The `safe-ite` CLI: main.cpp plus one cmd_*.cpp per area of subcommands.
 file(GLOB SAFEITE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(safe-ite main.cpp map_build.cpp map_builder.cpp adaptation.cpp sim_robot.cpp ${SAFEITE_COMMAND_SOURCES})
+add_executable(safe-ite main.cpp map_build.cpp map_builder.cpp adaptation.cpp sim_robot.cpp experiment.cpp ${SAFEITE_COMMAND_SOURCES})
 find_package(CLI11 REQUIRED)
 set(_app_libs safeite::core)
 foreach(lib gp bo qd sim ite)

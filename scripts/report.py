@@ -8,7 +8,7 @@ Reads DIR/runs.csv (one row per adaptation run) and, when present, DIR/curves.cs
   - fig_curves.png     : median best safe speed against trial number, one panel per damage;
   - summary.md         : medians and quartiles per damage x algorithm, and pairwise two-sided
                          Mann-Whitney U p-values (scipy.stats.mannwhitneyu);
-  - summary.json       : the same numbers, for tools.
+  - summary.json       : the same numbers, for tools (null where there is no value).
 Usage: report.py DIR [--quiet]
 """
 import argparse
@@ -211,6 +211,17 @@ def plot_curves(curves_path, summary, path):
     plt.close(fig)
 
 
+def json_safe(x):
+    """NaN (no value: no safe trial, no test) as null, so that summary.json is strict JSON."""
+    if isinstance(x, float) and math.isnan(x):
+        return None
+    if isinstance(x, dict):
+        return OrderedDict((k, json_safe(v)) for k, v in x.items())
+    if isinstance(x, (list, tuple)):
+        return [json_safe(v) for v in x]
+    return x
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("dir", help="experiment output folder (holds runs.csv)")
@@ -222,7 +233,7 @@ def main():
     with open(os.path.join(args.dir, "summary.md"), "w") as f:
         f.write(md)
     with open(os.path.join(args.dir, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=1, allow_nan=True)
+        json.dump(json_safe(summary), f, indent=1, allow_nan=False)
     plot_comparison(rows, summary, os.path.join(args.dir, "fig_comparison.png"))
     curves = os.path.join(args.dir, "curves.csv")
     if os.path.exists(curves):

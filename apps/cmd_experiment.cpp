@@ -1,0 +1,95 @@
+// `safe-ite experiment`: the paper's comparison end to end (maps, every adaptation run, CSV, report);
+// `safe-ite report DIR`: the figures, table and statistics of an experiment folder (scripts/report.py).
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "experiment.hpp"
+#include "safeite/core/log.hpp"
+#include "safeite/core/progress.hpp"
+
+namespace {
+
+using namespace safeite;
+
+struct ExperimentOptions {
+  std::string config;
+  std::string out;
+  int threads = 0;
+  bool resume = false;
+  bool quiet = false;
+  bool no_report = false;
+  bool json = false;
+  bool dry_run = false;
+};
+
+void run(const ExperimentOptions& o) {
+  const app::ExperimentConfig config = app::load_experiment_config(o.config);
+  const auto runs = app::plan_runs(config, o.out);
+  if (!o.quiet && !o.json) {
+    std::printf("experiment %s: %zu damages x %zu algorithms x %zu maps x %d replicates = %zu runs of %d trials\n",
+                o.config.c_str(), config.damages.size(), config.algorithms.size(), config.map_seeds.size(),
+                config.replicates, runs.size(), config.trials);
+    std::fflush(stdout);
+  }
+  if (o.dry_run) {
+    std::cout << app::to_yaml(config, o.out);
+    return;
+  }
+  app::ExperimentRequest request{o.out, o.threads, o.resume, o.quiet || o.json};
+  const nlohmann::json result = app::run_experiment(config, request);
+  if (o.json) {
+    std::cout << result.dump(2) << "\n";
+  } else if (!o.quiet) {
+    std::printf("maps: %s; adaptation: %zu runs (%zu skipped, %zu resumed) in %s on %d threads\n",
+                format_duration(result["map_time_s"].get<double>()).c_str(), result["runs"].get<std::size_t>(),
+                result["runs_skipped"].get<std::size_t>(), result["runs_resumed"].get<std::size_t>(),
+                format_duration(result["adaptation_time_s"].get<double>()).c_str(), result["threads"].get<int>());
+    std::printf("results: %s/runs.csv, %s/curves.csv\n", o.out.c_str(), o.out.c_str());
+    std::fflush(stdout);
+  }
+  if (!o.no_report) app::run_report(o.out, o.quiet || o.json);
+}
+
+void setup_experiment(CLI::App& app) {
+  auto o = std::make_shared<ExperimentOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "experiment",
+      "Run the paper's comparison end to end: build (or reuse) the maps, run every damage x algorithm x map x\n"
+      "replicate adaptation in parallel (each run's trial log kept under DIR/logs), write DIR/runs.csv and\n"
+      "DIR/curves.csv, then the report (figures, table, Mann-Whitney U tests). docs/experiment.md.");
+  cmd->add_option("--config", o->config, "Experiment YAML (experiments/paper.yaml, experiments/quick.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "Output folder (refused if it exists and is not empty, unless --resume)")
+      ->required();
+  cmd->add_option("--threads", o->threads, "Worker threads for map building and for the runs (0: every core)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_flag("--resume", o->resume, "Continue DIR: finished runs are skipped, interrupted ones resumed");
+  cmd->add_flag("--no-report", o->no_report, "Only the CSV files, not the report");
+  cmd->add_flag("--json", o->json, "Print the experiment's summary as JSON (no progress line, quiet report)");
+  cmd->add_flag("--quiet", o->quiet, "No progress line and no table");
+  cmd->add_flag("--dry-run", o->dry_run, "Validate the config, print the plan and the resolved config; write nothing");
+  cmd->callback([o] { run(*o); });
+}
+
+void setup_report(CLI::App& app) {
+  auto dir = std::make_shared<std::string>();
+  auto quiet = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand(
+      "report",
+      "Figures, table and statistics of an experiment folder: fig_comparison.png (the paper's Fig. 2),\n"
+      "fig_curves.png, summary.md and summary.json (scripts/report.py, run with /usr/bin/python3 or\n"
+      "$SAFEITE_PYTHON).");
+  cmd->add_option("dir", *dir, "The --out folder of `safe-ite experiment` (holds runs.csv)")->required();
+  cmd->add_flag("--quiet", *quiet, "Do not print the table");
+  cmd->callback([dir, quiet] { app::run_report(*dir, *quiet); });
+}
+
+}  // namespace
+
+SAFEITE_REGISTER_COMMAND("", 40, setup_experiment);
+SAFEITE_REGISTER_COMMAND("", 41, setup_report);

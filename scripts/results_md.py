@@ -1,0 +1,252 @@
+#!/usr/bin/env python3
+"""Writes docs/results.md from a `safe-ite experiment` output folder (never by hand).
+
+Reads DIR/runs.csv (through report.py's functions), DIR/experiment.yaml, DIR/timing.json and
+DIR/fig_*.png; puts the measured medians beside the paper's (Papaspyros et al. 2016), the pairwise
+Mann-Whitney U p-values, the figures, the machine, the wall time and the git commit, and marks the
+issue's targets met / not met. A discussion of the differences is taken from a short text file
+(default: experiments/discussion.md of the source tree) if it exists.
+
+Usage: results_md.py DIR [--out docs/results.md] [--discussion FILE]
+"""
+import argparse
+import datetime
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import report  # noqa: E402  (same folder)
+import numpy as np  # noqa: E402
+
+SOURCE = os.path.dirname(HERE)
+
+# The paper's reported medians (section 4, Fig. 2): unsafe trials out of 30.
+PAPER_UNSAFE = {
+    "ite": {"all": "about 29"},
+    "moite": {"all": "above 22"},
+    "site": {"locked_shoulder": "below 10", "locked_hip": "below 10", "locked_shoulder_angled_elbow": "14",
+             "combined": "below 10"},
+    "site-delta": {"all": "(not in the paper)"},
+}
+PAPER_SPEED = {
+    "ite": "lower than sIT&E's",
+    "moite": "lower than sIT&E's",
+    "site": "highest (p < 0.001 except damage 3)",
+    "site-delta": "(not in the paper)",
+}
+DAMAGE_NUMBER = {d: i + 1 for i, d in enumerate(report.DAMAGE_ORDER)}
+
+
+def git_commit():
+    try:
+        commit = subprocess.run(["git", "-C", SOURCE, "rev-parse", "HEAD"], capture_output=True, text=True,
+                                check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", SOURCE, "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, check=True).stdout.strip()
+        return commit + (" (with uncommitted changes in the work tree)" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (not a git checkout)"
+
+
+def preset_name(dir_):
+    path = os.path.join(dir_, "experiment.yaml")
+    if not os.path.exists(path):
+        return "unknown"
+    with open(path) as f:
+        first = f.readline().strip()
+    prefix = "# Resolved by safe-ite experiment from "
+    return os.path.basename(first[len(prefix):]) if first.startswith(prefix) else "unknown"
+
+
+def fmt(x, digits):
+    return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{digits}f}"
+
+
+def cell_of(summary, damage, algo):
+    for c in summary["cells"]:
+        if c["damage"] == damage and c["algorithm"] == algo:
+            return c
+    return None
+
+
+def test_of(summary, damage, a, b):
+    for t in summary["tests"]:
+        if t["damage"] == damage and {t["a"], t["b"]} == {a, b}:
+            return t
+    return None
+
+
+def zero_filled(rows, damage, algo):
+    v = [r["best_safe_speed"] for r in rows if r["damage"] == damage and r["algorithm"] == algo]
+    return [0.0 if math.isnan(x) else x for x in v]
+
+
+def targets(summary, rows, trials):
+    """The issue's targets per damage: list of (name, damage, met: bool|None, detail)."""
+    scale = trials / 30.0
+    site_max = 6 * scale
+    delta_max = 2 * scale
+    out = []
+    for d in summary["damages"]:
+        site, ite, delta = cell_of(summary, d, "site"), cell_of(summary, d, "ite"), cell_of(summary, d, "site-delta")
+        if site:
+            u = site["unsafe_trials"][1]
+            out.append(("sIT&E median unsafe trials <= 6 of 30" + (f" (scaled: {site_max:.3g} of {trials})" if trials != 30 else ""),
+                        d, u <= site_max, f"median {fmt(u, 1)}"))
+        if site and ite:
+            t = test_of(summary, d, "ite", "site")
+            s_site, s_ite = site["best_safe_speed"][1], ite["best_safe_speed"][1]
+            p = t["p_best_safe_speed"] if t else math.nan
+            # Also with runs that found no safe trial counted as speed 0 (nothing usable): leaving them
+            # out, as the table does, flatters the algorithm that fails most often. Both must hold.
+            z_site, z_ite = zero_filled(rows, d, "site"), zero_filled(rows, d, "ite")
+            p0 = report.mann_whitney(z_site, z_ite)
+            met = ((not math.isnan(s_site)) and (math.isnan(s_ite) or s_site > s_ite) and p < 0.001
+                   and float(np.median(z_site)) > float(np.median(z_ite)) and p0 < 0.001)
+            out.append(("sIT&E best safe speed above IT&E's, p < 0.001", d, met,
+                        f"median {fmt(s_site, 3)} vs {fmt(s_ite, 3)} m/s, p = {report.fmt_p(p)}; "
+                        f"no-safe runs as 0: {fmt(float(np.median(z_site)), 3)} vs {fmt(float(np.median(z_ite)), 3)}, "
+                        f"p = {report.fmt_p(p0)}"))
+        if delta:
+            u = delta["unsafe_trials"][1]
+            out.append(("site-delta median unsafe trials <= 2 of 30" + (f" (scaled: {delta_max:.3g} of {trials})" if trials != 30 else ""),
+                        d, u <= delta_max, f"median {fmt(u, 1)}"))
+        if delta and site:
+            s_delta, s_site = delta["best_safe_speed"][1], site["best_safe_speed"][1]
+            ok = not math.isnan(s_delta) and not math.isnan(s_site) and s_delta >= 0.95 * s_site
+            ratio = s_delta / s_site if not math.isnan(s_delta) and not math.isnan(s_site) and s_site > 0 else math.nan
+            out.append(("site-delta best safe speed >= 95% of sIT&E's", d, ok,
+                        f"median {fmt(s_delta, 3)} vs {fmt(s_site, 3)} m/s ({fmt(100 * ratio, 0)}%)"))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("dir", help="experiment output folder (holds runs.csv)")
+    ap.add_argument("--out", default=os.path.join(SOURCE, "docs", "results.md"))
+    ap.add_argument("--discussion", default=os.path.join(SOURCE, "experiments", "discussion.md"))
+    args = ap.parse_args()
+
+    rows = report.read_runs(os.path.join(args.dir, "runs.csv"))
+    summary = report.summarize(rows)
+    trials = max(r["trials"] for r in rows)
+    preset = preset_name(args.dir)
+    timing = {}
+    if os.path.exists(os.path.join(args.dir, "timing.json")):
+        with open(os.path.join(args.dir, "timing.json")) as f:
+            timing = json.load(f)
+    # The figures beside the results file, so that the Markdown links work wherever DIR was.
+    out_dir = os.path.dirname(os.path.abspath(args.out))
+    stem = os.path.splitext(os.path.basename(args.out))[0]
+    if not os.path.exists(os.path.join(args.dir, "fig_comparison.png")):
+        report.plot_comparison(rows, summary, os.path.join(args.dir, "fig_comparison.png"))
+    figures = []
+    for name in ("fig_comparison.png", "fig_curves.png"):
+        src = os.path.join(args.dir, name)
+        if os.path.exists(src):
+            dst = f"{stem}_{name}"
+            shutil.copyfile(src, os.path.join(out_dir, dst))
+            figures.append(dst)
+
+    L = []
+    L.append("# Results: IT&E vs MO-IT&E vs sIT&E on the damaged simulated crawler")
+    L.append("")
+    L.append("<!-- Generated by scripts/results_md.py from runs.csv; do not edit by hand. -->")
+    L.append("")
+    runs_per = sorted({c["runs"] for c in summary["cells"]})
+    if preset != "paper.yaml":
+        L.append(f"> **These are the results of the `{preset}` preset, NOT the paper preset** "
+                 "(`experiments/paper.yaml`). Its maps are small and its budget short: the numbers show "
+                 "that the pipeline works, they are not evidence for or against the paper's claims."
+                 + (f" With {min(runs_per)} runs per group the smallest possible two-sided Mann-Whitney p-value "
+                    f"is {2 / math.comb(2 * min(runs_per), min(runs_per)):.3f}, so the p < 0.001 targets cannot "
+                    "be met at this size." if 2 / math.comb(2 * min(runs_per), min(runs_per)) >= 0.001 else ""))
+        L.append("")
+    runs_per = sorted({c["runs"] for c in summary["cells"]})
+    n_maps = len({r["map"] for r in rows})
+    L.append(f"Preset `{preset}`: {len(rows)} runs = {len(summary['damages'])} damages x "
+             f"{len(summary['algorithms'])} algorithms x {n_maps} maps x "
+             f"{max(int(r['replicate']) for r in rows)} replicates, {trials} trials each "
+             f"({', '.join(map(str, runs_per))} runs per damage and algorithm).")
+    L.append("")
+    L.append("## Provenance")
+    L.append("")
+    L.append(f"- generated: {datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%dT%H:%M:%SZ')} from `{os.path.abspath(args.dir)}`")
+    L.append(f"- git commit: {git_commit()}")
+    m = timing.get("machine", {})
+    L.append(f"- machine: `{m.get('uname', ' '.join(os.uname()))}`, nproc {m.get('nproc', os.cpu_count())}, "
+             f"{m.get('threads', '?')} threads used")
+    if timing:
+        L.append(f"- wall time of the last `safe-ite experiment` session: maps {timing['map_time_s']:.0f} s "
+                 f"({', '.join(x['action'] for x in timing['maps'])}), adaptation {timing['adaptation_time_s']:.0f} s "
+                 f"for {timing['runs_run']} runs ({timing['runs_skipped']} skipped as already finished)")
+    wall = [float(r["wall_time_s"]) for r in rows if r.get("wall_time_s", "") != ""]
+    if wall:
+        L.append(f"- per-run wall time (from runs.csv): median {sorted(wall)[len(wall) // 2]:.1f} s, "
+                 f"sum {sum(wall):.0f} s")
+    L.append("")
+    L.append("## Measured beside the paper")
+    L.append("")
+    L.append("Medians [first quartile, third quartile]; the paper's figures are for 30 trials"
+             + (f", ours for {trials} (scale by {trials}/30 to compare)." if trials != 30 else "."))
+    L.append("")
+    L.append("| damage | algorithm | unsafe trials (measured) | unsafe trials (paper) | best safe speed m/s (measured) | best safe speed (paper) | runs without a safe trial |")
+    L.append("|---|---|---|---|---|---|---|")
+    for c in summary["cells"]:
+        d, a = c["damage"], c["algorithm"]
+        paper = PAPER_UNSAFE.get(a, {})
+        pu = paper.get(d, paper.get("all", "?"))
+        label = f"{DAMAGE_NUMBER.get(d, '?')}: {d}"
+        L.append(f"| {label} | {report.ALGO_LABEL.get(a, a)} | {report.fmt_q(c['unsafe_trials'], 1)} | {pu} | "
+                 f"{report.fmt_q(c['best_safe_speed'], 3)} | {PAPER_SPEED.get(a, '?')} | {c['runs_without_safe_trial']} |")
+    L.append("")
+    L.append("## Pairwise two-sided Mann-Whitney U tests (p-values)")
+    L.append("")
+    L.append("| damage | pair | best safe speed | unsafe trials |")
+    L.append("|---|---|---|---|")
+    for t in summary["tests"]:
+        pair = f"{report.ALGO_LABEL.get(t['a'], t['a'])} vs {report.ALGO_LABEL.get(t['b'], t['b'])}"
+        L.append(f"| {t['damage']} | {pair} | {report.fmt_p(t['p_best_safe_speed'])} | {report.fmt_p(t['p_unsafe_trials'])} |")
+    L.append("")
+    L.append("## Figures")
+    L.append("")
+    for f in figures:
+        L.append(f"![{f}]({f})")
+        L.append("")
+    L.append("Upper row: best safe speed of every run; lower row: unsafe trials; black lines: medians "
+             "(the paper's Fig. 2 layout). Runs without any safe trial have no point in the upper row.")
+    L.append("")
+    L.append("## The issue's targets")
+    L.append("")
+    L.append("| target | damage | result | measured |")
+    L.append("|---|---|---|---|")
+    tg = targets(summary, rows, trials)
+    for name, d, met, detail in tg:
+        L.append(f"| {name} | {d} | {'met' if met else '**not met**'} | {detail} |")
+    n_met = sum(1 for t in tg if t[2])
+    L.append("")
+    L.append(f"{n_met} of {len(tg)} target checks met.")
+    L.append("")
+    L.append("## Discussion of the differences")
+    L.append("")
+    L.append(f"<!-- From {os.path.relpath(args.discussion, SOURCE) if args.discussion.startswith(SOURCE) else args.discussion} "
+             "(written by people, kept short); the rest of this file is generated. -->")
+    L.append("")
+    if os.path.exists(args.discussion):
+        with open(args.discussion) as f:
+            L.append(f.read().strip())
+    else:
+        L.append("*No discussion written yet (experiments/discussion.md does not exist).*")
+    L.append("")
+    with open(args.out, "w") as f:
+        f.write("\n".join(L))
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,168 @@
+// `safe-ite experiment` end to end on a tiny preset: the CSV, figures and table exist and agree;
+// --resume does not redo finished runs and completes cut ones with the same outcome; the outcome
+// does not depend on the thread count.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiment_test_util.hpp"
+
+namespace safeite::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kRuns = 2 * 4 * 1 * 2;  // damages x algorithms x maps x replicates
+constexpr int kTrials = 5;
+
+CommandResult experiment(const std::string& preset, const std::string& out, const std::string& extra) {
+  return run_safe_ite("experiment --config " + preset + " --out " + out + " --quiet " + extra);
+}
+
+// runs.csv without the wall time (the only column allowed to differ between equal runs).
+std::vector<CsvRow> outcomes(const std::string& dir) {
+  auto rows = read_csv(dir + "/runs.csv");
+  for (auto& r : rows) r.erase("wall_time_s");
+  return rows;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::vector<std::string> log_files(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir + "/logs")) {
+    if (e.is_regular_file() && e.path().extension() == ".jsonl") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(Experiment, EndToEndCsvFigureAndTableAgree) {
+  const std::string dir = scratch_dir("end_to_end");
+  write_text(dir + "/preset.yaml", tiny_preset());
+  const CommandResult r = run_safe_ite("experiment --config " + dir + "/preset.yaml --out " + dir + "/out --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string out = dir + "/out";
+  for (const char* f : {"experiment.yaml", "runs.csv", "curves.csv", "fig_comparison.png", "fig_curves.png",
+                        "summary.md", "summary.json", "maps/map1.h5"}) {
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  }
+  EXPECT_NE(r.out.find("figure: " + out + "/fig_comparison.png"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Mann-Whitney"), std::string::npos) << "the table is printed";
+
+  const auto rows = read_csv(out + "/runs.csv");
+  ASSERT_EQ(rows.size(), kRuns);
+  EXPECT_EQ(read_csv(out + "/curves.csv").size(), kRuns * kTrials);
+  EXPECT_EQ(log_files(out).size(), kRuns);
+  EXPECT_TRUE(fs::exists(out + "/logs/combined/site-delta/map1_rep2.jsonl"));
+  std::map<std::pair<std::string, std::string>, std::vector<const CsvRow*>> groups;
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("trials"), std::to_string(kTrials));
+    const int unsafe = std::stoi(row.at("unsafe_trials"));
+    EXPECT_GE(unsafe, 0);
+    EXPECT_LE(unsafe, kTrials);
+    // a run has a best safe speed exactly when it had a safe trial
+    EXPECT_EQ(row.at("best_safe_speed").empty(), row.at("first_safe_trial").empty());
+    groups[{row.at("damage"), row.at("algorithm")}].push_back(&row);
+  }
+  EXPECT_EQ(groups.size(), 8u);
+
+  // summary.json's medians are the CSV's.
+  const auto summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  ASSERT_EQ(summary["cells"].size(), groups.size());
+  for (const auto& cell : summary["cells"]) {
+    const auto& g = groups.at({cell["damage"].get<std::string>(), cell["algorithm"].get<std::string>()});
+    EXPECT_EQ(cell["runs"].get<std::size_t>(), g.size());
+    std::vector<double> unsafe, speed;
+    for (const auto* row : g) {
+      unsafe.push_back(std::stod(row->at("unsafe_trials")));
+      if (!row->at("best_safe_speed").empty()) speed.push_back(std::stod(row->at("best_safe_speed")));
+    }
+    EXPECT_DOUBLE_EQ(cell["unsafe_trials"][1].get<double>(), median(unsafe));
+    if (!speed.empty()) {
+      EXPECT_NEAR(cell["best_safe_speed"][1].get<double>(), median(speed), 1e-12);
+    }
+    EXPECT_EQ(cell["runs_without_safe_trial"].get<std::size_t>(), g.size() - speed.size());
+  }
+  // 2 damages x 6 pairs of algorithms
+  EXPECT_EQ(summary["tests"].size(), 12u);
+  const std::string table = read_text(out + "/summary.md");
+  EXPECT_NE(table.find("| locked_shoulder | sIT&E | 2 |"), std::string::npos) << table;
+
+  // `safe-ite report` on the folder again gives the same table.
+  const CommandResult rep = run_safe_ite("report " + out + " --quiet");
+  EXPECT_EQ(rep.exit_code, 0) << rep.err;
+  EXPECT_EQ(read_text(out + "/summary.md"), table);
+}
+
+TEST(Experiment, ResumeSkipsFinishedRunsAndCompletesCutOnes) {
+  const std::string dir = scratch_dir("resume");
+  write_text(dir + "/preset.yaml", tiny_preset());
+  const std::string out = dir + "/out";
+  const CommandResult first = experiment(dir + "/preset.yaml", out, "--threads 2 --no-report");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const auto before = outcomes(out);
+  const auto files = log_files(out);
+  ASSERT_EQ(files.size(), kRuns);
+  std::map<std::string, std::pair<std::string, fs::file_time_type>> snapshot;
+  for (const auto& f : files) snapshot[f] = {read_text(f), fs::last_write_time(f)};
+
+  // Interrupt two runs: one cut after its header and two trials, one log gone entirely.
+  const std::string cut = out + "/logs/locked_shoulder/site/map1_rep1.jsonl";
+  const std::string gone = out + "/logs/combined/ite/map1_rep2.jsonl";
+  {
+    std::istringstream in(snapshot.at(cut).first);
+    std::string line, kept;
+    for (int i = 0; i < 3 && std::getline(in, line); ++i) kept += line + "\n";
+    write_text(cut, kept + "{\"type\": \"trial\", \"tri");  // and a partial line, as a crash leaves it
+  }
+  fs::remove(gone);
+  fs::remove(out + "/runs.csv");
+
+  // Without --resume the folder is refused.
+  EXPECT_EQ(experiment(dir + "/preset.yaml", out, "--threads 2 --no-report").exit_code, 1);
+
+  const CommandResult second = experiment(dir + "/preset.yaml", out, "--resume --threads 2 --no-report --json");
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  const auto result = nlohmann::json::parse(second.out);
+  EXPECT_EQ(result["runs_skipped"].get<std::size_t>(), kRuns - 2);
+  EXPECT_EQ(result["runs_resumed"].get<std::size_t>(), 1u);
+  EXPECT_EQ(result["maps"][0]["action"], "reused");
+  for (const auto& f : files) {
+    if (f == cut || f == gone) continue;
+    EXPECT_EQ(read_text(f), snapshot.at(f).first) << f << " was rewritten";
+    EXPECT_EQ(fs::last_write_time(f), snapshot.at(f).second) << f << " was touched";
+  }
+  EXPECT_TRUE(fs::exists(gone));
+  // The resumed and the redone runs reach the outcome of the uninterrupted ones.
+  EXPECT_EQ(outcomes(out), before);
+}
+
+TEST(Experiment, OutcomeDoesNotDependOnTheThreadCount) {
+  const std::string dir = scratch_dir("threads");
+  write_text(dir + "/one.yaml", tiny_preset());
+  const CommandResult one = experiment(dir + "/one.yaml", dir + "/one", "--threads 1 --no-report");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  // The second experiment reuses the first one's map (named by path).
+  write_text(dir + "/two.yaml", tiny_preset(dir + "/one/maps/map1.h5"));
+  const CommandResult two = experiment(dir + "/two.yaml", dir + "/two", "--threads 2 --no-report --json");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(nlohmann::json::parse(two.out)["maps"][0]["action"], "reused");
+  EXPECT_FALSE(fs::exists(dir + "/two/maps"));
+  EXPECT_EQ(outcomes(dir + "/one"), outcomes(dir + "/two"));
+  EXPECT_EQ(read_text(dir + "/one/curves.csv"), read_text(dir + "/two/curves.csv"));
+}
+
+}  // namespace
+}  // namespace safeite::test
