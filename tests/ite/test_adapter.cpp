@@ -114,7 +114,9 @@ TEST(Adapter, SafetyAwareTakesFewerUnsafeTrialsWhenTheFastRegionIsUnsafe) {
   EXPECT_LT(site.unsafe_trials, ite.unsafe_trials / 2);
   EXPECT_LE(delta.unsafe_trials, site.unsafe_trials);
   ASSERT_TRUE(site.best_safe.has_value());
-  if (ite.best_safe) EXPECT_GE(site.best_safe->speed, ite.best_safe->speed);
+  if (ite.best_safe) {
+    EXPECT_GE(site.best_safe->speed, ite.best_safe->speed);
+  }
   EXPECT_GE(site.best_safe->speed, 0.5 * best_possible_safe_speed(s));
 }
 
