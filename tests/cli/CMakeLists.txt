@@ -13,3 +13,7 @@ if(SAFEITE_WITH_MPI)
     target_compile_definitions(test_cli_mpi PRIVATE SAFEITE_MPIRUN="${SAFEITE_MPIRUN}")
   endif()
 endif()
+
+# The installed package (find_package(safe-ite)) builds and runs a consumer.
+add_test(NAME package_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package_consumer PROPERTIES LABELS slow TIMEOUT 600)
