@@ -1,6 +1,6 @@
 // `safe-ite bench gp`: times one adaptation iteration (add an observation to the GP over every cell,
 // update the posterior, acquisition argmax over the untried cells) on a synthetic map, so that a user can
-// check a map size on their own machine. Single-threaded. See docs/performance-gp.md.
+// check a map size on their own machine. Single-threaded. See docs/performance.md.
 //
 //   safe-ite bench gp --cells 100000 --observations 30 [--repeats 50] [--seed 1] [--acquisition ucb|eci] [--json]
 //

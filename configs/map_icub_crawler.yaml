@@ -2,7 +2,7 @@
 # safe-ite map build --config configs/map_icub_crawler.yaml --out maps/map1.h5
 robot: icub_crawler.yaml          # relative to this file
 seed: 1
-evaluations: 150000               # budget; docs/maps.md gives coverage and cost on 2 cores
+evaluations: 30000                # budget: about 1,700 filled cells (docs/maps.md gives coverage and cost)
 checkpoint_every: 5000            # evaluations between atomic checkpoints into the output map
 stats_every: 1000                 # evaluations between lines of MAP.stats.jsonl
 threads: 0                        # 0: every core

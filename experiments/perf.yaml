@@ -1,6 +1,6 @@
 # A realistic share of the paper preset, to measure the adaptation phase (docs/performance-experiment.md):
 # 1 damage x 4 algorithms x 1 map x 20 replicates = 80 runs of 30 trials with the paper's 5 s episodes
-# and per-trial noise. The map is smaller than the paper's (6,000 evaluations instead of 150,000) so
+# and per-trial noise. The map is smaller than the paper's (6,000 evaluations instead of 30,000) so
 # that it builds in minutes; the trials cost the same.
 #   safe-ite experiment --config experiments/perf.yaml --out results/perf --threads 2
 maps:
