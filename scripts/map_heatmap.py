@@ -120,6 +120,10 @@ def main():
     a = p.parse_args()
     names, bins, lower, upper, grid = load(a.map, a.measure)
     label = a.measure or "objective"
+    if a.measure is None:
+        with h5py.File(a.map, "r") as f:
+            if "speed" in [n.decode() if isinstance(n, bytes) else n for n in f["grid/measure_names"][:]]:
+                label = "objective: speed (m/s)"
     d = len(bins)
     if d > 5:
         grid = nanmax(grid, axis=tuple(range(5, d)))
