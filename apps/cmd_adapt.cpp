@@ -183,7 +183,7 @@ void setup(CLI::App& app) {
                   "Damage of the simulated robot: a name (locked_shoulder, locked_hip, locked_shoulder_angled_elbow,\n"
                   "combined, intact) or a damage YAML file; informative only for bridge/manual robots");
   cmd->add_option("--trials", o->trials, "Trial budget (default 30, the paper's)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "Seed of the simulated robot's per-trial noise")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the simulated robot's per-trial noise")->check(safeite::app::kSeed)->capture_default_str();
   cmd->add_option("--log", o->log, "Trial log to create (JSON lines); refuses to overwrite an existing log");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   cmd->add_option("--robot", o->robot_mode, "sim (damaged simulated robot), bridge (--robot-cmd) or manual (operator)")

@@ -182,7 +182,7 @@ void setup_bench_gp(CLI::App& parent) {
   cmd->add_option("--observations", opts->observations, "Observations n, the timed one included")
       ->capture_default_str();
   cmd->add_option("--repeats", opts->repeats, "Timed iterations; the median is reported")->capture_default_str();
-  cmd->add_option("--seed", opts->seed, "Seed of the synthetic map")->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "Seed of the synthetic map")->check(safeite::app::kSeed)->capture_default_str();
   cmd->add_option("--acquisition", opts->acquisition, "ucb (IT&E) or eci (sIT&E, one constraint GP)")
       ->capture_default_str();
   cmd->add_flag("--json", opts->json, "Print one JSON object instead of text");

@@ -52,7 +52,7 @@ void setup_bench_qd(CLI::App& app) {
   auto opts = std::make_shared<BenchQdOptions>();
   CLI::App* cmd = app.add_subcommand("qd", "MAP-Elites evaluations/s on the planar-arm task (one thread)");
   cmd->add_option("--evals", opts->evals, "Number of evaluations (>= 128, one batch)")->capture_default_str();
-  cmd->add_option("--seed", opts->seed, "Seed")->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "Seed")->check(safeite::app::kSeed)->capture_default_str();
   cmd->add_option("--variation", opts->variation, "Variation operator")
       ->capture_default_str()
       ->check(CLI::IsMember({"iso_line_dd", "gaussian", "polynomial"}));

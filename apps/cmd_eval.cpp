@@ -275,7 +275,7 @@ void setup_eval(CLI::App& app) {
                   "Controller parameters: comma-separated values in [0,1] (3 per joint + 1)");
   cmd->add_flag("--random", opts->random, "Evaluate uniformly random controllers drawn from --seed");
   cmd->add_flag("--reference", opts->reference, "Evaluate the robot's reference gait");
-  cmd->add_option("--seed", opts->seed, "Seed for random controllers and for noise")->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "Seed for random controllers and for noise")->check(safeite::app::kSeed)->capture_default_str();
   cmd->add_option("--count", opts->count, "With --random: number of controllers")->capture_default_str();
   cmd->add_option("--threads", opts->threads, "Worker threads")->capture_default_str();
   cmd->add_flag("--summary", opts->summary,

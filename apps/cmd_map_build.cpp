@@ -84,7 +84,7 @@ void setup(CLI::App& map) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--threads", opts->threads, "Evaluation threads (0: every core; overrides the config)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", opts->seed, "Random seed (overrides the config's `seed`)");
+  cmd->add_option("--seed", opts->seed, "Random seed (overrides the config's `seed`)")->check(safeite::app::kSeed);
   cmd->add_option("--checkpoint-every", opts->checkpoint_every, "Evaluations between checkpoints (overrides the config)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--resume", opts->resume, "Continue the build stored in --out");

@@ -33,6 +33,7 @@ struct ShowOptions {
   std::string heatmap;
   std::string speed_measure = "speed";
   std::string safety_measure = "safety";
+  bool explicit_measures = false;  // --speed-measure or --safety-measure given: they must exist
 };
 
 struct ExportOptions {
@@ -88,6 +89,10 @@ void run_show(const ShowOptions& o) {
   const bool has_speed = qd::has_measure(archive, o.speed_measure);
   const bool has_safety = qd::has_measure(archive, o.safety_measure);
   const bool has_threshold = file.metadata.has_number("safety_threshold");
+  if (o.explicit_measures) {
+    qd::measure_index(archive, o.speed_measure);  // InvalidArgument listing the map's measures
+    qd::measure_index(archive, o.safety_measure);
+  }
   json j;
   j["map"] = o.map;
   j["grid"] = json::array();
@@ -199,7 +204,10 @@ void setup_show(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--safety-measure", opts->safety_measure, "Measure compared with the safety threshold")
       ->capture_default_str();
-  cmd->callback([opts] { run_show(*opts); });
+  cmd->callback([opts, cmd] {
+    opts->explicit_measures = cmd->count("--speed-measure") + cmd->count("--safety-measure") > 0;
+    run_show(*opts);
+  });
 }
 
 void setup_export(CLI::App& app) {

@@ -26,6 +26,16 @@ struct CommandSpec {
 
 std::vector<CommandSpec>& command_registry();
 
+// A seed: a non-negative integer (CLI11 would silently wrap "-1" into 2^64 - 1 for unsigned options).
+inline const CLI::Validator kSeed(
+    [](std::string& value) -> std::string {
+      if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos) {
+        return "a seed must be a non-negative integer, got '" + value + "'";
+      }
+      return {};
+    },
+    "SEED", "seed");
+
 struct CommandRegistration {
   CommandRegistration(std::string parent, int order, std::function<void(CLI::App&)> setup) {
     command_registry().push_back({std::move(parent), order, std::move(setup)});

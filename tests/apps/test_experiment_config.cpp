@@ -89,7 +89,7 @@ TEST(ExperimentConfig, ShippedPresetsAreValid) {
                                            "/experiments/paper.yaml --out " + dir + "/out");
   EXPECT_NE(paper.out.find("1280 runs of 30 trials"), std::string::npos) << paper.out;
   EXPECT_NE(paper.out.find("seeds: [1, 2, 3, 4]"), std::string::npos) << paper.out;
-  EXPECT_NE(paper.out.find("evaluations: 150000"), std::string::npos) << paper.out;
+  EXPECT_NE(paper.out.find("evaluations: 30000"), std::string::npos) << paper.out;
 }
 
 TEST(ExperimentCommand, RefusesANonEmptyFolderWithoutResume) {

@@ -1,0 +1,53 @@
+// Fuzzes the robot loader (sim::Robot::load) and, for robots that load, the damage specs of its
+// `damages:` table. The input is a robot YAML written to a scratch directory laid out like the
+// source tree (configs/robot.yaml, models/*.xml, configs/damages/*.yaml copied from it), so the
+// seed corpus can use the same relative paths as configs/icub_crawler.yaml. Any input must load
+// or throw safeite::Error; MuJoCo's compiler messages on stdout are expected.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "fuzz_util.hpp"
+#include "safeite/core/error.hpp"
+#include "safeite/sim/damage.hpp"
+#include "safeite/sim/robot.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path& tree() {
+  static const fs::path dir = [] {
+    const fs::path d = safeite::fuzz::scratch_dir("robot");
+    const fs::path src = SAFEITE_SOURCE_DIR;
+    fs::create_directories(d / "configs" / "damages");
+    fs::create_directories(d / "models");
+    for (const auto& e : fs::directory_iterator(src / "models")) {
+      if (e.path().extension() == ".xml") fs::copy_file(e.path(), d / "models" / e.path().filename());
+    }
+    for (const auto& e : fs::directory_iterator(src / "tests" / "data" / "robots")) {
+      if (e.path().extension() == ".xml") fs::copy_file(e.path(), d / "models" / e.path().filename());
+    }
+    for (const auto& e : fs::directory_iterator(src / "configs" / "damages")) {
+      fs::copy_file(e.path(), d / "configs" / "damages" / e.path().filename());
+    }
+    return d;
+  }();
+  return dir;
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace safeite;
+  const std::string path = fuzz::write_input(tree() / "configs" / "robot.yaml", data, size);
+  try {
+    const sim::Robot robot = sim::Robot::load(path);
+    for (const auto& [name, file] : robot.config().damages) {
+      try {
+        sim::Damage::named(robot, name).apply(robot);
+      } catch (const Error&) {
+      }
+    }
+  } catch (const Error&) {
+  }
+  return 0;
+}
