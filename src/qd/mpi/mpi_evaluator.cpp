@@ -1,10 +1,13 @@
 #include "safeite/qd/mpi_evaluator.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <cstring>
 #include <string>
+#include <thread>
 
 #include "safeite/core/error.hpp"
 
@@ -76,10 +79,19 @@ void send(const std::vector<char>& bytes, int dest, int tag, MPI_Comm comm) {
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, dest, tag, comm);
 }
 
-// Receives the next message matching (source, tag); returns its status.
+// Receives the next message matching (source, tag); returns its status. Waits by polling with a
+// short sleep instead of a blocking MPI_Probe: OpenMPI busy-waits in blocking calls, so a waiting
+// rank 0 would take a whole core from the workers when ranks share cores (measured: 3 ranks on 2
+// cores ran 12% slower than 2 threads with MPI_Probe). The sleep is capped at 100 us, well below an
+// evaluation of the crawler (about 10 ms).
 MPI_Status receive(std::vector<char>& bytes, int source, int tag, MPI_Comm comm) {
   MPI_Status status;
-  MPI_Probe(source, tag, comm, &status);
+  int ready = 0;
+  MPI_Iprobe(source, tag, comm, &ready, &status);
+  for (int pause_us = 2; !ready; pause_us = std::min(2 * pause_us, 100)) {
+    std::this_thread::sleep_for(std::chrono::microseconds(pause_us));
+    MPI_Iprobe(source, tag, comm, &ready, &status);
+  }
   int count = 0;
   MPI_Get_count(&status, MPI_BYTE, &count);
   bytes.resize(static_cast<std::size_t>(count));
