@@ -155,19 +155,9 @@ TrialRecord Adapter::tell(const Observation& obs) {
     }
   }
   const Proposal& p = *pending_;
-  TrialRecord r;
-  r.trial = p.trial;
-  r.cell = p.cell;
-  r.params = p.params;
-  r.descriptor = p.descriptor;
+  TrialRecord r = make_trial_record(p.request(), obs, thresholds_);
   r.predictions = p.predictions;
   r.acquisition = std::isfinite(p.acquisition) ? p.acquisition : -1e300;  // log scores may be -inf
-  r.ok = obs.ok;
-  r.speed = obs.ok ? obs.speed : 0.0;
-  r.safety = obs.ok ? obs.safety : std::vector<double>{};
-  r.safe = obs.ok && is_safe(obs.safety, thresholds_);
-  r.message = obs.message;
-  r.wall_time = obs.wall_time;
   r.extra = {{"p_feasible", p.p_feasible},
              {"feasibility_only", p.feasibility_only},
              {"threshold_fallback", p.threshold_fallback},
