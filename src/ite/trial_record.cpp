@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
 #include "safeite/core/version.hpp"
 
 namespace safeite::ite {
@@ -109,14 +110,7 @@ std::string first_differing_line(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-std::string utc_timestamp() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
+std::string utc_timestamp() { return io::utc_timestamp(); }
 
 TrialRecord make_trial_record(const TrialRequest& request, const Observation& observation,
                               const std::vector<double>& thresholds) {

@@ -74,15 +74,6 @@ std::uint64_t hash_bytes(const std::vector<T>& v, std::uint64_t h) {
   return io::fnv1a64(std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T)), h);
 }
 
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 struct EliteArrays {
   std::vector<std::uint64_t> cell;
   std::vector<std::int32_t> coords;
@@ -195,7 +186,7 @@ void write_file(const std::string& path, const Archive& archive, const ArchiveMe
   H5::H5File file(path, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, fapl);
   ArchiveMetadata meta = meta_in;
   meta.software_version = kVersion;
-  meta.created_utc = utc_now();
+  meta.created_utc = io::utc_timestamp();
   write_attr(file, "format", std::string(kArchiveFormat));
   write_attr(file, "checksum", io::hex64(content_digest(archive, meta, me_config, state)));
   write_attr(file, "format_version", static_cast<std::int32_t>(kArchiveFormatVersion), H5::PredType::NATIVE_INT32);

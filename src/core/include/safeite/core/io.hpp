@@ -21,6 +21,9 @@ void atomic_write_file(const std::string& path, std::string_view content);
 // Calls fsync on an open file descriptor's file and on the directory of `path`.
 void fsync_directory_of(const std::string& path);
 
+// Current UTC time as "YYYY-MM-DDTHH:MM:SSZ" (map metadata, trial logs).
+std::string utc_timestamp();
+
 bool file_exists(const std::string& path);
 // Creates a directory and its parents (no error if it exists).
 void make_directories(const std::string& path);
