@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(safe-ite VERSION 0.1.0 DESCRIPTION "Safety-aware robot damage recovery" LANGUAGES C CXX)
+project(safe-ite VERSION 0.2.0 DESCRIPTION "Safety-aware robot damage recovery" LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -29,15 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const Error&) {
     return 0;
   }
-  // Known bug (reported): qd::to_yaml writes names between double quotes without escaping, so a
-  // name holding '"' or '\\' does not read back (fuzz/regressions/map_config/). Skip the round trip
-  // for those until it is fixed; the parsers themselves are still fuzzed on them.
-  for (const auto& d : archive.dimensions) {
-    if (d.name.find_first_of("\"\\") != std::string::npos) return 0;
-  }
-  for (const auto& m : archive.measure_names) {
-    if (m.find_first_of("\"\\") != std::string::npos) return 0;
-  }
+  // Names with quotes, backslashes or control characters must round-trip too (once a bug:
+  // fuzz/regressions/map_config/).
   const std::string yaml = qd::to_yaml(archive);
   try {
     const auto back = qd::parse_archive_config(config::Node::parse(yaml, "to_yaml"));

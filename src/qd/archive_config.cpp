@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 
 namespace safeite::qd {
@@ -105,12 +106,12 @@ std::string to_yaml(const ArchiveConfig& config) {
   out.precision(17);
   out << "dimensions:\n";
   for (const auto& d : config.dimensions) {
-    out << "  - {name: \"" << d.name << "\", bins: " << d.bins << ", lower: " << d.lower << ", upper: " << d.upper
+    out << "  - {name: " << config::yaml_double_quoted(d.name) << ", bins: " << d.bins << ", lower: " << d.lower << ", upper: " << d.upper
         << "}\n";
   }
   out << "measures: [";
   for (std::size_t i = 0; i < config.measure_names.size(); ++i) {
-    out << (i ? ", " : "") << '"' << config.measure_names[i] << '"';
+    out << (i ? ", " : "") << config::yaml_double_quoted(config.measure_names[i]);
   }
   out << "]\n";
   out << "replacement: {rule: " << replacement_rule_name(config.rule);

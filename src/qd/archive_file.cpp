@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,17 +23,35 @@ using Dims = std::vector<hsize_t>;
 
 // ---- writing helpers ----
 
-H5::StrType string_type() {
-  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+// Version 2 stores every text as a fixed-length, NUL-padded string (size = its byte length, at
+// least 1). Variable-length strings live in HDF5's global heap, whose reader in HDF5 1.10 hangs
+// or overruns memory on corrupt files (fuzz findings, docs/reliability.md); fixed-length text is
+// stored inside the object headers and datasets, which HDF5 bounds-checks and checksums.
+H5::StrType fixed_string_type(std::size_t size) {
+  H5::StrType type(H5::PredType::C_S1, std::max<std::size_t>(size, 1));
+  type.setStrpad(H5T_STR_NULLPAD);
   type.setCset(H5T_CSET_UTF8);
   return type;
 }
 
+// The strings packed into one NUL-padded buffer of n x width bytes.
+std::vector<char> pack_strings(const std::vector<std::string>& values, std::size_t width) {
+  std::vector<char> buf(values.size() * width, '\0');
+  for (std::size_t i = 0; i < values.size(); ++i) std::memcpy(buf.data() + i * width, values[i].data(), values[i].size());
+  return buf;
+}
+
+std::size_t max_length(const std::vector<std::string>& values) {
+  std::size_t width = 1;
+  for (const auto& v : values) width = std::max(width, v.size());
+  return width;
+}
+
 void write_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
-  const H5::StrType type = string_type();
+  const H5::StrType type = fixed_string_type(value.size());
   H5::Attribute a = obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
-  const char* p = value.c_str();
-  a.write(type, &p);
+  const std::vector<char> buf = pack_strings({value}, type.getSize());
+  a.write(type, buf.data());
 }
 
 template <class T>
@@ -42,21 +61,17 @@ void write_attr(H5::H5Object& obj, const std::string& name, T value, const H5::P
 }
 
 void write_string_list_attr(H5::H5Object& obj, const std::string& name, const std::vector<std::string>& values) {
-  const H5::StrType type = string_type();
+  const H5::StrType type = fixed_string_type(max_length(values));
   const hsize_t n = values.size();
   H5::Attribute a = obj.createAttribute(name, type, H5::DataSpace(1, &n));
-  std::vector<const char*> ptrs;
-  for (const auto& v : values) ptrs.push_back(v.c_str());
-  if (n > 0) a.write(type, ptrs.data());
+  if (n > 0) a.write(type, pack_strings(values, type.getSize()).data());
 }
 
 void write_string_list(H5::Group& g, const std::string& name, const std::vector<std::string>& values) {
-  const H5::StrType type = string_type();
+  const H5::StrType type = fixed_string_type(max_length(values));
   const hsize_t n = values.size();
   H5::DataSet ds = g.createDataSet(name, type, H5::DataSpace(1, &n));
-  std::vector<const char*> ptrs;
-  for (const auto& v : values) ptrs.push_back(v.c_str());
-  if (n > 0) ds.write(ptrs.data(), type);
+  if (n > 0) ds.write(pack_strings(values, type.getSize()).data(), type);
 }
 
 template <class T>
@@ -135,8 +150,8 @@ EliteArrays elite_arrays(const Archive& archive) {
 }
 
 // FNV-1a digest of everything the file holds (grid, elites, metadata, state), stored in the root
-// attribute "checksum": HDF5 checksums its object headers but neither raw data nor the heap that
-// holds variable-length strings, so this is what catches flipped bits there.
+// attribute "checksum": HDF5 checksums its object headers but not raw data (the elite arrays and
+// the string datasets), so this is what catches flipped bits there.
 std::uint64_t content_digest(const Archive& archive, const ArchiveMetadata& m, const MapElitesConfig* c,
                              const MapElitesState* s) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -298,6 +313,10 @@ void save_atomic(const std::string& path, const Archive& archive, const ArchiveM
 
 // ---- reading helpers: every failure becomes an IoError naming the file and the object ----
 
+// Text per string attribute or dataset; generous (a resolved config is a few kB) but it keeps a
+// corrupt size field from asking for gigabytes.
+constexpr std::size_t kMaxTextBytes = std::size_t{16} << 20;
+
 class Reader {
  public:
   explicit Reader(std::string path) : path_(std::move(path)) {}
@@ -308,9 +327,12 @@ class Reader {
     if (!obj.attrExists(name)) fail("missing attribute '" + where + name + "'");
     H5::Attribute a = obj.openAttribute(name);
     if (a.getTypeClass() != H5T_STRING) fail("attribute '" + where + name + "' is not a string");
-    std::string out;
-    a.read(a.getStrType(), out);
-    return out;
+    if (a.getSpace().getSimpleExtentNpoints() != 1) fail("attribute '" + where + name + "' is not a single string");
+    const H5::StrType type = a.getStrType();
+    const std::size_t width = checked_width(type, 1, "attribute '" + where + name + "'");
+    std::vector<char> buf(width, '\0');
+    a.read(type, buf.data());  // the file's own type: HDF5 does not convert between character sets
+    return unpack_strings(buf, width, 1).front();
   }
 
   template <class T>
@@ -374,15 +396,35 @@ class Reader {
   std::vector<std::string> read_strings(const H5::Group& g, const std::string& gname, const std::string& name,
                                         hsize_t n) const {
     H5::DataSet ds = dataset(g, gname, name, {n}, H5T_STRING);
+    const H5::StrType type = ds.getStrType();
+    const std::size_t width = checked_width(type, n, "dataset '/" + gname + "/" + name + "'");
+    if (n == 0) return {};
+    std::vector<char> buf(n * width, '\0');
+    ds.read(buf.data(), type);
+    return unpack_strings(buf, width, n);
+  }
+
+  // The byte width of a fixed-length string type; refuses variable-length strings (never read:
+  // see fixed_string_type) and widths that would make `count` strings exceed kMaxTextBytes.
+  std::size_t checked_width(const H5::StrType& type, hsize_t count, const std::string& what) const {
+    if (type.isVariableStr()) {
+      fail(what + " is a variable-length string; safe-ite map format version " +
+           std::to_string(kArchiveFormatVersion) + " stores fixed-length strings only");
+    }
+    const std::size_t width = type.getSize();
+    if (width == 0 || (count > 0 && width > kMaxTextBytes / count)) {
+      fail(what + " claims strings of " + std::to_string(width) + " bytes (limit " +
+           std::to_string(kMaxTextBytes) + " bytes of text per object)");
+    }
+    return width;
+  }
+
+  static std::vector<std::string> unpack_strings(const std::vector<char>& buf, std::size_t width, hsize_t n) {
     std::vector<std::string> out;
-    if (n == 0) return out;
-    const H5::StrType type = string_type();
-    if (!ds.getStrType().isVariableStr()) fail("dataset '/" + gname + "/" + name + "' is not variable-length text");
-    std::vector<char*> ptrs(n, nullptr);
-    ds.read(ptrs.data(), type);
-    for (char* p : ptrs) out.emplace_back(p ? p : "");
-    H5::DataSpace space = ds.getSpace();
-    H5::DataSet::vlenReclaim(ptrs.data(), type, space);
+    for (hsize_t i = 0; i < n; ++i) {
+      const char* p = buf.data() + i * width;
+      out.emplace_back(p, ::strnlen(p, width));
+    }
     return out;
   }
 
@@ -400,14 +442,27 @@ bool all_finite(const std::vector<double>& v) {
 }
 
 ArchiveFile read_file(const Reader& r, const H5::H5File& file) {
-  // Format and version first, so that a foreign file gets a message about what it is.
+  // Format and version first, so that a foreign file gets a message about what it is. The version
+  // is read before the format text so that a version-1 file (variable-length strings, which this
+  // reader never touches) gets a message saying how to convert it.
   if (!file.attrExists("format")) r.fail("not a safe-ite map (no 'format' attribute on '/')");
+  std::int32_t version = -1;
+  if (file.attrExists("format_version")) {
+    version = r.number_attr<std::int32_t>(file, "/", "format_version", H5::PredType::NATIVE_INT32, H5T_INTEGER);
+  }
+  if (version == 1) {
+    r.fail("archive format version 1 (variable-length strings) is no longer read by safe-ite " +
+           std::string(kVersion) + "; convert the file with scripts/convert_archive_v1.py (docs/archive-format.md)");
+  }
+  if (file.openAttribute("format").getTypeClass() == H5T_STRING &&
+      file.openAttribute("format").getStrType().isVariableStr()) {
+    r.fail("not a safe-ite map (its 'format' attribute is variable-length text; safe-ite maps store "
+           "fixed-length text)");
+  }
   const std::string format = r.string_attr(file, "/", "format");
   if (format != kArchiveFormat) {
     r.fail("not a safe-ite map (format attribute is '" + format + "', expected '" + kArchiveFormat + "')");
   }
-  const auto version = r.number_attr<std::int32_t>(file, "/", "format_version", H5::PredType::NATIVE_INT32,
-                                                    H5T_INTEGER);
   if (version != kArchiveFormatVersion) {
     r.fail("unsupported archive format version " + std::to_string(version) + " (this build of safe-ite " +
            kVersion + " reads version " + std::to_string(kArchiveFormatVersion) + ")");

@@ -199,16 +199,16 @@ std::vector<Case> catalogue() {
   c.push_back({"show_corrupt_bytes", {"map", "show", "bad.h5"}, "bad.h5", 1, flipped});
   c.push_back({"show_unknown_speed_measure", {"map", "show", "map.h5", "--speed-measure", "nosuch"}, "nosuch", 1,
                map_and("", "")});
-  c.push_back({"show_hdf5_global_heap_loop", {"map", "show", "bad.h5"}, "bad.h5", 1,
+  c.push_back({"show_hdf5_global_heap_loop", {"map", "show", "bad.h5"}, "bad.h5: archive format version 1", 1,
                [](const fs::path& dir, const fs::path&) {
                  fs::copy_file(kSrc + "/tests/bad_inputs/data/hdf5_global_heap_loop.map", dir / "bad.h5");
                },
-               {}, "hangs in HDF5 (H5HG_read via qd Reader::string_attr); found by fuzz_archive"});
-  c.push_back({"show_hdf5_global_heap_overlap", {"map", "show", "bad.h5"}, "bad.h5", 1,
+               {}});
+  c.push_back({"show_hdf5_global_heap_overlap", {"map", "show", "bad.h5"}, "bad.h5: archive format version 1", 1,
                [](const fs::path& dir, const fs::path&) {
                  fs::copy_file(kSrc + "/tests/bad_inputs/data/hdf5_global_heap_overlap.map", dir / "bad.h5");
                },
-               {}, "segfaults in HDF5 (H5HG_read via qd Reader::string_attr); found by fuzz_archive"});
+               {}});
   c.push_back({"export_corrupt", {"map", "export", "bad.h5", "--csv", "out.csv"}, "bad.h5", 1, flipped});
   c.push_back({"export_csv_dir_missing", {"map", "export", "map.h5", "--csv", "nodir/out.csv"}, "nodir/", 1,
                map_and("", "")});

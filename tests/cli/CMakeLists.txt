@@ -1,5 +1,5 @@
 # End-to-end tests of `safe-ite map build` and `safe-ite adapt` through the real binary.
-safeite_add_test(NAME test_cli SOURCES test_cli.cpp LIBS safeite::core nlohmann_json::nlohmann_json LABELS sim TIMEOUT 600)
+safeite_add_test(NAME test_cli SOURCES test_cli.cpp LIBS safeite::core safeite::qd nlohmann_json::nlohmann_json LABELS sim TIMEOUT 600)
 add_dependencies(test_cli safe-ite)
 target_compile_definitions(test_cli PRIVATE SAFEITE_PYTHON="${SAFEITE_PYTHON}")
 
@@ -7,7 +7,7 @@ target_compile_definitions(test_cli PRIVATE SAFEITE_PYTHON="${SAFEITE_PYTHON}")
 if(SAFEITE_WITH_MPI)
   find_program(SAFEITE_MPIRUN NAMES mpirun mpiexec)
   if(SAFEITE_MPIRUN)
-    safeite_add_test(NAME test_cli_mpi SOURCES test_cli_mpi.cpp LIBS safeite::core nlohmann_json::nlohmann_json
+    safeite_add_test(NAME test_cli_mpi SOURCES test_cli_mpi.cpp LIBS safeite::core safeite::qd nlohmann_json::nlohmann_json
                      LABELS mpi TIMEOUT 600)
     add_dependencies(test_cli_mpi safe-ite)
     target_compile_definitions(test_cli_mpi PRIVATE SAFEITE_MPIRUN="${SAFEITE_MPIRUN}")

@@ -16,6 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include "safeite/core/io.hpp"
+#include "safeite/core/version.hpp"
+#include "safeite/qd/archive_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -65,10 +67,11 @@ class Cli : public ::testing::Test {
          << "    - {name: safety, bins: 4, lower: 1.0, upper: 2.2}\n"
          << "  measures: [speed, safety, peak_force]\n"
          << "map_elites: {initial_batch: 200, batch_size: 100}\n";
-    // One map per content of (this config, robot file, model): built by the first test process that
-    // needs it (under a lock, as ctest runs tests in parallel) and reused by the others.
+    // One map per content of (this config, robot file, model, version, archive format): built by the
+    // first test process that needs it (under a lock, as ctest runs tests in parallel) and reused by
+    // the others and by later runs in the same build folder.
     const std::string key = safeite::io::hex64(safeite::io::fnv1a64(
-        yaml.str() + safeite::io::read_file(kSrc + "/configs/icub_crawler.yaml") +
+        yaml.str() + safeite::kVersion + std::to_string(safeite::qd::kArchiveFormatVersion) + safeite::io::read_file(kSrc + "/configs/icub_crawler.yaml") +
         safeite::io::read_file(kSrc + "/models/icub_crawler.xml")));
     const fs::path cache = fs::path(SAFEITE_BINARY_DIR) / "tests" / "cli";
     fs::create_directories(cache);

@@ -54,3 +54,13 @@ TEST(Config, NonScalarKeysAreAConfigErrorNotACrash) {
   EXPECT_NE(message_of([&] { n.keys(); }).find("keys must be plain strings"), std::string::npos);
   EXPECT_THROW(n.expect_keys({"a"}), ConfigError);
 }
+
+TEST(Config, DoubleQuotedScalarsReadBackUnchanged) {
+  using safeite::config::yaml_double_quoted;
+  EXPECT_EQ(yaml_double_quoted("speed"), "\"speed\"");
+  for (const std::string& s : {std::string("a\"b"), std::string("c:\\d"), std::string("tab\there"),
+                              std::string("nl\n#x"), std::string("nul\0z", 5), std::string("")}) {
+    const Node n = Node::parse("v: " + yaml_double_quoted(s) + "\n", "quoted");
+    EXPECT_EQ(n.at("v").as<std::string>(), s) << yaml_double_quoted(s);
+  }
+}

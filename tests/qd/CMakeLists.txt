@@ -15,6 +15,13 @@ add_test(NAME qd_h5py_snippet
 set_tests_properties(qd_h5py_snippet PROPERTIES LABELS unit TIMEOUT 60
   PASS_REGULAR_EXPRESSION "elites: [0-9]+ .*safety_threshold: 0.5")
 
+# scripts/convert_archive_v1.py on the version-1 golden file; the converted file must pass the
+# golden test (same content, checksum intact, resumes bit-identically).
+add_test(NAME qd_convert_v1
+  COMMAND sh -c "rm -f \"$1\" && \"${SAFEITE_PYTHON}\" \"${PROJECT_SOURCE_DIR}/scripts/convert_archive_v1.py\" \"${PROJECT_SOURCE_DIR}/tests/data/qd/planar_arm_v1.h5\" \"$1\" && SAFEITE_GOLDEN_MAP=\"$1\" \"$2\" --gtest_filter=ArchiveFileGolden.FileStillLoadsAndResumes"
+          sh ${CMAKE_CURRENT_BINARY_DIR}/planar_arm_v1_converted.h5 $<TARGET_FILE:test_qd>)
+set_tests_properties(qd_convert_v1 PROPERTIES LABELS unit TIMEOUT 60 PASS_REGULAR_EXPRESSION "PASSED  \\] 1 test")
+
 # MPI backend: 3 ranks (rank 0 + 2 workers) on planar-arm MAP-Elites.
 if(TARGET safeite::qd_mpi)
   add_executable(test_qd_mpi test_qd_mpi.cpp)

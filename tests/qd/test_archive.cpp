@@ -180,6 +180,22 @@ TEST(ArchiveConfig, ParsesYamlAndRoundTripsThroughToYaml) {
   EXPECT_EQ(to_yaml(back), to_yaml(c));
 }
 
+// Names are free text: quotes, backslashes and control characters must survive to_yaml (a fuzz
+// finding, fuzz/regressions/map_config/), and plain names keep their old spelling because
+// to_yaml's text is part of every archive's content checksum.
+TEST(ArchiveConfig, AnyNameRoundTripsThroughYaml) {
+  ArchiveConfig c;
+  c.dimensions = {{"say \"hi\"", 2, 0.0, 1.0}, {"back\\slash\ttab", 3, 0.0, 1.0}, {"plain", 2, 0.0, 1.0}};
+  c.measure_names = {"m\"1", "line\nbreak", "speed"};
+  const std::string yaml = to_yaml(c);
+  EXPECT_NE(yaml.find("{name: \"plain\", bins: 2"), std::string::npos) << yaml;
+  const ArchiveConfig back = parse_archive_config(config::Node::parse(yaml, "roundtrip"));
+  ASSERT_EQ(back.dimensions.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(back.dimensions[i].name, c.dimensions[i].name);
+  EXPECT_EQ(back.measure_names, c.measure_names);
+  EXPECT_EQ(to_yaml(back), yaml);
+}
+
 TEST(ArchiveConfig, ParseErrorsNameTheKey) {
   auto expect_error = [](const std::string& yaml, const std::string& fragment) {
     try {

@@ -2,6 +2,7 @@
 #include <H5Cpp.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -196,23 +197,56 @@ TEST_F(ArchiveFileTest, ForeignHdf5FilesAreRejected) {
   expect_io_error(path("foreign.h5"), "not a safe-ite map");
   {
     H5::H5File f(path("pyribs.h5"), H5F_ACC_TRUNC);
-    H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
-    const char* v = "pyribs-archive";
-    f.createAttribute("format", t, H5::DataSpace(H5S_SCALAR)).write(t, &v);
+    H5::StrType t(H5::PredType::C_S1, 14);
+    f.createAttribute("format", t, H5::DataSpace(H5S_SCALAR)).write(t, "pyribs-archive");
   }
   expect_io_error(path("pyribs.h5"), "format attribute is 'pyribs-archive'");
+  {
+    // Variable-length text is never read (HDF5's global heap; docs/archive-format.md).
+    H5::H5File f(path("vlen.h5"), H5F_ACC_TRUNC);
+    H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
+    const char* v = "safe-ite-map";
+    f.createAttribute("format", t, H5::DataSpace(H5S_SCALAR)).write(t, &v);
+  }
+  expect_io_error(path("vlen.h5"), "not a safe-ite map (its 'format' attribute is variable-length text");
 }
 
 TEST_F(ArchiveFileTest, OtherFormatVersionsAreRejected) {
-  const std::string p = write_checkpoint("v2.h5");
+  const std::string p = write_checkpoint("v3.h5");
   {
     H5::H5File f(p, H5F_ACC_RDWR);
     f.removeAttr("format_version");
-    const std::int32_t v = 2;
+    const std::int32_t v = 3;
     f.createAttribute("format_version", H5::PredType::NATIVE_INT32, H5::DataSpace(H5S_SCALAR))
         .write(H5::PredType::NATIVE_INT32, &v);
   }
-  expect_io_error(p, "unsupported archive format version 2");
+  expect_io_error(p, "unsupported archive format version 3");
+}
+
+TEST_F(ArchiveFileTest, VariableLengthTextIsRefusedWithoutReadingIt) {
+  const std::string p = write_checkpoint("vlen_meta.h5");
+  {
+    H5::H5File f(p, H5F_ACC_RDWR);
+    H5::Group g = f.openGroup("metadata");
+    g.removeAttr("config_yaml");
+    H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
+    const char* v = "task: planar_arm\n";
+    g.createAttribute("config_yaml", t, H5::DataSpace(H5S_SCALAR)).write(t, &v);
+  }
+  expect_io_error(p, "attribute '/metadata/config_yaml' is a variable-length string");
+}
+
+TEST_F(ArchiveFileTest, OversizedTextIsRefused) {
+  // A string width that would need more than 16 MiB of text for one object.
+  const std::string p = write_checkpoint("wide.h5");
+  {
+    H5::H5File f(p, H5F_ACC_RDWR);
+    f.unlink("/grid/names");
+    const hsize_t n = 2;
+    H5::StrType t(H5::PredType::C_S1, std::size_t{9} << 20);
+    f.createDataSet("/grid/names", t, H5::DataSpace(1, &n));
+  }
+  expect_io_error(p, "dataset '/grid/names' claims strings of 9437184 bytes");
 }
 
 TEST_F(ArchiveFileTest, EditedContentIsDetected) {
@@ -302,18 +336,23 @@ TEST_F(ArchiveFileTest, StatsWriterWritesOneLinePerInterval) {
   }
 }
 
-// tests/data/qd/planar_arm_v1.h5 was written by `qd_write_example_map OUT arm` with format version 1
-// (16x16 planar-arm grid, default MAP-Elites config, seed 1, 1992 evaluations). It guards backward
-// compatibility: every later build must still load and resume it.
-TEST(ArchiveFileGolden, VersionOneFileStillLoadsAndResumes) {
-  const std::string golden = std::string(SAFEITE_SOURCE_DIR) + "/tests/data/qd/planar_arm_v1.h5";
+// tests/data/qd/planar_arm_v2.h5 was written by `qd_write_example_map OUT arm` with format version 2
+// (16x16 planar-arm grid, default MAP-Elites config, seed 1, 1992 evaluations; the same run as
+// planar_arm_v1.h5, written by version 0.1.0). It guards backward compatibility: every later build
+// must still load and resume it. The ctest qd_convert_v1 runs this test on the output of
+// scripts/convert_archive_v1.py for planar_arm_v1.h5 (SAFEITE_GOLDEN_MAP).
+TEST(ArchiveFileGolden, FileStillLoadsAndResumes) {
+  const char* env = std::getenv("SAFEITE_GOLDEN_MAP");
+  const std::string golden =
+      env != nullptr ? std::string(env) : std::string(SAFEITE_SOURCE_DIR) + "/tests/data/qd/planar_arm_v2.h5";
   ArchiveFile f = load_archive(golden);
   EXPECT_EQ(f.archive.size(), 168u);
   EXPECT_EQ(f.archive.num_cells(), 256u);
   EXPECT_DOUBLE_EQ(f.archive.stats().best_objective, -0.04712762800718279);
   EXPECT_EQ(f.metadata.seed, 1u);
   EXPECT_EQ(f.metadata.evaluations, 1992u);
-  EXPECT_EQ(f.metadata.created_utc, "2026-12-13T01:49:55Z");
+  EXPECT_EQ(f.metadata.created_utc.size(), 20u);
+  EXPECT_EQ(f.metadata.created_utc.rfind("2026-12-13T", 0), 0u) << f.metadata.created_utc;
   EXPECT_DOUBLE_EQ(f.metadata.number("safety_threshold"), 0.5);
   ASSERT_TRUE(f.is_checkpoint());
 
@@ -330,4 +369,16 @@ TEST(ArchiveFileGolden, VersionOneFileStillLoadsAndResumes) {
   run_map_elites(fresh, evaluator, options);
   EXPECT_EQ(fresh.evaluations(), 2504u);
   EXPECT_TRUE(resumed.archive() == fresh.archive());
+}
+
+// Version 1 stored text as variable-length strings, which this build never reads.
+TEST(ArchiveFileGolden, VersionOneFileIsRefusedWithAConversionHint) {
+  const std::string v1 = std::string(SAFEITE_SOURCE_DIR) + "/tests/data/qd/planar_arm_v1.h5";
+  try {
+    load_archive(v1);
+    FAIL() << "loaded a version-1 file";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("archive format version 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scripts/convert_archive_v1.py"), std::string::npos) << e.what();
+  }
 }

@@ -75,4 +75,8 @@ class Node {
 // YAML text of a node (for writing the resolved config next to results).
 std::string to_yaml(const YAML::Node& node);
 
+// `s` as a YAML double-quoted scalar ("..."), escaping '"', '\\' and control characters, so that
+// any string reads back unchanged. Plain text comes out as "text".
+std::string yaml_double_quoted(const std::string& s);
+
 }  // namespace safeite::config

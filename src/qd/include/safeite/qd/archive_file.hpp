@@ -16,7 +16,9 @@
 namespace safeite::qd {
 
 inline constexpr const char* kArchiveFormat = "safe-ite-map";
-inline constexpr int kArchiveFormatVersion = 1;
+// Version 2 (fixed-length strings) since 0.2; version 1 files are converted by
+// scripts/convert_archive_v1.py (docs/archive-format.md).
+inline constexpr int kArchiveFormatVersion = 2;
 
 // A free-form metadata value: a number or a string.
 using MetadataValue = std::variant<double, std::string>;
