@@ -19,6 +19,23 @@ option(SAFEITE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SAFEITE_BUILD_FUZZ "Build the libFuzzer targets (clang only, see scripts/fuzz)" OFF)
 set(SAFEITE_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address;undefined' or 'thread'")
 
+# The git commit the build was configured from, for provenance (`safe-ite --version`, the
+# experiment's timing.json). CMake re-runs when HEAD moves (commit, checkout, reset); uncommitted
+# edits are not tracked. Empty outside a git checkout.
+set(SAFEITE_GIT_COMMIT "")
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.git)
+  find_package(Git QUIET)
+  if(GIT_FOUND)
+    execute_process(COMMAND ${GIT_EXECUTABLE} -C ${CMAKE_CURRENT_SOURCE_DIR} rev-parse HEAD
+                    OUTPUT_VARIABLE SAFEITE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    foreach(f HEAD logs/HEAD)
+      if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.git/${f})
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/.git/${f})
+      endif()
+    endforeach()
+  endif()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SafeIteOptions)
 

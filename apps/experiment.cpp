@@ -23,6 +23,7 @@
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/core/version.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/core/progress.hpp"
 #include "safeite/ite/adapter.hpp"
@@ -435,6 +436,7 @@ nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest
   result["runs_run"] = runs.size() - skipped.load();
   result["finished"] = ite::utc_timestamp();
   result["machine"] = machine_json(threads);
+  result["software"] = {{"version", kVersion}, {"git_commit", kGitCommit}};
 
   write_results(runs, out);
   // For docs/results.md (scripts/results_md.py): times of this invocation (a resumed experiment's

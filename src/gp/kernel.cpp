@@ -38,6 +38,17 @@ Kernel::Kernel(KernelType type, Eigen::VectorXd length_scales, double signal_var
   }
 }
 
+Kernel Kernel::with_offset_variance(double offset_variance) const {
+  if (!(offset_variance >= 0.0) || !std::isfinite(offset_variance)) {
+    std::ostringstream msg;
+    msg << "Kernel: offset_variance = " << offset_variance << ", expected a finite value >= 0";
+    throw InvalidArgument(msg.str());
+  }
+  Kernel k = *this;
+  k.offset_variance_ = offset_variance;
+  return k;
+}
+
 Kernel Kernel::squared_exponential(double length_scale, double signal_variance) {
   return Kernel(KernelType::kSquaredExponential, Eigen::VectorXd::Constant(1, length_scale), signal_variance);
 }
@@ -66,12 +77,12 @@ double Kernel::from_scaled_sqdist(double r2) const {
   if (type_ == KernelType::kSquaredExponential) {
     double e = -0.5 * r2;
     detail::exp_in_place(&e, 1);
-    return signal_variance_ * e;
+    return signal_variance_ * e + offset_variance_;
   }
   const double r = std::sqrt(r2);
   double e = -kSqrt5 * r;
   detail::exp_in_place(&e, 1);
-  return signal_variance_ * (1.0 + kSqrt5 * r + (5.0 / 3.0) * r2) * e;
+  return signal_variance_ * (1.0 + kSqrt5 * r + (5.0 / 3.0) * r2) * e + offset_variance_;
 }
 
 void Kernel::apply_to_scaled_sqdist(Eigen::Ref<Eigen::ArrayXd> r2) const {
@@ -82,13 +93,14 @@ void Kernel::apply_to_scaled_sqdist(Eigen::Ref<Eigen::ArrayXd> r2) const {
     r2 *= -0.5;
     detail::exp_in_place(r2.data(), n);
     r2 *= signal_variance_;
+    if (offset_variance_ != 0.0) r2 += offset_variance_;
     return;
   }
   // Matern 5/2: one sqrt and one exp per entry
   const Eigen::ArrayXd r = r2.sqrt();
   Eigen::ArrayXd e = -kSqrt5 * r;
   detail::exp_in_place(e.data(), n);
-  r2 = signal_variance_ * (1.0 + kSqrt5 * r + (5.0 / 3.0) * r2) * e;
+  r2 = signal_variance_ * (1.0 + kSqrt5 * r + (5.0 / 3.0) * r2) * e + offset_variance_;
 }
 
 double Kernel::operator()(const Eigen::Ref<const Eigen::VectorXd>& a,
@@ -132,7 +144,8 @@ Kernel Kernel::with_log_params(const Eigen::Ref<const Eigen::VectorXd>& log_para
     throw InvalidArgument(msg.str());
   }
   const Eigen::Index nl = length_scales_.size();
-  return Kernel(type_, log_params.head(nl).array().exp().matrix(), std::exp(log_params[nl]));
+  return Kernel(type_, log_params.head(nl).array().exp().matrix(), std::exp(log_params[nl])).with_offset_variance(
+      offset_variance_);
 }
 
 std::vector<Eigen::MatrixXd> Kernel::log_param_gradients(const Eigen::Ref<const Eigen::MatrixXd>& x) const {
@@ -145,7 +158,7 @@ std::vector<Eigen::MatrixXd> Kernel::log_param_gradients(const Eigen::Ref<const 
     for (Eigen::Index j = 0; j <= i; ++j) {
       const Eigen::VectorXd diff2 = (x.row(i) - x.row(j)).transpose().cwiseProduct(inv).array().square().matrix();
       const double r2 = diff2.sum();
-      const double k = from_scaled_sqdist(r2);
+      const double k = from_scaled_sqdist(r2) - offset_variance_;  // the stationary part; the offset is fixed
       // dk/d log l_k = f(r) * (a_k - b_k)^2 / l_k^2, with f = k for SE and
       // f = s_f^2 (5/3)(1 + sqrt5 r) exp(-sqrt5 r) for Matern 5/2 (no 1/r singularity at r = 0).
       double f = k;

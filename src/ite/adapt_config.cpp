@@ -45,6 +45,7 @@ void AdaptConfig::validate() const {
   require(positive(length_scale), "length_scale must be > 0");
   require(positive(signal_variance), "signal_variance must be > 0");
   require(std::isfinite(noise) && noise >= 0, "noise must be >= 0");
+  require(std::isfinite(offset_variance) && offset_variance >= 0, "offset_variance must be >= 0");
   require(std::isfinite(speed_scale) && speed_scale >= 0, "speed_scale must be >= 0 (0: the map's best speed)");
   require(!constraint_scale.empty(), "constraint_scale needs at least one value");
   for (double s : constraint_scale) require(positive(s), "constraint_scale values must be > 0");
@@ -58,8 +59,8 @@ void AdaptConfig::validate() const {
 
 AdaptConfig parse_adapt_config(const config::Node& node) {
   AdaptConfig c;
-  node.expect_keys({"algorithm", "kernel", "length_scale", "signal_variance", "noise", "speed_scale",
-                    "constraint_scale", "thresholds", "kappa", "delta", "reference", "allow_repeats",
+  node.expect_keys({"algorithm", "kernel", "length_scale", "signal_variance", "noise", "offset_variance",
+                    "speed_scale", "constraint_scale", "thresholds", "kappa", "delta", "reference", "allow_repeats",
                     "stopping"});
   try {
     if (node.has("algorithm")) c.algorithm = parse_algorithm(node.get<std::string>("algorithm"));
@@ -67,6 +68,7 @@ AdaptConfig parse_adapt_config(const config::Node& node) {
     c.length_scale = node.get<double>("length_scale", c.length_scale);
     c.signal_variance = node.get<double>("signal_variance", c.signal_variance);
     c.noise = node.get<double>("noise", c.noise);
+    c.offset_variance = node.get<double>("offset_variance", c.offset_variance);
     c.speed_scale = node.get<double>("speed_scale", c.speed_scale);
     if (node.has("constraint_scale")) {
       const auto n = node.at("constraint_scale");
@@ -106,6 +108,7 @@ nlohmann::json to_json(const AdaptConfig& c) {
       {"length_scale", c.length_scale},
       {"signal_variance", c.signal_variance},
       {"noise", c.noise},
+      {"offset_variance", c.offset_variance},
       {"speed_scale", c.speed_scale},
       {"constraint_scale", c.constraint_scale},
       {"thresholds", c.thresholds},
@@ -128,6 +131,7 @@ AdaptConfig adapt_config_from_json(const nlohmann::json& j) {
     c.length_scale = j.at("length_scale").get<double>();
     c.signal_variance = j.at("signal_variance").get<double>();
     c.noise = j.at("noise").get<double>();
+    c.offset_variance = j.value("offset_variance", 0.0);  // absent in logs of safe-ite 0.1
     c.speed_scale = j.at("speed_scale").get<double>();
     c.constraint_scale = j.at("constraint_scale").get<std::vector<double>>();
     c.thresholds = j.at("thresholds").get<std::vector<double>>();

@@ -41,8 +41,9 @@ Adapter::Adapter(MapPrior prior, AdaptConfig config) : prior_(std::move(prior)),
   const double spread = prior_.safety.col(0).maxCoeff() - prior_.safety.col(0).minCoeff();
   safety_range_ = spread > 0 ? spread : 1.0;
 
-  const gp::Kernel kernel(gp::parse_kernel_type(config_.kernel), Eigen::VectorXd::Constant(1, config_.length_scale),
-                          config_.signal_variance);
+  const gp::Kernel kernel = gp::Kernel(gp::parse_kernel_type(config_.kernel),
+                                       Eigen::VectorXd::Constant(1, config_.length_scale), config_.signal_variance)
+                                .with_offset_variance(config_.offset_variance);
   gp::GpOptions options;
   options.noise_variance = config_.noise;
   speed_gp_ = std::make_unique<gp::CandidateGp>(kernel, prior_.inputs, prior_.speed / speed_scale_, options);

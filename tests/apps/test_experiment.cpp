@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -104,6 +105,21 @@ TEST(Experiment, EndToEndCsvFigureAndTableAgree) {
   const CommandResult rep = run_safe_ite("report " + out + " --quiet");
   EXPECT_EQ(rep.exit_code, 0) << rep.err;
   EXPECT_EQ(read_text(out + "/summary.md"), table);
+
+  // The "why" section: map transfer ground truth + scripts/prior_diagnostics.py through results_md.py.
+  fs::create_directories(dir + "/transfer");
+  const CommandResult tr = run_safe_ite("map transfer " + out + "/maps/map1.h5 --damage all --quiet --csv " + dir +
+                                        "/transfer/map1.csv");
+  ASSERT_EQ(tr.exit_code, 0) << tr.err;
+  const std::string page = dir + "/results.md";
+  const std::string cmd = std::string(SAFEITE_PYTHON) + " " + SAFEITE_SOURCE_DIR + "/scripts/results_md.py " + out +
+                          " --out " + page + " --transfer " + dir + "/transfer --commit test > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string md = read_text(page);
+  EXPECT_NE(md.find("## Why: what the maps predicted"), std::string::npos);
+  for (const char* row : {"| locked_shoulder | IT&E |", "| combined | sIT&E-δ |"}) {
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+  }
 }
 
 TEST(Experiment, ResumeSkipsFinishedRunsAndCompletesCutOnes) {

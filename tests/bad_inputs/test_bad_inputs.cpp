@@ -212,6 +212,13 @@ std::vector<Case> catalogue() {
   c.push_back({"export_corrupt", {"map", "export", "bad.h5", "--csv", "out.csv"}, "bad.h5", 1, flipped});
   c.push_back({"export_csv_dir_missing", {"map", "export", "map.h5", "--csv", "nodir/out.csv"}, "nodir/", 1,
                map_and("", "")});
+  c.push_back({"transfer_unknown_damage", {"map", "transfer", "map.h5", "--damage", "broken_wing"}, "broken_wing", 1,
+               map_and("", "")});
+  c.push_back({"transfer_top_zero", {"map", "transfer", "map.h5", "--damage", "locked_hip", "--top", "0"}, "--top", 1,
+               map_and("", "")});
+  c.push_back({"transfer_csv_dir_missing", {"map", "transfer", "map.h5", "--damage", "locked_hip", "--csv", "nodir/t.csv"},
+               "nodir/", 1, map_and("", "")});
+  c.push_back({"transfer_corrupt_map", {"map", "transfer", "bad.h5", "--damage", "locked_hip"}, "bad.h5", 1, flipped});
   c.push_back({"export_no_csv", {"map", "export", "map.h5"}, "--csv is required", 2, map_and("", "")});
   // ---- adapt: maps, damages, flags
   const std::vector<std::string> adapt = {"adapt", "--map", "map.h5", "--damage", "locked_hip", "--trials", "5",

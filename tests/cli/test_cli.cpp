@@ -94,3 +94,55 @@ TEST_F(Cli, ADeadBridgeIsAClearErrorAndTheLogStaysValid) {
   EXPECT_EQ(lines[1]["trial"], 1);
 }
 
+
+// `map transfer`: on the intact robot every elite reproduces its map values exactly (the map's
+// evaluations are deterministic); under a damage the JSON summary agrees with the per-cell CSV.
+TEST_F(Cli, MapTransferReproducesTheMapIntactAndAgreesWithItsCsv) {
+  const auto d = fresh("transfer");
+  const auto read_csv = [](const fs::path& p) {
+    std::vector<std::vector<std::string>> rows;
+    std::ifstream in(p);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "damage,cell,map_speed,map_safety,valid,speed,safety");
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      rows.push_back(f);
+    }
+    return rows;
+  };
+  auto r = run(kBin + " map transfer " + map_.string() + " --damage intact --json --csv " + (d / "i.csv").string(), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out)["damages"]["intact"];
+  EXPECT_DOUBLE_EQ(j["speed_rank_correlation"].get<double>(), 1.0);
+  EXPECT_EQ(j["map_unsafe_now_safe"].get<double>(), 0.0);
+  for (const auto& row : read_csv(d / "i.csv")) {
+    ASSERT_EQ(row.size(), 7u);
+    EXPECT_EQ(row[2], row[5]) << "speed of cell " << row[1];
+    EXPECT_EQ(row[3], row[6]) << "safety of cell " << row[1];
+  }
+
+  r = run(kBin + " map transfer " + map_.string() + " --damage locked_hip --top 5 --json --csv " + (d / "h.csv").string(), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  j = nlohmann::json::parse(r.out)["damages"]["locked_hip"];
+  const double threshold = j["threshold"].get<double>();
+  const auto rows = read_csv(d / "h.csv");
+  ASSERT_EQ(rows.size(), j["cells"].get<std::size_t>());
+  std::size_t safe = 0, valid = 0;
+  double best = -1;
+  for (const auto& row : rows) {
+    if (row[4] != "1") continue;
+    ++valid;
+    if (std::stod(row[6]) <= threshold) {
+      ++safe;
+      best = std::max(best, std::stod(row[5]));
+    }
+  }
+  EXPECT_EQ(valid, j["valid"].get<std::size_t>());
+  EXPECT_EQ(safe, j["safe_cells"].get<std::size_t>());
+  ASSERT_FALSE(j["best_safe"].is_null());
+  EXPECT_DOUBLE_EQ(j["best_safe"]["speed"].get<double>(), best);
+  EXPECT_LE(j["top_safe"].get<std::size_t>(), 5u);
+}

@@ -30,7 +30,8 @@ TEST(CandidateGp, NoObservationIsThePrior) {
 TEST(CandidateGp, IncrementalEqualsFullRefit) {
   Rng rng(11);
   const Map map = random_map(rng, 400, 5);
-  for (const Kernel& kernel : {Kernel::squared_exponential(0.3, 1.2), Kernel::matern52(0.4, 0.8)}) {
+  for (const Kernel& kernel : {Kernel::squared_exponential(0.3, 1.2), Kernel::matern52(0.4, 0.8),
+                               Kernel::squared_exponential(0.1, 1.0).with_offset_variance(0.3)}) {
     const GpOptions options{0.01, 1e-10};
     CandidateGp inc(kernel, map.cells, map.prior, options);
     Eigen::MatrixXd x(0, 5);
@@ -72,6 +73,24 @@ TEST(CandidateGp, IncrementalEqualsFullRefit) {
     EXPECT_LT((a.mean - b.mean).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LT((a.variance - b.variance).cwiseAbs().maxCoeff(), 1e-9);
   }
+}
+
+// With an offset variance s0^2, one observation far from every candidate (correlation ~0 in the
+// stationary part) shifts every candidate's mean by s0^2 / (s0^2 + sf^2 + noise) of its residual:
+// a damage that slows the whole map is learned from one trial (adapt's offset_variance).
+TEST(CandidateGp, OffsetVarianceMovesEveryPrediction) {
+  Eigen::MatrixXd cells(3, 2);
+  cells << 0.0, 0.0, 0.5, 0.5, 1.0, 1.0;
+  const Eigen::VectorXd prior = Eigen::Vector3d(0.2, 0.5, 0.9);
+  const GpOptions options{0.01, 0.0};
+  CandidateGp plain(Kernel::squared_exponential(0.05, 1.0), cells, prior, options);
+  CandidateGp offset(Kernel::squared_exponential(0.05, 1.0).with_offset_variance(0.5), cells, prior, options);
+  plain.observe(0, 0.2 - 0.6);  // the damaged robot is 0.6 slower than the map said at cell 0
+  offset.observe(0, 0.2 - 0.6);
+  EXPECT_NEAR(plain.posterior().mean[2], 0.9, 1e-12);  // 20 length-scales away: unchanged
+  EXPECT_NEAR(offset.posterior().mean[2], 0.9 - 0.6 * 0.5 / (0.5 + 1.0 + 0.01), 1e-12);
+  EXPECT_NEAR(offset.posterior().mean[1], 0.5 - 0.6 * 0.5 / (0.5 + 1.0 + 0.01), 1e-12);
+  EXPECT_NEAR(offset.posterior().variance[2], 1.5 - 0.25 / 1.51, 1e-12);
 }
 
 TEST(CandidateGp, MatchesDenseSolveOnCandidates) {

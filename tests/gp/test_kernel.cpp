@@ -17,6 +17,31 @@ TEST(Kernel, SquaredExponentialByHand) {
   EXPECT_DOUBLE_EQ(k(a, a), 2.0);
 }
 
+TEST(Kernel, OffsetVarianceAddsAConstantAndIsNotFitted) {
+  const Kernel base = Kernel::squared_exponential(0.5, 2.0);
+  const Kernel k = base.with_offset_variance(0.3);
+  Eigen::VectorXd a(2), b(2), far(2);
+  a << 0.1, 0.2;
+  b << 0.1, 0.7;
+  far << 50.0, 50.0;
+  EXPECT_NEAR(k(a, b), base(a, b) + 0.3, 1e-15);
+  EXPECT_NEAR(k(a, far), 0.3, 1e-15);
+  EXPECT_DOUBLE_EQ(k.diagonal(), 2.3);
+  Eigen::MatrixXd x(3, 2);
+  x << 0.1, 0.2, 0.1, 0.7, 0.9, 0.3;
+  EXPECT_LT((k.matrix(x, x) - base.matrix(x, x).array().matrix() - Eigen::MatrixXd::Constant(3, 3, 0.3))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-15);
+  // The offset is fixed: same fitted parameters, same gradients, kept by with_log_params.
+  EXPECT_EQ(k.num_params(), base.num_params());
+  EXPECT_DOUBLE_EQ(k.with_log_params(k.log_params()).offset_variance(), 0.3);
+  const auto gk = k.log_param_gradients(x), gb = base.log_param_gradients(x);
+  for (std::size_t p = 0; p < gk.size(); ++p) EXPECT_LT((gk[p] - gb[p]).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_THROW(base.with_offset_variance(-0.1), InvalidArgument);
+  EXPECT_THROW(base.with_offset_variance(std::nan("")), InvalidArgument);
+}
+
 TEST(Kernel, Matern52ByHand) {
   const Kernel k = Kernel::matern52(0.5, 1.5);
   Eigen::VectorXd a(1), b(1);

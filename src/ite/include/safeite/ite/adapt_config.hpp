@@ -32,6 +32,10 @@ struct AdaptConfig {
   double length_scale = 0.1;                   // in the [0,1]-scaled descriptor space
   double signal_variance = 1.0;                // of the normalised GP units
   double noise = 0.01;                         // observation noise variance, normalised GP units
+  // Variance of a constant offset shared by the whole map, per model (gp::Kernel::with_offset_variance):
+  // 0 (the paper) keeps every cell's prior independent beyond the length-scale; > 0 lets each trial
+  // shift every prediction by its estimate of how much the damage slowed or softened the robot.
+  double offset_variance = 0.0;
 
   // Normalisation. Speed GP units: speed / speed_scale (0 = the map's best speed, so the map's
   // values lie in [.., 1]). Constraint GP units: (threshold - safety) / constraint_scale, i.e.
@@ -62,6 +66,7 @@ struct AdaptConfig {
 // Parses an `adapt:` YAML mapping (every key optional):
 //   algorithm: site      kernel: squared_exponential   length_scale: 0.1   signal_variance: 1.0
 //   noise: 0.01          speed_scale: 0                constraint_scale: 0.25 (or a list)
+//   offset_variance: 0
 //   thresholds: [..]     kappa: 0.05                   delta: 0.1
 //   reference: {speed: 0.0, safety: 2.5}               allow_repeats: false
 //   stopping: {max_trials: 30, ratio_rule: false, alpha: 0.9}
