@@ -2,6 +2,7 @@
 // `safe-ite report DIR`: the figures, table and statistics of an experiment folder (scripts/report.py).
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -25,10 +26,20 @@ struct ExperimentOptions {
   bool dry_run = false;
 };
 
+// Under mpirun, the rank from the launcher's environment (before MPI is initialised): only rank 0
+// talks to the user.
+int launcher_rank() {
+  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
+    if (const char* v = std::getenv(var); v != nullptr && *v != '\0') return std::atoi(v);
+  }
+  return 0;
+}
+
 void run(const ExperimentOptions& o) {
   const app::ExperimentConfig config = app::load_experiment_config(o.config);
   const auto runs = app::plan_runs(config, o.out);
-  if (!o.quiet && !o.json) {
+  const bool root = launcher_rank() == 0;
+  if (!o.quiet && !o.json && root) {
     std::printf("experiment %s: %zu damages x %zu algorithms x %zu maps x %d replicates = %zu runs of %d trials\n",
                 o.config.c_str(), config.damages.size(), config.algorithms.size(), config.map_seeds.size(),
                 config.replicates, runs.size(), config.trials);
@@ -40,6 +51,7 @@ void run(const ExperimentOptions& o) {
   }
   app::ExperimentRequest request{o.out, o.threads, o.resume, o.quiet || o.json};
   const nlohmann::json result = app::run_experiment(config, request);
+  if (result.contains("mpi_worker")) return;  // a worker rank under mpirun: rank 0 reports
   if (o.json) {
     std::cout << result.dump(2) << "\n";
   } else if (!o.quiet) {
@@ -47,6 +59,10 @@ void run(const ExperimentOptions& o) {
                 format_duration(result["map_time_s"].get<double>()).c_str(), result["runs"].get<std::size_t>(),
                 result["runs_skipped"].get<std::size_t>(), result["runs_resumed"].get<std::size_t>(),
                 format_duration(result["adaptation_time_s"].get<double>()).c_str(), result["threads"].get<int>());
+    if (result.contains("mpi_ranks")) {
+      std::printf("MPI: %d ranks (rank 0 built the maps on %d threads and handed out the runs)\n",
+                  result["mpi_ranks"].get<int>(), result["threads"].get<int>());
+    }
     std::printf("results: %s/runs.csv, %s/curves.csv\n", o.out.c_str(), o.out.c_str());
     std::fflush(stdout);
   }

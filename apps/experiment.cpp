@@ -34,6 +34,10 @@
 #include "safeite/sim/robot.hpp"
 #include "sim_robot.hpp"
 
+#ifdef SAFEITE_HAVE_MPI
+#include "safeite/qd/mpi_evaluator.hpp"
+#endif
+
 namespace safeite::app {
 
 namespace {
@@ -256,7 +260,8 @@ nlohmann::json prepare_map(const ExperimentConfig& c, const std::string& path, i
     io::make_directories(io::parent_directory(path));
     log::info("map {}: building {} ({} evaluations, seed {})", k, path, mc.evaluations, mc.seed);
   }
-  const nlohmann::json built = build_map(mc, {path, resume, false, quiet});
+  // Threads only: under mpirun the experiment owns the MPI session (run_experiment_mpi).
+  const nlohmann::json built = build_map(mc, {path, resume, false, quiet, /*use_mpi=*/false});
   if (built.value("interrupted", false)) {
     throw StateError("map building was interrupted: rerun with --resume to continue it");
   }
@@ -337,8 +342,11 @@ bool folder_has_entries(const std::string& dir) {
 
 }  // namespace
 
-nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest& request) {
-  const std::string out = request.out;
+namespace {
+
+// The folder checks, the resolved config and the maps: the part of an experiment before its runs.
+nlohmann::json prepare_experiment(const ExperimentConfig& c, const ExperimentRequest& request, int threads) {
+  const std::string& out = request.out;
   if (out.empty()) throw InvalidArgument("--out DIR is required");
   if (fs::exists(out) && !fs::is_directory(out)) throw IoError(out + ": exists and is not a folder");
   if (!request.resume && folder_has_entries(out)) {
@@ -346,7 +354,6 @@ nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest
                         "or choose another --out");
   }
   io::make_directories(out);
-  const int threads = resolve_threads(request.threads);
   const std::string resolved = to_yaml(c, out);
   const std::string resolved_path = out + "/experiment.yaml";
   if (request.resume && io::file_exists(resolved_path) && io::read_file(resolved_path) != resolved) {
@@ -363,21 +370,130 @@ nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest
   for (int k = 1; k <= n_maps; ++k) result["maps"].push_back(prepare_map(c, map_path(c, out, k), k, threads, request.quiet));
   result["map_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_maps).count();
   result["map_cpu_s"] = static_cast<double>(std::clock() - cpu_maps) / CLOCKS_PER_SEC;
+  return result;
+}
 
-  const sim::Robot robot = sim::Robot::load(c.map_build.robot);
-  RunContext ctx;
-  ctx.config = &c;
-  ctx.robot = &robot;
-  for (const auto& d : c.damages) ctx.damages.emplace(d, sim::Damage::named(robot, d));
-  ctx.noise = c.noise ? robot.config().noise : sim::NoiseConfig{};
-  for (int k = 1; k <= n_maps; ++k) {
-    ctx.maps.push_back(load_map_for_adaptation(map_path(c, out, k)));
-    const auto& m = ctx.maps.back();
+// What every run needs, loaded once per process: the robot, the damages, the maps and their priors.
+struct LoadedContext {
+  std::unique_ptr<sim::Robot> robot;
+  RunContext run;
+};
+
+std::unique_ptr<LoadedContext> load_context(const ExperimentConfig& c, const std::string& out) {
+  auto ctx = std::make_unique<LoadedContext>();
+  ctx->robot = std::make_unique<sim::Robot>(sim::Robot::load(c.map_build.robot));
+  const sim::Robot& robot = *ctx->robot;
+  RunContext& run = ctx->run;
+  run.config = &c;
+  run.robot = &robot;
+  for (const auto& d : c.damages) run.damages.emplace(d, sim::Damage::named(robot, d));
+  run.noise = c.noise ? robot.config().noise : sim::NoiseConfig{};
+  for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
+    run.maps.push_back(load_map_for_adaptation(map_path(c, out, k)));
+    const auto& m = run.maps.back();
     if (!m.file->metadata.robot_model_hash.empty() && m.file->metadata.robot_model_hash != robot.hash()) {
       throw InvalidArgument(m.path + ": the map was built for another robot model than " + c.map_build.robot);
     }
-    ctx.priors.push_back(make_map_prior(m, c.safety_measures, c.adapt.thresholds));
+    run.priors.push_back(make_map_prior(m, c.safety_measures, c.adapt.thresholds));
   }
+  return ctx;
+}
+
+std::string progress_text(std::size_t done, std::size_t total, std::size_t skipped, double elapsed) {
+  const double rate = elapsed > 0 ? static_cast<double>(done - skipped) / elapsed : 0.0;
+  const double left = static_cast<double>(total - done);
+  char line[160];
+  std::snprintf(line, sizeof line, "runs %zu/%zu (%zu skipped), %.2f runs/s, ETA %s", done, total, skipped, rate,
+                rate > 0 ? format_duration(left / rate).c_str() : "?");
+  return line;
+}
+
+// The end of an experiment: the CSV files and timing.json.
+void finish_experiment(nlohmann::json& result, const std::vector<RunSpec>& runs, const std::string& out,
+                       int threads) {
+  result["runs"] = runs.size();
+  result["runs_run"] = runs.size() - result["runs_skipped"].get<std::size_t>();
+  result["finished"] = ite::utc_timestamp();
+  result["machine"] = machine_json(threads);
+  result["software"] = {{"version", kVersion}, {"git_commit", kGitCommit}};
+  write_results(runs, out);
+  // For docs/results.md (scripts/results_md.py): times of this invocation (a resumed experiment's
+  // earlier sessions are not included) and the machine.
+  io::atomic_write_file(out + "/timing.json", result.dump(2) + "\n");
+}
+
+#ifdef SAFEITE_HAVE_MPI
+// Under mpirun: rank 0 prepares the folder and the maps (threads), then hands runs to the other
+// ranks one at a time (qd::MpiEvaluator's dynamic scheduling: a run index in, its RunAction out);
+// each worker loads the maps once, on its first run, and writes that run's trial log itself, so
+// the output folder must be on a filesystem every rank sees. Rank 0 writes everything else.
+nlohmann::json run_experiment_mpi(const ExperimentConfig& c, const ExperimentRequest& request) {
+  int argc = 0;
+  char** argv = nullptr;
+  qd::MpiSession session(argc, argv);
+  const std::vector<RunSpec> runs = plan_runs(c, request.out);
+  std::unique_ptr<LoadedContext> ctx;
+  auto run_index = [&](const std::vector<double>& solution, std::uint64_t) {
+    if (!ctx) ctx = load_context(c, request.out);
+    const auto i = static_cast<std::size_t>(solution.at(0));
+    qd::Evaluation e;
+    try {
+      e.objective = static_cast<double>(run_one(ctx->run, runs.at(i)));
+    } catch (const std::exception& err) {
+      throw Error(runs.at(i).log + ": " + err.what());
+    }
+    return e;
+  };
+  qd::MpiEvaluator farm(MPI_COMM_WORLD, run_index);
+  if (!farm.is_root()) {
+    farm.serve();
+    return {{"mpi_worker", farm.rank()}};
+  }
+  const int threads = resolve_threads(request.threads);
+  nlohmann::json result = prepare_experiment(c, request, threads);
+  log::info("MPI: rank 0 hands the {} runs to {} worker ranks", runs.size(), farm.workers());
+  std::size_t skipped = 0, resumed = 0;
+  const auto t_runs = std::chrono::steady_clock::now();
+  const std::clock_t cpu_runs = std::clock();
+  ProgressLine progress(!request.quiet);
+  // Slices of a few runs per worker, so that the progress line moves; a worker idles at most for
+  // the end of a slice.
+  const std::size_t slice = std::max<std::size_t>(1, 4 * static_cast<std::size_t>(farm.workers()));
+  std::vector<qd::Evaluation> outcomes;
+  for (std::size_t first = 0; first < runs.size(); first += slice) {
+    std::vector<std::vector<double>> indices;
+    for (std::size_t i = first; i < std::min(runs.size(), first + slice); ++i) indices.push_back({static_cast<double>(i)});
+    farm.evaluate(indices, first, outcomes);
+    for (const auto& o : outcomes) {
+      if (o.objective == static_cast<double>(RunAction::kSkipped)) ++skipped;
+      if (o.objective == static_cast<double>(RunAction::kResumed)) ++resumed;
+    }
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_runs).count();
+    progress.update(progress_text(first + indices.size(), runs.size(), skipped, elapsed));
+  }
+  farm.shutdown();
+  progress.finish();
+  result["adaptation_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_runs).count();
+  result["adaptation_cpu_s"] = static_cast<double>(std::clock() - cpu_runs) / CLOCKS_PER_SEC;  // rank 0 only
+  result["runs_skipped"] = skipped;
+  result["runs_resumed"] = resumed;
+  result["mpi_ranks"] = session.size();
+  finish_experiment(result, runs, request.out, threads);
+  return result;
+}
+#endif
+
+}  // namespace
+
+nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest& request) {
+#ifdef SAFEITE_HAVE_MPI
+  if (qd::launched_by_mpi_launcher()) return run_experiment_mpi(c, request);
+#endif
+  const std::string out = request.out;
+  const int threads = resolve_threads(request.threads);
+  nlohmann::json result = prepare_experiment(c, request, threads);
+  const std::unique_ptr<LoadedContext> loaded = load_context(c, out);
+  const RunContext& ctx = loaded->run;
 
   const std::vector<RunSpec> runs = plan_runs(c, out);
   std::atomic<std::size_t> next{0}, done{0}, skipped{0}, resumed{0};
@@ -417,31 +533,16 @@ nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest
   while (done < runs.size() && !stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_runs).count();
-    const double ran = static_cast<double>(done - skipped);
-    const double rate = elapsed > 0 ? ran / elapsed : 0.0;
-    const double left = static_cast<double>(runs.size() - done);
-    char line[160];
-    std::snprintf(line, sizeof line, "runs %zu/%zu (%zu skipped), %.2f runs/s, ETA %s", done.load(), runs.size(),
-                  skipped.load(), rate, rate > 0 ? format_duration(left / rate).c_str() : "?");
-    progress.update(line);
+    progress.update(progress_text(done.load(), runs.size(), skipped.load(), elapsed));
   }
   for (auto& t : pool) t.join();
   progress.finish();
   if (error) std::rethrow_exception(error);
   result["adaptation_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_runs).count();
   result["adaptation_cpu_s"] = static_cast<double>(std::clock() - cpu_runs) / CLOCKS_PER_SEC;
-  result["runs"] = runs.size();
   result["runs_skipped"] = skipped.load();
   result["runs_resumed"] = resumed.load();
-  result["runs_run"] = runs.size() - skipped.load();
-  result["finished"] = ite::utc_timestamp();
-  result["machine"] = machine_json(threads);
-  result["software"] = {{"version", kVersion}, {"git_commit", kGitCommit}};
-
-  write_results(runs, out);
-  // For docs/results.md (scripts/results_md.py): times of this invocation (a resumed experiment's
-  // earlier sessions are not included) and the machine.
-  io::atomic_write_file(out + "/timing.json", result.dump(2) + "\n");
+  finish_experiment(result, runs, out, threads);
   return result;
 }
 

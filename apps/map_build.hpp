@@ -76,6 +76,7 @@ struct MapBuildRequest {
   bool resume = false;     // continue the checkpoint in `out`
   bool overwrite = false;  // replace an existing `out`
   bool quiet = false;      // no progress line
+  bool use_mpi = true;     // under mpirun, spread the evaluations over the ranks (false: threads only)
 };
 
 // Builds (or, with resume, continues) a map as `config` says; writes `out`, <stem>.config.yaml and

@@ -58,7 +58,7 @@ nlohmann::json summary_json(const qd::MapElites& me, const qd::RunSummary& run, 
 nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o) {
 #ifdef SAFEITE_HAVE_MPI
   std::unique_ptr<qd::MpiSession> mpi;
-  if (qd::launched_by_mpi_launcher()) {
+  if (o.use_mpi && qd::launched_by_mpi_launcher()) {
     int argc = 0;
     char** argv = nullptr;
     mpi = std::make_unique<qd::MpiSession>(argc, argv);

@@ -15,3 +15,36 @@ TEST_F(Cli, MpiBuildWithThreeRanksEqualsTheThreadedBuild) {
   ASSERT_EQ(run(kBin + " map export " + map_.string() + " --csv " + (d / "threads.csv").string(), d).code, 0);
   EXPECT_EQ(safeite::io::read_file((d / "mpi.csv").string()), safeite::io::read_file((d / "threads.csv").string()));
 }
+
+// `mpirun -np 3 safe-ite experiment`: rank 0 hands the runs to 2 worker ranks; the outcomes
+// (runs.csv without wall times) equal the threaded experiment's, and --resume skips every run.
+TEST_F(Cli, MpiExperimentEqualsTheThreadedOneAndResumes) {
+  const auto d = fresh("mpi_experiment");
+  std::ofstream(d / "preset.yaml") << "maps:\n  config: " << kSrc << "/configs/map_icub_crawler.yaml\n"
+                                   << "  seeds: [3]\n  paths: [" << map_.string() << "]\n"
+                                   << "  evaluations: 400\n  initial_batch: 200\n  episode_duration: 2.0\n"
+                                   << "damages: [locked_hip, combined]\nalgorithms: [ite, site]\n"
+                                   << "replicates: 3\nseed: 5\ntrials: 4\nnoise: true\n";
+  const std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";
+  const std::string args = " experiment --config " + (d / "preset.yaml").string() + " --no-report --quiet --out ";
+  const auto m = run(std::string(SAFEITE_MPIRUN) + " --oversubscribe -np 3 " + kBin + args + (d / "mpi").string(), d, env);
+  ASSERT_EQ(m.code, 0) << m.out << m.err;
+  const auto t = run(kBin + args + (d / "threads").string() + " --threads 2", d);
+  ASSERT_EQ(t.code, 0) << t.err;
+  const auto outcomes = [](const fs::path& csv) {
+    std::ifstream in(csv);
+    std::string all, line;
+    while (std::getline(in, line)) all += line.substr(0, line.rfind(',')) + "\n";  // drop wall_time_s
+    return all;
+  };
+  const std::string mpi = outcomes(d / "mpi" / "runs.csv");
+  EXPECT_EQ(std::count(mpi.begin(), mpi.end(), '\n'), 1 + 2 * 2 * 3);
+  EXPECT_EQ(mpi, outcomes(d / "threads" / "runs.csv"));
+  const auto again = run(std::string(SAFEITE_MPIRUN) + " --oversubscribe -np 3 " + kBin + args +
+                             (d / "mpi").string() + " --resume --json",
+                         d, env);
+  ASSERT_EQ(again.code, 0) << again.err;
+  const auto j = nlohmann::json::parse(again.out);
+  EXPECT_EQ(j["runs_skipped"], 12);
+  EXPECT_EQ(j["mpi_ranks"], 3);
+}
