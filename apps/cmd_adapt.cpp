@@ -182,7 +182,7 @@ void setup(CLI::App& app) {
   cmd->add_option("--damage", o->damage,
                   "Damage of the simulated robot: a name (locked_shoulder, locked_hip, locked_shoulder_angled_elbow,\n"
                   "combined, intact) or a damage YAML file; informative only for bridge/manual robots");
-  cmd->add_option("--trials", o->trials, "Trial budget (default 30, the paper's)")->check(CLI::PositiveNumber);
+  cmd->add_option("--trials", o->trials, "Trial budget (default 30, the paper's)")->check(safeite::app::kPositive);
   cmd->add_option("--seed", o->seed, "Seed of the simulated robot's per-trial noise")->check(safeite::app::kSeed)->capture_default_str();
   cmd->add_option("--log", o->log, "Trial log to create (JSON lines); refuses to overwrite an existing log");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
@@ -199,17 +199,17 @@ void setup(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_flag("--no-noise", o->no_noise, "Simulated robot without per-trial noise");
   cmd->add_option("--timeout", o->timeout, "Bridge: seconds to wait for each trial's answer")
-      ->check(CLI::PositiveNumber)
+      ->check(safeite::app::kPositive)
       ->capture_default_str();
   cmd->add_option("--threshold", o->thresholds, "Safety threshold(s), overriding the map's calibrated one");
   cmd->add_option("--constraint-scale", o->constraint_scale, "Force margin per constraint-GP unit (default 0.25)")
-      ->check(CLI::PositiveNumber);
+      ->check(safeite::app::kPositive);
   cmd->add_option("--delta", o->delta, "site-delta: eligible iff P(safe) >= 1 - delta (default 0.1)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--kappa", o->kappa, "ite: UCB exploration weight (default 0.05)")->check(CLI::NonNegativeNumber);
+      ->check(safeite::app::kUnitInterval);
+  cmd->add_option("--kappa", o->kappa, "ite: UCB exploration weight (default 0.05)")->check(safeite::app::kNonNegative);
   cmd->add_option("--stop-alpha", o->stop_alpha,
                   "Also stop once the best (safe) speed >= alpha x the maximum predicted speed (IT&E's rule)")
-      ->check(CLI::PositiveNumber);
+      ->check(safeite::app::kPositive);
   cmd->add_flag("--quiet", o->quiet, "Only the summary");
   cmd->callback([o] { run_adapt(*o); });
 }

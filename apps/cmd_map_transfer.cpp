@@ -263,7 +263,7 @@ void setup(CLI::App& parent) {
   cmd->add_option("map", opts->map, "Map file (.h5)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--damage", opts->damage, "A named damage of the robot, a damage YAML file, or 'all'")->required();
   cmd->add_option("--robot", opts->robot, "Robot YAML (default: the one the map was built with)");
-  cmd->add_option("--threads", opts->threads, "Worker threads (0: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", opts->threads, "Worker threads (0: every core)")->check(safeite::app::kNonNegative);
   cmd->add_option("--top", opts->top, "Also report the map's N fastest cells (what IT&E tries first)");
   cmd->add_option("--csv", opts->csv, "Write one row per damage and cell (map and damaged speed and safety)");
   cmd->add_flag("--json", opts->json, "Print JSON instead of text");
@@ -271,6 +271,6 @@ void setup(CLI::App& parent) {
   cmd->callback([opts] { run_transfer(*opts); });
 }
 
-SAFEITE_REGISTER_COMMAND("map", 4, setup);
+SAFEITE_REGISTER_COMMAND("map", 40, setup);
 
 }  // namespace

@@ -36,6 +36,28 @@ inline const CLI::Validator kSeed(
     },
     "SEED", "seed");
 
+// Numbers with readable messages (CLI11's PositiveNumber prints "not in range 0.000000 to 1797693...").
+inline CLI::Validator number_check(const std::string& what, bool (*ok)(double)) {
+  return CLI::Validator(
+      [what, ok](std::string& value) -> std::string {
+        double x = 0;
+        std::size_t used = 0;
+        try {
+          x = std::stod(value, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != value.size() || used == 0) return "expected a number, got '" + value + "'";
+        if (!ok(x)) return "expected " + what + ", got '" + value + "'";
+        return {};
+      },
+      what, what);
+}
+inline const CLI::Validator kPositive = number_check("a number > 0", [](double x) { return x > 0; });
+inline const CLI::Validator kNonNegative = number_check("a number >= 0", [](double x) { return x >= 0; });
+inline const CLI::Validator kUnitInterval =
+    number_check("a number in [0, 1]", [](double x) { return x >= 0 && x <= 1; });
+
 struct CommandRegistration {
   CommandRegistration(std::string parent, int order, std::function<void(CLI::App&)> setup) {
     command_registry().push_back({std::move(parent), order, std::move(setup)});

@@ -17,6 +17,38 @@ std::vector<CommandSpec>& command_registry() {
 }
 }  // namespace safeite::app
 
+namespace {
+
+// CLI11 reports `safe-ite bogus` as "A subcommand is required" without naming the word: find the
+// first word that should name a command (of the top level, then of a group such as `map`) and
+// is not one, with the names that would have been accepted.
+std::string unknown_command(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* level = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') {
+      if (word == "--log-level") ++i;  // the only top-level option with a separate value
+      continue;
+    }
+    const auto subs = level->get_subcommands([](const CLI::App*) { return true; });
+    if (subs.empty()) return "";  // a command's own positional arguments
+    const CLI::App* next = nullptr;
+    std::string names;
+    for (const CLI::App* s : subs) {
+      if (s->check_name(word)) next = s;
+      names += (names.empty() ? "" : ", ") + s->get_name();
+    }
+    if (next == nullptr) {
+      const std::string where = level == &app ? "" : " " + level->get_name();
+      return "unknown command '" + word + "' for 'safe-ite" + where + "' (commands: " + names + ")";
+    }
+    level = next;
+  }
+  return "";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace safeite;
   CLI::App app{
@@ -50,6 +82,10 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
+    std::cerr << "safe-ite: " << unknown << "\nRun with --help for more information.\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -84,7 +84,8 @@ std::vector<Case> catalogue() {
   const std::string p37 = params(37, "0.5");
   std::vector<Case> c;
   // ---- top level and eval
-  c.push_back({"unknown_subcommand", {"bogus"}, "subcommand", 2});
+  c.push_back({"unknown_subcommand", {"bogus"}, "unknown command 'bogus' for 'safe-ite' (commands: ", 2});
+  c.push_back({"unknown_map_subcommand", {"map", "bogus"}, "unknown command 'bogus' for 'safe-ite map'", 2});
   c.push_back({"bad_log_level", {"--log-level", "loud", "eval", "--reference"}, "unknown log level 'loud'"});
   c.push_back({"eval_no_mode", {"eval"}, "exactly one of --params, --random, --reference"});
   c.push_back({"eval_params_wrong_count", {"eval", "--params", "0.5,0.5"}, "expected 37 values"});
@@ -253,8 +254,8 @@ std::vector<Case> catalogue() {
                }});
   c.push_back({"adapt_threshold_nan", with(adapt, {"--threshold", "nan"}), "thresholds must be finite", 1,
                map_and("", "")});
-  c.push_back({"adapt_trials_zero", with(adapt, {"--trials", "0"}), "--trials", 2, map_and("", "")});
-  c.push_back({"adapt_delta_out_of_range", with(adapt, {"--algo", "site-delta", "--delta", "2"}), "--delta", 2,
+  c.push_back({"adapt_trials_zero", with(adapt, {"--trials", "0"}), "--trials: expected a number > 0, got '0'", 2, map_and("", "")});
+  c.push_back({"adapt_delta_out_of_range", with(adapt, {"--algo", "site-delta", "--delta", "2"}), "--delta: expected a number in [0, 1], got '2'", 2,
                map_and("", "")});
   c.push_back({"adapt_unknown_robot_mode", with(adapt, {"--robot", "drone"}), "--robot", 2, map_and("", "")});
   // ---- adapt: --config files

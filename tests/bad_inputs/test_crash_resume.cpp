@@ -92,6 +92,10 @@ TEST(CrashResume, KilledMapBuildResumesToTheUninterruptedMap) {
     EXPECT_EQ(show.exit_code, 0) << show.err;
     const auto j = nlohmann::json::parse(show.out);
     EXPECT_EQ(j["evaluations"].get<std::uint64_t>(), file.metadata.evaluations);
+    if (file.metadata.evaluations >= 600) {  // killed after its final checkpoint: the build is done
+      finished = true;
+      break;
+    }
   }
   EXPECT_GE(kills, 2) << "the build finished too fast to be killed; raise the budget";
   // A kill during a checkpoint write may leave its temp file (never read, safe to delete).
@@ -168,6 +172,10 @@ TEST(CrashResume, KilledAdaptationResumesToTheUninterruptedTrials) {
     last_trials = log.trials.size();
     std::cout << "adapt killed after " << delay << " s: " << last_trials << " trials logged"
               << (log.truncated_last_line ? " (+ a torn last line)" : "") << "\n";
+    if (log.summary) {  // killed after the summary line was written: the run is done
+      finished = true;
+      break;
+    }
   }
   EXPECT_GE(kills, 2) << "the adaptation finished too fast to be killed; raise the budget";
   if (!finished) {
