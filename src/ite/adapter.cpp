@@ -100,8 +100,9 @@ void Adapter::choose() {
     }
     case Algorithm::kMoIte: {
       // Two maximised objectives: f1 = speed / speed_scale and f2 = (threshold - safety) / range, where
-      // range is the spread of the map's safety values, so that both span about [0, 1] over the map and
-      // the hypervolume weighs them alike. f2 is the first constraint GP rescaled (exact: a linear map).
+      // range is the spread of the map's safety values. The scales only fix units (EHVI's argmax is
+      // invariant to a linear map of either objective); the reference point is what weighs the two.
+      // f2 is the first constraint GP rescaled (exact: a linear map).
       const double k = constraint_scale_[0] / safety_range_;
       Eigen::MatrixXd observed(static_cast<Eigen::Index>(trials_.size()), 2);
       Eigen::Index row = 0;

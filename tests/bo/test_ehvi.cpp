@@ -116,3 +116,42 @@ TEST(Ehvi, BatchAndNegatedMinimisedObjective) {
 
 }  // namespace
 }  // namespace safeite::bo
+
+namespace safeite::bo {
+namespace {
+
+// EHVI scales linearly with a positive linear map of either objective (applied to the observations,
+// the reference and the posterior alike), so the candidate it picks does not depend on the units
+// of speed or force. MO-IT&E's choices therefore cannot depend on how its objectives are scaled
+// (docs/results.md discusses why our MO-IT&E is safer than the paper's).
+TEST(Ehvi, ChoiceIsInvariantToTheUnitsOfEachObjective) {
+  Rng rng(77);
+  const Eigen::MatrixXd observed = observed_points();
+  const Eigen::Vector2d ref(0.2, -0.5);
+  gp::Posterior f1, f2;
+  const Eigen::Index n = 200;
+  f1.mean = Eigen::VectorXd::NullaryExpr(n, [&] { return 5.0 * rng.uniform(); });
+  f2.mean = Eigen::VectorXd::NullaryExpr(n, [&] { return 5.0 * rng.uniform() - 0.5; });
+  f1.variance = Eigen::VectorXd::NullaryExpr(n, [&] { return 0.01 + rng.uniform(); });
+  f2.variance = Eigen::VectorXd::NullaryExpr(n, [&] { return 0.01 + rng.uniform(); });
+  const Eigen::VectorXd base = ExpectedHypervolumeImprovement2d(observed, ref)(f1, f2);
+  const double a = 0.37, b = 12.5, shift = 3.0;  // f1 -> a f1 + shift, f2 -> b f2 - shift
+  Eigen::MatrixXd obs2 = observed;
+  obs2.col(0) = a * observed.col(0).array() + shift;
+  obs2.col(1) = b * observed.col(1).array() - shift;
+  gp::Posterior g1 = f1, g2 = f2;
+  g1.mean = a * f1.mean.array() + shift;
+  g1.variance = a * a * f1.variance;
+  g2.mean = b * f2.mean.array() - shift;
+  g2.variance = b * b * f2.variance;
+  const Eigen::Vector2d ref2(a * ref[0] + shift, b * ref[1] - shift);
+  const Eigen::VectorXd scaled = ExpectedHypervolumeImprovement2d(obs2, ref2)(g1, g2);
+  Eigen::Index i_base = 0, i_scaled = 0;
+  base.maxCoeff(&i_base);
+  scaled.maxCoeff(&i_scaled);
+  EXPECT_EQ(i_base, i_scaled);
+  EXPECT_LT(((scaled / (a * b)) - base).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + base.cwiseAbs().maxCoeff()));
+}
+
+}  // namespace
+}  // namespace safeite::bo
