@@ -24,11 +24,27 @@ MapForAdaptation load_map_for_adaptation(const std::string& path) {
     try {
       const auto cfg = config::Node::parse(m.file->metadata.config_yaml, path + " (stored config)");
       if (cfg.has("robot")) m.robot_path = cfg.get<std::string>("robot");
+      if (cfg.has("episode_duration")) m.episode_duration = cfg.get<double>("episode_duration");
     } catch (const ConfigError&) {
       // a map from another tool: no robot path, the caller must name the robot
     }
   }
   return m;
+}
+
+std::string robot_path_for(const MapForAdaptation& map, const std::string& override_path) {
+  if (!override_path.empty()) return override_path;
+  return io::file_exists(map.robot_path) ? map.robot_path : sim::default_robot_path();
+}
+
+sim::Robot load_robot_for(const MapForAdaptation& map, const std::string& robot_path) {
+  sim::Robot robot = sim::Robot::load(robot_path);
+  const std::string& hash = map.file->metadata.robot_model_hash;
+  if (!hash.empty() && hash != robot.hash()) {
+    throw InvalidArgument(map.path + ": the map was built for another robot model (hash " + hash + ") than " +
+                          robot_path + " (hash " + robot.hash() + ")");
+  }
+  return robot;
 }
 
 ite::MapPrior make_map_prior(const MapForAdaptation& map, std::vector<std::string> measures,

@@ -12,6 +12,7 @@
 #include "safeite/ite/robot.hpp"
 #include "safeite/ite/trial_log.hpp"
 #include "safeite/qd/archive_file.hpp"
+#include "safeite/sim/robot.hpp"
 
 namespace safeite::app {
 
@@ -22,10 +23,17 @@ struct MapForAdaptation {
   std::string threshold_measure;  // from the metadata (default "safety")
   std::optional<double> threshold;
   std::string robot_path;         // the robot file the map was built with (from its config), may be empty
+  double episode_duration = 0;    // s, from its config; 0: the robot file's
 };
 
 // Loads and validates a map file (IoError if corrupt or foreign; InvalidArgument if empty).
 MapForAdaptation load_map_for_adaptation(const std::string& path);
+
+// The robot file for `map`: `override_path` if given, else the one the map was built with if it
+// exists, else the built-in robot.
+std::string robot_path_for(const MapForAdaptation& map, const std::string& override_path);
+// Loads that robot; InvalidArgument if the map was built for another robot model (hash mismatch).
+sim::Robot load_robot_for(const MapForAdaptation& map, const std::string& robot_path);
 
 // The adaptation's view of the map: `measures` (empty: the metadata's threshold measure) with
 // `thresholds` (empty: the metadata's threshold; InvalidArgument if the map has none).

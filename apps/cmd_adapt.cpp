@@ -86,22 +86,19 @@ void run_adapt(const AdaptOptions& o) {
   nlohmann::json robot_json = {{"mode", o.robot_mode}};
   if (o.robot_mode == "sim") {
     if (o.damage.empty()) throw InvalidArgument("--robot sim needs --damage NAME|FILE (or 'intact')");
-    std::string robot_path = o.robot_config;
-    if (robot_path.empty()) robot_path = io::file_exists(map.robot_path) ? map.robot_path : sim::default_robot_path();
-    sim_robot = std::make_unique<sim::Robot>(sim::Robot::load(robot_path));
-    if (!map.file->metadata.robot_model_hash.empty() && map.file->metadata.robot_model_hash != sim_robot->hash()) {
-      throw InvalidArgument(o.map + ": the map was built for another robot model (hash " +
-                            map.file->metadata.robot_model_hash + ") than " + robot_path + " (hash " +
-                            sim_robot->hash() + ")");
-    }
+    const std::string robot_path = app::robot_path_for(map, o.robot_config);
+    sim_robot = std::make_unique<sim::Robot>(app::load_robot_for(map, robot_path));
     const sim::Damage damage = sim::Damage::named(*sim_robot, o.damage);
     sim::NoiseConfig noise = o.no_noise ? sim::NoiseConfig{} : sim_robot->config().noise;
     std::vector<double> fallen;
     for (double t : thresholds) fallen.push_back(2.0 * t);
-    robot = std::make_unique<app::SimRobot>(*sim_robot, damage, safety_names, fallen, noise, o.seed);
+    // The map's episode length, so that the trials measure what the map's elites were rated on.
+    robot = std::make_unique<app::SimRobot>(*sim_robot, damage, safety_names, fallen, noise, o.seed,
+                                            map.episode_duration);
     robot_json["robot"] = robot_path;
     robot_json["damage"] = o.damage;
     robot_json["noise"] = !o.no_noise;
+    robot_json["episode_duration"] = map.episode_duration;  // 0: the robot file's
   } else if (o.robot_mode == "bridge") {
     if (o.robot_cmd.empty()) throw InvalidArgument("--robot bridge needs --robot-cmd \"COMMAND\" or tcp://HOST:PORT");
     ite::BridgeOptions bo;

@@ -20,7 +20,6 @@
 #include "adaptation.hpp"
 #include "command.hpp"
 #include "map_build.hpp"
-#include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/core/progress.hpp"
@@ -187,20 +186,9 @@ void run_transfer(const TransferOptions& o) {
   }
   const app::MapForAdaptation map = app::load_map_for_adaptation(o.map);
   if (!map.threshold) throw InvalidArgument(o.map + ": the map stores no safety threshold ('safety_threshold')");
-  std::string robot_path = o.robot;
-  if (robot_path.empty()) robot_path = io::file_exists(map.robot_path) ? map.robot_path : sim::default_robot_path();
-  const sim::Robot robot = sim::Robot::load(robot_path);
-  const auto& meta = map.file->metadata;
-  if (!meta.robot_model_hash.empty() && meta.robot_model_hash != robot.hash()) {
-    throw InvalidArgument(o.map + ": the map was built for another robot model (hash " + meta.robot_model_hash +
-                          ") than " + robot_path + " (hash " + robot.hash() + ")");
-  }
-  double duration = 0;  // the map's episode length, so that speeds and forces compare
-  try {
-    const auto cfg = config::Node::parse(meta.config_yaml, o.map + " (stored config)");
-    if (cfg.has("episode_duration")) duration = cfg.get<double>("episode_duration");
-  } catch (const ConfigError&) {
-  }
+  const std::string robot_path = app::robot_path_for(map, o.robot);
+  const sim::Robot robot = app::load_robot_for(map, robot_path);
+  const double duration = map.episode_duration;  // the map's episode length, so that speeds and forces compare
   std::vector<std::string> damages;
   if (o.damage == "all") {
     damages = robot.damage_names();
