@@ -36,22 +36,21 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.git)
   endif()
 endif()
 
+# ccache as the compiler launcher when present: a second setup, and CI's Release, sanitizer and fuzz
+# builds of the same sources, recompile only what changed. A launcher given by the user wins.
+option(SAFEITE_CCACHE "Use ccache as the compiler launcher when it is installed" ON)
+if(SAFEITE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(SAFEITE_CCACHE_PROGRAM ccache)
+  if(SAFEITE_CCACHE_PROGRAM)
+    set(CMAKE_C_COMPILER_LAUNCHER ${SAFEITE_CCACHE_PROGRAM})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${SAFEITE_CCACHE_PROGRAM})
+  endif()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SafeIteOptions)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(Threads REQUIRED)
-if(SAFEITE_WITH_SIM)
-  find_package(mujoco REQUIRED)
-endif()
-if(SAFEITE_WITH_MPI)
-  find_package(MPI COMPONENTS CXX)
-  if(NOT MPI_CXX_FOUND)
-    message(FATAL_ERROR "SAFEITE_WITH_MPI=ON but no MPI found: install libopenmpi-dev or pass -DSAFEITE_WITH_MPI=OFF")
-  endif()
-endif()
+include(SafeIteDependencies)
 
 # Python with numpy/matplotlib/h5py (Debian's interpreter, not a pyenv one).
 find_program(SAFEITE_PYTHON NAMES python3 HINTS /usr/bin NO_DEFAULT_PATH)
@@ -75,13 +74,11 @@ endif()
 
 if(SAFEITE_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
 
 if(SAFEITE_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
 
@@ -90,3 +87,4 @@ if(SAFEITE_BUILD_FUZZ)
 endif()
 
 include(SafeIteInstall)
+include(SafeItePackage)

@@ -192,8 +192,8 @@ void setup(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--config", o->config, "YAML with an `adapt:` mapping (docs/adaptation.md) and `safety_measures`")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--robot-config", o->robot_config, "Robot YAML for --robot sim (default: the one the map was built with)")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--robot-config", o->robot_config, "Robot for --robot sim: a YAML file or a built-in name (default: the one the map was built with)")
+      ->transform(safeite::app::builtin_or_file("configs"));
   cmd->add_flag("--no-noise", o->no_noise, "Simulated robot without per-trial noise");
   cmd->add_option("--timeout", o->timeout, "Bridge: seconds to wait for each trial's answer")
       ->check(safeite::app::kPositive)

@@ -265,7 +265,8 @@ void setup_eval(CLI::App& app) {
       "the\n"
       "summed ground normal force, body weights), validity. Exactly one of --params, --random, --reference.");
   cmd->add_option("--robot", opts->robot,
-                  "Robot YAML file (default: the built-in iCub crawler, configs/icub_crawler.yaml)");
+                  "Robot: a YAML file or a built-in name (default: icub_crawler, the iCub crawler)")
+      ->transform(safeite::app::builtin_or_file("configs"));
   cmd->add_option("--damage", opts->damage,
                   "Damage: 'intact', a named damage of the robot (locked_shoulder, locked_hip,\n"
                   "locked_shoulder_angled_elbow, combined), a damage YAML file, or 'all' for a table of\n"

@@ -76,9 +76,9 @@ void setup_experiment(CLI::App& app) {
       "Run the paper's comparison end to end: build (or reuse) the maps, run every damage x algorithm x map x\n"
       "replicate adaptation in parallel (each run's trial log kept under DIR/logs), write DIR/runs.csv and\n"
       "DIR/curves.csv, then the report (figures, table, Mann-Whitney U tests). docs/experiment.md.");
-  cmd->add_option("--config", o->config, "Experiment YAML (experiments/paper.yaml, experiments/quick.yaml)")
+  cmd->add_option("--config", o->config, "Experiment preset: a YAML file, or a built-in name (quick, paper, perf)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(safeite::app::builtin_or_file("experiments"));
   cmd->add_option("--out", o->out, "Output folder (refused if it exists and is not empty, unless --resume)")
       ->required();
   cmd->add_option("--threads", o->threads, "Worker threads for map building and for the runs (0: every core)")

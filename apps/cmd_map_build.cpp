@@ -76,9 +76,9 @@ void setup(CLI::App& map) {
       "continue an interrupted or finished build with --resume (and a larger --evals).\n"
       "Under mpirun, rank 0 runs MAP-Elites and the other ranks evaluate (docs/cluster.md).\n"
       "Writes MAP.h5, MAP.config.yaml (resolved config) and MAP.stats.jsonl (statistics).");
-  cmd->add_option("--config", opts->config, "Map config YAML (e.g. configs/map_icub_crawler.yaml)")
+  cmd->add_option("--config", opts->config, "Map config: a YAML file, or a built-in name (map_icub_crawler)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(safeite::app::builtin_or_file("configs"));
   cmd->add_option("--out", opts->out, "Output map file (HDF5), e.g. maps/map1.h5")->required();
   cmd->add_option("--evals", opts->evals, "Total evaluation budget (overrides the config's `evaluations`)")
       ->check(safeite::app::kPositive);

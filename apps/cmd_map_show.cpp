@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "safeite/core/data_dir.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/qd/archive_file.hpp"
@@ -46,13 +47,8 @@ json distribution_json(const qd::Distribution& d) {
           {"q3", d.q3},       {"max", d.max},   {"mean", d.mean}};
 }
 
-std::string scripts_dir() {
-  if (const char* env = std::getenv("SAFEITE_SCRIPTS_DIR"); env != nullptr && *env != '\0') return env;
-  return std::string(SAFEITE_SOURCE_DIR) + "/scripts";
-}
-
 std::string heatmap_script() {
-  const std::string script = scripts_dir() + "/map_heatmap.py";
+  const std::string script = data::scripts_dir() + "/map_heatmap.py";
   if (!io::file_exists(script)) {
     throw IoError(script + ": heatmap script not found (set SAFEITE_SCRIPTS_DIR to the folder holding it)");
   }

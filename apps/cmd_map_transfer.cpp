@@ -250,7 +250,8 @@ void setup(CLI::App& parent) {
       "and the fastest cell that is really safe after the damage (the ground truth of an adaptation run)");
   cmd->add_option("map", opts->map, "Map file (.h5)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--damage", opts->damage, "A named damage of the robot, a damage YAML file, or 'all'")->required();
-  cmd->add_option("--robot", opts->robot, "Robot YAML (default: the one the map was built with)");
+  cmd->add_option("--robot", opts->robot, "Robot: a YAML file or a built-in name (default: the one the map was built with)")
+      ->transform(safeite::app::builtin_or_file("configs"));
   cmd->add_option("--threads", opts->threads, "Worker threads (0: every core)")->check(safeite::app::kNonNegative);
   cmd->add_option("--top", opts->top, "Also report the map's N fastest cells (what IT&E tries first)");
   cmd->add_option("--csv", opts->csv, "Write one row per damage and cell (map and damaged speed and safety)");

@@ -7,11 +7,15 @@
 // failure; main() prints "safe-ite: error: <message>" and exits with 1.
 // Command-line syntax errors exit with 2.
 
+#include <sys/stat.h>
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "safeite/core/data_dir.hpp"
 
 namespace safeite::app {
 
@@ -57,6 +61,24 @@ inline const CLI::Validator kPositive = number_check("a number > 0", [](double x
 inline const CLI::Validator kNonNegative = number_check("a number >= 0", [](double x) { return x >= 0; });
 inline const CLI::Validator kUnitInterval =
     number_check("a number in [0, 1]", [](double x) { return x >= 0 && x <= 1; });
+
+// A file argument that may also be a built-in name (`--robot icub_crawler`, `--config quick`):
+// replaced by the resolved path (safeite/core/data_dir.hpp); an existing path always wins.
+// `folder` is "configs" (robots, map configs) or "experiments" (presets).
+inline CLI::Validator builtin_or_file(const std::string& folder) {
+  return CLI::Validator(
+      [folder](std::string& value) -> std::string {
+        try {
+          value = data::resolve(value, folder, "");
+        } catch (const std::exception& e) {
+          return std::string(e.what()).substr(2);  // drop resolve's empty "<what>: " prefix
+        }
+        struct stat st {};
+        if (::stat(value.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return "no such file: " + value;
+        return {};
+      },
+      "FILE|NAME", "builtin_or_file");
+}
 
 struct CommandRegistration {
   CommandRegistration(std::string parent, int order, std::function<void(CLI::App&)> setup) {

@@ -20,6 +20,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "adaptation.hpp"
+#include "safeite/core/data_dir.hpp"
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
@@ -609,7 +610,7 @@ void run_report(const std::string& dir, bool quiet) {
   if (!io::file_exists(dir + "/runs.csv")) {
     throw IoError(dir + ": no runs.csv here (is it the --out folder of `safe-ite experiment`?)");
   }
-  const std::string scripts = env_or("SAFEITE_SCRIPTS_DIR", std::string(SAFEITE_SOURCE_DIR) + "/scripts");
+  const std::string scripts = data::scripts_dir();
   const std::string script = scripts + "/report.py";
   if (!io::file_exists(script)) throw IoError(script + ": no such file (set SAFEITE_SCRIPTS_DIR to the scripts folder)");
   const std::string python = env_or("SAFEITE_PYTHON", "/usr/bin/python3");

@@ -3,7 +3,7 @@
 # bad_inputs (malformed input catalogue and crash/resume tests).
 set(_suites ${SAFEITE_LIBS})
 if(SAFEITE_WITH_SIM)
-  list(APPEND _suites apps cli bad_inputs)
+  list(APPEND _suites apps cli bad_inputs install)
 endif()
 foreach(suite IN LISTS _suites)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)

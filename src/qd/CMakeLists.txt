@@ -1,6 +1,6 @@
 # safeite::qd: quality-diversity (grid archive, MAP-Elites, variation, archive files).
 # Never includes MuJoCo or MPI. Archive files use the serial HDF5 C++ API.
-find_package(HDF5 REQUIRED COMPONENTS CXX)
+# HDF5 is found in cmake/SafeIteDependencies.cmake.
 safeite_add_library(NAME qd
   SOURCES archive_config.cpp archive.cpp variation.cpp evaluator.cpp map_elites.cpp planar_arm.cpp
           run.cpp stats_writer.cpp archive_file.cpp planar_arm_benchmark.cpp

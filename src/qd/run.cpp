@@ -1,6 +1,7 @@
 #include "safeite/qd/run.hpp"
 
 #include <chrono>
+#include <string>
 
 #include "safeite/core/error.hpp"
 
@@ -8,6 +9,12 @@ namespace safeite::qd {
 
 RunSummary run_map_elites(MapElites& me, BatchEvaluator& evaluator, const RunOptions& options) {
   if (options.max_evaluations == 0) throw InvalidArgument("run_map_elites: max_evaluations must be > 0");
+  // Whole batches only: a budget that fits none would finish "successfully" with an empty map.
+  if (me.evaluations() == 0 && options.max_evaluations < me.next_batch_size()) {
+    throw InvalidArgument("an evaluation budget of " + std::to_string(options.max_evaluations) +
+                          " is smaller than the first batch (map_elites.initial_batch = " +
+                          std::to_string(me.next_batch_size()) + " random controllers): nothing would be evaluated");
+  }
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   RunSummary summary;

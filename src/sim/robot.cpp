@@ -1,5 +1,7 @@
 #include "safeite/sim/robot.hpp"
 
+#include "safeite/core/data_dir.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -223,10 +225,6 @@ Robot Robot::load(const std::string& yaml_path) {
   return robot;
 }
 
-std::string default_robot_path() {
-  const char* env = std::getenv("SAFEITE_DATA_DIR");
-  if (env != nullptr && env[0] != '\0') return std::string(env) + "/configs/icub_crawler.yaml";
-  return std::string(SAFEITE_SOURCE_DIR) + "/configs/icub_crawler.yaml";
-}
+std::string default_robot_path() { return data::data_dir() + "/configs/icub_crawler.yaml"; }
 
 }  // namespace safeite::sim

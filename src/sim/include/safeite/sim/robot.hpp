@@ -115,8 +115,7 @@ class Robot {
   std::string hash_;
 };
 
-// The built-in robot: $SAFEITE_DATA_DIR/configs/icub_crawler.yaml if that variable is set,
-// else <source dir>/configs/icub_crawler.yaml (compile definition SAFEITE_SOURCE_DIR).
+// The built-in robot: <data dir>/configs/icub_crawler.yaml (safeite/core/data_dir.hpp).
 std::string default_robot_path();
 
 }  // namespace safeite::sim
