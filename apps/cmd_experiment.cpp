@@ -75,7 +75,7 @@ void setup_experiment(CLI::App& app) {
       "experiment",
       "Run the paper's comparison end to end: build (or reuse) the maps, run every damage x algorithm x map x\n"
       "replicate adaptation in parallel (each run's trial log kept under DIR/logs), write DIR/runs.csv and\n"
-      "DIR/curves.csv, then the report (figures, table, Mann-Whitney U tests). docs/experiment.md.");
+      "DIR/curves.csv, then the report (figures, table, paired Wilcoxon tests). docs/experiment.md.");
   cmd->add_option("--config", o->config, "Experiment YAML (experiments/paper.yaml, experiments/quick.yaml)")
       ->required()
       ->check(CLI::ExistingFile);

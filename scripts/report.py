@@ -6,8 +6,10 @@ Reads DIR/runs.csv (one row per adaptation run) and, when present, DIR/curves.cs
   - fig_comparison.png : like the paper's Fig. 2 — upper row best safe speed, lower row
                          unsafe trials, one column per damage, every run a point, medians marked;
   - fig_curves.png     : median best safe speed against trial number, one panel per damage;
-  - summary.md         : medians and quartiles per damage x algorithm, and pairwise two-sided
-                         Mann-Whitney U p-values (scipy.stats.mannwhitneyu);
+  - summary.md         : medians and quartiles per damage x algorithm (best safe speed both with
+                         runs without a safe trial as 0 and over the runs with one), and pairwise
+                         two-sided Wilcoxon signed-rank tests paired on (map, replicate), with
+                         Holm-corrected p-values and Vargha-Delaney A12 (scripts/pairwise_stats.py);
   - summary.json       : the same numbers, for tools (null where there is no value).
 Usage: report.py DIR [--quiet]
 """
@@ -20,6 +22,9 @@ import sys
 from collections import OrderedDict, defaultdict
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pairwise_stats  # noqa: E402  (same folder)
 
 ALGO_ORDER = ["ite", "moite", "site", "site-delta"]
 DAMAGE_ORDER = ["locked_shoulder", "locked_hip", "locked_shoulder_angled_elbow", "combined"]  # the paper's 1-4
@@ -47,6 +52,8 @@ def read_runs(path):
                 row["best_safe_speed"] = float(row["best_safe_speed"]) if row["best_safe_speed"] != "" else math.nan
                 row["unsafe_trials"] = int(row["unsafe_trials"])
                 row["trials"] = int(row["trials"])
+                row["map"] = int(row["map"])  # with replicate, the key that pairs runs across algorithms
+                row["replicate"] = int(row["replicate"])
             except ValueError as e:
                 fail(f"{path}: line {i}: {e}")
             rows.append(row)
@@ -82,36 +89,85 @@ def mann_whitney(a, b):
     return float(mannwhitneyu(a, b, alternative="two-sided").pvalue)
 
 
+# The metrics of the paired tests: every run has a value (no safe trial: speed 0, nothing usable).
+PAIRED_METRICS = ("best_safe_speed_no_safe_as_0", "unsafe_trials")
+STATISTICS = OrderedDict(
+    pairing="runs of two algorithms with the same damage, map and replicate (same map, same replicate "
+            "seed, so the same noise draw in every trial)",
+    test="two-sided Wilcoxon signed-rank on the paired differences (scipy.stats.wilcoxon, zero_method "
+         "pratt, no continuity correction; exact if at most 50 pairs without zero or tied differences, "
+         "else the normal approximation with tie correction); all differences zero: p = 1",
+    holm_family="per damage and metric: the tests of all algorithm pairs",
+    a12="Vargha-Delaney A12 = P(a > b) + P(a = b)/2 over all runs of a and b (a is the pair's first algorithm)",
+    legacy="p_best_safe_speed, p_unsafe_trials: two-sided Mann-Whitney U, unpaired, uncorrected; "
+           "p_best_safe_speed and a12_best_safe_speed use only the runs with a safe trial",
+)
+
+
+def speed_or_0(r):
+    return 0.0 if math.isnan(r["best_safe_speed"]) else r["best_safe_speed"]
+
+
+def metric_value(r, metric):
+    return speed_or_0(r) if metric == "best_safe_speed_no_safe_as_0" else float(r[metric])
+
+
+def pair_key(r):
+    return (int(r["map"]), int(r["replicate"]))
+
+
+def pair_test(ga, gb):
+    """The statistics of one pair of algorithms on one damage (Holm's p added by summarize)."""
+    t = OrderedDict()
+    safe_a = [r["best_safe_speed"] for r in ga if not math.isnan(r["best_safe_speed"])]
+    safe_b = [r["best_safe_speed"] for r in gb if not math.isnan(r["best_safe_speed"])]
+    t["p_best_safe_speed"] = mann_whitney(safe_a, safe_b)
+    t["p_unsafe_trials"] = mann_whitney([r["unsafe_trials"] for r in ga], [r["unsafe_trials"] for r in gb])
+    t["a12_best_safe_speed"] = pairwise_stats.a12(safe_a, safe_b)
+    for metric in PAIRED_METRICS:
+        x, y = pairwise_stats.pair_by_key(ga, gb, pair_key, lambda r: metric_value(r, metric))
+        t["pairs"] = int(x.size)
+        t[f"p_wilcoxon_{metric}"] = pairwise_stats.wilcoxon_p(x, y)
+        t[f"a12_{metric}"] = pairwise_stats.a12([metric_value(r, metric) for r in ga],
+                                                [metric_value(r, metric) for r in gb])
+        t[f"zero_differences_{metric}"] = int(np.sum(x == y))
+    return t
+
+
 def summarize(rows):
     damages = ordered({r["damage"] for r in rows}, DAMAGE_ORDER)
     algos = ordered({r["algorithm"] for r in rows}, ALGO_ORDER)
     groups = defaultdict(list)
     for r in rows:
         groups[(r["damage"], r["algorithm"])].append(r)
-    out = OrderedDict(damages=damages, algorithms=algos, cells=[], tests=[])
+    out = OrderedDict(damages=damages, algorithms=algos, cells=[], tests=[], statistics=STATISTICS)
     for d in damages:
         for a in algos:
             g = groups.get((d, a), [])
             if not g:
                 continue
             speeds = [r["best_safe_speed"] for r in g]
-            unsafe = [r["unsafe_trials"] for r in g]
-            no_safe = sum(1 for s in speeds if math.isnan(s))
             out["cells"].append(OrderedDict(
                 damage=d, algorithm=a, runs=len(g),
-                best_safe_speed=quartiles(speeds), unsafe_trials=quartiles(unsafe),
-                runs_without_safe_trial=no_safe))
+                best_safe_speed=quartiles(speeds), unsafe_trials=quartiles([r["unsafe_trials"] for r in g]),
+                runs_without_safe_trial=sum(1 for s in speeds if math.isnan(s)),
+                best_safe_speed_no_safe_as_0=quartiles([speed_or_0(r) for r in g])))
+        family = []
         for i, a in enumerate(algos):
             for b in algos[i + 1:]:
                 ga, gb = groups.get((d, a), []), groups.get((d, b), [])
                 if not ga or not gb:
                     continue
-                out["tests"].append(OrderedDict(
-                    damage=d, a=a, b=b,
-                    p_best_safe_speed=mann_whitney([r["best_safe_speed"] for r in ga],
-                                                   [r["best_safe_speed"] for r in gb]),
-                    p_unsafe_trials=mann_whitney([r["unsafe_trials"] for r in ga],
-                                                 [r["unsafe_trials"] for r in gb])))
+                try:
+                    t = pair_test(ga, gb)
+                except ValueError as e:
+                    fail(f"runs.csv: damage {d}, {a} vs {b}: {e}")
+                family.append(OrderedDict([("damage", d), ("a", a), ("b", b)] + list(t.items())))
+        for metric in PAIRED_METRICS:  # Holm within each family: this damage, this metric
+            adjusted = pairwise_stats.holm([t[f"p_wilcoxon_{metric}"] for t in family])
+            for t, p in zip(family, adjusted):
+                t[f"p_holm_{metric}"] = p
+        out["tests"] += family
     return out
 
 
@@ -127,19 +183,35 @@ def fmt_p(p):
     return f"{p:.1e}" if p < 1e-3 else f"{p:.3f}"
 
 
+def fmt_a12(x):
+    return "n/a" if math.isnan(x) else f"{x:.2f}"
+
+
+MEDIANS_HEADER = ("best safe speed (m/s), no safe trial as 0", "best safe speed (m/s), runs with a safe trial",
+                  "unsafe trials", "runs without a safe trial")
+
+
 def markdown(summary):
     lines = ["## Medians [first quartile, third quartile]", "",
-             "| damage | algorithm | runs | best safe speed (m/s) | unsafe trials | runs without a safe trial |",
-             "|---|---|---|---|---|---|"]
+             "| damage | algorithm | runs | " + " | ".join(MEDIANS_HEADER) + " |", "|---" * 7 + "|"]
     for c in summary["cells"]:
         lines.append(f"| {c['damage']} | {ALGO_LABEL.get(c['algorithm'], c['algorithm'])} | {c['runs']} | "
-                     f"{fmt_q(c['best_safe_speed'], 3)} | {fmt_q(c['unsafe_trials'], 1)} | "
-                     f"{c['runs_without_safe_trial']} |")
-    lines += ["", "## Pairwise two-sided Mann-Whitney U tests (p-values)", "",
-              "| damage | pair | best safe speed | unsafe trials |", "|---|---|---|---|"]
+                     f"{fmt_q(c['best_safe_speed_no_safe_as_0'], 3)} | {fmt_q(c['best_safe_speed'], 3)} | "
+                     f"{fmt_q(c['unsafe_trials'], 1)} | {c['runs_without_safe_trial']} |")
+    lines += ["", "## Pairwise tests: two-sided Wilcoxon signed-rank, paired on (map, replicate)", "",
+              "p: the test's p-value; Holm p: corrected within each damage and metric (all algorithm pairs); "
+              "A12: Vargha-Delaney P(first > second) + P(equal)/2 over all runs (0.5: no difference). "
+              "Best safe speed counts a run without a safe trial as 0.", "",
+              "| damage | pair | pairs | speed p | speed Holm p | speed A12 | unsafe p | unsafe Holm p | unsafe A12 |",
+              "|---" * 9 + "|"]
     for t in summary["tests"]:
         pair = f"{ALGO_LABEL.get(t['a'], t['a'])} vs {ALGO_LABEL.get(t['b'], t['b'])}"
-        lines.append(f"| {t['damage']} | {pair} | {fmt_p(t['p_best_safe_speed'])} | {fmt_p(t['p_unsafe_trials'])} |")
+        cols = [str(t["pairs"])]
+        for metric in PAIRED_METRICS:
+            cols += [fmt_p(t[f"p_wilcoxon_{metric}"]), fmt_p(t[f"p_holm_{metric}"]), fmt_a12(t[f"a12_{metric}"])]
+        lines.append(f"| {t['damage']} | {pair} | " + " | ".join(cols) + " |")
+    lines += ["", "summary.json also keeps the unpaired, uncorrected Mann-Whitney U p-values of earlier versions "
+              "(`p_best_safe_speed`: runs with a safe trial only; `p_unsafe_trials`), for comparison only."]
     return "\n".join(lines) + "\n"
 
 
@@ -157,12 +229,20 @@ def plot_comparison(rows, summary, path):
             ax = axes[row][j]
             for i, a in enumerate(algos):
                 vals = np.array([r[key] for r in rows if r["damage"] == d and r["algorithm"] == a], dtype=float)
-                if key == "best_safe_speed":
-                    vals = vals[~np.isnan(vals)]
+                if vals.size == 0:
+                    continue
+                color = ALGO_COLOR.get(a, "gray")
+                none = np.isnan(vals)  # runs without a safe trial: crosses at 0, and the dashed median
+                if none.any():
+                    x = i + rng.uniform(-0.18, 0.18, size=int(none.sum()))
+                    ax.scatter(x, np.zeros(x.size), s=12, marker="x", linewidths=0.7, alpha=0.7, color=color)
+                    ax.hlines(np.median(np.where(none, 0.0, vals)), i - 0.3, i + 0.3, colors="black",
+                              linewidth=1.2, linestyles="dashed")
+                vals = vals[~none]
                 if vals.size == 0:
                     continue
                 x = i + rng.uniform(-0.18, 0.18, size=vals.size)
-                ax.scatter(x, vals, s=9, alpha=0.55, color=ALGO_COLOR.get(a, "gray"), edgecolors="none")
+                ax.scatter(x, vals, s=9, alpha=0.55, color=color, edgecolors="none")
                 ax.hlines(np.median(vals), i - 0.3, i + 0.3, colors="black", linewidth=2)
             ax.set_xticks(range(len(algos)))
             ax.set_xticklabels([ALGO_LABEL.get(a, a) for a in algos], rotation=30, fontsize=8)
@@ -173,7 +253,8 @@ def plot_comparison(rows, summary, path):
                 ax.set_ylim(-0.5, max_trials + 0.5)
             if j == 0:
                 ax.set_ylabel(ylabel)
-    fig.suptitle("Best safe speed (upper) and unsafe trials (lower); black lines are medians", fontsize=10)
+    fig.suptitle("Best safe speed (upper; x at 0: no safe trial) and unsafe trials (lower); black lines: medians "
+                 "(dashed: no safe trial counted as 0)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)

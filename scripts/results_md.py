@@ -3,7 +3,7 @@
 
 Reads DIR/runs.csv (through report.py's functions), DIR/experiment.yaml, DIR/timing.json and
 DIR/fig_*.png; puts the measured medians beside the paper's (Papaspyros et al. 2016), the pairwise
-Mann-Whitney U p-values, the figures, the machine, the wall time and the git commit, and marks the
+paired Wilcoxon signed-rank tests (Holm-corrected p, Vargha-Delaney A12), the figures, the machine, the wall time and the git commit, and marks the
 issue's targets met / not met. A discussion of the differences is taken from a short text file
 (default: experiments/discussion.md of the source tree) if it exists.
 
@@ -21,7 +21,6 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import report  # noqa: E402  (same folder)
-import numpy as np  # noqa: E402
 
 SOURCE = os.path.dirname(HERE)
 
@@ -81,12 +80,15 @@ def test_of(summary, damage, a, b):
     return None
 
 
-def zero_filled(rows, damage, algo):
-    v = [r["best_safe_speed"] for r in rows if r["damage"] == damage and r["algorithm"] == algo]
-    return [0.0 if math.isnan(x) else x for x in v]
+def a12_of(test, algo, metric):
+    """A12 of `algo` over the other algorithm of `test` (the test's A12 is its first over its second)."""
+    if test is None:
+        return math.nan
+    a12 = test[f"a12_{metric}"]
+    return a12 if test["a"] == algo else 1.0 - a12
 
 
-def targets(summary, rows, trials):
+def targets(summary, trials):
     """The issue's targets per damage: list of (name, damage, met: bool|None, detail)."""
     scale = trials / 30.0
     site_max = 6 * scale
@@ -101,17 +103,17 @@ def targets(summary, rows, trials):
         if site and ite:
             t = test_of(summary, d, "ite", "site")
             s_site, s_ite = site["best_safe_speed"][1], ite["best_safe_speed"][1]
-            p = t["p_best_safe_speed"] if t else math.nan
-            # Also with runs that found no safe trial counted as speed 0 (nothing usable): leaving them
-            # out, as the table does, flatters the algorithm that fails most often. Both must hold.
-            z_site, z_ite = zero_filled(rows, d, "site"), zero_filled(rows, d, "ite")
-            p0 = report.mann_whitney(z_site, z_ite)
-            met = ((not math.isnan(s_site)) and (math.isnan(s_ite) or s_site > s_ite) and p < 0.001
-                   and float(np.median(z_site)) > float(np.median(z_ite)) and p0 < 0.001)
-            out.append(("sIT&E best safe speed above IT&E's, p < 0.001", d, met,
-                        f"median {fmt(s_site, 3)} vs {fmt(s_ite, 3)} m/s, p = {report.fmt_p(p)}; "
-                        f"no-safe runs as 0: {fmt(float(np.median(z_site)), 3)} vs {fmt(float(np.median(z_ite)), 3)}, "
-                        f"p = {report.fmt_p(p0)}"))
+            z_site, z_ite = site["best_safe_speed_no_safe_as_0"][1], ite["best_safe_speed_no_safe_as_0"][1]
+            p = t["p_holm_best_safe_speed_no_safe_as_0"] if t else math.nan
+            a12 = a12_of(t, "site", "best_safe_speed_no_safe_as_0")
+            # The test counts runs without a safe trial as speed 0 (nothing usable): leaving them out
+            # flatters the algorithm that fails most often. The medians must agree both ways.
+            met = ((not math.isnan(s_site)) and (math.isnan(s_ite) or s_site > s_ite) and z_site > z_ite
+                   and p < 0.001)
+            out.append(("sIT&E best safe speed above IT&E's, Holm p < 0.001", d, met,
+                        f"median {fmt(z_site, 3)} vs {fmt(z_ite, 3)} m/s (no safe trial as 0), "
+                        f"Holm p = {report.fmt_p(p)}, A12 = {report.fmt_a12(a12)}; "
+                        f"runs with a safe trial: {fmt(s_site, 3)} vs {fmt(s_ite, 3)}"))
         if delta:
             u = delta["unsafe_trials"][1]
             out.append(("site-delta median unsafe trials <= 2 of 30" + (f" (scaled: {delta_max:.3g} of {trials})" if trials != 30 else ""),
@@ -123,6 +125,21 @@ def targets(summary, rows, trials):
             out.append(("site-delta best safe speed >= 95% of sIT&E's", d, ok,
                         f"median {fmt(s_delta, 3)} vs {fmt(s_site, 3)} m/s ({fmt(100 * ratio, 0)}%)"))
     return out
+
+
+def small_sample_note(summary):
+    """Why p < 0.001 cannot be reached with few pairs: the exact signed-rank test's smallest p, times
+    Holm's factor for the smallest p of a family."""
+    pairs = min((t["pairs"] for t in summary["tests"]), default=0)
+    family = len(summary["algorithms"]) * (len(summary["algorithms"]) - 1) // 2
+    if pairs == 0 or pairs > 30:
+        return ""
+    p_min = min(1.0, family * 2.0 / 2 ** pairs)
+    if p_min < 0.001:
+        return ""
+    return (f" With {pairs} pairs per comparison the exact two-sided Wilcoxon signed-rank test's smallest p "
+            f"is {2.0 / 2 ** pairs:.3g}, {p_min:.3g} after Holm's correction over {family} pairs, so the "
+            "p < 0.001 targets cannot be met at this size.")
 
 
 def main():
@@ -164,14 +181,11 @@ def main():
     L.append("")
     L.append("<!-- Generated by scripts/results_md.py from runs.csv; do not edit by hand. -->")
     L.append("")
-    runs_per = sorted({c["runs"] for c in summary["cells"]})
     if preset != "paper.yaml":
         L.append(f"> **These are the results of the `{preset}` preset, NOT the paper preset** "
                  "(`experiments/paper.yaml`). Its maps are small and its budget short: the numbers show "
                  "that the pipeline works, they are not evidence for or against the paper's claims."
-                 + (f" With {min(runs_per)} runs per group the smallest possible two-sided Mann-Whitney p-value "
-                    f"is {2 / math.comb(2 * min(runs_per), min(runs_per)):.3f}, so the p < 0.001 targets cannot "
-                    "be met at this size." if 2 / math.comb(2 * min(runs_per), min(runs_per)) >= 0.001 else ""))
+                 + small_sample_note(summary))
         L.append("")
     runs_per = sorted({c["runs"] for c in summary["cells"]})
     n_maps = len({r["map"] for r in rows})
@@ -209,23 +223,36 @@ def main():
     L.append("Medians [first quartile, third quartile]; the paper's figures are for 30 trials"
              + (f", ours for {trials} (scale by {trials}/30 to compare)." if trials != 30 else "."))
     L.append("")
-    L.append("| damage | algorithm | unsafe trials (measured) | unsafe trials (paper) | best safe speed m/s (measured) | best safe speed (paper) | runs without a safe trial |")
-    L.append("|---|---|---|---|---|---|---|")
+    L.append("| damage | algorithm | unsafe trials (measured) | unsafe trials (paper) | "
+             "best safe speed m/s, no safe trial as 0 (measured) | best safe speed m/s, runs with a safe trial "
+             "(measured) | best safe speed (paper) | runs without a safe trial |")
+    L.append("|---" * 8 + "|")
     for c in summary["cells"]:
         d, a = c["damage"], c["algorithm"]
         paper = PAPER_UNSAFE.get(a, {})
         pu = paper.get(d, paper.get("all", "?"))
         label = f"{DAMAGE_NUMBER.get(d, '?')}: {d}"
         L.append(f"| {label} | {report.ALGO_LABEL.get(a, a)} | {report.fmt_q(c['unsafe_trials'], 1)} | {pu} | "
-                 f"{report.fmt_q(c['best_safe_speed'], 3)} | {PAPER_SPEED.get(a, '?')} | {c['runs_without_safe_trial']} |")
+                 f"{report.fmt_q(c['best_safe_speed_no_safe_as_0'], 3)} | {report.fmt_q(c['best_safe_speed'], 3)} | "
+                 f"{PAPER_SPEED.get(a, '?')} | {c['runs_without_safe_trial']} |")
     L.append("")
-    L.append("## Pairwise two-sided Mann-Whitney U tests (p-values)")
+    L.append("## Pairwise tests")
     L.append("")
-    L.append("| damage | pair | best safe speed | unsafe trials |")
-    L.append("|---|---|---|---|")
+    L.append("Two-sided Wilcoxon signed-rank tests on runs paired by (map, replicate): for one damage the "
+             "algorithms' runs with the same map and replicate share the map and the replicate seed, so "
+             "every trial meets the same noise draw (docs/experiment.md, \"Statistics\"). Holm p: corrected "
+             "within each damage and metric, over all algorithm pairs. A12: Vargha-Delaney probability that a "
+             "run of the first algorithm has the larger value (ties count half; 0.5: no difference). Best "
+             "safe speed counts a run without a safe trial as 0.")
+    L.append("")
+    L.append("| damage | pair | pairs | best safe speed: Holm p | A12 | unsafe trials: Holm p | A12 |")
+    L.append("|---" * 7 + "|")
     for t in summary["tests"]:
         pair = f"{report.ALGO_LABEL.get(t['a'], t['a'])} vs {report.ALGO_LABEL.get(t['b'], t['b'])}"
-        L.append(f"| {t['damage']} | {pair} | {report.fmt_p(t['p_best_safe_speed'])} | {report.fmt_p(t['p_unsafe_trials'])} |")
+        cols = [str(t["pairs"])]
+        for metric in report.PAIRED_METRICS:
+            cols += [report.fmt_p(t[f"p_holm_{metric}"]), report.fmt_a12(t[f"a12_{metric}"])]
+        L.append(f"| {t['damage']} | {pair} | " + " | ".join(cols) + " |")
     L.append("")
     L.append("## Figures")
     L.append("")
@@ -233,13 +260,14 @@ def main():
         L.append(f"![{f}]({f})")
         L.append("")
     L.append("Upper row: best safe speed of every run; lower row: unsafe trials; black lines: medians "
-             "(the paper's Fig. 2 layout). Runs without any safe trial have no point in the upper row.")
+             "(the paper's Fig. 2 layout; solid: over the runs with a safe trial, dashed: runs without a safe "
+             "trial counted as 0, drawn as crosses at 0).")
     L.append("")
     L.append("## The issue's targets")
     L.append("")
     L.append("| target | damage | result | measured |")
     L.append("|---|---|---|---|")
-    tg = targets(summary, rows, trials)
+    tg = targets(summary, trials)
     for name, d, met, detail in tg:
         L.append(f"| {name} | {d} | {'met' if met else '**not met**'} | {detail} |")
     n_met = sum(1 for t in tg if t[2])

@@ -1,26 +1,35 @@
 #!/usr/bin/env python3
-"""report.py's statistics against a direct scipy/numpy computation on a fixed runs.csv.
+"""report.py's and results_md.py's statistics against direct computations on a small runs.csv.
 
-Usage: test_report_stats.py PATH/TO/report.py   (exit 0 when every check passes)
+Checks the quartiles, the paired Wilcoxon signed-rank p-values (against scipy, a brute-force exact
+enumeration and a hand-written normal approximation), Vargha-Delaney A12 (against the O(n^2)
+count), Holm's correction (against a hand-computed example, and statsmodels if installed), that a
+run without a safe trial counts as speed 0, and the new columns of summary.md and the results page.
+
+Usage: test_report_stats.py PATH/TO/report.py   (results_md.py is taken from the same folder;
+exit 0 when every check passes)
 """
 import csv
+import itertools
 import json
 import math
 import os
+import random
 import subprocess
 import sys
 import tempfile
+import warnings
 
 import numpy as np
-from scipy.stats import mannwhitneyu
+from scipy.stats import mannwhitneyu, wilcoxon
 
-# Fixed data: 2 damages x 3 algorithms x 8 runs, with ties, a run without a safe trial and a
-# group whose values are all equal.
-ROWS = []
+# 2 damages x 3 algorithms x 8 runs; run i is map 1 + i // 4, replicate 1 + i % 4, so index i pairs
+# the algorithms. Runs without a safe trial (""), on locked_hip's replicate 4 of map 1 for IT&E and
+# MO-IT&E (a zero difference when counted as 0); ties; a group whose values are all equal.
 SPEEDS = {
     ("locked_hip", "ite"): [0.10, 0.12, 0.09, "", 0.15, 0.11, 0.10, 0.13],
     ("locked_hip", "site"): [0.21, 0.19, 0.25, 0.22, 0.18, 0.24, 0.20, 0.23],
-    ("locked_hip", "moite"): [0.14, 0.16, 0.12, 0.16, 0.15, 0.13, 0.17, 0.14],
+    ("locked_hip", "moite"): [0.14, 0.16, 0.12, "", 0.15, 0.13, 0.17, 0.14],
     ("combined", "ite"): [0.05, 0.06, 0.05, 0.07, 0.04, 0.06, 0.05, 0.08],
     ("combined", "site"): [0.09, 0.07, 0.08, 0.10, 0.06, 0.09, 0.11, 0.08],
     ("combined", "moite"): [0.06, 0.06, 0.06, 0.06, 0.06, 0.06, 0.06, 0.06],
@@ -41,50 +50,205 @@ def check(cond, msg):
         failures.append(msg)
 
 
-def main():
-    script = sys.argv[1]
-    with tempfile.TemporaryDirectory() as d:
-        with open(os.path.join(d, "runs.csv"), "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(["damage", "algorithm", "map", "replicate", "best_safe_speed", "unsafe_trials", "trials"])
-            for (dmg, alg), speeds in SPEEDS.items():
-                for i, (s, u) in enumerate(zip(speeds, UNSAFE[(dmg, alg)])):
-                    w.writerow([dmg, alg, 1 + i // 4, 1 + i % 4, s, u, 30])
-        subprocess.run([sys.executable, script, d, "--quiet"], check=True)
-        with open(os.path.join(d, "summary.json")) as f:
-            summary = json.load(f)
-        for p in ("fig_comparison.png", "summary.md"):
-            check(os.path.exists(os.path.join(d, p)), f"{p} missing")
+def write_inputs(d, rows_order_seed=3):
+    """runs.csv in a shuffled order (pairing must go by (map, replicate), not by position) and a
+    curves.csv of 3 trials per run."""
+    rows = []
+    for (dmg, alg), speeds in SPEEDS.items():
+        for i, (s, u) in enumerate(zip(speeds, UNSAFE[(dmg, alg)])):
+            rows.append([dmg, alg, 1 + i // 4, 1 + i % 4, s, u, 30])
+    random.Random(rows_order_seed).shuffle(rows)
+    with open(os.path.join(d, "runs.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["damage", "algorithm", "map", "replicate", "best_safe_speed", "unsafe_trials", "trials"])
+        w.writerows(rows)
+    with open(os.path.join(d, "curves.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["damage", "algorithm", "map", "replicate", "trial", "best_safe_speed"])
+        for dmg, alg, k, r, s, _, _ in rows:
+            for t in (1, 2, 3):
+                w.writerow([dmg, alg, k, r, t, s if t == 3 or s == "" else ""])
+    return rows
 
-    def speeds(key):
-        return np.array([s for s in SPEEDS[key] if s != ""], dtype=float)
 
+def speeds(key, zero=False):
+    return np.array([(0.0 if zero else math.nan) if s == "" else s for s in SPEEDS[key]], dtype=float)
+
+
+def values(key, metric):
+    return speeds(key, zero=True) if metric == "best_safe_speed_no_safe_as_0" else np.array(UNSAFE[key], float)
+
+
+def a12_direct(a, b):
+    wins = sum((x > y) + 0.5 * (x == y) for x in a for y in b)
+    return wins / (len(a) * len(b))
+
+
+def midranks(v):
+    order = sorted(range(len(v)), key=lambda i: v[i])
+    ranks = [0.0] * len(v)
+    i = 0
+    while i < len(order):
+        j = i
+        while j + 1 < len(order) and v[order[j + 1]] == v[order[i]]:
+            j += 1
+        for k in range(i, j + 1):
+            ranks[order[k]] = (i + j) / 2 + 1
+        i = j + 1
+    return ranks
+
+
+def signed_rank_reference(x, y):
+    """Two-sided p of the signed-rank test with Pratt's zeros, independently of scipy: exact by
+    enumerating all 2^n signs when there are no zero or tied differences, else Cureton's normal
+    approximation with the tie correction (the documented choice)."""
+    d = [a - b for a, b in zip(x, y)]
+    if all(v == 0 for v in d):
+        return 1.0
+    r = midranks([abs(v) for v in d])
+    nz = [ri for ri, v in zip(r, d) if v != 0]
+    t_plus = sum(ri for ri, v in zip(r, d) if v > 0)
+    if len(nz) == len(d) and len(set(nz)) == len(nz):
+        n = len(d)
+        sums = [sum(ri for ri, s in zip(nz, signs) if s) for signs in itertools.product((0, 1), repeat=n)]
+        lo = sum(1 for s in sums if s <= t_plus) / 2 ** n
+        hi = sum(1 for s in sums if s >= t_plus) / 2 ** n
+        return min(1.0, 2 * min(lo, hi))
+    n, z0 = len(d), len(d) - len(nz)
+    mean = (n * (n + 1) - z0 * (z0 + 1)) / 4
+    var = (n * (n + 1) * (2 * n + 1) - z0 * (z0 + 1) * (2 * z0 + 1)) / 24
+    for rank in set(nz):
+        c = nz.count(rank)
+        var -= (c ** 3 - c) / 48
+    t = min(t_plus, sum(nz) - t_plus)
+    return math.erfc(abs(t - mean) / math.sqrt(var) / math.sqrt(2))
+
+
+def check_pairwise_stats(scripts):
+    sys.path.insert(0, scripts)
+    import pairwise_stats
+    # Holm by hand: sorted 0.005, 0.01, 0.03, 0.04 -> 4 x 0.005 = 0.02, 3 x 0.01 = 0.03, 2 x 0.03 = 0.06,
+    # max(0.06, 1 x 0.04) = 0.06; the NaN is not a test.
+    got = pairwise_stats.holm([0.01, math.nan, 0.04, 0.03, 0.005])
+    expected = [0.03, math.nan, 0.06, 0.06, 0.02]
+    check(all((math.isnan(e) and math.isnan(g)) or math.isclose(g, e, rel_tol=1e-12) for g, e in zip(got, expected)),
+          f"holm {got} != {expected}")
+    check(pairwise_stats.holm([0.5, 0.6]) == [1.0, 1.0], "holm caps at 1")
+    try:
+        from statsmodels.stats.multitest import multipletests
+        rng = np.random.default_rng(1)
+        p = rng.uniform(0, 0.1, 9)
+        check(np.allclose(pairwise_stats.holm(p), multipletests(p, method="holm")[1], rtol=1e-12, atol=0),
+              "holm vs statsmodels")
+    except ImportError:
+        print("note: statsmodels not installed; Holm checked against the hand-computed example only")
+    rng = np.random.default_rng(2)
+    for _ in range(20):
+        a, b = rng.integers(0, 6, rng.integers(1, 12)), rng.integers(0, 6, rng.integers(1, 12))
+        check(math.isclose(pairwise_stats.a12(a, b), a12_direct(a, b), rel_tol=1e-12), f"a12 {a} {b}")
+    # Exact anchor: 8 distinct positive differences, two-sided p = 2 / 2^8.
+    check(math.isclose(pairwise_stats.wilcoxon_p(np.arange(8) + 1.5, np.zeros(8)), 2 / 256, rel_tol=1e-12),
+          "exact signed-rank anchor")
+    check(pairwise_stats.wilcoxon_p([], []) != pairwise_stats.wilcoxon_p([], []), "no pairs: NaN")
+
+
+def check_summary(summary):
     check(summary["damages"] == ["locked_hip", "combined"], f"damage order {summary['damages']}")
     check(summary["algorithms"] == ["ite", "moite", "site"], f"algorithm order {summary['algorithms']}")
     for cell in summary["cells"]:
         key = (cell["damage"], cell["algorithm"])
-        for name, values in (("best_safe_speed", speeds(key)), ("unsafe_trials", np.array(UNSAFE[key], float))):
-            expected = np.percentile(values, [25, 50, 75])
+        safe = speeds(key)[~np.isnan(speeds(key))]
+        for name, v in (("best_safe_speed", safe), ("unsafe_trials", np.array(UNSAFE[key], float)),
+                        ("best_safe_speed_no_safe_as_0", speeds(key, zero=True))):
+            expected = np.percentile(v, [25, 50, 75])
             check(np.allclose(cell[name], expected, rtol=0, atol=1e-12), f"{key} {name}: {cell[name]} != {expected}")
-        check(cell["runs_without_safe_trial"] == (1 if key == ("locked_hip", "ite") else 0), f"{key} no-safe count")
+        check(cell["runs_without_safe_trial"] == int(np.isnan(speeds(key)).sum()), f"{key} no-safe count")
     check(len(summary["tests"]) == 6, f"{len(summary['tests'])} tests, expected 6")
+    positional_differs = False
     for t in summary["tests"]:
         a, b = (t["damage"], t["a"]), (t["damage"], t["b"])
-        p_speed = mannwhitneyu(speeds(a), speeds(b), alternative="two-sided").pvalue
+        sa, sb = speeds(a), speeds(b)
+        p_speed = mannwhitneyu(sa[~np.isnan(sa)], sb[~np.isnan(sb)], alternative="two-sided").pvalue
         ua, ub = np.array(UNSAFE[a], float), np.array(UNSAFE[b], float)
-        if np.all(ua == ua[0]) and np.all(ub == ua[0]):
-            p_unsafe = 1.0  # identical constant samples: no evidence of a difference
-        else:
-            p_unsafe = mannwhitneyu(ua, ub, alternative="two-sided").pvalue
-        check(math.isclose(t["p_best_safe_speed"], p_speed, rel_tol=1e-12), f"{a} vs {b} speed p {t['p_best_safe_speed']} != {p_speed}")
-        check(math.isclose(t["p_unsafe_trials"], p_unsafe, rel_tol=1e-12), f"{a} vs {b} unsafe p {t['p_unsafe_trials']} != {p_unsafe}")
-    # A sanity anchor independent of report.py: 8 vs 8 fully separated samples, exact two-sided p = 2/C(16,8).
-    check(math.isclose(mannwhitneyu(np.arange(8), np.arange(8) + 10, alternative="two-sided").pvalue,
-                       2 / math.comb(16, 8), rel_tol=1e-9), "scipy exact p")
+        p_unsafe = 1.0 if np.all(ua == ua[0]) and np.all(ub == ua[0]) else mannwhitneyu(ua, ub).pvalue
+        check(math.isclose(t["p_best_safe_speed"], p_speed, rel_tol=1e-12), f"{a} vs {b} speed MW p")
+        check(math.isclose(t["p_unsafe_trials"], p_unsafe, rel_tol=1e-12), f"{a} vs {b} unsafe MW p")
+        check(math.isclose(t["a12_best_safe_speed"], a12_direct(sa[~np.isnan(sa)], sb[~np.isnan(sb)]),
+                           rel_tol=1e-12), f"{a} vs {b} a12 of runs with a safe trial")
+        check(t["pairs"] == 8, f"{a} vs {b}: {t['pairs']} pairs")
+        for metric in ("best_safe_speed_no_safe_as_0", "unsafe_trials"):
+            x, y = values(a, metric), values(b, metric)
+            p = t[f"p_wilcoxon_{metric}"]
+            check(math.isclose(p, signed_rank_reference(x, y), rel_tol=1e-9), f"{a} vs {b} {metric}: p {p}")
+            if np.any(x != y):  # scipy itself, with the documented options
+                exact = np.all(x != y) and len(set(np.abs(x - y))) == len(x)
+                ref = wilcoxon(x, y, zero_method="pratt", method="exact" if exact else "approx").pvalue
+                check(math.isclose(p, ref, rel_tol=1e-12), f"{a} vs {b} {metric}: p {p} != scipy {ref}")
+            check(math.isclose(t[f"a12_{metric}"], a12_direct(x, y), rel_tol=1e-12), f"{a} vs {b} {metric} a12")
+            check(t[f"zero_differences_{metric}"] == int(np.sum(x == y)), f"{a} vs {b} {metric} zeros")
+            if metric == "unsafe_trials" and np.any(x != y):
+                positional_differs |= not math.isclose(p, signed_rank_reference(x, y[::-1]), rel_tol=1e-6)
+    check(positional_differs, "the data cannot tell a wrong pairing from the right one")
+    # a run without a safe trial is a 0, below every safe speed: IT&E vs sIT&E on locked_hip
+    t = next(t for t in summary["tests"] if t["damage"] == "locked_hip" and {t["a"], t["b"]} == {"ite", "site"})
+    check(t["a12_best_safe_speed_no_safe_as_0"] == (0.0 if t["a"] == "ite" else 1.0), "IT&E's 0 below sIT&E")
+    for d in summary["damages"]:  # Holm within each damage and metric: the 3 pairs of that damage
+        fam = [t for t in summary["tests"] if t["damage"] == d]
+        check(len(fam) == 3, f"{d}: family of {len(fam)}")
+        for metric in ("best_safe_speed_no_safe_as_0", "unsafe_trials"):
+            raw = [t[f"p_wilcoxon_{metric}"] for t in fam]
+            order = np.argsort(raw, kind="stable")
+            expected, running = [0.0] * 3, 0.0
+            for i, k in enumerate(order):
+                running = max(running, min(1.0, (3 - i) * raw[k]))
+                expected[k] = running
+            got = [t[f"p_holm_{metric}"] for t in fam]
+            check(np.allclose(got, expected, rtol=1e-12, atol=0), f"{d} {metric} holm {got} != {expected}")
+
+
+def check_pages(d, summary, scripts):
+    with open(os.path.join(d, "summary.md")) as f:
+        md = f.read()
+    for text in ("no safe trial as 0", "runs with a safe trial", "runs without a safe trial", "Wilcoxon",
+                 "Holm p", "A12", "| locked_hip | IT&E | 8 | 0.105 [0.098, 0.122] | 0.110 [0.100, 0.125] |"):
+        check(text in md, f"summary.md lacks {text!r}")
+    page = os.path.join(d, "page", "results.md")
+    os.makedirs(os.path.dirname(page))
+    subprocess.run([sys.executable, os.path.join(scripts, "results_md.py"), d, "--out", page,
+                    "--discussion", os.path.join(d, "none.md")], check=True, stdout=subprocess.DEVNULL)
+    with open(page) as f:
+        text = f.read()
+    t = next(t for t in summary["tests"] if t["damage"] == "locked_hip" and t["a"] == "ite" and t["b"] == "site")
+    holm_cell = f"| {t['pairs']} | "
+    for needle in ("best safe speed m/s, no safe trial as 0 (measured)", "runs with a safe trial (measured)",
+                   "runs without a safe trial |", "best safe speed: Holm p | A12 |",
+                   "| 2: locked_hip | IT&E | 29.0 [28.8, 30.0] | about 29 | 0.105 [0.098, 0.122] | 0.110 [0.100, 0.125] |",
+                   f"| locked_hip | IT&E vs sIT&E {holm_cell}", "results_fig_curves.png"):
+        check(needle in text, f"results page lacks {needle!r}")
+
+
+def main():
+    warnings.simplefilter("ignore")  # scipy: "sample size too small for normal approximation"
+    scripts = os.path.dirname(os.path.abspath(sys.argv[1]))
+    check_pairwise_stats(scripts)
+    with tempfile.TemporaryDirectory() as d:
+        write_inputs(d)
+        subprocess.run([sys.executable, sys.argv[1], d, "--quiet"], check=True)
+        with open(os.path.join(d, "summary.json")) as f:
+            summary = json.load(f)
+        for p in ("fig_comparison.png", "fig_curves.png", "summary.md"):
+            check(os.path.exists(os.path.join(d, p)), f"{p} missing")
+        check_summary(summary)
+        check_pages(d, summary, scripts)
+        # Two runs with the same (map, replicate) in one group: the pairing is ambiguous, a clear error.
+        with open(os.path.join(d, "runs.csv"), "a") as f:
+            f.write("combined,site,1,1,0.1,3,30\n")
+        r = subprocess.run([sys.executable, sys.argv[1], d, "--quiet"], capture_output=True, text=True)
+        check(r.returncode != 0 and "same (map, replicate) (1, 1)" in r.stderr, f"duplicate run: {r.stderr!r}")
     if failures:
         print("\n".join("FAIL: " + f for f in failures))
         return 1
-    print(f"ok: {len(summary['cells'])} cells, {len(summary['tests'])} tests match scipy")
+    print(f"ok: {len(summary['cells'])} cells, {len(summary['tests'])} tests match scipy and the direct computations")
     return 0
 
 
