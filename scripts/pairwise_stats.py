@@ -7,12 +7,8 @@ two-sided Wilcoxon signed-rank test on the differences of paired runs, not with 
 independent samples.
 """
 import math
-import warnings
 
 import numpy as np
-
-EXACT_MAX_PAIRS = 50  # scipy's own limit for the exact null distribution
-
 
 def a12(a, b):
     """Vargha-Delaney A12 = P(A > B) + P(A = B) / 2 over all len(a) x len(b) pairs of values.
@@ -49,37 +45,44 @@ def pair_by_key(runs_a, runs_b, key, value):
     return np.array([va[k] for k in keys], dtype=float), np.array([vb[k] for k in keys], dtype=float)
 
 
-def wilcoxon_method(x, y):
-    """'exact' when scipy's exact null distribution is right for the differences, else 'approx'.
+def signed_rank_null(doubled_ranks):
+    """P(T+ = k / 2) for k = 0..sum(doubled_ranks) under H0: each rank's sign a fair coin.
 
-    scipy 1.10's exact distribution assumes ranks 1..n: with zero differences or tied |x - y| it
-    would be wrong (scipy truncates the mid-rank sum), so those use the normal approximation with
-    the tie and zero corrections.
+    T+ is the sum of the ranks of the positive differences; ranks are doubled so that mid-ranks
+    (multiples of 1/2) are integers. One convolution per difference: O(n * sum of ranks).
     """
-    d = np.asarray(x, dtype=float) - np.asarray(y, dtype=float)
-    nonzero = np.abs(d[d != 0])
-    ties = np.unique(nonzero).size < nonzero.size
-    return "exact" if d.size <= EXACT_MAX_PAIRS and not ties and nonzero.size == d.size else "approx"
+    dist = np.zeros(int(sum(doubled_ranks)) + 1)
+    dist[0] = 1.0
+    for r in doubled_ranks:
+        shifted = np.zeros_like(dist)
+        shifted[r:] = dist[:dist.size - r]
+        dist = 0.5 * (dist + shifted)
+    return dist
 
 
 def wilcoxon_p(x, y):
     """Two-sided Wilcoxon signed-rank p-value of the paired samples x, y (NaN if there are none).
 
-    Zero differences: Pratt's method (they take part in ranking the |differences|, then their ranks
-    are dropped). Tied |differences| get mid-ranks. No continuity correction. All differences zero:
-    p = 1 (no evidence of a difference).
+    Exact for any number of pairs: the permutation distribution of T+ given the observed |x - y|
+    (all 2^n sign patterns equally likely under H0). Tied |differences| get mid-ranks; zero
+    differences are handled by Pratt's method (ranked with the others, then left out of T+ and of
+    the sign patterns). All differences zero: p = 1. Without zero or tied differences this is
+    scipy.stats.wilcoxon(x, y, method="exact"); with them scipy 1.10's exact distribution is wrong
+    (it truncates T+) and its normal approximation can fall below the smallest attainable p for few
+    pairs.
     """
-    from scipy.stats import wilcoxon
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
-    if x.size == 0:
+    from scipy.stats import rankdata
+    d = np.asarray(x, dtype=float) - np.asarray(y, dtype=float)
+    if d.size == 0:
         return math.nan
-    if np.all(x == y):
+    if np.all(d == 0):
         return 1.0
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # "sample size too small for normal approximation": said in the docs
-        res = wilcoxon(x, y, zero_method="pratt", alternative="two-sided", method=wilcoxon_method(x, y))
-    return float(res.pvalue)
+    doubled = np.rint(2 * rankdata(np.abs(d))).astype(np.int64)  # Pratt: zeros take part in the ranking
+    nonzero = d != 0
+    t_plus = int(doubled[d > 0].sum())
+    dist = signed_rank_null(doubled[nonzero])
+    p = 2.0 * min(dist[:t_plus + 1].sum(), dist[t_plus:].sum())
+    return float(min(1.0, p))
 
 
 def holm(pvalues):

@@ -94,9 +94,9 @@ PAIRED_METRICS = ("best_safe_speed_no_safe_as_0", "unsafe_trials")
 STATISTICS = OrderedDict(
     pairing="runs of two algorithms with the same damage, map and replicate (same map, same replicate "
             "seed, so the same noise draw in every trial)",
-    test="two-sided Wilcoxon signed-rank on the paired differences (scipy.stats.wilcoxon, zero_method "
-         "pratt, no continuity correction; exact if at most 50 pairs without zero or tied differences, "
-         "else the normal approximation with tie correction); all differences zero: p = 1",
+    test="two-sided Wilcoxon signed-rank on the paired differences, exact (the permutation distribution of "
+         "the signed ranks given the |differences|), mid-ranks for ties, Pratt's method for zero "
+         "differences; all differences zero: p = 1",
     holm_family="per damage and metric: the tests of all algorithm pairs",
     a12="Vargha-Delaney A12 = P(a > b) + P(a = b)/2 over all runs of a and b (a is the pair's first algorithm)",
     legacy="p_best_safe_speed, p_unsafe_trials: two-sided Mann-Whitney U, unpaired, uncorrected; "
@@ -249,12 +249,14 @@ def plot_comparison(rows, summary, path):
             ax.grid(axis="y", alpha=0.3)
             if row == 0:
                 ax.set_title(f"damage: {d}", fontsize=10)
+                top = ax.get_ylim()[1]
+                ax.set_ylim(-0.03 * top, 1.03 * top)  # 0 m/s in view: no safe trial
             else:
                 ax.set_ylim(-0.5, max_trials + 0.5)
             if j == 0:
                 ax.set_ylabel(ylabel)
-    fig.suptitle("Best safe speed (upper; x at 0: no safe trial) and unsafe trials (lower); black lines: medians "
-                 "(dashed: no safe trial counted as 0)", fontsize=9)
+    fig.suptitle("Best safe speed (upper; crosses at 0: runs without a safe trial) and unsafe trials (lower)\n"
+                 "black lines: medians (dashed: with the runs without a safe trial counted as 0)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)

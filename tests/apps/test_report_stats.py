@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """report.py's and results_md.py's statistics against direct computations on a small runs.csv.
 
-Checks the quartiles, the paired Wilcoxon signed-rank p-values (against scipy, a brute-force exact
-enumeration and a hand-written normal approximation), Vargha-Delaney A12 (against the O(n^2)
+Checks the quartiles, the paired Wilcoxon signed-rank p-values (against a brute-force enumeration of
+the sign patterns, and scipy), Vargha-Delaney A12 (against the O(n^2)
 count), Holm's correction (against a hand-computed example, and statsmodels if installed), that a
 run without a safe trial counts as speed 0, and the new columns of summary.md and the results page.
 
@@ -99,29 +99,18 @@ def midranks(v):
 
 
 def signed_rank_reference(x, y):
-    """Two-sided p of the signed-rank test with Pratt's zeros, independently of scipy: exact by
-    enumerating all 2^n signs when there are no zero or tied differences, else Cureton's normal
-    approximation with the tie correction (the documented choice)."""
+    """Two-sided p of the signed-rank test with mid-ranks and Pratt's zeros, by enumerating all 2^n
+    sign patterns of the nonzero differences (independent of scipy and of report.py)."""
     d = [a - b for a, b in zip(x, y)]
     if all(v == 0 for v in d):
         return 1.0
     r = midranks([abs(v) for v in d])
     nz = [ri for ri, v in zip(r, d) if v != 0]
     t_plus = sum(ri for ri, v in zip(r, d) if v > 0)
-    if len(nz) == len(d) and len(set(nz)) == len(nz):
-        n = len(d)
-        sums = [sum(ri for ri, s in zip(nz, signs) if s) for signs in itertools.product((0, 1), repeat=n)]
-        lo = sum(1 for s in sums if s <= t_plus) / 2 ** n
-        hi = sum(1 for s in sums if s >= t_plus) / 2 ** n
-        return min(1.0, 2 * min(lo, hi))
-    n, z0 = len(d), len(d) - len(nz)
-    mean = (n * (n + 1) - z0 * (z0 + 1)) / 4
-    var = (n * (n + 1) * (2 * n + 1) - z0 * (z0 + 1) * (2 * z0 + 1)) / 24
-    for rank in set(nz):
-        c = nz.count(rank)
-        var -= (c ** 3 - c) / 48
-    t = min(t_plus, sum(nz) - t_plus)
-    return math.erfc(abs(t - mean) / math.sqrt(var) / math.sqrt(2))
+    sums = [sum(ri for ri, s in zip(nz, signs) if s) for signs in itertools.product((0, 1), repeat=len(nz))]
+    lo = sum(1 for s in sums if s <= t_plus + 1e-9) / len(sums)
+    hi = sum(1 for s in sums if s >= t_plus - 1e-9) / len(sums)
+    return min(1.0, 2 * min(lo, hi))
 
 
 def check_pairwise_stats(scripts):
@@ -146,6 +135,19 @@ def check_pairwise_stats(scripts):
     for _ in range(20):
         a, b = rng.integers(0, 6, rng.integers(1, 12)), rng.integers(0, 6, rng.integers(1, 12))
         check(math.isclose(pairwise_stats.a12(a, b), a12_direct(a, b), rel_tol=1e-12), f"a12 {a} {b}")
+    # Against scipy: without zero or tied differences its exact p (any n); with them, for many pairs,
+    # its normal approximation (Pratt, tie correction) must be close to the exact p.
+    for n in (5, 12, 30, 80):
+        x, y = rng.normal(size=n), rng.normal(size=n) + 0.4
+        ref = wilcoxon(x, y, method="exact").pvalue
+        check(math.isclose(pairwise_stats.wilcoxon_p(x, y), ref, rel_tol=1e-9), f"n={n}: exact p vs scipy {ref}")
+    x, y = rng.integers(0, 10, 80), rng.integers(1, 11, 80)
+    got, ref = pairwise_stats.wilcoxon_p(x, y), wilcoxon(x, y, zero_method="pratt", method="approx").pvalue
+    check(0.01 < got < 0.5 and abs(math.log(got / ref)) < 0.2, f"80 tied pairs: p {got} vs scipy's approximation {ref}")
+    for _ in range(10):  # zero and tied differences of both signs: against the enumeration
+        x, y = rng.integers(0, 5, 12), rng.integers(0, 5, 12)
+        ref = signed_rank_reference(x, y)
+        check(math.isclose(pairwise_stats.wilcoxon_p(x, y), ref, rel_tol=1e-9), f"{x} {y}: p vs enumeration {ref}")
     # Exact anchor: 8 distinct positive differences, two-sided p = 2 / 2^8.
     check(math.isclose(pairwise_stats.wilcoxon_p(np.arange(8) + 1.5, np.zeros(8)), 2 / 256, rel_tol=1e-12),
           "exact signed-rank anchor")
@@ -180,13 +182,12 @@ def check_summary(summary):
             x, y = values(a, metric), values(b, metric)
             p = t[f"p_wilcoxon_{metric}"]
             check(math.isclose(p, signed_rank_reference(x, y), rel_tol=1e-9), f"{a} vs {b} {metric}: p {p}")
-            if np.any(x != y):  # scipy itself, with the documented options
-                exact = np.all(x != y) and len(set(np.abs(x - y))) == len(x)
-                ref = wilcoxon(x, y, zero_method="pratt", method="exact" if exact else "approx").pvalue
-                check(math.isclose(p, ref, rel_tol=1e-12), f"{a} vs {b} {metric}: p {p} != scipy {ref}")
+            if np.all(x != y) and len(set(np.abs(x - y))) == len(x):  # no zeros or ties: scipy's exact p
+                ref = wilcoxon(x, y, method="exact").pvalue
+                check(math.isclose(p, ref, rel_tol=1e-9), f"{a} vs {b} {metric}: p {p} != scipy {ref}")
             check(math.isclose(t[f"a12_{metric}"], a12_direct(x, y), rel_tol=1e-12), f"{a} vs {b} {metric} a12")
             check(t[f"zero_differences_{metric}"] == int(np.sum(x == y)), f"{a} vs {b} {metric} zeros")
-            if metric == "unsafe_trials" and np.any(x != y):
+            if np.any(x != y):
                 positional_differs |= not math.isclose(p, signed_rank_reference(x, y[::-1]), rel_tol=1e-6)
     check(positional_differs, "the data cannot tell a wrong pairing from the right one")
     # a run without a safe trial is a 0, below every safe speed: IT&E vs sIT&E on locked_hip
