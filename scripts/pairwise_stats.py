@@ -45,6 +45,9 @@ def pair_by_key(runs_a, runs_b, key, value):
     return np.array([va[k] for k in keys], dtype=float), np.array([vb[k] for k in keys], dtype=float)
 
 
+EXACT_MAX_PAIRS = 500  # above: the normal approximation (the exact one costs O(n^3); 500 pairs take 0.4 s)
+
+
 def signed_rank_null(doubled_ranks):
     """P(T+ = k / 2) for k = 0..sum(doubled_ranks) under H0: each rank's sign a fair coin.
 
@@ -63,13 +66,13 @@ def signed_rank_null(doubled_ranks):
 def wilcoxon_p(x, y):
     """Two-sided Wilcoxon signed-rank p-value of the paired samples x, y (NaN if there are none).
 
-    Exact for any number of pairs: the permutation distribution of T+ given the observed |x - y|
-    (all 2^n sign patterns equally likely under H0). Tied |differences| get mid-ranks; zero
-    differences are handled by Pratt's method (ranked with the others, then left out of T+ and of
-    the sign patterns). All differences zero: p = 1. Without zero or tied differences this is
-    scipy.stats.wilcoxon(x, y, method="exact"); with them scipy 1.10's exact distribution is wrong
-    (it truncates T+) and its normal approximation can fall below the smallest attainable p for few
-    pairs.
+    Exact up to EXACT_MAX_PAIRS nonzero differences: the permutation distribution of T+ given the
+    observed |x - y| (all 2^n sign patterns equally likely under H0). Tied |differences| get
+    mid-ranks; zero differences are handled by Pratt's method (ranked with the others, then left out
+    of T+ and of the sign patterns). All differences zero: p = 1. Without zero or tied differences
+    this is scipy.stats.wilcoxon(x, y, method="exact"); with them scipy 1.10's exact distribution is
+    wrong (it truncates T+) and its normal approximation can fall below the smallest attainable p
+    for few pairs. Above EXACT_MAX_PAIRS: scipy's normal approximation with the same conventions.
     """
     from scipy.stats import rankdata
     d = np.asarray(x, dtype=float) - np.asarray(y, dtype=float)
@@ -77,8 +80,11 @@ def wilcoxon_p(x, y):
         return math.nan
     if np.all(d == 0):
         return 1.0
-    doubled = np.rint(2 * rankdata(np.abs(d))).astype(np.int64)  # Pratt: zeros take part in the ranking
     nonzero = d != 0
+    if nonzero.sum() > EXACT_MAX_PAIRS:
+        from scipy.stats import wilcoxon
+        return float(wilcoxon(d, zero_method="pratt", method="approx").pvalue)
+    doubled = np.rint(2 * rankdata(np.abs(d))).astype(np.int64)  # Pratt: zeros take part in the ranking
     t_plus = int(doubled[d > 0].sum())
     dist = signed_rank_null(doubled[nonzero])
     p = 2.0 * min(dist[:t_plus + 1].sum(), dist[t_plus:].sum())

@@ -94,9 +94,9 @@ PAIRED_METRICS = ("best_safe_speed_no_safe_as_0", "unsafe_trials")
 STATISTICS = OrderedDict(
     pairing="runs of two algorithms with the same damage, map and replicate (same map, same replicate "
             "seed, so the same noise draw in every trial)",
-    test="two-sided Wilcoxon signed-rank on the paired differences, exact (the permutation distribution of "
-         "the signed ranks given the |differences|), mid-ranks for ties, Pratt's method for zero "
-         "differences; all differences zero: p = 1",
+    test="two-sided Wilcoxon signed-rank on the paired differences, exact up to 500 pairs (the permutation "
+         "distribution of the signed ranks given the |differences|; beyond, the normal approximation), "
+         "mid-ranks for ties, Pratt's method for zero differences; all differences zero: p = 1",
     holm_family="per damage and metric: the tests of all algorithm pairs",
     a12="Vargha-Delaney A12 = P(a > b) + P(a = b)/2 over all runs of a and b (a is the pair's first algorithm)",
     legacy="p_best_safe_speed, p_unsafe_trials: two-sided Mann-Whitney U, unpaired, uncorrected; "

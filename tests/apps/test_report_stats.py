@@ -148,6 +148,15 @@ def check_pairwise_stats(scripts):
         x, y = rng.integers(0, 5, 12), rng.integers(0, 5, 12)
         ref = signed_rank_reference(x, y)
         check(math.isclose(pairwise_stats.wilcoxon_p(x, y), ref, rel_tol=1e-9), f"{x} {y}: p vs enumeration {ref}")
+    # Above EXACT_MAX_PAIRS, scipy's normal approximation itself; at the limit it agrees with the exact p.
+    n = pairwise_stats.EXACT_MAX_PAIRS
+    x = rng.integers(0, 10, n + 1)
+    y = x + rng.choice([-1.5, -0.5, 0.5, 1.5], n + 1, p=[0.25, 0.2, 0.3, 0.25])  # no zeros, ties
+    ref = wilcoxon(x, y, zero_method="pratt", method="approx").pvalue
+    check(1e-4 < ref and math.isclose(pairwise_stats.wilcoxon_p(x, y), ref, rel_tol=1e-12), f"{n + 1} pairs: p vs scipy {ref}")
+    x, y = rng.integers(0, 10, n), rng.integers(0, 10, n) + 0.5 * (rng.random(n) < 0.3)  # ties and zeros
+    got = pairwise_stats.wilcoxon_p(x, y)
+    check(abs(got - wilcoxon(x, y, zero_method="pratt", method="approx").pvalue) < 0.01, f"{n} pairs: exact p {got}")
     # Exact anchor: 8 distinct positive differences, two-sided p = 2 / 2^8.
     check(math.isclose(pairwise_stats.wilcoxon_p(np.arange(8) + 1.5, np.zeros(8)), 2 / 256, rel_tol=1e-12),
           "exact signed-rank anchor")
