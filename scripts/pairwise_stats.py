@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 
+
 def a12(a, b):
     """Vargha-Delaney A12 = P(A > B) + P(A = B) / 2 over all len(a) x len(b) pairs of values.
 
