@@ -48,6 +48,7 @@ if(SAFEITE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)   # before the subdirectories: their install rules use CMAKE_INSTALL_*DIR
 include(SafeIteOptions)
 
 include(SafeIteDependencies)

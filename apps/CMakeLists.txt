@@ -17,15 +17,18 @@ install(TARGETS safe-ite RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT r
 
 # The manual page, generated from `safe-ite --help` and --version plus docs/safe-ite.h2m (commands,
 # files, environment). help2man is in scripts/setup's package list; without it there is no page.
+# Installed gzip-compressed, as Debian policy asks (man reads it anywhere).
 find_program(SAFEITE_HELP2MAN help2man)
-if(SAFEITE_HELP2MAN)
-  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/safe-ite.1
+find_program(SAFEITE_GZIP gzip)
+if(SAFEITE_HELP2MAN AND SAFEITE_GZIP)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/safe-ite.1.gz
     COMMAND ${SAFEITE_HELP2MAN} --no-info --no-discard-stderr --section 1
             --name "safety-aware robot damage recovery" --include ${PROJECT_SOURCE_DIR}/docs/safe-ite.h2m
             --output ${CMAKE_CURRENT_BINARY_DIR}/safe-ite.1 $<TARGET_FILE:safe-ite>
+    COMMAND ${SAFEITE_GZIP} -9nf ${CMAKE_CURRENT_BINARY_DIR}/safe-ite.1
     DEPENDS safe-ite ${PROJECT_SOURCE_DIR}/docs/safe-ite.h2m VERBATIM)
-  add_custom_target(safe-ite-manpage ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/safe-ite.1)
-  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/safe-ite.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
+  add_custom_target(safe-ite-manpage ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/safe-ite.1.gz)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/safe-ite.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
 else()
   message(STATUS "help2man not found: no manual page is built (apt-get install help2man)")
 endif()

@@ -38,9 +38,17 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/configs ${P
   DESTINATION ${SAFEITE_INSTALL_DATADIR} COMPONENT runtime)
 # The Python scripts the CLI runs (report, heatmap, results page) and the user-facing tools
 # (bridge example, archive converter). gp_reference.py only regenerates test data: not installed.
+# Those with a #! line are programs; the others are modules they import.
 file(GLOB _scripts ${PROJECT_SOURCE_DIR}/scripts/*.py)
 list(FILTER _scripts EXCLUDE REGEX "/gp_reference\\.py$")
-install(PROGRAMS ${_scripts} DESTINATION ${SAFEITE_INSTALL_DATADIR}/scripts COMPONENT runtime)
+foreach(_script IN LISTS _scripts)
+  file(STRINGS ${_script} _first LIMIT_COUNT 1)
+  if(_first MATCHES "^#!")
+    install(PROGRAMS ${_script} DESTINATION ${SAFEITE_INSTALL_DATADIR}/scripts COMPONENT runtime)
+  else()
+    install(FILES ${_script} DESTINATION ${SAFEITE_INSTALL_DATADIR}/scripts COMPONENT runtime)
+  endif()
+endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md
   DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs COMPONENT runtime

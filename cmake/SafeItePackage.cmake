@@ -25,19 +25,20 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS
     "python3, python3-numpy, python3-scipy, python3-matplotlib, python3-h5py, python3-yaml")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "openmpi-bin")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
-    "A damaged robot finds a new, safe way to move in a handful of trials: MAP-Elites maps built in\n"
-    "a MuJoCo simulation are the prior of Gaussian processes for speed and safety, and constrained\n"
-    "Bayesian optimization (Expected Constrained Improvement) picks each trial. Includes the iCub-like\n"
-    "crawler, the paper's experiment presets, the JSON-lines bridge to a real robot and the report\n"
-    "scripts.")
+    "A damaged robot finds a new, safe way to move in a handful of trials:\n"
+    "MAP-Elites maps built in a MuJoCo simulation are the prior of Gaussian\n"
+    "processes for speed and safety, and constrained Bayesian optimization\n"
+    "(Expected Constrained Improvement) picks each trial. Includes the iCub-like\n"
+    "crawler, the paper's experiment presets, the JSON-lines bridge to a real\n"
+    "robot and the report scripts.")
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME libsafe-ite-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
     "safe-ite (= ${PROJECT_VERSION}), libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libspdlog-dev, libhdf5-dev, libmujoco-dev, libgl-dev, libopenmpi-dev")
 set(CPACK_COMPONENT_DEV_DESCRIPTION
-    "Headers, static libraries and the CMake package (find_package(safe-ite)) of safe-ite's\n"
-    "libraries: core, sim, qd, gp, bo and ite.")
+    "Headers, static libraries and the CMake package (find_package(safe-ite))\n"
+    "of safe-ite's libraries: core, sim, qd, gp, bo and ite.")
 
 # Debian's changelog and copyright files, which lintian requires in /usr/share/doc/<package>.
 string(TIMESTAMP _date "%a, %d %b %Y %H:%M:%S +0000" UTC)

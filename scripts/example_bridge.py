@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Example robot bridge for safe-ite (protocol 1, see docs/robot-bridge.md).
 
 This is a STAND-IN for a real robot: it makes up a speed and a safety value

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Markdown report of a crawler map for docs/maps.md: coverage over evaluations (from MAP.stats.jsonl),
 the best speed per safety bin, the calibrated threshold and the share of fast elites that are unsafe.
 Usage: map_report.py MAP.h5 [--stats MAP.stats.jsonl]"""

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figures, tables and statistics of a `safe-ite experiment` output folder.
 
 Reads DIR/runs.csv (one row per adaptation run) and, when present, DIR/curves.csv

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Writes docs/results.md from a `safe-ite experiment` output folder (never by hand).
 
 Reads DIR/runs.csv (through report.py's functions), DIR/experiment.yaml, DIR/timing.json and

@@ -1,4 +1,3 @@
-include(GNUInstallDirs)
 configure_file(include/safeite/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/safeite/core/version.hpp @ONLY)
 set(SAFEITE_INSTALL_FULL_DATADIR ${CMAKE_INSTALL_FULL_DATADIR}/safe-ite)
 file(RELATIVE_PATH SAFEITE_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${SAFEITE_INSTALL_FULL_DATADIR})
