@@ -26,6 +26,7 @@
 #include "safeite/bo/ucb.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
+#include "safeite/core/stats.hpp"
 #include "safeite/gp/candidate_gp.hpp"
 
 namespace safeite::app {
@@ -47,12 +48,6 @@ double thread_cpu_ms() {
   timespec t;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
-
-double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size();
-  return m % 2 == 1 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
 }
 
 std::string cpu_model() {
@@ -143,8 +138,8 @@ void run_bench_gp(const BenchGpOptions& o) {
     if (eci) safety_gp.remove_last_observation();
     tried[static_cast<std::size_t>(last)] = false;
   }
-  const double median = median_of(ms);
-  const double median_cpu = median_of(cpu_ms);
+  const double median = stats::median(ms);
+  const double median_cpu = stats::median(cpu_ms);
   const auto [min_it, max_it] = std::minmax_element(ms.begin(), ms.end());
 
   if (o.json) {

@@ -18,6 +18,7 @@
 #include "command.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
+#include "safeite/core/stats.hpp"
 #include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/controller.hpp"
 #include "safeite/sim/damage.hpp"
@@ -99,26 +100,11 @@ void print_result(const sim::Robot& robot, const sim::EvaluationResult& r) {
   std::cout << "wall time:   " << fmt(r.wall_time, 4) << " s\n";
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+// The summary prints NaN for a statistic of too few valid controllers instead of failing.
+double median(const std::vector<double>& v) { return v.empty() ? std::nan("") : stats::median(v); }
 
 double correlation(const std::vector<double>& a, const std::vector<double>& b) {
-  const std::size_t n = a.size();
-  if (n < 3) return std::nan("");
-  double ma = 0, mb = 0;
-  for (std::size_t i = 0; i < n; ++i) ma += a[i], mb += b[i];
-  ma /= n, mb /= n;
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sab += (a[i] - ma) * (b[i] - mb);
-    saa += (a[i] - ma) * (a[i] - ma);
-    sbb += (b[i] - mb) * (b[i] - mb);
-  }
-  return sab / std::sqrt(saa * sbb);
+  return a.size() < 3 ? std::nan("") : stats::pearson(a, b);
 }
 
 void print_summary(const std::vector<sim::EvaluationResult>& results, double wall, int threads, bool json) {

@@ -8,6 +8,7 @@
 
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/core/stats.hpp"
 #include "safeite/qd/map_summary.hpp"
 
 namespace safeite::app {
@@ -180,12 +181,7 @@ void SimMapEvaluator::evaluate(const std::vector<std::vector<double>>& solutions
 double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule) {
   std::vector<double> values = qd::measure_values(archive, rule.measure);
   if (values.empty()) throw InvalidArgument("cannot calibrate a safety threshold on an empty map");
-  std::sort(values.begin(), values.end());
-  // Linear interpolation between order statistics (numpy's default percentile).
-  const double pos = rule.percentile / 100.0 * static_cast<double>(values.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+  return stats::percentile(std::move(values), rule.percentile);
 }
 
 qd::ArchiveMetadata map_metadata(const MapBuildConfig& c, const sim::Robot& robot) {

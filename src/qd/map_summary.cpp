@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/stats.hpp"
 
 namespace safeite::qd {
 
@@ -44,19 +45,13 @@ std::vector<double> objective_values(const Archive& archive) {
 Distribution distribution(std::vector<double> v) {
   if (v.empty()) throw InvalidArgument("distribution: no values");
   std::sort(v.begin(), v.end());
-  auto quantile = [&v](double q) {
-    const double pos = q * static_cast<double>(v.size() - 1);
-    const auto lo = static_cast<std::size_t>(std::floor(pos));
-    const std::size_t hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-  };
   Distribution d;
   d.count = v.size();
   d.min = v.front();
   d.max = v.back();
-  d.q1 = quantile(0.25);
-  d.median = quantile(0.5);
-  d.q3 = quantile(0.75);
+  d.q1 = stats::quantile(v, 0.25);
+  d.median = stats::median(v);
+  d.q3 = stats::quantile(v, 0.75);
   d.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
   return d;
 }

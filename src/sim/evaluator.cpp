@@ -7,6 +7,7 @@
 
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
+#include "safeite/core/stats.hpp"
 #include "safeite/sim/controller.hpp"
 
 namespace safeite::sim {
@@ -23,15 +24,6 @@ std::string at_time(const char* what, double t) {
   char buf[96];
   std::snprintf(buf, sizeof(buf), "%s at t=%.3f s", what, t);
   return buf;
-}
-
-// Nearest-rank percentile; reorders `values`.
-double percentile(std::vector<double>& values, double p) {
-  if (values.empty()) return EvaluationResult::kNaN;
-  std::size_t rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size())));
-  rank = std::clamp<std::size_t>(rank, 1, values.size()) - 1;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
-  return values[rank];
 }
 
 }  // namespace
@@ -227,13 +219,19 @@ EvaluationResult Evaluator::evaluate(const std::vector<double>& params, const No
     r.lateral_speed = (-dx * heading[1] + dy * heading[0]) / duration;
     const double bw = robot_->body_weight();
     double sum = 0.0, peak = 0.0;
+    bool finite = true;
     for (double f : force_) {
       sum += f;
       peak = std::max(peak, f);
+      finite = finite && std::isfinite(f);
     }
     r.mean_force = force_.empty() ? 0.0 : sum / static_cast<double>(force_.size()) / bw;
     r.peak_force = peak / bw;
-    r.safety = percentile(force_, cfg.episode.safety_percentile) / bw;
+    // The safety measure: a nearest-rank percentile, i.e. the force of one control step. A non-finite
+    // force makes the episode invalid below ("diverged").
+    r.safety = force_.empty() || !finite
+                   ? EvaluationResult::kNaN
+                   : stats::quantile_nearest_rank(force_, cfg.episode.safety_percentile) / bw;
     r.mean_torque =
         measured > 0
             ? torque_sum / static_cast<double>(measured * static_cast<std::int64_t>(cfg.joints.size()))

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "experiment_test_util.hpp"
+#include "safeite/core/stats.hpp"
 
 namespace safeite::test {
 namespace {
@@ -32,12 +33,6 @@ std::vector<CsvRow> outcomes(const std::string& dir) {
   auto rows = read_csv(dir + "/runs.csv");
   for (auto& r : rows) r.erase("wall_time_s");
   return rows;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 std::vector<std::string> log_files(const std::string& dir) {
@@ -90,9 +85,9 @@ TEST(Experiment, EndToEndCsvFigureAndTableAgree) {
       unsafe.push_back(std::stod(row->at("unsafe_trials")));
       if (!row->at("best_safe_speed").empty()) speed.push_back(std::stod(row->at("best_safe_speed")));
     }
-    EXPECT_DOUBLE_EQ(cell["unsafe_trials"][1].get<double>(), median(unsafe));
+    EXPECT_DOUBLE_EQ(cell["unsafe_trials"][1].get<double>(), stats::median(unsafe));
     if (!speed.empty()) {
-      EXPECT_NEAR(cell["best_safe_speed"][1].get<double>(), median(speed), 1e-12);
+      EXPECT_NEAR(cell["best_safe_speed"][1].get<double>(), stats::median(speed), 1e-12);
     }
     EXPECT_EQ(cell["runs_without_safe_trial"].get<std::size_t>(), g.size() - speed.size());
   }
