@@ -52,10 +52,8 @@ void check_range(double lo, double hi, const char* name) {
   }
 }
 
-}  // namespace
-
-FitResult fit_hyperparameters(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& prior_mean,
-                              const Kernel& initial, const GpOptions& options, const FitOptions& fit, Rng& rng) {
+void check_arguments(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& prior_mean,
+                     const Kernel& initial, const GpOptions& options, const FitOptions& fit) {
   validate(options);
   if (x.rows() < 2 || y.size() != x.rows() || prior_mean.size() != x.rows()) {
     std::ostringstream msg;
@@ -70,10 +68,12 @@ FitResult fit_hyperparameters(const Eigen::MatrixXd& x, const Eigen::VectorXd& y
   check_range(fit.min_signal_variance, fit.max_signal_variance, "signal_variance");
   if (fit.fit_noise) check_range(fit.min_noise_variance, fit.max_noise_variance, "noise_variance");
   initial.check_dimension(x.cols(), "fit_hyperparameters");
+}
 
-  const Eigen::Index nk = initial.num_params();
-  const Eigen::Index np = nk + (fit.fit_noise ? 1 : 0);
-  Problem problem{x, y, prior_mean, initial, options, fit, Eigen::VectorXd(np), Eigen::VectorXd(np)};
+// Log-space bounds: length-scales, signal variance, then (if fitted) noise variance.
+void set_bounds(Problem& problem) {
+  const FitOptions& fit = problem.fit;
+  const Eigen::Index nk = problem.num_kernel_params();
   problem.lower.head(nk - 1).setConstant(std::log(fit.min_length_scale));
   problem.upper.head(nk - 1).setConstant(std::log(fit.max_length_scale));
   problem.lower[nk - 1] = std::log(fit.min_signal_variance);
@@ -82,72 +82,95 @@ FitResult fit_hyperparameters(const Eigen::MatrixXd& x, const Eigen::VectorXd& y
     problem.lower[nk] = std::log(fit.min_noise_variance);
     problem.upper[nk] = std::log(fit.max_noise_variance);
   }
+}
+
+// The best point seen over every restart.
+struct Best {
+  double f = -std::numeric_limits<double>::infinity();
+  Eigen::VectorXd p;
+};
+
+// One iRprop+ ascent from p: per-parameter step sizes grow while the gradient sign holds, shrink (and
+// revert the step if the likelihood got worse) when it flips. Updates `best`; returns false if the
+// likelihood could not be evaluated at any point of the ascent.
+bool ascend(const Problem& problem, Eigen::VectorXd p, Best& best) {
+  const Eigen::Index np = p.size();
+  Eigen::VectorXd step = Eigen::VectorXd::Constant(np, 0.1);
+  Eigen::VectorXd prev_grad = Eigen::VectorXd::Zero(np);
+  Eigen::VectorXd prev_delta = Eigen::VectorXd::Zero(np);
+  double prev_f = -std::numeric_limits<double>::infinity();
+  bool any = false;
+  for (int it = 0; it < problem.fit.iterations; ++it) {
+    const auto eval = problem.evaluate(p);
+    if (!eval) {
+      // singular here: step back halfway and try again
+      p = (p - 0.5 * prev_delta).cwiseMax(problem.lower).cwiseMin(problem.upper);
+      prev_delta *= 0.5;
+      continue;
+    }
+    any = true;
+    const double f = eval->first;
+    const Eigen::VectorXd& g = eval->second;
+    if (f > best.f) {
+      best.f = f;
+      best.p = p;
+    }
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(np);
+    for (Eigen::Index i = 0; i < np; ++i) {
+      const double sign_change = prev_grad[i] * g[i];
+      if (sign_change > 0) {
+        step[i] = std::min(step[i] * 1.2, 1.0);
+        delta[i] = (g[i] > 0 ? 1.0 : -1.0) * step[i];
+      } else if (sign_change < 0) {
+        step[i] = std::max(step[i] * 0.5, 1e-6);
+        if (f < prev_f) delta[i] = -prev_delta[i];
+        prev_grad[i] = 0.0;
+        continue;
+      } else if (g[i] != 0.0) {
+        delta[i] = (g[i] > 0 ? 1.0 : -1.0) * step[i];
+      }
+      prev_grad[i] = g[i];
+    }
+    prev_f = f;
+    const Eigen::VectorXd next = (p + delta).cwiseMax(problem.lower).cwiseMin(problem.upper);
+    prev_delta = next - p;
+    p = next;
+    if (step.maxCoeff() < 1e-5) break;
+  }
+  return any;
+}
+
+}  // namespace
+
+FitResult fit_hyperparameters(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                              const Eigen::VectorXd& prior_mean, const Kernel& initial,
+                              const GpOptions& options, const FitOptions& fit, Rng& rng) {
+  check_arguments(x, y, prior_mean, initial, options, fit);
+  const Eigen::Index nk = initial.num_params();
+  const Eigen::Index np = nk + (fit.fit_noise ? 1 : 0);
+  Problem problem{x, y, prior_mean, initial, options, fit, Eigen::VectorXd(np), Eigen::VectorXd(np)};
+  set_bounds(problem);
 
   Eigen::VectorXd start(np);
   start.head(nk) = initial.log_params();
   if (fit.fit_noise) start[nk] = std::log(std::max(options.noise_variance, fit.min_noise_variance));
   start = start.cwiseMax(problem.lower).cwiseMin(problem.upper);
 
-  double best_f = -std::numeric_limits<double>::infinity();
-  Eigen::VectorXd best_p;
+  Best best;
   int failed = 0;
   for (int s = 0; s <= fit.restarts; ++s) {
     Eigen::VectorXd p = start;
     if (s > 0) {
       for (Eigen::Index i = 0; i < np; ++i) p[i] = rng.uniform(problem.lower[i], problem.upper[i]);
     }
-    // iRprop+: per-parameter step sizes grow while the gradient sign holds, shrink (and revert the step if
-    // the likelihood got worse) when it flips.
-    Eigen::VectorXd step = Eigen::VectorXd::Constant(np, 0.1);
-    Eigen::VectorXd prev_grad = Eigen::VectorXd::Zero(np);
-    Eigen::VectorXd prev_delta = Eigen::VectorXd::Zero(np);
-    double prev_f = -std::numeric_limits<double>::infinity();
-    bool any = false;
-    for (int it = 0; it < fit.iterations; ++it) {
-      const auto eval = problem.evaluate(p);
-      if (!eval) {
-        // singular here: step back halfway and try again
-        p = (p - 0.5 * prev_delta).cwiseMax(problem.lower).cwiseMin(problem.upper);
-        prev_delta *= 0.5;
-        continue;
-      }
-      any = true;
-      const double f = eval->first;
-      const Eigen::VectorXd& g = eval->second;
-      if (f > best_f) {
-        best_f = f;
-        best_p = p;
-      }
-      Eigen::VectorXd delta = Eigen::VectorXd::Zero(np);
-      for (Eigen::Index i = 0; i < np; ++i) {
-        const double sign_change = prev_grad[i] * g[i];
-        if (sign_change > 0) {
-          step[i] = std::min(step[i] * 1.2, 1.0);
-          delta[i] = (g[i] > 0 ? 1.0 : -1.0) * step[i];
-        } else if (sign_change < 0) {
-          step[i] = std::max(step[i] * 0.5, 1e-6);
-          if (f < prev_f) delta[i] = -prev_delta[i];
-          prev_grad[i] = 0.0;
-          continue;
-        } else if (g[i] != 0.0) {
-          delta[i] = (g[i] > 0 ? 1.0 : -1.0) * step[i];
-        }
-        prev_grad[i] = g[i];
-      }
-      prev_f = f;
-      const Eigen::VectorXd next = (p + delta).cwiseMax(problem.lower).cwiseMin(problem.upper);
-      prev_delta = next - p;
-      p = next;
-      if (step.maxCoeff() < 1e-5) break;
-    }
-    if (!any) ++failed;
+    if (!ascend(problem, p, best)) ++failed;
   }
-  if (best_p.size() == 0) {
+  if (best.p.size() == 0) {
     throw NumericError("fit_hyperparameters: the marginal likelihood could not be evaluated at any start "
                        "(covariance singular everywhere): check the inputs for duplicates or raise the noise");
   }
-  GaussianProcess best = problem.model(best_p);
-  return FitResult{best.kernel(), best.options(), best_f, failed};
+  GaussianProcess model = problem.model(best.p);
+  return FitResult{model.kernel(), model.options(), best.f, failed};
 }
 
 }  // namespace safeite::gp

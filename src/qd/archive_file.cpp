@@ -9,7 +9,10 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <type_traits>
+#include <variant>
 
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
@@ -37,7 +40,8 @@ H5::StrType fixed_string_type(std::size_t size) {
 // The strings packed into one NUL-padded buffer of n x width bytes.
 std::vector<char> pack_strings(const std::vector<std::string>& values, std::size_t width) {
   std::vector<char> buf(values.size() * width, '\0');
-  for (std::size_t i = 0; i < values.size(); ++i) std::memcpy(buf.data() + i * width, values[i].data(), values[i].size());
+  for (std::size_t i = 0; i < values.size(); ++i)
+    std::memcpy(buf.data() + i * width, values[i].data(), values[i].size());
   return buf;
 }
 
@@ -60,7 +64,8 @@ void write_attr(H5::H5Object& obj, const std::string& name, T value, const H5::P
   a.write(type, &value);
 }
 
-void write_string_list_attr(H5::H5Object& obj, const std::string& name, const std::vector<std::string>& values) {
+void write_string_list_attr(H5::H5Object& obj, const std::string& name,
+                            const std::vector<std::string>& values) {
   const H5::StrType type = fixed_string_type(max_length(values));
   const hsize_t n = values.size();
   H5::Attribute a = obj.createAttribute(name, type, H5::DataSpace(1, &n));
@@ -82,12 +87,77 @@ H5::DataSet write_data(H5::Group& g, const std::string& name, const std::vector<
   return ds;
 }
 
-// FNV-1a over the raw bytes of the elite arrays, in file order: detects corrupted data that HDF5
-// (which checksums metadata but not raw data) would not.
 template <class T>
 std::uint64_t hash_bytes(const std::vector<T>& v, std::uint64_t h) {
   return io::fnv1a64(std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T)), h);
 }
+
+constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ULL;  // FNV-1a's initial value
+
+// HDF5 storage of each number type the file uses.
+template <class T>
+struct H5Number;
+template <>
+struct H5Number<std::uint64_t> {
+  static const H5::PredType& type() { return H5::PredType::NATIVE_UINT64; }
+  static constexpr H5T_class_t kClass = H5T_INTEGER;
+};
+template <>
+struct H5Number<std::int32_t> {
+  static const H5::PredType& type() { return H5::PredType::NATIVE_INT32; }
+  static constexpr H5T_class_t kClass = H5T_INTEGER;
+};
+template <>
+struct H5Number<double> {
+  static const H5::PredType& type() { return H5::PredType::NATIVE_DOUBLE; }
+  static constexpr H5T_class_t kClass = H5T_FLOAT;
+};
+// MapElitesConfig's counts (std::size_t) are stored as UINT64 attributes.
+static_assert(std::is_same_v<std::size_t, std::uint64_t>, "the schema stores std::size_t fields as uint64");
+
+// ---- the schema: each group's fields listed once, walked by write, read and the digest ----
+//
+// A field is (name in the file, the member holding it); the member's type says how it is stored:
+// std::string -> fixed-length text attribute, std::uint64_t -> UINT64 attribute, double -> DOUBLE
+// attribute (finite on read), VariationKind -> its name as text, the invalid-reason tally -> JSON
+// text (digested as (reason, count) pairs). The digest hashes the values in this order, without the
+// names, so reordering or inserting a field changes every checksum: append, and bump the format
+// version (docs/archive-format.md).
+
+// /metadata attributes (its "extra" group follows them).
+template <class Metadata, class Visit>
+void metadata_fields(Metadata& m, Visit&& visit) {
+  visit("config_yaml", m.config_yaml);
+  visit("robot_model_hash", m.robot_model_hash);
+  visit("seed", m.seed);
+  visit("evaluations", m.evaluations);
+  visit("invalid_evaluations", m.invalid_evaluations);
+  visit("software_version", m.software_version);
+  visit("created_utc", m.created_utc);
+}
+
+// /map_elites attributes (checkpoints only): the MAP-Elites state, then its config.
+template <class State, class Config, class Visit>
+void map_elites_fields(State& s, Config& c, Visit&& visit) {
+  visit("rng_state", s.rng_state);
+  visit("evaluations", s.evaluations);
+  visit("invalid_evaluations", s.invalid_evaluations);
+  visit("batches", s.batches);
+  visit("invalid_reasons", s.invalid_reasons);
+  visit("initial_batch", c.initial_batch);
+  visit("batch_size", c.batch_size);
+  visit("variation_operator", c.variation.kind);
+  visit("sigma", c.variation.sigma);
+  visit("rate", c.variation.rate);
+  visit("eta", c.variation.eta);
+  visit("iso_sigma", c.variation.iso_sigma);
+  visit("line_sigma", c.variation.line_sigma);
+}
+
+// /elites datasets, one row per elite: 1 column, or one per descriptor dimension, measure or gene;
+// kLabelled ones carry a "names" attribute naming their columns.
+enum class Columns { kOne, kDescriptor, kMeasures, kSolution };
+enum class Labels { kNone, kLabelled };
 
 struct EliteArrays {
   std::vector<std::uint64_t> cell;
@@ -95,17 +165,55 @@ struct EliteArrays {
   std::vector<double> descriptor, objective, measures, solution;
   std::vector<std::uint64_t> eval_index;
 
-  std::uint64_t checksum() const {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    h = hash_bytes(cell, h);
-    h = hash_bytes(coords, h);
-    h = hash_bytes(descriptor, h);
-    h = hash_bytes(objective, h);
-    h = hash_bytes(measures, h);
-    h = hash_bytes(solution, h);
-    return hash_bytes(eval_index, h);
+  std::uint64_t checksum() const;
+};
+
+template <class Arrays, class Visit>
+void elite_fields(Arrays& a, Visit&& visit) {
+  visit("cell", a.cell, Columns::kOne, Labels::kNone);
+  visit("coords", a.coords, Columns::kDescriptor, Labels::kNone);
+  visit("descriptor", a.descriptor, Columns::kDescriptor, Labels::kLabelled);
+  visit("objective", a.objective, Columns::kOne, Labels::kNone);
+  visit("measures", a.measures, Columns::kMeasures, Labels::kLabelled);
+  visit("solution", a.solution, Columns::kSolution, Labels::kNone);
+  visit("eval_index", a.eval_index, Columns::kOne, Labels::kNone);
+}
+
+// The shapes of the /elites datasets of an archive with n elites, and their column names.
+struct EliteShape {
+  hsize_t n, nd, nm, ns;
+  std::vector<std::string> descriptor_names, measure_names;
+
+  EliteShape(const ArchiveConfig& c, hsize_t elites, hsize_t solution_dim)
+      : n(elites), nd(c.dimensions.size()), nm(c.measure_names.size()), ns(solution_dim) {
+    for (const auto& d : c.dimensions) descriptor_names.push_back(d.name);
+    measure_names = c.measure_names;
+  }
+  Dims dims(Columns c) const {
+    switch (c) {
+      case Columns::kDescriptor:
+        return {n, nd};
+      case Columns::kMeasures:
+        return {n, nm};
+      case Columns::kSolution:
+        return {n, ns};
+      case Columns::kOne:
+        break;
+    }
+    return {n};
+  }
+  const std::vector<std::string>& names(Columns c) const {
+    return c == Columns::kMeasures ? measure_names : descriptor_names;
   }
 };
+
+// FNV-1a over the raw bytes of the elite arrays, in file order: detects corrupted data that HDF5
+// (which checksums metadata but not raw data) would not.
+std::uint64_t EliteArrays::checksum() const {
+  std::uint64_t h = kFnvOffset;
+  elite_fields(*this, [&h](const char*, const auto& v, Columns, Labels) { h = hash_bytes(v, h); });
+  return h;
+}
 
 void check_extra(const ArchiveMetadata& m) {
   for (const auto& [key, value] : m.extra) {
@@ -134,6 +242,38 @@ void hash_double(std::uint64_t& h, double v) {
   hash_u64(h, bits);
 }
 
+using ReasonCounts = std::map<std::string, std::uint64_t>;
+
+// The schema's visitors: one field's digest, write and read.
+struct FieldHasher {
+  std::uint64_t& h;
+  void operator()(const char*, const std::string& v) const { hash_string(h, v); }
+  void operator()(const char*, std::uint64_t v) const { hash_u64(h, v); }
+  void operator()(const char*, double v) const { hash_double(h, v); }
+  void operator()(const char*, VariationKind v) const { hash_string(h, variation_kind_name(v)); }
+  void operator()(const char*, const ReasonCounts& reasons) const {
+    for (const auto& [reason, count] : reasons) {
+      hash_string(h, reason);
+      hash_u64(h, count);
+    }
+  }
+};
+
+struct AttrWriter {
+  H5::H5Object& obj;
+  void operator()(const char* name, const std::string& v) const { write_attr(obj, name, v); }
+  void operator()(const char* name, std::uint64_t v) const {
+    write_attr(obj, name, v, H5::PredType::NATIVE_UINT64);
+  }
+  void operator()(const char* name, double v) const { write_attr(obj, name, v, H5::PredType::NATIVE_DOUBLE); }
+  void operator()(const char* name, VariationKind v) const {
+    write_attr(obj, name, std::string(variation_kind_name(v)));
+  }
+  void operator()(const char* name, const ReasonCounts& v) const {
+    write_attr(obj, name, nlohmann::json(v).dump());
+  }
+};
+
 EliteArrays elite_arrays(const Archive& archive) {
   EliteArrays a;
   const std::size_t nd = archive.descriptor_dim(), nm = archive.measure_dim(), ns = archive.solution_dim();
@@ -154,43 +294,66 @@ EliteArrays elite_arrays(const Archive& archive) {
 // the string datasets), so this is what catches flipped bits there.
 std::uint64_t content_digest(const Archive& archive, const ArchiveMetadata& m, const MapElitesConfig* c,
                              const MapElitesState* s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+  std::uint64_t h = kFnvOffset;
   hash_string(h, to_yaml(archive.config()));
   hash_u64(h, archive.solution_dim());
   hash_u64(h, elite_arrays(archive).checksum());
-  hash_string(h, m.config_yaml);
-  hash_string(h, m.robot_model_hash);
-  hash_u64(h, m.seed);
-  hash_u64(h, m.evaluations);
-  hash_u64(h, m.invalid_evaluations);
-  hash_string(h, m.software_version);
-  hash_string(h, m.created_utc);
-  for (const auto& [key, value] : m.extra) {
-    hash_string(h, key);
-    if (const double* d = std::get_if<double>(&value)) {
-      hash_double(h, *d);
-    } else {
-      hash_string(h, std::get<std::string>(value));
-    }
+  const FieldHasher hash{h};
+  metadata_fields(m, hash);
+  for (const auto& entry : m.extra) {
+    hash_string(h, entry.first);
+    std::visit([&hash](const auto& v) { hash("", v); }, entry.second);
   }
-  if (s != nullptr && c != nullptr) {
-    hash_string(h, s->rng_state);
-    hash_u64(h, s->evaluations);
-    hash_u64(h, s->invalid_evaluations);
-    hash_u64(h, s->batches);
-    for (const auto& [reason, count] : s->invalid_reasons) {
-      hash_string(h, reason);
-      hash_u64(h, count);
-    }
-    hash_u64(h, c->initial_batch);
-    hash_u64(h, c->batch_size);
-    hash_string(h, variation_kind_name(c->variation.kind));
-    for (double v : {c->variation.sigma, c->variation.rate, c->variation.eta, c->variation.iso_sigma,
-                     c->variation.line_sigma}) {
-      hash_double(h, v);
-    }
-  }
+  if (s != nullptr && c != nullptr) map_elites_fields(*s, *c, hash);
   return h;
+}
+
+void write_grid(H5::H5File& file, const Archive& archive) {
+  const ArchiveConfig& cfg = archive.config();
+  const hsize_t nd = archive.descriptor_dim();
+  H5::Group g = file.createGroup("grid");
+  write_attr(g, "solution_dim", static_cast<std::uint64_t>(archive.solution_dim()),
+             H5::PredType::NATIVE_UINT64);
+  write_attr(g, "num_cells", static_cast<std::uint64_t>(archive.num_cells()), H5::PredType::NATIVE_UINT64);
+  write_attr(g, "replacement_rule", std::string(replacement_rule_name(cfg.rule)));
+  write_attr(g, "epsilon", cfg.epsilon, H5::PredType::NATIVE_DOUBLE);
+  write_attr(g, "qd_score_offset", cfg.qd_score_offset, H5::PredType::NATIVE_DOUBLE);
+  std::vector<std::string> names;
+  std::vector<std::int32_t> bins;
+  std::vector<double> lower, upper;
+  for (const auto& d : cfg.dimensions) {
+    names.push_back(d.name);
+    bins.push_back(d.bins);
+    lower.push_back(d.lower);
+    upper.push_back(d.upper);
+  }
+  write_string_list(g, "names", names);
+  write_data(g, "bins", bins, {nd}, H5::PredType::NATIVE_INT32);
+  write_data(g, "lower", lower, {nd}, H5::PredType::NATIVE_DOUBLE);
+  write_data(g, "upper", upper, {nd}, H5::PredType::NATIVE_DOUBLE);
+  write_string_list(g, "measure_names", cfg.measure_names);
+}
+
+void write_elites(H5::H5File& file, const Archive& archive) {
+  const EliteArrays a = elite_arrays(archive);
+  const EliteShape shape(archive.config(), archive.size(), archive.solution_dim());
+  H5::Group g = file.createGroup("elites");
+  write_attr(g, "count", static_cast<std::uint64_t>(archive.size()), H5::PredType::NATIVE_UINT64);
+  elite_fields(a, [&](const char* name, const auto& data, Columns cols, Labels labels) {
+    using T = typename std::decay_t<decltype(data)>::value_type;
+    H5::DataSet ds = write_data(g, name, data, shape.dims(cols), H5Number<T>::type());
+    if (labels == Labels::kLabelled) write_string_list_attr(ds, "names", shape.names(cols));
+  });
+}
+
+void write_metadata(H5::H5File& file, const ArchiveMetadata& meta) {
+  H5::Group g = file.createGroup("metadata");
+  metadata_fields(meta, AttrWriter{g});
+  H5::Group extra = g.createGroup("extra");
+  const AttrWriter write{extra};
+  for (const auto& entry : meta.extra) {
+    std::visit([&](const auto& v) { write(entry.first.c_str(), v); }, entry.second);
+  }
 }
 
 void write_file(const std::string& path, const Archive& archive, const ArchiveMetadata& meta_in,
@@ -204,83 +367,14 @@ void write_file(const std::string& path, const Archive& archive, const ArchiveMe
   meta.created_utc = io::utc_timestamp();
   write_attr(file, "format", std::string(kArchiveFormat));
   write_attr(file, "checksum", io::hex64(content_digest(archive, meta, me_config, state)));
-  write_attr(file, "format_version", static_cast<std::int32_t>(kArchiveFormatVersion), H5::PredType::NATIVE_INT32);
-
-  const ArchiveConfig& cfg = archive.config();
-  const std::size_t nd = archive.descriptor_dim(), nm = archive.measure_dim(), ns = archive.solution_dim();
-  {
-    H5::Group g = file.createGroup("grid");
-    write_attr(g, "solution_dim", static_cast<std::uint64_t>(ns), H5::PredType::NATIVE_UINT64);
-    write_attr(g, "num_cells", static_cast<std::uint64_t>(archive.num_cells()), H5::PredType::NATIVE_UINT64);
-    write_attr(g, "replacement_rule", std::string(replacement_rule_name(cfg.rule)));
-    write_attr(g, "epsilon", cfg.epsilon, H5::PredType::NATIVE_DOUBLE);
-    write_attr(g, "qd_score_offset", cfg.qd_score_offset, H5::PredType::NATIVE_DOUBLE);
-    std::vector<std::string> names;
-    std::vector<std::int32_t> bins;
-    std::vector<double> lower, upper;
-    for (const auto& d : cfg.dimensions) {
-      names.push_back(d.name);
-      bins.push_back(d.bins);
-      lower.push_back(d.lower);
-      upper.push_back(d.upper);
-    }
-    write_string_list(g, "names", names);
-    write_data(g, "bins", bins, {nd}, H5::PredType::NATIVE_INT32);
-    write_data(g, "lower", lower, {nd}, H5::PredType::NATIVE_DOUBLE);
-    write_data(g, "upper", upper, {nd}, H5::PredType::NATIVE_DOUBLE);
-    write_string_list(g, "measure_names", cfg.measure_names);
-  }
-  {
-    const EliteArrays a = elite_arrays(archive);
-    const std::size_t n = archive.size();
-    H5::Group g = file.createGroup("elites");
-    write_attr(g, "count", static_cast<std::uint64_t>(n), H5::PredType::NATIVE_UINT64);
-    write_data(g, "cell", a.cell, {n}, H5::PredType::NATIVE_UINT64);
-    write_data(g, "coords", a.coords, {n, nd}, H5::PredType::NATIVE_INT32);
-    H5::DataSet ds = write_data(g, "descriptor", a.descriptor, {n, nd}, H5::PredType::NATIVE_DOUBLE);
-    std::vector<std::string> names;
-    for (const auto& d : cfg.dimensions) names.push_back(d.name);
-    write_string_list_attr(ds, "names", names);
-    write_data(g, "objective", a.objective, {n}, H5::PredType::NATIVE_DOUBLE);
-    H5::DataSet ms = write_data(g, "measures", a.measures, {n, nm}, H5::PredType::NATIVE_DOUBLE);
-    write_string_list_attr(ms, "names", cfg.measure_names);
-    write_data(g, "solution", a.solution, {n, ns}, H5::PredType::NATIVE_DOUBLE);
-    write_data(g, "eval_index", a.eval_index, {n}, H5::PredType::NATIVE_UINT64);
-  }
-  {
-    H5::Group g = file.createGroup("metadata");
-    write_attr(g, "config_yaml", meta.config_yaml);
-    write_attr(g, "robot_model_hash", meta.robot_model_hash);
-    write_attr(g, "seed", meta.seed, H5::PredType::NATIVE_UINT64);
-    write_attr(g, "evaluations", meta.evaluations, H5::PredType::NATIVE_UINT64);
-    write_attr(g, "invalid_evaluations", meta.invalid_evaluations, H5::PredType::NATIVE_UINT64);
-    write_attr(g, "software_version", meta.software_version);
-    write_attr(g, "created_utc", meta.created_utc);
-    H5::Group extra = g.createGroup("extra");
-    for (const auto& [key, value] : meta.extra) {
-      if (const double* d = std::get_if<double>(&value)) {
-        write_attr(extra, key, *d, H5::PredType::NATIVE_DOUBLE);
-      } else {
-        write_attr(extra, key, std::get<std::string>(value));
-      }
-    }
-  }
+  write_attr(file, "format_version", static_cast<std::int32_t>(kArchiveFormatVersion),
+             H5::PredType::NATIVE_INT32);
+  write_grid(file, archive);
+  write_elites(file, archive);
+  write_metadata(file, meta);
   if (state != nullptr) {
     H5::Group g = file.createGroup("map_elites");
-    write_attr(g, "rng_state", state->rng_state);
-    write_attr(g, "evaluations", state->evaluations, H5::PredType::NATIVE_UINT64);
-    write_attr(g, "invalid_evaluations", state->invalid_evaluations, H5::PredType::NATIVE_UINT64);
-    write_attr(g, "batches", state->batches, H5::PredType::NATIVE_UINT64);
-    write_attr(g, "invalid_reasons", nlohmann::json(state->invalid_reasons).dump());
-    write_attr(g, "initial_batch", static_cast<std::uint64_t>(me_config->initial_batch), H5::PredType::NATIVE_UINT64);
-    write_attr(g, "batch_size", static_cast<std::uint64_t>(me_config->batch_size), H5::PredType::NATIVE_UINT64);
-    const VariationConfig& v = me_config->variation;
-    write_attr(g, "variation_operator", std::string(variation_kind_name(v.kind)));
-    write_attr(g, "sigma", v.sigma, H5::PredType::NATIVE_DOUBLE);
-    write_attr(g, "rate", v.rate, H5::PredType::NATIVE_DOUBLE);
-    write_attr(g, "eta", v.eta, H5::PredType::NATIVE_DOUBLE);
-    write_attr(g, "iso_sigma", v.iso_sigma, H5::PredType::NATIVE_DOUBLE);
-    write_attr(g, "line_sigma", v.line_sigma, H5::PredType::NATIVE_DOUBLE);
+    map_elites_fields(*state, *me_config, AttrWriter{g});
   }
   file.close();
 }
@@ -327,7 +421,8 @@ class Reader {
     if (!obj.attrExists(name)) fail("missing attribute '" + where + name + "'");
     H5::Attribute a = obj.openAttribute(name);
     if (a.getTypeClass() != H5T_STRING) fail("attribute '" + where + name + "' is not a string");
-    if (a.getSpace().getSimpleExtentNpoints() != 1) fail("attribute '" + where + name + "' is not a single string");
+    if (a.getSpace().getSimpleExtentNpoints() != 1)
+      fail("attribute '" + where + name + "' is not a single string");
     const H5::StrType type = a.getStrType();
     const std::size_t width = checked_width(type, 1, "attribute '" + where + name + "'");
     std::vector<char> buf(width, '\0');
@@ -441,23 +536,51 @@ bool all_finite(const std::vector<double>& v) {
   return true;
 }
 
-ArchiveFile read_file(const Reader& r, const H5::H5File& file) {
-  // Format and version first, so that a foreign file gets a message about what it is. The version
-  // is read before the format text so that a version-1 file (variable-length strings, which this
-  // reader never touches) gets a message saying how to convert it.
+// One field of the schema read from its group ("where" is the group's path with a trailing '/').
+struct AttrReader {
+  const Reader& r;
+  const H5::H5Object& obj;
+  std::string where;
+
+  void operator()(const char* name, std::string& v) const { v = r.string_attr(obj, where, name); }
+  void operator()(const char* name, std::uint64_t& v) const { v = r.u64_attr(obj, where, name); }
+  void operator()(const char* name, double& v) const { v = r.double_attr(obj, where, name); }
+  void operator()(const char* name, VariationKind& v) const {
+    try {
+      v = parse_variation_kind(r.string_attr(obj, where, name));
+    } catch (const InvalidArgument& e) {
+      r.fail(where.substr(0, where.size() - 1) + ": " + e.what());
+    }
+  }
+  void operator()(const char* name, ReasonCounts& v) const {
+    try {
+      v = nlohmann::json::parse(r.string_attr(obj, where, name)).get<ReasonCounts>();
+    } catch (const nlohmann::json::exception& e) {
+      r.fail(where + name + ": " + e.what());
+    }
+  }
+};
+
+// Format and version first, so that a foreign file gets a message about what it is. The version
+// is read before the format text so that a version-1 file (variable-length strings, which this
+// reader never touches) gets a message saying how to convert it.
+void check_format(const Reader& r, const H5::H5File& file) {
   if (!file.attrExists("format")) r.fail("not a safe-ite map (no 'format' attribute on '/')");
   std::int32_t version = -1;
   if (file.attrExists("format_version")) {
-    version = r.number_attr<std::int32_t>(file, "/", "format_version", H5::PredType::NATIVE_INT32, H5T_INTEGER);
+    version =
+        r.number_attr<std::int32_t>(file, "/", "format_version", H5::PredType::NATIVE_INT32, H5T_INTEGER);
   }
   if (version == 1) {
     r.fail("archive format version 1 (variable-length strings) is no longer read by safe-ite " +
-           std::string(kVersion) + "; convert the file with scripts/convert_archive_v1.py (docs/archive-format.md)");
+           std::string(kVersion) +
+           "; convert the file with scripts/convert_archive_v1.py (docs/archive-format.md)");
   }
   if (file.openAttribute("format").getTypeClass() == H5T_STRING &&
       file.openAttribute("format").getStrType().isVariableStr()) {
-    r.fail("not a safe-ite map (its 'format' attribute is variable-length text; safe-ite maps store "
-           "fixed-length text)");
+    r.fail(
+        "not a safe-ite map (its 'format' attribute is variable-length text; safe-ite maps store "
+        "fixed-length text)");
   }
   const std::string format = r.string_attr(file, "/", "format");
   if (format != kArchiveFormat) {
@@ -467,14 +590,22 @@ ArchiveFile read_file(const Reader& r, const H5::H5File& file) {
     r.fail("unsupported archive format version " + std::to_string(version) + " (this build of safe-ite " +
            kVersion + " reads version " + std::to_string(kArchiveFormatVersion) + ")");
   }
+}
 
-  // Grid.
-  H5::Group grid = r.group(file, "grid");
-  if (!grid.nameExists("names")) r.fail("missing dataset '/grid/names'");
-  H5::DataSpace name_space = grid.openDataSet("names").getSpace();
-  if (name_space.getSimpleExtentNdims() != 1) r.fail("dataset '/grid/names' must be 1-D");
-  hsize_t nd = 0;
-  name_space.getSimpleExtentDims(&nd);
+// The length of the 1-D dataset /grid/<name>.
+hsize_t list_length(const Reader& r, const H5::Group& grid, const std::string& name) {
+  const std::string where = "/grid/" + name;
+  if (!grid.nameExists(name)) r.fail("missing dataset '" + where + "'");
+  H5::DataSpace space = grid.openDataSet(name).getSpace();
+  if (space.getSimpleExtentNdims() != 1) r.fail("dataset '" + where + "' must be 1-D");
+  hsize_t n = 0;
+  space.getSimpleExtentDims(&n);
+  return n;
+}
+
+// The grid's dimensions and measure names.
+ArchiveConfig read_grid_dimensions(const Reader& r, const H5::Group& grid) {
+  const hsize_t nd = list_length(r, grid, "names");
   if (nd == 0) r.fail("the grid has no dimension");
   ArchiveConfig cfg;
   const auto names = r.read_strings(grid, "grid", "names", nd);
@@ -482,12 +613,15 @@ ArchiveFile read_file(const Reader& r, const H5::H5File& file) {
   const auto lower = r.read<double>(grid, "grid", "lower", {nd}, H5::PredType::NATIVE_DOUBLE, H5T_FLOAT);
   const auto upper = r.read<double>(grid, "grid", "upper", {nd}, H5::PredType::NATIVE_DOUBLE, H5T_FLOAT);
   for (hsize_t i = 0; i < nd; ++i) cfg.dimensions.push_back({names[i], bins[i], lower[i], upper[i]});
-  if (!grid.nameExists("measure_names")) r.fail("missing dataset '/grid/measure_names'");
-  H5::DataSpace mspace = grid.openDataSet("measure_names").getSpace();
-  if (mspace.getSimpleExtentNdims() != 1) r.fail("dataset '/grid/measure_names' must be 1-D");
-  hsize_t nm = 0;
-  mspace.getSimpleExtentDims(&nm);
+  const hsize_t nm = list_length(r, grid, "measure_names");
   cfg.measure_names = r.read_strings(grid, "grid", "measure_names", nm);
+  return cfg;
+}
+
+// An empty archive with the file's grid.
+Archive read_grid(const Reader& r, const H5::H5File& file) {
+  H5::Group grid = r.group(file, "grid");
+  ArchiveConfig cfg = read_grid_dimensions(r, grid);
   try {
     cfg.rule = parse_replacement_rule(r.string_attr(grid, "/grid/", "replacement_rule"));
   } catch (const InvalidArgument& e) {
@@ -507,55 +641,56 @@ ArchiveFile read_file(const Reader& r, const H5::H5File& file) {
   }
   const std::uint64_t ns = r.u64_attr(grid, "/grid/", "solution_dim");
   if (ns == 0 || ns > (1u << 20)) r.fail("/grid/solution_dim is " + std::to_string(ns));
-  ArchiveFile out{Archive(cfg, ns), {}, std::nullopt, std::nullopt};
+  return Archive(cfg, ns);
+}
 
-  // Elites.
+// Inserts row i of the elite arrays into `archive` after checking it against the grid.
+void insert_elite_row(const Reader& r, const EliteArrays& a, std::uint64_t i, Archive& archive) {
+  const std::size_t nd = archive.descriptor_dim(), nm = archive.measure_dim(), ns = archive.solution_dim();
+  const std::uint64_t num_cells = archive.num_cells();
+  Elite e;
+  e.cell = a.cell[i];
+  const std::string row = "elite row " + std::to_string(i) + " (cell " + std::to_string(e.cell) + ")";
+  if (e.cell >= num_cells) r.fail(row + ": cell index out of range [0, " + std::to_string(num_cells) + ")");
+  if (archive.occupied(e.cell)) r.fail(row + ": cell appears twice");
+  const std::vector<int> coords(a.coords.begin() + i * nd, a.coords.begin() + (i + 1) * nd);
+  if (coords != archive.cell_coords(e.cell)) r.fail(row + ": coords do not match the cell index");
+  e.descriptor.assign(a.descriptor.begin() + i * nd, a.descriptor.begin() + (i + 1) * nd);
+  if (archive.cell_index(e.descriptor.data()) != e.cell) r.fail(row + ": descriptor is not in this cell");
+  e.objective = a.objective[i];
+  e.measures.assign(a.measures.begin() + i * nm, a.measures.begin() + (i + 1) * nm);
+  e.solution.assign(a.solution.begin() + i * ns, a.solution.begin() + (i + 1) * ns);
+  for (double x : e.solution) {
+    if (x < 0.0 || x > 1.0) r.fail(row + ": solution value outside [0, 1]");
+  }
+  e.eval_index = a.eval_index[i];
+  archive.insert_elite(e);
+}
+
+void read_elites(const Reader& r, const H5::H5File& file, Archive& archive) {
   H5::Group eg = r.group(file, "elites");
   const std::uint64_t n = r.u64_attr(eg, "/elites/", "count");
-  if (n > num_cells) r.fail("/elites/count is " + std::to_string(n) + ", more than the " +
-                            std::to_string(num_cells) + " cells");
+  if (n > archive.num_cells()) {
+    r.fail("/elites/count is " + std::to_string(n) + ", more than the " +
+           std::to_string(archive.num_cells()) + " cells");
+  }
+  const EliteShape shape(archive.config(), n, archive.solution_dim());
   EliteArrays a;
-  a.cell = r.read<std::uint64_t>(eg, "elites", "cell", {n}, H5::PredType::NATIVE_UINT64, H5T_INTEGER);
-  a.coords = r.read<std::int32_t>(eg, "elites", "coords", {n, nd}, H5::PredType::NATIVE_INT32, H5T_INTEGER);
-  a.descriptor = r.read<double>(eg, "elites", "descriptor", {n, nd}, H5::PredType::NATIVE_DOUBLE, H5T_FLOAT);
-  a.objective = r.read<double>(eg, "elites", "objective", {n}, H5::PredType::NATIVE_DOUBLE, H5T_FLOAT);
-  a.measures = r.read<double>(eg, "elites", "measures", {n, nm}, H5::PredType::NATIVE_DOUBLE, H5T_FLOAT);
-  a.solution = r.read<double>(eg, "elites", "solution", {n, ns}, H5::PredType::NATIVE_DOUBLE, H5T_FLOAT);
-  a.eval_index = r.read<std::uint64_t>(eg, "elites", "eval_index", {n}, H5::PredType::NATIVE_UINT64, H5T_INTEGER);
-  if (!all_finite(a.descriptor) || !all_finite(a.objective) || !all_finite(a.measures) || !all_finite(a.solution)) {
+  elite_fields(a, [&](const char* name, auto& data, Columns cols, Labels) {
+    using T = typename std::decay_t<decltype(data)>::value_type;
+    data = r.read<T>(eg, "elites", name, shape.dims(cols), H5Number<T>::type(), H5Number<T>::kClass);
+  });
+  if (!all_finite(a.descriptor) || !all_finite(a.objective) || !all_finite(a.measures) ||
+      !all_finite(a.solution)) {
     r.fail("corrupt elite data: non-finite values");
   }
-  Archive& archive = out.archive;
-  for (std::uint64_t i = 0; i < n; ++i) {
-    Elite e;
-    e.cell = a.cell[i];
-    const std::string row = "elite row " + std::to_string(i) + " (cell " + std::to_string(e.cell) + ")";
-    if (e.cell >= num_cells) r.fail(row + ": cell index out of range [0, " + std::to_string(num_cells) + ")");
-    if (archive.occupied(e.cell)) r.fail(row + ": cell appears twice");
-    const std::vector<int> coords(a.coords.begin() + i * nd, a.coords.begin() + (i + 1) * nd);
-    if (coords != archive.cell_coords(e.cell)) r.fail(row + ": coords do not match the cell index");
-    e.descriptor.assign(a.descriptor.begin() + i * nd, a.descriptor.begin() + (i + 1) * nd);
-    if (archive.cell_index(e.descriptor.data()) != e.cell) r.fail(row + ": descriptor is not in this cell");
-    e.objective = a.objective[i];
-    e.measures.assign(a.measures.begin() + i * nm, a.measures.begin() + (i + 1) * nm);
-    e.solution.assign(a.solution.begin() + i * ns, a.solution.begin() + (i + 1) * ns);
-    for (double x : e.solution) {
-      if (x < 0.0 || x > 1.0) r.fail(row + ": solution value outside [0, 1]");
-    }
-    e.eval_index = a.eval_index[i];
-    archive.insert_elite(e);
-  }
+  for (std::uint64_t i = 0; i < n; ++i) insert_elite_row(r, a, i, archive);
+}
 
-  // Metadata.
+ArchiveMetadata read_metadata(const Reader& r, const H5::H5File& file) {
   H5::Group mg = r.group(file, "metadata");
-  ArchiveMetadata& m = out.metadata;
-  m.config_yaml = r.string_attr(mg, "/metadata/", "config_yaml");
-  m.robot_model_hash = r.string_attr(mg, "/metadata/", "robot_model_hash");
-  m.seed = r.u64_attr(mg, "/metadata/", "seed");
-  m.evaluations = r.u64_attr(mg, "/metadata/", "evaluations");
-  m.invalid_evaluations = r.u64_attr(mg, "/metadata/", "invalid_evaluations");
-  m.software_version = r.string_attr(mg, "/metadata/", "software_version");
-  m.created_utc = r.string_attr(mg, "/metadata/", "created_utc");
+  ArchiveMetadata m;
+  metadata_fields(m, AttrReader{r, mg, "/metadata/"});
   if (m.invalid_evaluations > m.evaluations) r.fail("/metadata: more invalid evaluations than evaluations");
   H5::Group extra = r.group(mg, "extra");
   const int nattrs = extra.getNumAttrs();
@@ -570,60 +705,49 @@ ArchiveFile read_file(const Reader& r, const H5::H5File& file) {
       r.fail("attribute '/metadata/extra/" + key + "' is neither a number nor a string");
     }
   }
+  return m;
+}
 
-  // MAP-Elites state (checkpoints).
-  if (file.nameExists("map_elites")) {
-    H5::Group g = file.openGroup("map_elites");
-    const std::string w = "/map_elites/";
-    MapElitesState s;
-    s.rng_state = r.string_attr(g, w, "rng_state");
-    try {
-      Rng check;
-      check.set_state(s.rng_state);
-    } catch (const InvalidArgument& e) {
-      r.fail(std::string("/map_elites/rng_state: ") + e.what());
-    }
-    s.evaluations = r.u64_attr(g, w, "evaluations");
-    s.invalid_evaluations = r.u64_attr(g, w, "invalid_evaluations");
-    s.batches = r.u64_attr(g, w, "batches");
-    if (s.invalid_evaluations > s.evaluations) r.fail("/map_elites: more invalid evaluations than evaluations");
-    for (const std::size_t c : archive.filled_cells()) {
-      if (archive.eval_index(c) >= s.evaluations) {
-        r.fail("cell " + std::to_string(c) + ": eval index " + std::to_string(archive.eval_index(c)) +
-               " is not below the " + std::to_string(s.evaluations) + " evaluations done");
-      }
-    }
-    try {
-      const auto reasons = nlohmann::json::parse(r.string_attr(g, w, "invalid_reasons"));
-      s.invalid_reasons = reasons.get<std::map<std::string, std::uint64_t>>();
-    } catch (const nlohmann::json::exception& e) {
-      r.fail(std::string("/map_elites/invalid_reasons: ") + e.what());
-    }
-    MapElitesConfig c;
-    c.initial_batch = r.u64_attr(g, w, "initial_batch");
-    c.batch_size = r.u64_attr(g, w, "batch_size");
-    try {
-      c.variation.kind = parse_variation_kind(r.string_attr(g, w, "variation_operator"));
-    } catch (const InvalidArgument& e) {
-      r.fail(std::string("/map_elites: ") + e.what());
-    }
-    c.variation.sigma = r.double_attr(g, w, "sigma");
-    c.variation.rate = r.double_attr(g, w, "rate");
-    c.variation.eta = r.double_attr(g, w, "eta");
-    c.variation.iso_sigma = r.double_attr(g, w, "iso_sigma");
-    c.variation.line_sigma = r.double_attr(g, w, "line_sigma");
-    try {
-      validate(c);
-    } catch (const InvalidArgument& e) {
-      r.fail(std::string("/map_elites: ") + e.what());
-    }
-    out.map_elites_config = c;
-    out.map_elites_state = s;
+// The MAP-Elites state and config of a checkpoint (nothing for a plain archive).
+void read_map_elites(const Reader& r, const H5::H5File& file, ArchiveFile& out) {
+  if (!file.nameExists("map_elites")) return;
+  H5::Group g = file.openGroup("map_elites");
+  MapElitesState s;
+  MapElitesConfig c;
+  map_elites_fields(s, c, AttrReader{r, g, "/map_elites/"});
+  try {
+    Rng check;
+    check.set_state(s.rng_state);
+  } catch (const InvalidArgument& e) {
+    r.fail(std::string("/map_elites/rng_state: ") + e.what());
   }
+  if (s.invalid_evaluations > s.evaluations) r.fail("/map_elites: more invalid evaluations than evaluations");
+  const Archive& archive = out.archive;
+  for (const std::size_t cell : archive.filled_cells()) {
+    if (archive.eval_index(cell) >= s.evaluations) {
+      r.fail("cell " + std::to_string(cell) + ": eval index " + std::to_string(archive.eval_index(cell)) +
+             " is not below the " + std::to_string(s.evaluations) + " evaluations done");
+    }
+  }
+  try {
+    validate(c);
+  } catch (const InvalidArgument& e) {
+    r.fail(std::string("/map_elites: ") + e.what());
+  }
+  out.map_elites_config = c;
+  out.map_elites_state = s;
+}
+
+ArchiveFile read_file(const Reader& r, const H5::H5File& file) {
+  check_format(r, file);
+  ArchiveFile out{read_grid(r, file), {}, std::nullopt, std::nullopt};
+  read_elites(r, file, out.archive);
+  out.metadata = read_metadata(r, file);
+  read_map_elites(r, file, out);
   const std::string stored = r.string_attr(file, "/", "checksum");
-  const std::string computed =
-      io::hex64(content_digest(out.archive, out.metadata, out.map_elites_config ? &*out.map_elites_config : nullptr,
-                               out.map_elites_state ? &*out.map_elites_state : nullptr));
+  const std::string computed = io::hex64(
+      content_digest(out.archive, out.metadata, out.map_elites_config ? &*out.map_elites_config : nullptr,
+                     out.map_elites_state ? &*out.map_elites_state : nullptr));
   if (stored != computed) {
     r.fail("corrupt archive: content checksum " + computed + " does not match the stored checksum " + stored);
   }

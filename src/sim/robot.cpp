@@ -41,6 +41,141 @@ int find_id(const mjModel& m, int type, const config::Node& node, const std::str
   return id;
 }
 
+// One entry of `joints`: a hinge or slide joint driven by a position servo; `seen` holds the names
+// of the entries before it.
+ControlledJoint parse_joint(const config::Node& jn, const mjModel& m, const mjtNum* posture,
+                            std::set<std::string>& seen) {
+  jn.expect_keys({"name", "actuator", "amplitude", "offset"});
+  ControlledJoint j;
+  j.name = jn.get<std::string>("name");
+  if (!seen.insert(j.name).second) jn.at("name").fail("joint '" + j.name + "' listed twice");
+  j.joint_id = find_id(m, mjOBJ_JOINT, jn.at("name"), "joint");
+  if (m.jnt_type[j.joint_id] != mjJNT_HINGE && m.jnt_type[j.joint_id] != mjJNT_SLIDE) {
+    jn.at("name").fail("joint '" + j.name + "' must be a hinge or slide joint");
+  }
+  j.actuator = jn.get<std::string>("actuator", j.name);
+  const int a = mj_name2id(&m, mjOBJ_ACTUATOR, j.actuator.c_str());
+  if (a < 0) jn.fail("unknown actuator '" + j.actuator + "' in the MJCF model");
+  if (m.actuator_trntype[a] != mjTRN_JOINT || m.actuator_trnid[2 * a] != j.joint_id) {
+    jn.fail("actuator '" + j.actuator + "' does not drive joint '" + j.name + "'");
+  }
+  if (m.actuator_biastype[a] != mjBIAS_AFFINE || m.actuator_biasprm[10 * a + 1] >= 0) {
+    jn.fail("actuator '" + j.actuator + "' is not a position servo (<position> in MJCF)");
+  }
+  j.actuator_id = a;
+  j.qpos_adr = m.jnt_qposadr[j.joint_id];
+  j.dof_adr = m.jnt_dofadr[j.joint_id];
+  j.posture = posture[j.qpos_adr];
+  j.amplitude_max = positive(jn, "amplitude", 0.0, true);
+  j.offset_max = positive(jn, "offset", 0.0, true);
+  if (m.actuator_ctrllimited[a]) {
+    j.ctrl_min = m.actuator_ctrlrange[2 * a];
+    j.ctrl_max = m.actuator_ctrlrange[2 * a + 1];
+  } else if (m.jnt_limited[j.joint_id]) {
+    j.ctrl_min = m.jnt_range[2 * j.joint_id];
+    j.ctrl_max = m.jnt_range[2 * j.joint_id + 1];
+  } else {
+    j.ctrl_min = -1e9;
+    j.ctrl_max = 1e9;
+  }
+  if (j.posture < j.ctrl_min || j.posture > j.ctrl_max) {
+    jn.fail("the initial posture angle " + std::to_string(j.posture) + " of joint '" + j.name +
+            "' is outside its control range [" + std::to_string(j.ctrl_min) + ", " +
+            std::to_string(j.ctrl_max) + "]");
+  }
+  return j;
+}
+
+std::vector<ControlledJoint> parse_joints(const config::Node& joints, const mjModel& m,
+                                          const mjtNum* posture) {
+  std::vector<ControlledJoint> out;
+  std::set<std::string> seen;
+  for (const auto& jn : joints.items()) out.push_back(parse_joint(jn, m, posture, seen));
+  if (out.empty()) joints.fail("expected at least one actuated joint");
+  return out;
+}
+
+// The contact groups (the descriptor); fills geom_group (per geom: its group or -1).
+std::vector<ContactGroup> parse_contact_groups(const config::Node& groups, const mjModel& m,
+                                               const std::vector<char>& geom_is_ground,
+                                               std::vector<int>& geom_group) {
+  geom_group.assign(m.ngeom, -1);
+  if (!groups.is_map() || groups.size() == 0) groups.fail("expected a mapping limb -> list of geoms");
+  std::vector<ContactGroup> out;
+  for (const auto& name : groups.keys()) {
+    ContactGroup g;
+    g.name = name;
+    for (const auto& gn : groups.at(name).items()) {
+      const int id = find_id(m, mjOBJ_GEOM, gn, "geom");
+      if (geom_group[id] >= 0) gn.fail("geom '" + gn.as<std::string>() + "' is in two contact groups");
+      if (geom_is_ground[id]) gn.fail("a ground geom cannot be in a contact group");
+      geom_group[id] = static_cast<int>(out.size());
+      g.geoms.push_back(gn.as<std::string>());
+      g.geom_ids.push_back(id);
+    }
+    if (g.geoms.empty()) groups.at(name).fail("expected at least one geom");
+    out.push_back(g);
+  }
+  return out;
+}
+
+void parse_episode(const config::Node& e, EpisodeConfig& episode) {
+  e.expect_keys({"duration", "settle", "ramp", "safety_percentile"});
+  episode.duration = positive(e, "duration", episode.duration);
+  episode.settle = positive(e, "settle", episode.settle, true);
+  episode.ramp = positive(e, "ramp", episode.ramp, true);
+  episode.safety_percentile = e.get<double>("safety_percentile", episode.safety_percentile);
+  if (!(episode.safety_percentile > 0 && episode.safety_percentile <= 1)) {
+    e.at("safety_percentile").fail("expected a number in (0, 1]");
+  }
+}
+
+// The `validity` section over its defaults; returns the id of its body, or -1 if it names none.
+int parse_validity(const config::Node& vn, const mjModel& m, ValidityConfig& v) {
+  vn.expect_keys(
+      {"body", "down_axis", "min_down_cos", "min_height", "max_height", "max_speed", "max_joint_speed"});
+  if (vn.has("body")) v.body = vn.get<std::string>("body");
+  if (vn.has("down_axis")) v.down_axis = unit_axis(vn.at("down_axis"));
+  v.min_down_cos = vn.get<double>("min_down_cos", v.min_down_cos);
+  if (v.min_down_cos < -1 || v.min_down_cos > 1) vn.at("min_down_cos").fail("expected a number in [-1, 1]");
+  v.min_height = vn.get<double>("min_height", v.min_height);
+  v.max_height = positive(vn, "max_height", v.max_height);
+  if (v.max_height <= v.min_height) vn.at("max_height").fail("expected max_height > min_height");
+  v.max_speed = positive(vn, "max_speed", v.max_speed);
+  v.max_joint_speed = positive(vn, "max_joint_speed", v.max_joint_speed);
+  return vn.has("body") ? find_id(m, mjOBJ_BODY, vn.at("body"), "body") : -1;
+}
+
+std::vector<double> parse_reference(const config::Node& r, std::size_t num_params) {
+  std::vector<double> reference = r.as<std::vector<double>>();
+  if (reference.size() != num_params) {
+    r.fail("expected " + std::to_string(num_params) + " values (3 per joint + frequency), got " +
+           std::to_string(reference.size()));
+  }
+  for (double x : reference) {
+    if (!(x >= 0 && x <= 1)) r.fail("expected values in [0, 1], got " + std::to_string(x));
+  }
+  return reference;
+}
+
+void parse_damages(const config::Node& d, const std::string& yaml_path, RobotConfig& c) {
+  if (!d.is_map()) d.fail("expected a mapping name -> damage YAML file");
+  for (const auto& name : d.keys()) {
+    const std::string path = resolve(yaml_path, d.get<std::string>(name));
+    if (!io::file_exists(path)) d.at(name).fail("damage file '" + path + "' not found");
+    c.damages[name] = path;
+    c.damage_order.push_back(name);
+  }
+}
+
+// Total mass times |gravity| (N).
+double body_weight_of(const mjModel& m) {
+  double mass = 0;
+  for (int b = 0; b < m.nbody; ++b) mass += m.body_mass[b];
+  return mass * std::sqrt(m.opt.gravity[0] * m.opt.gravity[0] + m.opt.gravity[1] * m.opt.gravity[1] +
+                          m.opt.gravity[2] * m.opt.gravity[2]);
+}
+
 }  // namespace
 
 std::size_t Robot::num_params() const { return 3 * config_.joints.size() + 1; }
@@ -84,141 +219,29 @@ Robot Robot::load(const std::string& yaml_path) {
 
   const config::Node freq = root.at("frequency");
   const auto f = freq.as<std::vector<double>>();
-  if (f.size() != 2 || !(f[0] > 0) || f[1] < f[0]) {
+  if (f.size() != 2 || !(f[0] > 0) || f[1] < f[0])
     freq.fail("expected [min_hz, max_hz] with 0 < min_hz <= max_hz");
-  }
   c.frequency_min = f[0];
   c.frequency_max = f[1];
 
-  // actuated joints
-  std::set<std::string> seen;
-  for (const auto& jn : root.at("joints").items()) {
-    jn.expect_keys({"name", "actuator", "amplitude", "offset"});
-    ControlledJoint j;
-    j.name = jn.get<std::string>("name");
-    if (!seen.insert(j.name).second) jn.at("name").fail("joint '" + j.name + "' listed twice");
-    j.joint_id = find_id(m, mjOBJ_JOINT, jn.at("name"), "joint");
-    if (m.jnt_type[j.joint_id] != mjJNT_HINGE && m.jnt_type[j.joint_id] != mjJNT_SLIDE) {
-      jn.at("name").fail("joint '" + j.name + "' must be a hinge or slide joint");
-    }
-    j.actuator = jn.get<std::string>("actuator", j.name);
-    const int a = mj_name2id(&m, mjOBJ_ACTUATOR, j.actuator.c_str());
-    if (a < 0) jn.fail("unknown actuator '" + j.actuator + "' in the MJCF model");
-    if (m.actuator_trntype[a] != mjTRN_JOINT || m.actuator_trnid[2 * a] != j.joint_id) {
-      jn.fail("actuator '" + j.actuator + "' does not drive joint '" + j.name + "'");
-    }
-    if (m.actuator_biastype[a] != mjBIAS_AFFINE || m.actuator_biasprm[10 * a + 1] >= 0) {
-      jn.fail("actuator '" + j.actuator + "' is not a position servo (<position> in MJCF)");
-    }
-    j.actuator_id = a;
-    j.qpos_adr = m.jnt_qposadr[j.joint_id];
-    j.dof_adr = m.jnt_dofadr[j.joint_id];
-    j.posture = posture[j.qpos_adr];
-    j.amplitude_max = positive(jn, "amplitude", 0.0, true);
-    j.offset_max = positive(jn, "offset", 0.0, true);
-    if (m.actuator_ctrllimited[a]) {
-      j.ctrl_min = m.actuator_ctrlrange[2 * a];
-      j.ctrl_max = m.actuator_ctrlrange[2 * a + 1];
-    } else if (m.jnt_limited[j.joint_id]) {
-      j.ctrl_min = m.jnt_range[2 * j.joint_id];
-      j.ctrl_max = m.jnt_range[2 * j.joint_id + 1];
-    } else {
-      j.ctrl_min = -1e9;
-      j.ctrl_max = 1e9;
-    }
-    if (j.posture < j.ctrl_min || j.posture > j.ctrl_max) {
-      jn.fail("the initial posture angle " + std::to_string(j.posture) + " of joint '" + j.name +
-              "' is outside its control range [" + std::to_string(j.ctrl_min) + ", " +
-              std::to_string(j.ctrl_max) + "]");
-    }
-    c.joints.push_back(j);
-  }
-  if (c.joints.empty()) root.at("joints").fail("expected at least one actuated joint");
-
-  // contact groups (the descriptor)
-  robot.geom_group_.assign(m.ngeom, -1);
-  const config::Node groups = root.at("contact_groups");
-  if (!groups.is_map() || groups.size() == 0) groups.fail("expected a mapping limb -> list of geoms");
-  for (const auto& name : groups.keys()) {
-    ContactGroup g;
-    g.name = name;
-    for (const auto& gn : groups.at(name).items()) {
-      const int id = find_id(m, mjOBJ_GEOM, gn, "geom");
-      if (robot.geom_group_[id] >= 0) gn.fail("geom '" + gn.as<std::string>() + "' is in two contact groups");
-      if (robot.geom_is_ground_[id]) gn.fail("a ground geom cannot be in a contact group");
-      robot.geom_group_[id] = static_cast<int>(c.contact_groups.size());
-      g.geoms.push_back(gn.as<std::string>());
-      g.geom_ids.push_back(id);
-    }
-    if (g.geoms.empty()) groups.at(name).fail("expected at least one geom");
-    c.contact_groups.push_back(g);
-  }
-
-  if (root.has("episode")) {
-    const config::Node e = root.at("episode");
-    e.expect_keys({"duration", "settle", "ramp", "safety_percentile"});
-    c.episode.duration = positive(e, "duration", c.episode.duration);
-    c.episode.settle = positive(e, "settle", c.episode.settle, true);
-    c.episode.ramp = positive(e, "ramp", c.episode.ramp, true);
-    c.episode.safety_percentile = e.get<double>("safety_percentile", c.episode.safety_percentile);
-    if (!(c.episode.safety_percentile > 0 && c.episode.safety_percentile <= 1)) {
-      e.at("safety_percentile").fail("expected a number in (0, 1]");
-    }
-  }
+  c.joints = parse_joints(root.at("joints"), m, posture);
+  c.contact_groups =
+      parse_contact_groups(root.at("contact_groups"), m, robot.geom_is_ground_, robot.geom_group_);
+  if (root.has("episode")) parse_episode(root.at("episode"), c.episode);
   if (m.opt.timestep > 0.005 + 1e-12) {
     root.fail("the model's timestep " + std::to_string(m.opt.timestep) + " s exceeds 0.005 s");
   }
 
-  ValidityConfig& v = c.validity;
-  v.body = c.speed_body;
-  v.down_axis = {0, 0, -1};
-  if (root.has("validity")) {
-    const config::Node vn = root.at("validity");
-    vn.expect_keys(
-        {"body", "down_axis", "min_down_cos", "min_height", "max_height", "max_speed", "max_joint_speed"});
-    if (vn.has("body")) v.body = vn.get<std::string>("body");
-    if (vn.has("down_axis")) v.down_axis = unit_axis(vn.at("down_axis"));
-    v.min_down_cos = vn.get<double>("min_down_cos", v.min_down_cos);
-    if (v.min_down_cos < -1 || v.min_down_cos > 1) vn.at("min_down_cos").fail("expected a number in [-1, 1]");
-    v.min_height = vn.get<double>("min_height", v.min_height);
-    v.max_height = positive(vn, "max_height", v.max_height);
-    if (v.max_height <= v.min_height) vn.at("max_height").fail("expected max_height > min_height");
-    v.max_speed = positive(vn, "max_speed", v.max_speed);
-    v.max_joint_speed = positive(vn, "max_joint_speed", v.max_joint_speed);
-    if (vn.has("body")) robot.validity_body_id_ = find_id(m, mjOBJ_BODY, vn.at("body"), "body");
-  }
+  c.validity.body = c.speed_body;
+  c.validity.down_axis = {0, 0, -1};
+  if (root.has("validity")) robot.validity_body_id_ = parse_validity(root.at("validity"), m, c.validity);
   if (robot.validity_body_id_ < 0) robot.validity_body_id_ = robot.speed_body_id_;
 
   if (root.has("noise")) c.noise = NoiseConfig::from_config(root.at("noise"));
+  if (root.has("reference")) c.reference = parse_reference(root.at("reference"), robot.num_params());
+  if (root.has("damages")) parse_damages(root.at("damages"), yaml_path, c);
 
-  if (root.has("reference")) {
-    const config::Node r = root.at("reference");
-    c.reference = r.as<std::vector<double>>();
-    if (c.reference.size() != robot.num_params()) {
-      r.fail("expected " + std::to_string(robot.num_params()) + " values (3 per joint + frequency), got " +
-             std::to_string(c.reference.size()));
-    }
-    for (double x : c.reference) {
-      if (!(x >= 0 && x <= 1)) r.fail("expected values in [0, 1], got " + std::to_string(x));
-    }
-  }
-
-  if (root.has("damages")) {
-    const config::Node d = root.at("damages");
-    if (!d.is_map()) d.fail("expected a mapping name -> damage YAML file");
-    for (const auto& name : d.keys()) {
-      const std::string path = resolve(yaml_path, d.get<std::string>(name));
-      if (!io::file_exists(path)) d.at(name).fail("damage file '" + path + "' not found");
-      c.damages[name] = path;
-      c.damage_order.push_back(name);
-    }
-  }
-
-  double mass = 0;
-  for (int b = 0; b < m.nbody; ++b) mass += m.body_mass[b];
-  robot.body_weight_ =
-      mass * std::sqrt(m.opt.gravity[0] * m.opt.gravity[0] + m.opt.gravity[1] * m.opt.gravity[1] +
-                       m.opt.gravity[2] * m.opt.gravity[2]);
+  robot.body_weight_ = body_weight_of(m);
   if (!(robot.body_weight_ > 0)) root.fail("the model has no weight (zero mass or zero gravity)");
   return robot;
 }
