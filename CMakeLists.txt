@@ -10,9 +10,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# The libraries gp, bo and qd never need MuJoCo: with SAFEITE_WITH_SIM=OFF they
-# build and test on their own in seconds.
-option(SAFEITE_WITH_SIM "Build the MuJoCo-based libraries (sim, ite, apps)" ON)
+# The libraries gp, bo, qd and ite (ite_robot and ite) never need MuJoCo: with
+# SAFEITE_WITH_SIM=OFF they build and test on their own.
+option(SAFEITE_WITH_SIM "Build the MuJoCo-based library sim and the safe-ite CLI (apps)" ON)
 option(SAFEITE_WITH_MPI "Build the MPI evaluation backend" ON)
 option(SAFEITE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SAFEITE_BUILD_BENCH "Build the Google Benchmark programs" ON)
@@ -61,8 +61,9 @@ endif()
 
 set(SAFEITE_LIBS core gp bo qd)
 if(SAFEITE_WITH_SIM)
-  list(APPEND SAFEITE_LIBS sim ite)
+  list(APPEND SAFEITE_LIBS sim)
 endif()
+list(APPEND SAFEITE_LIBS ite)
 foreach(lib IN LISTS SAFEITE_LIBS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${lib}/CMakeLists.txt)
     add_subdirectory(src/${lib})

@@ -1,7 +1,7 @@
-# Robot-facing half of the adaptation: the robot interface and its bridge and
-# manual implementations, trial logs, stopping rules and summaries. Independent
-# of the GP code and of MuJoCo on purpose (a real robot needs neither).
-safeite_add_library(NAME ite
+# safeite::ite_robot, the robot-facing half of the adaptation: the robot interface and its bridge
+# (child process, line channel, protocol) and manual implementations, trial records and trial logs.
+# Independent of the GP code and of MuJoCo on purpose (a real robot needs neither).
+safeite_add_library(NAME ite_robot
   SOURCES
     robot.cpp
     protocol.cpp
@@ -11,11 +11,15 @@ safeite_add_library(NAME ite
     manual_robot.cpp
     trial_record.cpp
     trial_log.cpp
-    stopping.cpp
-    summary.cpp
   DEPS safeite::core)
 
-# The adaptation algorithms (ask/tell over a map prior): GP and acquisition code on top of the
-# robot-facing pieces above.
-target_sources(safeite_ite PRIVATE adapter.cpp adapt_config.cpp map_prior.cpp)
-target_link_libraries(safeite_ite PUBLIC safeite::gp safeite::bo safeite::qd)
+# safeite::ite, the adaptation algorithms (ask/tell over a map prior) with their configs, stopping
+# rules and summaries: GP and acquisition code on top of the robot-facing half. No MuJoCo either.
+safeite_add_library(NAME ite
+  SOURCES
+    adapter.cpp
+    adapt_config.cpp
+    map_prior.cpp
+    stopping.cpp
+    summary.cpp
+  DEPS safeite::ite_robot safeite::gp safeite::bo safeite::qd)

@@ -1,12 +1,18 @@
-safeite_add_test(NAME test_ite
+# The robot-facing half (safeite::ite_robot alone: it must not need the GP code).
+safeite_add_test(NAME test_ite_robot
   SOURCES
     test_protocol.cpp
     test_bridge_robot.cpp
     test_manual_robot.cpp
+    test_robustness.cpp
+  LIBS safeite::ite_robot
+  LABELS unit)
+# Stopping rules, summaries and the trial log with its summary line.
+safeite_add_test(NAME test_ite
+  SOURCES
     test_trial_log.cpp
     test_stopping.cpp
     test_summary.cpp
-    test_robustness.cpp
   LIBS safeite::ite
   LABELS unit)
 # The example bridge must run with a plain python3; prefer the one CMake found.
@@ -15,10 +21,12 @@ if(SAFEITE_PYTHON)
 else()
   set(_ite_python python3)
 endif()
-target_compile_definitions(test_ite PRIVATE
-  SAFEITE_ITE_PYTHON="${_ite_python}"
-  SAFEITE_ITE_EXAMPLE_BRIDGE="${CMAKE_CURRENT_SOURCE_DIR}/../../scripts/example_bridge.py"
-  SAFEITE_ITE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/ite")
+foreach(t test_ite_robot test_ite)
+  target_compile_definitions(${t} PRIVATE
+    SAFEITE_ITE_PYTHON="${_ite_python}"
+    SAFEITE_ITE_EXAMPLE_BRIDGE="${CMAKE_CURRENT_SOURCE_DIR}/../../scripts/example_bridge.py"
+    SAFEITE_ITE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/ite")
+endforeach()
 
 # The adaptation algorithms on synthetic maps.
 safeite_add_test(NAME test_adapter SOURCES test_adapter.cpp LIBS safeite::ite LABELS unit)
