@@ -28,7 +28,12 @@ endfunction()
 
 # safeite_add_test(NAME test_gp_kernel SOURCES a.cpp LIBS safeite::gp LABELS unit)
 # One GoogleTest binary, each TEST registered with CTest with the given label:
-# unit (fast, no MuJoCo), sim (MuJoCo), slow (> 20 s), mpi (mpirun), threads (also run under TSan).
+#   unit     fast, neither MuJoCo nor the safe-ite binary (library code; a few Python script checks);
+#   cli      runs the safe-ite binary (tests/cli, tests/apps' config checks, tests/bad_inputs);
+#   sim      MuJoCo through the sim library;
+#   slow     > 20 s (end-to-end experiments, kill-and-resume, the installed package);
+#   mpi      under mpirun;
+#   threads  the threaded evaluators (also run under TSan).
 function(safeite_add_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
@@ -41,7 +46,7 @@ function(safeite_add_test)
   # One label per test binary: gtest_discover_tests flattens a list of labels.
   list(LENGTH ARG_LABELS _n)
   if(NOT _n EQUAL 1)
-    message(FATAL_ERROR "safeite_add_test(${ARG_NAME}): give exactly one label (unit, sim, slow, mpi or threads)")
+    message(FATAL_ERROR "safeite_add_test(${ARG_NAME}): give exactly one label (unit, cli, sim, slow, mpi or threads)")
   endif()
   set(_labels ${ARG_LABELS})
   gtest_discover_tests(${ARG_NAME}

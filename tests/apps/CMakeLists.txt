@@ -1,8 +1,8 @@
 # `safe-ite experiment` and `safe-ite report` through the real binary (issue 6).
-# Config validation and the report's statistics against scipy: fast (unit). The end-to-end runs
-# (a tiny map built each time, 16 adaptations): slow.
+# Config validation through the binary: cli. The report's statistics against scipy (Python only):
+# unit. The end-to-end runs (a tiny map built each time, 16 adaptations): slow.
 safeite_add_test(NAME test_experiment_config SOURCES test_experiment_config.cpp experiment_test_util.cpp
-  LIBS safeite::core LABELS unit TIMEOUT 120)
+  LIBS safeite::core LABELS cli TIMEOUT 120)
 add_dependencies(test_experiment_config safe-ite)
 safeite_add_test(NAME test_experiment SOURCES test_experiment.cpp experiment_test_util.cpp
   LIBS safeite::core nlohmann_json::nlohmann_json LABELS slow TIMEOUT 900)

@@ -1,5 +1,5 @@
 # The bad-input catalogue and the crash/resume tests (issue 7): they run the real safe-ite binary.
-safeite_add_test(NAME test_bad_inputs SOURCES test_bad_inputs.cpp LIBS safeite::ite safeite::qd LABELS unit)
+safeite_add_test(NAME test_bad_inputs SOURCES test_bad_inputs.cpp LIBS safeite::ite safeite::qd LABELS cli)
 add_dependencies(test_bad_inputs safe-ite)
 
 safeite_add_test(NAME test_crash_resume SOURCES test_crash_resume.cpp LIBS safeite::ite safeite::qd

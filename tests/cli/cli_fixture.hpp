@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -40,6 +41,15 @@ inline Result run(const std::string& args, const fs::path& dir, const std::strin
           safeite::io::read_file(err.string())};
 }
 
+// The binary's size and modification time (ns), part of the map cache key: a rebuilt safe-ite gets a
+// map built by its own code, never one left by an older build.
+inline std::string binary_stamp() {
+  struct stat st {};
+  if (::stat(kBin.c_str(), &st) != 0) return "no binary";
+  return std::to_string(st.st_size) + "@" + std::to_string(st.st_mtim.tv_sec) + "." +
+         std::to_string(st.st_mtim.tv_nsec);
+}
+
 inline std::vector<nlohmann::json> read_lines(const fs::path& p) {
   std::vector<nlohmann::json> lines;
   std::ifstream in(p);
@@ -67,11 +77,12 @@ class Cli : public ::testing::Test {
          << "    - {name: safety, bins: 4, lower: 1.0, upper: 2.2}\n"
          << "  measures: [speed, safety, peak_force]\n"
          << "map_elites: {initial_batch: 200, batch_size: 100}\n";
-    // One map per content of (this config, robot file, model, version, archive format): built by the
-    // first test process that needs it (under a lock, as ctest runs tests in parallel) and reused by
-    // the others and by later runs in the same build folder.
+    // One map per content of (this config, robot file, model, version, archive format, binary): built
+    // by the first test process that needs it (under a lock, as ctest runs tests in parallel) and
+    // reused by the others and by later runs of the same binary in the same build folder.
     const std::string key = safeite::io::hex64(safeite::io::fnv1a64(
-        yaml.str() + safeite::kVersion + std::to_string(safeite::qd::kArchiveFormatVersion) + safeite::io::read_file(kSrc + "/configs/icub_crawler.yaml") +
+        yaml.str() + safeite::kVersion + std::to_string(safeite::qd::kArchiveFormatVersion) + binary_stamp() +
+        safeite::io::read_file(kSrc + "/configs/icub_crawler.yaml") +
         safeite::io::read_file(kSrc + "/models/icub_crawler.xml")));
     const fs::path cache = fs::path(SAFEITE_BINARY_DIR) / "tests" / "cli";
     fs::create_directories(cache);
@@ -81,6 +92,11 @@ class Cli : public ::testing::Test {
     ASSERT_GE(lock, 0);
     ::flock(lock, LOCK_EX);
     if (!fs::exists(map_)) {
+      // Maps of other keys are stale (an older binary or config): no test process uses them now.
+      for (const auto& e : fs::directory_iterator(cache)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("map_", 0) == 0 && name.rfind("map_" + key, 0) != 0) fs::remove_all(e.path());
+      }
       std::ofstream(config) << yaml.str();
       const auto r = run(kBin + " map build --config " + config.string() + " --out " + map_.string() +
                              " --overwrite --quiet --json",

@@ -13,7 +13,10 @@ TEST_F(Cli, MapBuildWritesMapConfigAndStats) {
   const auto r = run(kBin + " map show " + map_.string() + " --json", d);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_GT(j.dump().find("safety_threshold"), 0u);
+  // The default threshold rule: the median of the elites' safety values.
+  ASSERT_TRUE(j.contains("safety_threshold") && j["safety_threshold"].is_number()) << j.dump();
+  EXPECT_DOUBLE_EQ(j["safety_threshold"].get<double>(), j["safety_distribution"]["median"].get<double>())
+      << j.dump();
   // Refuses to clobber the map without --overwrite.
   const auto again = run(kBin + " map build --config " + map_config_.string() + " --out " + map_.string(), d);
   EXPECT_NE(again.code, 0);

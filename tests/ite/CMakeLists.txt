@@ -28,5 +28,6 @@ foreach(t test_ite_robot test_ite)
     SAFEITE_ITE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/ite")
 endforeach()
 
-# The adaptation algorithms on synthetic maps.
-safeite_add_test(NAME test_adapter SOURCES test_adapter.cpp LIBS safeite::ite LABELS unit)
+# The adaptation algorithms on synthetic maps; IT&E's and MO-IT&E's choices against a reference GP and
+# EHVI written in the test (test_adapter_reference.cpp).
+safeite_add_test(NAME test_adapter SOURCES test_adapter.cpp test_adapter_reference.cpp LIBS safeite::ite LABELS unit)
