@@ -7,9 +7,11 @@
 #include <memory>
 
 #include "command.hpp"
-#include "experiment.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/core/progress.hpp"
+#include "safeite/pipeline/experiment_plan.hpp"
+#include "safeite/pipeline/experiment_results.hpp"
+#include "safeite/pipeline/experiment_runner.hpp"
 
 namespace {
 
@@ -36,29 +38,31 @@ int launcher_rank() {
 }
 
 void run(const ExperimentOptions& o) {
-  const app::ExperimentConfig config = app::load_experiment_config(o.config);
-  const auto runs = app::plan_runs(config, o.out);
+  const pipeline::ExperimentConfig config = pipeline::load_experiment_config(o.config);
+  const auto runs = pipeline::plan_runs(config, o.out);
   const bool root = launcher_rank() == 0;
   if (!o.quiet && !o.json && root) {
-    std::printf("experiment %s: %zu damages x %zu algorithms x %zu maps x %d replicates = %zu runs of %d trials\n",
-                o.config.c_str(), config.damages.size(), config.algorithms.size(), config.map_seeds.size(),
-                config.replicates, runs.size(), config.trials);
+    std::printf(
+        "experiment %s: %zu damages x %zu algorithms x %zu maps x %d replicates = %zu runs of %d trials\n",
+        o.config.c_str(), config.damages.size(), config.algorithms.size(), config.map_seeds.size(),
+        config.replicates, runs.size(), config.trials);
     std::fflush(stdout);
   }
   if (o.dry_run) {
-    std::cout << app::to_yaml(config, o.out);
+    std::cout << pipeline::to_yaml(config, o.out);
     return;
   }
-  app::ExperimentRequest request{o.out, o.threads, o.resume, o.quiet || o.json};
-  const nlohmann::json result = app::run_experiment(config, request);
+  pipeline::ExperimentRequest request{o.out, o.threads, o.resume, o.quiet || o.json};
+  const nlohmann::json result = pipeline::run_experiment(config, request);
   if (result.contains("mpi_worker")) return;  // a worker rank under mpirun: rank 0 reports
   if (o.json) {
     std::cout << result.dump(2) << "\n";
   } else if (!o.quiet) {
-    std::printf("maps: %s; adaptation: %zu runs (%zu skipped, %zu resumed) in %s on %d threads\n",
-                format_duration(result["map_time_s"].get<double>()).c_str(), result["runs"].get<std::size_t>(),
-                result["runs_skipped"].get<std::size_t>(), result["runs_resumed"].get<std::size_t>(),
-                format_duration(result["adaptation_time_s"].get<double>()).c_str(), result["threads"].get<int>());
+    std::printf(
+        "maps: %s; adaptation: %zu runs (%zu skipped, %zu resumed) in %s on %d threads\n",
+        format_duration(result["map_time_s"].get<double>()).c_str(), result["runs"].get<std::size_t>(),
+        result["runs_skipped"].get<std::size_t>(), result["runs_resumed"].get<std::size_t>(),
+        format_duration(result["adaptation_time_s"].get<double>()).c_str(), result["threads"].get<int>());
     if (result.contains("mpi_ranks")) {
       std::printf("MPI: %d ranks (rank 0 built the maps on %d threads and handed out the runs)\n",
                   result["mpi_ranks"].get<int>(), result["threads"].get<int>());
@@ -66,14 +70,15 @@ void run(const ExperimentOptions& o) {
     std::printf("results: %s/runs.csv, %s/curves.csv\n", o.out.c_str(), o.out.c_str());
     std::fflush(stdout);
   }
-  if (!o.no_report) app::run_report(o.out, o.quiet || o.json);
+  if (!o.no_report) pipeline::run_report(o.out, o.quiet || o.json);
 }
 
 void setup_experiment(CLI::App& app) {
   auto o = std::make_shared<ExperimentOptions>();
   CLI::App* cmd = app.add_subcommand(
       "experiment",
-      "Run the paper's comparison end to end: build (or reuse) the maps, run every damage x algorithm x map x\n"
+      "Run the paper's comparison end to end: build (or reuse) the maps, run every damage x algorithm x map "
+      "x\n"
       "replicate adaptation in parallel (each run's trial log kept under DIR/logs), write DIR/runs.csv and\n"
       "DIR/curves.csv, then the report (figures, table, Mann-Whitney U tests). docs/experiment.md.");
   cmd->add_option("--config", o->config, "Experiment YAML (experiments/paper.yaml, experiments/quick.yaml)")
@@ -88,7 +93,8 @@ void setup_experiment(CLI::App& app) {
   cmd->add_flag("--no-report", o->no_report, "Only the CSV files, not the report");
   cmd->add_flag("--json", o->json, "Print the experiment's summary as JSON (no progress line, quiet report)");
   cmd->add_flag("--quiet", o->quiet, "No progress line and no table");
-  cmd->add_flag("--dry-run", o->dry_run, "Validate the config, print the plan and the resolved config; write nothing");
+  cmd->add_flag("--dry-run", o->dry_run,
+                "Validate the config, print the plan and the resolved config; write nothing");
   cmd->callback([o] { run(*o); });
 }
 
@@ -102,7 +108,7 @@ void setup_report(CLI::App& app) {
       "$SAFEITE_PYTHON).");
   cmd->add_option("dir", *dir, "The --out folder of `safe-ite experiment` (holds runs.csv)")->required();
   cmd->add_flag("--quiet", *quiet, "Do not print the table");
-  cmd->callback([dir, quiet] { app::run_report(*dir, *quiet); });
+  cmd->callback([dir, quiet] { pipeline::run_report(*dir, *quiet); });
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// `safe-ite map build`: the command line of app::build_map (map_builder.cpp): MAP-Elites over the
+// `safe-ite map build`: the command line of pipeline::build_map (src/pipeline): MAP-Elites over the
 // simulated robot, on threads or MPI ranks, with atomic checkpoints into the output map itself,
 // --resume, a live progress line and JSON-lines statistics.
 
@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "command.hpp"
-#include "map_build.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/pipeline/map_builder.hpp"
 
 namespace {
 
@@ -38,7 +38,8 @@ void print_summary(const nlohmann::json& j) {
   const double total = std::max(1.0, static_cast<double>(j["evaluations"].get<std::uint64_t>()));
   std::printf("invalid evaluations: %.0f (%.1f%%)\n", invalid, 100.0 * invalid / total);
   for (const auto& [reason, count] : j["invalid_reasons"].items()) {
-    std::printf("  %-18s %llu\n", reason.c_str(), static_cast<unsigned long long>(count.get<std::uint64_t>()));
+    std::printf("  %-18s %llu\n", reason.c_str(),
+                static_cast<unsigned long long>(count.get<std::uint64_t>()));
   }
   std::printf("filled cells:        %zu of %zu (coverage %.1f%%)\n", j["filled_cells"].get<std::size_t>(),
               j["cells"].get<std::size_t>(), 100.0 * j["coverage"].get<double>());
@@ -46,19 +47,20 @@ void print_summary(const nlohmann::json& j) {
   if (!j["best_speed_m_per_s"].is_null()) {
     std::printf("best speed:          %.3f m/s\n", j["best_speed_m_per_s"].get<double>());
   }
-  if (j.contains("safety_threshold")) std::printf("safety threshold:    %.3f\n", j["safety_threshold"].get<double>());
+  if (j.contains("safety_threshold"))
+    std::printf("safety threshold:    %.3f\n", j["safety_threshold"].get<double>());
   if (j["interrupted"].get<bool>()) std::printf("interrupted: resume with --resume\n");
 }
 
 void run_build(const BuildOptions& o) {
-  app::MapBuildConfig config = app::load_map_build_config(o.config);
+  pipeline::MapBuildConfig config = pipeline::load_map_build_config(o.config);
   if (o.evals > 0) config.evaluations = o.evals;
   if (o.threads >= 0) config.threads = o.threads;
   if (o.seed) config.seed = *o.seed;
   if (o.checkpoint_every > 0) config.checkpoint_every = o.checkpoint_every;
-  config.yaml = app::to_yaml(config);
+  config.yaml = pipeline::to_yaml(config);
 
-  const nlohmann::json j = app::build_map(config, {o.out, o.resume, o.overwrite, o.quiet});
+  const nlohmann::json j = pipeline::build_map(config, {o.out, o.resume, o.overwrite, o.quiet});
   if (j.contains("mpi_worker")) return;
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -84,8 +86,10 @@ void setup(CLI::App& map) {
       ->check(safeite::app::kPositive);
   cmd->add_option("--threads", opts->threads, "Evaluation threads (0: every core; overrides the config)")
       ->check(safeite::app::kNonNegative);
-  cmd->add_option("--seed", opts->seed, "Random seed (overrides the config's `seed`)")->check(safeite::app::kSeed);
-  cmd->add_option("--checkpoint-every", opts->checkpoint_every, "Evaluations between checkpoints (overrides the config)")
+  cmd->add_option("--seed", opts->seed, "Random seed (overrides the config's `seed`)")
+      ->check(safeite::app::kSeed);
+  cmd->add_option("--checkpoint-every", opts->checkpoint_every,
+                  "Evaluations between checkpoints (overrides the config)")
       ->check(safeite::app::kPositive);
   cmd->add_flag("--resume", opts->resume, "Continue the build stored in --out");
   cmd->add_flag("--overwrite", opts->overwrite, "Replace an existing --out instead of refusing");

@@ -29,6 +29,8 @@ struct MapElitesConfig {
 void validate(const MapElitesConfig& config);
 // Parses {initial_batch: 200, batch_size: 128, variation: {operator: iso_line_dd, ...}}.
 MapElitesConfig parse_map_elites_config(const config::Node& node);
+// The inverse of parse_map_elites_config (every field).
+YAML::Node to_yaml_node(const MapElitesConfig& config);
 
 // Everything besides the archive that a checkpoint must hold to continue a run exactly.
 struct MapElitesState {

@@ -1,8 +1,9 @@
 #pragma once
 // MPI evaluation backend (target safeite::qd_mpi): rank 0 runs MAP-Elites and hands solutions to
 // the worker ranks, which run a caller-supplied EvaluationFunction and send the results back.
-// Scheduling is dynamic (a chunk of solutions at a time to whichever worker is free); results are
-// put back in batch order, so an MPI run gives the same archive as a serial run with the same seed.
+// A BatchEvaluator over MpiTaskFarm<solution, Evaluation> (mpi_task_farm.hpp): scheduling is
+// dynamic, results are put back in batch order, so an MPI run gives the same archive as a serial
+// run with the same seed.
 //
 //   safeite::qd::MpiSession mpi(argc, argv);
 //   safeite::qd::MpiEvaluator evaluator(MPI_COMM_WORLD, function);
@@ -19,43 +20,31 @@
 #include <vector>
 
 #include "safeite/qd/evaluator.hpp"
+#include "safeite/qd/mpi_session.hpp"
+#include "safeite/qd/mpi_task_farm.hpp"
 
 namespace safeite::qd {
 
-// MPI_Init_thread (MPI_THREAD_FUNNELED) / MPI_Finalize, once per process. Destroyed while an
-// exception unwinds: on a worker rank it calls MPI_Abort (rank 0 would otherwise wait for that
-// worker forever); on rank 0 it sends the shutdown message to every worker first, so that the
-// workers leave serve() and the error reaches the user instead of a hang.
-class MpiSession {
- public:
-  MpiSession(int& argc, char**& argv);
-  ~MpiSession();
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
-  int rank() const { return rank_; }
-  int size() const { return size_; }
-
- private:
-  int rank_ = 0;
-  int size_ = 1;
+// An evaluation on the wire.
+template <>
+struct MpiCodec<Evaluation> {
+  static void put(MpiWriter& w, const Evaluation& e);
+  static void get(MpiReader& r, Evaluation& e);
 };
-
-// True if the process was started by mpirun/mpiexec/srun (OpenMPI, PMI or PMIx variables).
-bool launched_by_mpi_launcher();
 
 class MpiEvaluator : public BatchEvaluator {
  public:
   // Collective over `comm`: every rank constructs one. `chunk`: solutions per message (>= 1;
   // larger amortises latency for cheap evaluations, smaller balances load for slow ones).
   MpiEvaluator(MPI_Comm comm, EvaluationFunction function, std::size_t chunk = 1);
-  // On rank 0, sends the shutdown message if shutdown() was not called.
-  ~MpiEvaluator() override;
+  // On rank 0, the farm sends the shutdown message if shutdown() was not called.
+  ~MpiEvaluator() override = default;
   MpiEvaluator(const MpiEvaluator&) = delete;
   MpiEvaluator& operator=(const MpiEvaluator&) = delete;
 
-  bool is_root() const { return rank_ == 0; }
-  int rank() const { return rank_; }
-  int workers() const { return size_ - 1; }
+  bool is_root() const { return farm_.is_root(); }
+  int rank() const { return farm_.rank(); }
+  int workers() const { return farm_.workers(); }
 
   // Rank 0 only (StateError elsewhere or after shutdown). With no worker rank, rank 0 evaluates
   // the batch itself. If a worker's function throws, the other results of the batch are still
@@ -65,18 +54,14 @@ class MpiEvaluator : public BatchEvaluator {
                 std::vector<Evaluation>& results) override;
 
   // Worker ranks: evaluate until rank 0 sends the shutdown message, then return.
-  void serve();
+  void serve() { farm_.serve(); }
 
   // Rank 0: tells every worker to return from serve(). Idempotent.
-  void shutdown();
+  void shutdown() { farm_.shutdown(); }
 
  private:
-  MPI_Comm comm_;
-  EvaluationFunction function_;
-  std::size_t chunk_;
-  int rank_ = 0;
-  int size_ = 1;
-  bool shut_down_ = false;
+  static EvaluationFunction checked(EvaluationFunction function);
+  MpiTaskFarm<std::vector<double>, Evaluation> farm_;
 };
 
 }  // namespace safeite::qd

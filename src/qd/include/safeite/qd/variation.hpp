@@ -40,6 +40,8 @@ void validate(const VariationConfig& config);
 // Parses {operator: iso_line_dd, iso_sigma: 0.01, line_sigma: 0.2} (or gaussian: sigma, rate;
 // polynomial: eta, rate); parameters of other operators are rejected as unknown keys.
 VariationConfig parse_variation_config(const config::Node& node);
+// The inverse of parse_variation_config: the operator and its own parameters only.
+YAML::Node to_yaml_node(const VariationConfig& config);
 
 class Variation {
  public:

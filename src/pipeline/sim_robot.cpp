@@ -1,21 +1,29 @@
-#include "sim_robot.hpp"
+#include "safeite/pipeline/sim_robot.hpp"
 
-#include "map_build.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/pipeline/measures.hpp"
 
-namespace safeite::app {
+namespace safeite::pipeline {
 
-SimRobot::SimRobot(const sim::Robot& robot, const sim::Damage& damage, std::vector<std::string> safety_measures,
-                   std::vector<double> fallen_safety, sim::NoiseConfig noise, std::uint64_t seed, double duration)
+std::vector<double> fallen_robot_safety(const std::vector<double>& thresholds) {
+  std::vector<double> fallen;
+  fallen.reserve(thresholds.size());
+  for (double t : thresholds) fallen.push_back(2.0 * t);
+  return fallen;
+}
+
+SimRobot::SimRobot(const sim::Robot& robot, const sim::Damage& damage,
+                   std::vector<std::string> safety_measures, const std::vector<double>& thresholds,
+                   sim::NoiseConfig noise, std::uint64_t seed, double duration)
     : robot_(robot),
       damage_name_(damage.name()),
       safety_measures_(std::move(safety_measures)),
-      fallen_safety_(std::move(fallen_safety)),
+      fallen_safety_(fallen_robot_safety(thresholds)),
       noise_(noise),
       seed_(seed),
       evaluator_(robot, damage, 1) {
   if (fallen_safety_.size() != safety_measures_.size()) {
-    throw InvalidArgument("SimRobot: one fallen-robot safety value per safety measure is needed");
+    throw InvalidArgument("SimRobot: one threshold per safety measure is needed");
   }
   if (duration > 0) evaluator_.set_duration(duration);
 }
@@ -23,7 +31,8 @@ SimRobot::SimRobot(const sim::Robot& robot, const sim::Damage& damage, std::vect
 ite::Observation SimRobot::execute(const ite::TrialRequest& request) {
   ite::validate_request(request);
   // The evaluation index is the trial number: trial t of a run gets the same noise on every replay.
-  const auto results = evaluator_.evaluate({request.params}, static_cast<std::uint64_t>(request.trial), noise_, seed_);
+  const auto results =
+      evaluator_.evaluate({request.params}, static_cast<std::uint64_t>(request.trial), noise_, seed_);
   const sim::EvaluationResult& r = results.front();
   ite::Observation o;
   o.ok = true;
@@ -41,4 +50,4 @@ ite::Observation SimRobot::execute(const ite::TrialRequest& request) {
 
 std::string SimRobot::name() const { return "sim " + robot_.name() + " (" + damage_name_ + ")"; }
 
-}  // namespace safeite::app
+}  // namespace safeite::pipeline

@@ -1,12 +1,11 @@
-#include "adaptation.hpp"
-
-#include <chrono>
+#include "safeite/pipeline/map_for_adaptation.hpp"
 
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/pipeline/map_robot.hpp"
 
-namespace safeite::app {
+namespace safeite::pipeline {
 
 MapForAdaptation load_map_for_adaptation(const std::string& path) {
   MapForAdaptation m;
@@ -19,12 +18,14 @@ MapForAdaptation load_map_for_adaptation(const std::string& path) {
   if (auto it = extra.find("safety_threshold_measure"); it != extra.end()) {
     if (const auto* s = std::get_if<std::string>(&it->second)) m.threshold_measure = *s;
   }
-  if (m.file->metadata.has_number("safety_threshold")) m.threshold = m.file->metadata.number("safety_threshold");
+  if (m.file->metadata.has_number("safety_threshold"))
+    m.threshold = m.file->metadata.number("safety_threshold");
   if (!m.file->metadata.config_yaml.empty()) {
     try {
       const auto cfg = config::Node::parse(m.file->metadata.config_yaml, path + " (stored config)");
       if (cfg.has("robot")) m.robot_path = cfg.get<std::string>("robot");
       if (cfg.has("episode_duration")) m.episode_duration = cfg.get<double>("episode_duration");
+      m.has_config = true;
     } catch (const ConfigError&) {
       // a map from another tool: no robot path, the caller must name the robot
     }
@@ -32,18 +33,12 @@ MapForAdaptation load_map_for_adaptation(const std::string& path) {
   return m;
 }
 
-std::string robot_path_for(const MapForAdaptation& map, const std::string& override_path) {
-  if (!override_path.empty()) return override_path;
-  return io::file_exists(map.robot_path) ? map.robot_path : sim::default_robot_path();
-}
-
-sim::Robot load_robot_for(const MapForAdaptation& map, const std::string& robot_path) {
+sim::Robot load_robot_for(const MapForAdaptation& map, const std::string& override_path,
+                          std::string* used_path) {
+  const std::string robot_path = robot_path_for(map.robot_path, override_path);
   sim::Robot robot = sim::Robot::load(robot_path);
-  const std::string& hash = map.file->metadata.robot_model_hash;
-  if (!hash.empty() && hash != robot.hash()) {
-    throw InvalidArgument(map.path + ": the map was built for another robot model (hash " + hash + ") than " +
-                          robot_path + " (hash " + robot.hash() + ")");
-  }
+  check_map_robot(map.path, map.file->metadata, robot, robot_path);
+  if (used_path != nullptr) *used_path = robot_path;
   return robot;
 }
 
@@ -60,18 +55,4 @@ ite::MapPrior make_map_prior(const MapForAdaptation& map, std::vector<std::strin
   return ite::map_prior_from_archive(map.file->archive, measures, thresholds, map.hash);
 }
 
-void run_trials(ite::Adapter& adapter, ite::Robot& robot, ite::TrialLogWriter& log,
-                const std::function<void(const ite::TrialRecord&)>& on_trial) {
-  while (!adapter.done()) {
-    const ite::Proposal& proposal = adapter.ask();
-    const auto start = std::chrono::steady_clock::now();
-    ite::Observation obs = robot.execute(proposal.request());
-    if (obs.wall_time <= 0) obs.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const ite::TrialRecord record = adapter.tell(obs);
-    log.append_trial(record);
-    if (on_trial) on_trial(record);
-  }
-  log.append_summary(ite::to_json(adapter.summary()));
-}
-
-}  // namespace safeite::app
+}  // namespace safeite::pipeline

@@ -3,7 +3,7 @@
 // of the elite's controller on a damaged copy of the model, with the robot file's replicate noise
 // (initial state, friction, measurement) drawn from mix_seed(seed, trial).
 
-#include <memory>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -13,15 +13,20 @@
 #include "safeite/sim/noise.hpp"
 #include "safeite/sim/robot.hpp"
 
-namespace safeite::app {
+namespace safeite::pipeline {
+
+// What a fallen robot reports as safety: twice each threshold. Such a trial ran and was harmful,
+// so it is recorded as ok, speed 0 and these (unsafe) values.
+std::vector<double> fallen_robot_safety(const std::vector<double>& thresholds);
 
 class SimRobot : public ite::Robot {
  public:
-  // `safety_measures`: the measures reported as Observation::safety, in order (see measure_of).
-  // `fallen_safety`: the safety values reported when the robot falls (the episode is invalid):
-  // such a trial ran and was harmful, so it is recorded as ok, speed 0 and these (unsafe) values.
+  // `safety_measures`: the measures reported as Observation::safety, in order (see measure_of),
+  // with their `thresholds` (for the fallen-robot values). `duration`: episode length in s (0: the
+  // robot file's).
   SimRobot(const sim::Robot& robot, const sim::Damage& damage, std::vector<std::string> safety_measures,
-           std::vector<double> fallen_safety, sim::NoiseConfig noise, std::uint64_t seed, double duration = 0);
+           const std::vector<double>& thresholds, sim::NoiseConfig noise, std::uint64_t seed,
+           double duration = 0);
 
   ite::Observation execute(const ite::TrialRequest& request) override;
   std::string name() const override;
@@ -36,4 +41,4 @@ class SimRobot : public ite::Robot {
   sim::BatchEvaluator evaluator_;
 };
 
-}  // namespace safeite::app
+}  // namespace safeite::pipeline

@@ -1,0 +1,15 @@
+# safeite::pipeline: the code between the libraries and the CLI (and the Python bindings to come):
+# map building on the simulated robot, the damaged simulated robot for adaptation, one
+# AdaptationSession for `adapt` and the experiment's runs, the experiment's planner and runner,
+# and map transfer analysis. MPI (under mpirun) only through safeite::qd_mpi.
+safeite_add_library(NAME pipeline
+  SOURCES map_build_config.cpp measures.cpp sim_map_evaluator.cpp map_robot.cpp map_builder.cpp
+          map_for_adaptation.cpp sim_robot.cpp adaptation_session.cpp adaptation.cpp experiment_config.cpp
+          experiment_plan.cpp experiment_maps.cpp experiment_runner.cpp experiment_results.cpp transfer.cpp
+  DEPS safeite::ite safeite::sim safeite::qd safeite::core)
+# The report script's default folder (overridden by $SAFEITE_SCRIPTS_DIR).
+target_compile_definitions(safeite_pipeline PRIVATE SAFEITE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET safeite::qd_mpi)
+  target_link_libraries(safeite_pipeline PRIVATE safeite::qd_mpi)
+  target_compile_definitions(safeite_pipeline PRIVATE SAFEITE_HAVE_MPI=1)
+endif()

@@ -1,0 +1,96 @@
+#include "safeite/pipeline/adaptation.hpp"
+
+#include <iostream>
+
+#include "safeite/core/config.hpp"
+#include "safeite/core/error.hpp"
+#include "safeite/core/log.hpp"
+#include "safeite/ite/bridge_robot.hpp"
+#include "safeite/ite/manual_robot.hpp"
+#include "safeite/pipeline/sim_robot.hpp"
+#include "safeite/sim/damage.hpp"
+
+namespace safeite::pipeline {
+
+ite::AdaptConfig resolve_adapt_config(const AdaptRequest& o, std::vector<std::string>& measures) {
+  ite::AdaptConfig cfg;
+  if (!o.config.empty()) {
+    const auto root = config::Node::load_file(o.config);
+    root.expect_keys({"adapt", "safety_measures"});
+    if (root.has("adapt")) cfg = ite::parse_adapt_config(root.at("adapt"));
+    measures = root.get<std::vector<std::string>>("safety_measures", {});
+  }
+  if (!o.algo.empty()) cfg.algorithm = ite::parse_algorithm(o.algo);
+  if (o.trials) cfg.stopping.max_trials = *o.trials;
+  if (!o.thresholds.empty()) cfg.thresholds = o.thresholds;
+  if (o.constraint_scale) cfg.constraint_scale = {*o.constraint_scale};
+  if (o.delta) cfg.delta = *o.delta;
+  if (o.kappa) cfg.kappa = *o.kappa;
+  if (o.stop_alpha) {
+    cfg.stopping.ratio_rule = true;
+    cfg.stopping.alpha = *o.stop_alpha;
+  }
+  cfg.validate();
+  return cfg;
+}
+
+namespace {
+
+// The robot of the request and what the log header records of it.
+std::unique_ptr<ite::Robot> make_robot(const AdaptRequest& o, Adaptation& a, const ite::Adapter& adapter,
+                                       nlohmann::json& robot_json) {
+  const std::vector<double>& thresholds = adapter.thresholds();
+  const std::vector<std::string>& names = adapter.prior().safety_names;
+  if (o.robot_mode == "sim") {
+    if (o.damage.empty()) throw InvalidArgument("--robot sim needs --damage NAME|FILE (or 'intact')");
+    std::string robot_path;
+    a.sim_robot = std::make_unique<sim::Robot>(load_robot_for(a.map, o.robot_config, &robot_path));
+    const sim::Damage damage = sim::Damage::named(*a.sim_robot, o.damage);
+    const sim::NoiseConfig noise = o.noise ? a.sim_robot->config().noise : sim::NoiseConfig{};
+    // The map's episode length, so that the trials measure what the map's elites were rated on.
+    robot_json = sim_robot_json(robot_path, o.damage, o.noise, a.map.episode_duration);
+    return std::make_unique<SimRobot>(*a.sim_robot, damage, names, thresholds, noise, o.seed,
+                                      a.map.episode_duration);
+  }
+  robot_json = {{"mode", o.robot_mode}};
+  if (!o.damage.empty()) robot_json["damage"] = o.damage;
+  if (o.robot_mode == "bridge") {
+    if (o.robot_cmd.empty())
+      throw InvalidArgument("--robot bridge needs --robot-cmd \"COMMAND\" or tcp://HOST:PORT");
+    ite::BridgeOptions bo;
+    bo.safety_count = thresholds.size();
+    bo.timeout_s = o.timeout;
+    robot_json["command"] = o.robot_cmd;
+    robot_json["timeout_s"] = o.timeout;
+    return ite::BridgeRobot::open(o.robot_cmd, bo);
+  }
+  if (o.robot_mode == "manual") {
+    return std::make_unique<ite::ManualRobot>(o.operator_in ? *o.operator_in : std::cin,
+                                              o.operator_out ? *o.operator_out : std::cerr, thresholds.size(),
+                                              names);
+  }
+  throw InvalidArgument("--robot must be sim, bridge or manual, got '" + o.robot_mode + "'");
+}
+
+}  // namespace
+
+Adaptation open_adaptation(const AdaptRequest& o) {
+  std::vector<std::string> measures;
+  const ite::AdaptConfig cfg = resolve_adapt_config(o, measures);
+  Adaptation a;
+  a.map = load_map_for_adaptation(o.map);
+  ite::Adapter adapter(make_map_prior(a.map, measures, cfg.thresholds), cfg);
+  nlohmann::json robot_json;
+  a.robot = make_robot(o, a, adapter, robot_json);
+  a.session = std::make_unique<AdaptationSession>(std::move(adapter), *a.robot, robot_json, o.seed);
+  if (!o.resume.empty()) {
+    if (!o.log.empty() && o.log != o.resume) throw InvalidArgument("--log and --resume name different files");
+    a.replayed = a.session->resume(o.resume);
+  } else {
+    if (o.log.empty()) throw InvalidArgument("--log LOG.jsonl is required (or --resume LOG to continue one)");
+    a.session->create(o.log);
+  }
+  return a;
+}
+
+}  // namespace safeite::pipeline

@@ -1,0 +1,205 @@
+#include "safeite/pipeline/experiment_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "safeite/core/config.hpp"
+#include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
+#include "safeite/sim/damage.hpp"
+#include "safeite/sim/robot.hpp"
+
+namespace safeite::pipeline {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resolve_relative(const std::string& file, const std::string& p) {
+  if (p.empty() || fs::path(p).is_absolute()) return p;
+  return fs::absolute(fs::path(io::parent_directory(file)) / p).lexically_normal().string();
+}
+
+std::string absolute(const std::string& p) { return fs::absolute(fs::path(p)).lexically_normal().string(); }
+
+const std::vector<std::string> kAlgorithms = {"ite", "moite", "site", "site-delta"};
+
+void parse_map_seeds(const config::Node& maps, ExperimentConfig& c) {
+  if (maps.has("seeds")) {
+    for (const auto& item : maps.at("seeds").items()) c.map_seeds.push_back(item.as<std::uint64_t>());
+    if (maps.has("count") && maps.get<int>("count") != static_cast<int>(c.map_seeds.size())) {
+      maps.at("count").fail("differs from the number of seeds (" + std::to_string(c.map_seeds.size()) + ")");
+    }
+  } else {
+    const int count = maps.get<int>("count", 1);
+    if (count < 1) maps.at("count").fail("must be >= 1");
+    for (int k = 1; k <= count; ++k) c.map_seeds.push_back(static_cast<std::uint64_t>(k));
+  }
+  if (c.map_seeds.empty()) maps.at("seeds").fail("needs at least one seed");
+  if (std::set<std::uint64_t>(c.map_seeds.begin(), c.map_seeds.end()).size() != c.map_seeds.size()) {
+    maps.at("seeds").fail("seeds must differ (independent maps)");
+  }
+}
+
+// The overrides of the map config: budget, initial batch, episode length.
+void parse_map_overrides(const config::Node& maps, MapBuildConfig& mb) {
+  if (maps.has("evaluations")) {
+    const auto evals = maps.get<std::uint64_t>("evaluations");
+    if (evals < 1) maps.at("evaluations").fail("must be >= 1");
+    mb.evaluations = evals;
+    mb.checkpoint_every = std::min(mb.checkpoint_every, evals);
+  }
+  if (maps.has("initial_batch")) {
+    const int b = maps.get<int>("initial_batch");
+    if (b < 1) maps.at("initial_batch").fail("must be >= 1");
+    mb.map_elites.initial_batch = static_cast<std::size_t>(b);
+  }
+  if (mb.evaluations < mb.map_elites.initial_batch) {
+    (maps.has("evaluations") ? maps.at("evaluations") : maps)
+        .fail("the budget (" + std::to_string(mb.evaluations) +
+              ") is smaller than MAP-Elites' initial batch (" + std::to_string(mb.map_elites.initial_batch) +
+              "): the map would stay empty (set maps.initial_batch)");
+  }
+  if (maps.has("episode_duration")) {
+    const double d = maps.get<double>("episode_duration");
+    if (d < 0) maps.at("episode_duration").fail("must be >= 0 (0: the robot file's value)");
+    mb.episode_duration = d;
+  }
+}
+
+void parse_maps(const config::Node& maps, const std::string& path, ExperimentConfig& c) {
+  maps.expect_keys({"config", "seeds", "count", "evaluations", "initial_batch", "episode_duration", "paths"});
+  c.map_config = resolve_relative(path, maps.get<std::string>("config"));
+  try {
+    c.map_build = load_map_build_config(c.map_config);
+  } catch (const Error& e) {
+    maps.at("config").fail(e.what());
+  }
+  parse_map_seeds(maps, c);
+  parse_map_overrides(maps, c.map_build);
+  if (maps.has("paths")) {
+    for (const auto& p : maps.get<std::vector<std::string>>("paths"))
+      c.map_paths.push_back(resolve_relative(path, p));
+    if (c.map_paths.size() != c.map_seeds.size()) {
+      maps.at("paths").fail("needs one path per map (" + std::to_string(c.map_seeds.size()) + ")");
+    }
+  }
+}
+
+// A list of distinct names, each accepted by `check` (which throws Error on a bad one).
+template <class Check>
+std::vector<std::string> parse_names(const config::Node& root, const std::string& key,
+                                     const std::string& noun, const std::string& article, Check check) {
+  const auto node = root.at(key);
+  auto names = root.get<std::vector<std::string>>(key);
+  if (names.empty()) node.fail("needs at least one " + noun);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    try {
+      check(names[i]);
+    } catch (const Error& e) {
+      node.at(i).fail(e.what());
+    }
+  }
+  if (std::set<std::string>(names.begin(), names.end()).size() != names.size())
+    node.fail("lists " + article + " " + noun + " twice");
+  return names;
+}
+
+void parse_adapt(const config::Node& root, ExperimentConfig& c) {
+  if (root.has("adapt")) {
+    const auto adapt = root.at("adapt");
+    if (adapt.has("algorithm")) adapt.at("algorithm").fail("set per run: list them under `algorithms:`");
+    if (adapt.has("stopping") && adapt.at("stopping").has("max_trials")) {
+      adapt.at("stopping").at("max_trials").fail("the trial budget is the experiment's `trials:`");
+    }
+    c.adapt = ite::parse_adapt_config(adapt);
+  }
+  c.adapt.stopping.max_trials = c.trials;
+  try {
+    c.adapt.validate();
+  } catch (const InvalidArgument& e) {
+    (root.has("adapt") ? root.at("adapt") : root).fail(e.what());
+  }
+}
+
+}  // namespace
+
+ExperimentConfig load_experiment_config(const std::string& path) {
+  const auto root = config::Node::load_file(path);
+  root.expect_keys(
+      {"maps", "damages", "algorithms", "replicates", "seed", "trials", "noise", "safety_measures", "adapt"});
+  ExperimentConfig c;
+  c.file = path;
+  parse_maps(root.at("maps"), path, c);
+  // Names are checked against the robot now, not after an hour of map building.
+  const sim::Robot robot = sim::Robot::load(c.map_build.robot);
+  c.damages = parse_names(root, "damages", "damage", "a", [&](const std::string& d) {
+    (void)sim::Damage::named(robot, d);
+    if (d.find('/') != std::string::npos) {
+      throw InvalidArgument("must be a damage name of the robot (it names a log folder), not a file");
+    }
+  });
+  c.algorithms = parse_names(root, "algorithms", "algorithm", "an", [](const std::string& a) {
+    if (std::find(kAlgorithms.begin(), kAlgorithms.end(), a) == kAlgorithms.end()) {
+      throw InvalidArgument("unknown algorithm '" + a + "' (known: ite, moite, site, site-delta)");
+    }
+  });
+  c.replicates = root.get<int>("replicates", 20);
+  if (c.replicates < 1 || c.replicates > 1000) root.at("replicates").fail("must be in [1, 1000]");
+  c.seed = root.get<std::uint64_t>("seed", 1);
+  c.trials = root.get<int>("trials", 30);
+  if (c.trials < 1) root.at("trials").fail("must be >= 1");
+  c.noise = root.get<bool>("noise", true);
+  c.safety_measures = root.get<std::vector<std::string>>("safety_measures", {});
+  parse_adapt(root, c);
+  c.map_build.yaml = to_yaml(c.map_build);
+  return c;
+}
+
+std::string map_path(const ExperimentConfig& c, const std::string& out, int map) {
+  if (!c.map_paths.empty()) return c.map_paths.at(static_cast<std::size_t>(map - 1));
+  return absolute(out + "/maps/map" + std::to_string(map) + ".h5");
+}
+
+MapBuildConfig map_build_config(const ExperimentConfig& c, int map, int threads) {
+  MapBuildConfig mc = c.map_build;
+  mc.seed = c.map_seeds.at(static_cast<std::size_t>(map - 1));
+  mc.threads = threads;
+  mc.yaml = to_yaml(mc);
+  return mc;
+}
+
+std::string to_yaml(const ExperimentConfig& c, const std::string& out) {
+  YAML::Node root;
+  YAML::Node maps;
+  maps["config"] = c.map_config;
+  maps["seeds"] = c.map_seeds;
+  maps["evaluations"] = c.map_build.evaluations;
+  maps["initial_batch"] = c.map_build.map_elites.initial_batch;
+  maps["episode_duration"] = c.map_build.episode_duration;
+  std::vector<std::string> paths;
+  for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) paths.push_back(map_path(c, out, k));
+  maps["paths"] = paths;
+  root["maps"] = maps;
+  root["damages"] = c.damages;
+  root["algorithms"] = c.algorithms;
+  root["replicates"] = c.replicates;
+  root["seed"] = c.seed;
+  root["trials"] = c.trials;
+  root["noise"] = c.noise;
+  root["safety_measures"] = c.safety_measures;
+  nlohmann::json adapt = ite::to_json(c.adapt);
+  adapt.erase("algorithm");
+  adapt["stopping"].erase("max_trials");
+  if (adapt["reference"]["safety"].is_null()) adapt["reference"].erase("safety");
+  root["adapt"] = YAML::Load(adapt.dump());  // JSON is YAML
+  for (auto* seq : {"seeds", "paths"}) root["maps"][seq].SetStyle(YAML::EmitterStyle::Flow);
+  for (auto* seq : {"damages", "algorithms", "safety_measures"}) root[seq].SetStyle(YAML::EmitterStyle::Flow);
+  return "# Resolved by safe-ite experiment from " + absolute(c.file) + "\n" + config::to_yaml(root) + "\n";
+}
+
+}  // namespace safeite::pipeline

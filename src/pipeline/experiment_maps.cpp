@@ -1,0 +1,70 @@
+#include "safeite/pipeline/experiment_maps.hpp"
+
+#include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
+#include "safeite/core/log.hpp"
+#include "safeite/pipeline/map_builder.hpp"
+
+namespace safeite::pipeline {
+
+void check_experiment_map(const ExperimentConfig& c, int k, const std::string& path,
+                          const qd::ArchiveFile& file, bool resuming) {
+  const MapBuildConfig wanted = map_build_config(c, k, 0);
+  if (file.metadata.seed != wanted.seed) {
+    throw ConfigError(c.file + ": maps: " + path + " was built with seed " +
+                      std::to_string(file.metadata.seed) + ", not map " + std::to_string(k) + "'s seed " +
+                      std::to_string(wanted.seed) + " (set maps.seeds to match, or name another path)");
+  }
+  if (file.metadata.config_yaml.empty()) return;
+  MapBuildConfig stored;
+  try {
+    stored = parse_map_build_config(file.metadata.config_yaml, path + " (stored config)");
+  } catch (const ConfigError& e) {
+    throw ConfigError(c.file + ": maps: " + path + ": its stored config does not read as a map config (" +
+                      e.what() + "); name another path");
+  }
+  const std::string diff = map_config_difference(stored, wanted, /*with_budget=*/!resuming);
+  if (!diff.empty()) {
+    throw ConfigError(c.file + ": maps: " + path + " was built with another map config than map " +
+                      std::to_string(k) + "'s (" + diff +
+                      ", the map's vs the experiment's); remove it or name " + "another path");
+  }
+}
+
+nlohmann::json prepare_map(const ExperimentConfig& c, const std::string& path, int k, int threads,
+                           bool quiet) {
+  const MapBuildConfig mc = map_build_config(c, k, threads);
+  nlohmann::json j = {{"map", k}, {"path", path}, {"seed", mc.seed}};
+  bool resume = false;
+  if (io::file_exists(path)) {
+    const qd::ArchiveFile file = qd::load_archive(path);
+    const std::uint64_t done = file.is_checkpoint() ? file.map_elites_state->evaluations : 0;
+    // Finished: MAP-Elites runs whole batches only, so a build stops once the next batch would
+    // exceed the budget (qd::run_map_elites).
+    const auto& me = file.map_elites_config ? *file.map_elites_config : mc.map_elites;
+    const std::uint64_t next_batch = done == 0 ? me.initial_batch : me.batch_size;
+    resume = file.is_checkpoint() && done + next_batch <= mc.evaluations;
+    check_experiment_map(c, k, path, file, resume);
+    if (!resume) {
+      log::info("map {}: reusing {} ({} filled cells)", k, path, file.archive.size());
+      j["action"] = "reused";
+      return j;
+    }
+    log::info("map {}: {} has {} of {} evaluations: continuing it", k, path, done, mc.evaluations);
+  } else {
+    io::make_directories(io::parent_directory(path));
+    log::info("map {}: building {} ({} evaluations, seed {})", k, path, mc.evaluations, mc.seed);
+  }
+  // Threads only: under mpirun the experiment owns the MPI session (its runs go to the ranks).
+  const nlohmann::json built = build_map(mc, {path, resume, false, quiet, /*use_mpi=*/false});
+  if (built.value("interrupted", false)) {
+    throw StateError("map building was interrupted: rerun with --resume to continue it");
+  }
+  if (!io::file_exists(path))
+    throw StateError("map " + std::to_string(k) + ": the build wrote no map " + path);
+  j["action"] = resume ? "resumed" : "built";
+  j["build"] = built;
+  return j;
+}
+
+}  // namespace safeite::pipeline

@@ -1,0 +1,103 @@
+#include "safeite/pipeline/experiment_results.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+
+#include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
+#include "safeite/ite/summary.hpp"
+#include "safeite/ite/trial_log.hpp"
+
+namespace safeite::pipeline {
+
+namespace {
+
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+// A CSV field: quoted only when it holds a separator (stop reasons are free text).
+std::string field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+}  // namespace
+
+void write_results(const std::vector<RunSpec>& runs, const std::string& out) {
+  std::string csv =
+      "damage,algorithm,map,replicate,seed,best_safe_speed,unsafe_trials,trials,failed_trials,first_safe_"
+      "trial,"
+      "best_cell,stop_reason,wall_time_s\n";
+  std::string curves = "damage,algorithm,map,replicate,trial,best_safe_speed\n";
+  for (const auto& r : runs) {
+    const ite::TrialLogContents log = ite::read_trial_log(r.log);
+    if (!log.summary) throw StateError(r.log + ": the run did not finish (no summary line)");
+    const ite::Summary s = ite::summarize(log.trials, log.summary->value("stop_reason", ""));
+    const std::string key = field(r.damage) + "," + field(r.algorithm) + "," + std::to_string(r.map) + "," +
+                            std::to_string(r.replicate);
+    csv += key + "," + std::to_string(r.seed) + "," + (s.best_safe ? num(s.best_safe->speed) : "") + "," +
+           std::to_string(s.unsafe_trials) + "," + std::to_string(s.trials) + "," +
+           std::to_string(s.failed_trials) + "," +
+           (s.first_safe_trial ? std::to_string(*s.first_safe_trial) : "") + "," +
+           (s.best_safe ? std::to_string(s.best_safe->cell) : "") + "," + field(s.stop_reason) + "," +
+           num(log.summary->value("wall_time_s", 0.0)) + "\n";
+    std::optional<double> best;
+    for (const auto& t : log.trials) {
+      if (t.ok && t.safe && (!best || t.speed > *best)) best = t.speed;
+      curves += key + "," + std::to_string(t.trial) + "," + (best ? num(*best) : "") + "\n";
+    }
+  }
+  io::atomic_write_file(out + "/runs.csv", csv);
+  io::atomic_write_file(out + "/curves.csv", curves);
+}
+
+namespace {
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+std::string env_or(const char* name, const std::string& fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::string(v) : fallback;
+}
+
+}  // namespace
+
+void run_report(const std::string& dir, bool quiet) {
+  if (!io::file_exists(dir + "/runs.csv")) {
+    throw IoError(dir + ": no runs.csv here (is it the --out folder of `safe-ite experiment`?)");
+  }
+  const std::string scripts = env_or("SAFEITE_SCRIPTS_DIR", std::string(SAFEITE_SOURCE_DIR) + "/scripts");
+  const std::string script = scripts + "/report.py";
+  if (!io::file_exists(script))
+    throw IoError(script + ": no such file (set SAFEITE_SCRIPTS_DIR to the scripts folder)");
+  const std::string python = env_or("SAFEITE_PYTHON", "/usr/bin/python3");
+  if (!io::file_exists(python)) {
+    throw IoError(python +
+                  ": no such interpreter (install python3, or set SAFEITE_PYTHON to one with numpy, scipy "
+                  "and matplotlib)");
+  }
+  const std::string probe =
+      shell_quote(python) + " -c 'import numpy, scipy.stats, matplotlib' >/dev/null 2>&1";
+  if (std::system(probe.c_str()) != 0) {
+    throw IoError(python +
+                  " lacks numpy, scipy or matplotlib (Debian: apt-get install python3-numpy python3-scipy "
+                  "python3-matplotlib; or set SAFEITE_PYTHON)");
+  }
+  std::fflush(stdout);
+  const std::string cmd =
+      shell_quote(python) + " " + shell_quote(script) + " " + shell_quote(dir) + (quiet ? " --quiet" : "");
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) throw IoError("the report failed: " + cmd + " (exit status " + std::to_string(rc) + ")");
+}
+
+}  // namespace safeite::pipeline

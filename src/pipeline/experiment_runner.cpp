@@ -1,0 +1,288 @@
+#include "safeite/pipeline/experiment_runner.hpp"
+
+#include <sys/utsname.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
+#include "safeite/core/log.hpp"
+#include "safeite/core/progress.hpp"
+#include "safeite/core/task_farm.hpp"
+#include "safeite/core/version.hpp"
+#include "safeite/pipeline/adaptation_session.hpp"
+#include "safeite/pipeline/experiment_maps.hpp"
+#include "safeite/pipeline/experiment_plan.hpp"
+#include "safeite/pipeline/experiment_results.hpp"
+#include "safeite/pipeline/map_for_adaptation.hpp"
+#include "safeite/pipeline/map_robot.hpp"
+#include "safeite/pipeline/sim_map_evaluator.hpp"
+#include "safeite/pipeline/sim_robot.hpp"
+#include "safeite/sim/damage.hpp"
+#include "safeite/sim/robot.hpp"
+#ifdef SAFEITE_HAVE_MPI
+#include "safeite/qd/mpi_task_farm.hpp"
+#endif
+
+namespace safeite::pipeline {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// What a run did with its log.
+enum class RunAction : std::uint8_t { kSkipped, kResumed, kRun };
+
+// What every run needs, loaded once per process: the robot, the damages, the maps and their priors.
+struct RunContext {
+  const ExperimentConfig* config = nullptr;
+  std::unique_ptr<sim::Robot> robot;
+  std::map<std::string, sim::Damage> damages;
+  std::vector<MapForAdaptation> maps;
+  std::vector<ite::MapPrior> priors;  // one per map, copied by each run's Adapter
+  sim::NoiseConfig noise;
+};
+
+// The map's episode length is the trials' (what its elites were rated on); one that differs from
+// the experiment's is refused rather than silently used.
+void check_episode_length(const ExperimentConfig& c, const MapForAdaptation& m) {
+  if (!m.has_config || m.episode_duration == c.map_build.episode_duration) return;
+  throw ConfigError(c.file + ": maps: " + m.path + " was built with episodes of " +
+                    std::to_string(m.episode_duration) + " s, the experiment's are " +
+                    std::to_string(c.map_build.episode_duration) +
+                    " s (maps.episode_duration; 0: the robot file's)");
+}
+
+std::unique_ptr<RunContext> load_context(const ExperimentConfig& c, const std::string& out) {
+  auto ctx = std::make_unique<RunContext>();
+  ctx->config = &c;
+  ctx->robot = std::make_unique<sim::Robot>(sim::Robot::load(c.map_build.robot));
+  const sim::Robot& robot = *ctx->robot;
+  for (const auto& d : c.damages) ctx->damages.emplace(d, sim::Damage::named(robot, d));
+  ctx->noise = c.noise ? robot.config().noise : sim::NoiseConfig{};
+  for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
+    ctx->maps.push_back(load_map_for_adaptation(map_path(c, out, k)));
+    const auto& m = ctx->maps.back();
+    check_map_robot(m.path, m.file->metadata, robot, c.map_build.robot);
+    check_episode_length(c, m);
+    ctx->priors.push_back(make_map_prior(m, c.safety_measures, c.adapt.thresholds));
+  }
+  return ctx;
+}
+
+RunAction run_one(const RunContext& ctx, const RunSpec& spec) {
+  const ExperimentConfig& c = *ctx.config;
+  ite::AdaptConfig cfg = c.adapt;
+  cfg.algorithm = ite::parse_algorithm(spec.algorithm);
+  const auto k = static_cast<std::size_t>(spec.map - 1);
+  const ite::MapPrior& prior = ctx.priors.at(k);
+  const double episode = ctx.maps.at(k).episode_duration;
+  ite::Adapter adapter(prior, cfg);
+  SimRobot robot(*ctx.robot, ctx.damages.at(spec.damage), prior.safety_names, adapter.thresholds(), ctx.noise,
+                 spec.seed, episode);
+  const nlohmann::json extra = {{"experiment", fs::absolute(c.file).lexically_normal().string()},
+                                {"map", spec.map},
+                                {"replicate", spec.replicate}};
+  AdaptationSession session(std::move(adapter), robot,
+                            sim_robot_json(c.map_build.robot, spec.damage, c.noise, episode), spec.seed,
+                            extra);
+  const AdaptationSession::Start start = session.open(spec.log);
+  if (start == AdaptationSession::Start::kFinished) return RunAction::kSkipped;
+  session.run();
+  return start == AdaptationSession::Start::kResumed ? RunAction::kResumed : RunAction::kRun;
+}
+
+// A run's failure names its log.
+RunAction run_one_named(const RunContext& ctx, const RunSpec& spec) {
+  try {
+    return run_one(ctx, spec);
+  } catch (const std::exception& e) {
+    throw Error(spec.log + ": " + e.what());
+  }
+}
+
+nlohmann::json machine_json(int threads) {
+  struct utsname u {};
+  std::string uname_text = "unknown";
+  if (::uname(&u) == 0) {
+    uname_text =
+        std::string(u.sysname) + " " + u.nodename + " " + u.release + " " + u.version + " " + u.machine;
+  }
+  return {{"uname", uname_text}, {"nproc", std::thread::hardware_concurrency()}, {"threads", threads}};
+}
+
+bool folder_has_entries(const std::string& dir) {
+  return fs::is_directory(dir) && fs::directory_iterator(dir) != fs::directory_iterator();
+}
+
+// The folder checks and the resolved config: a resume must use the same experiment.
+void prepare_folder(const ExperimentConfig& c, const ExperimentRequest& request) {
+  const std::string& out = request.out;
+  if (out.empty()) throw InvalidArgument("--out DIR is required");
+  if (fs::exists(out) && !fs::is_directory(out)) throw IoError(out + ": exists and is not a folder");
+  if (!request.resume && folder_has_entries(out)) {
+    throw IoError(out +
+                  ": the folder exists and is not empty; pass --resume to continue the experiment in it, "
+                  "or choose another --out");
+  }
+  io::make_directories(out);
+  const std::string resolved = to_yaml(c, out);
+  const std::string resolved_path = out + "/experiment.yaml";
+  if (request.resume && io::file_exists(resolved_path) && io::read_file(resolved_path) != resolved) {
+    throw ConfigError(resolved_path + ": this folder was started with another experiment config than " +
+                      c.file + " (compare the two; a resume must use the same config)");
+  }
+  io::atomic_write_file(resolved_path, resolved);
+}
+
+// The part of an experiment before its runs: the folder, then the maps (each build uses every thread).
+nlohmann::json prepare_experiment(const ExperimentConfig& c, const ExperimentRequest& request, int threads) {
+  prepare_folder(c, request);
+  nlohmann::json result = {{"threads", threads}, {"maps", nlohmann::json::array()}};
+  const auto t_maps = std::chrono::steady_clock::now();
+  const std::clock_t cpu_maps = std::clock();  // process CPU time (all threads): robust on a shared machine
+  const int n_maps = static_cast<int>(c.map_seeds.size());
+  for (int k = 1; k <= n_maps; ++k) {
+    result["maps"].push_back(prepare_map(c, map_path(c, request.out, k), k, threads, request.quiet));
+  }
+  result["map_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_maps).count();
+  result["map_cpu_s"] = static_cast<double>(std::clock() - cpu_maps) / CLOCKS_PER_SEC;
+  return result;
+}
+
+std::string progress_text(std::size_t done, std::size_t total, std::size_t skipped, double elapsed) {
+  const double rate = elapsed > 0 ? static_cast<double>(done - skipped) / elapsed : 0.0;
+  const double left = static_cast<double>(total - done);
+  char line[160];
+  std::snprintf(line, sizeof line, "runs %zu/%zu (%zu skipped), %.2f runs/s, ETA %s", done, total, skipped,
+                rate, rate > 0 ? format_duration(left / rate).c_str() : "?");
+  return line;
+}
+
+// The runs' timing and tallies, then the CSV files and timing.json.
+void finish_experiment(nlohmann::json& result, const std::vector<RunSpec>& runs,
+                       const std::vector<RunAction>& actions, const ExperimentRequest& request, int threads) {
+  std::size_t skipped = 0, resumed = 0;
+  for (RunAction a : actions) {
+    skipped += a == RunAction::kSkipped;
+    resumed += a == RunAction::kResumed;
+  }
+  result["runs_skipped"] = skipped;
+  result["runs_resumed"] = resumed;
+  result["runs"] = runs.size();
+  result["runs_run"] = runs.size() - skipped;
+  result["finished"] = ite::utc_timestamp();
+  result["machine"] = machine_json(threads);
+  result["software"] = {{"version", kVersion}, {"git_commit", kGitCommit}};
+  write_results(runs, request.out);
+  // For docs/results.md (scripts/results_md.py): times of this invocation (a resumed experiment's
+  // earlier sessions are not included) and the machine.
+  io::atomic_write_file(request.out + "/timing.json", result.dump(2) + "\n");
+}
+
+// Wall and CPU time of the runs, into `result`.
+class RunClock {
+ public:
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  void record(nlohmann::json& result) const {
+    result["adaptation_time_s"] = elapsed();
+    result["adaptation_cpu_s"] = static_cast<double>(std::clock() - cpu_) / CLOCKS_PER_SEC;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::clock_t cpu_ = std::clock();
+};
+
+#ifdef SAFEITE_HAVE_MPI
+// Under mpirun: rank 0 prepares the folder and the maps (threads), then hands runs to the other
+// ranks one at a time (a run index in, its RunAction out); each worker loads the maps once, on its
+// first run, and writes that run's trial log itself, so the output folder must be on a filesystem
+// every rank sees. Rank 0 writes everything else.
+nlohmann::json run_experiment_mpi(const ExperimentConfig& c, const ExperimentRequest& request) {
+  int argc = 0;
+  char** argv = nullptr;
+  qd::MpiSession session(argc, argv);
+  const std::vector<RunSpec> runs = plan_runs(c, request.out);
+  std::unique_ptr<RunContext> ctx;
+  qd::MpiTaskFarm<std::uint64_t, RunAction> farm(
+      MPI_COMM_WORLD,
+      [&](const std::uint64_t& i, std::uint64_t) {
+        if (!ctx) ctx = load_context(c, request.out);
+        return run_one_named(*ctx, runs.at(static_cast<std::size_t>(i)));
+      },
+      1, "run");
+  if (!farm.is_root()) {
+    farm.serve();
+    return {{"mpi_worker", farm.rank()}};
+  }
+  const int threads = resolve_threads(request.threads);
+  nlohmann::json result = prepare_experiment(c, request, threads);
+  log::info("MPI: rank 0 hands the {} runs to {} worker ranks", runs.size(), farm.workers());
+  const RunClock clock;
+  ProgressLine progress(!request.quiet);
+  // Slices of a few runs per worker, so that the progress line moves; a worker idles at most for
+  // the end of a slice.
+  const std::size_t slice = std::max<std::size_t>(1, 4 * static_cast<std::size_t>(farm.workers()));
+  std::vector<RunAction> actions, part;
+  std::size_t skipped = 0;
+  for (std::size_t first = 0; first < runs.size(); first += slice) {
+    std::vector<std::uint64_t> indices;
+    for (std::size_t i = first; i < std::min(runs.size(), first + slice); ++i) indices.push_back(i);
+    farm.run(indices, first, part);
+    for (RunAction a : part) skipped += a == RunAction::kSkipped;
+    actions.insert(actions.end(), part.begin(), part.end());
+    progress.update(progress_text(actions.size(), runs.size(), skipped, clock.elapsed()));
+  }
+  farm.shutdown();
+  progress.finish();
+  clock.record(result);  // the CPU time of rank 0 only
+  result["mpi_ranks"] = session.size();
+  finish_experiment(result, runs, actions, request, threads);
+  return result;
+}
+#endif
+
+}  // namespace
+
+nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest& request) {
+#ifdef SAFEITE_HAVE_MPI
+  if (qd::launched_by_mpi_launcher()) return run_experiment_mpi(c, request);
+#endif
+  const int threads = resolve_threads(request.threads);
+  nlohmann::json result = prepare_experiment(c, request, threads);
+  const std::unique_ptr<RunContext> ctx = load_context(c, request.out);
+  const std::vector<RunSpec> runs = plan_runs(c, request.out);
+
+  std::atomic<std::size_t> skipped{0};
+  const ThreadTaskFarm<RunSpec, RunAction> farm(threads, [&](const RunSpec& spec, std::uint64_t) {
+    const RunAction a = run_one_named(*ctx, spec);
+    if (a == RunAction::kSkipped) ++skipped;
+    return a;
+  });
+  const RunClock clock;
+  ProgressLine progress(!request.quiet);
+  std::vector<RunAction> actions;
+  try {
+    actions = farm.run(runs, [&](std::size_t done) {
+      progress.update(progress_text(done, runs.size(), skipped.load(), clock.elapsed()));
+    });
+  } catch (...) {
+    progress.finish();
+    throw;
+  }
+  progress.finish();
+  clock.record(result);
+  finish_experiment(result, runs, actions, request, threads);
+  return result;
+}
+
+}  // namespace safeite::pipeline

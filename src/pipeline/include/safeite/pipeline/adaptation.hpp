@@ -1,0 +1,58 @@
+#pragma once
+// `safe-ite adapt` below its flags: the resolved adaptation config (the paper's defaults, then a
+// config file, then explicit settings), the robot (the damaged simulated robot of the map, a real
+// one behind a bridge, or an operator), and an AdaptationSession on a new or resumed log.
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "safeite/ite/adapt_config.hpp"
+#include "safeite/ite/robot.hpp"
+#include "safeite/pipeline/adaptation_session.hpp"
+#include "safeite/pipeline/map_for_adaptation.hpp"
+#include "safeite/sim/robot.hpp"
+
+namespace safeite::pipeline {
+
+struct AdaptRequest {
+  std::string map;
+  std::string config;  // YAML with `adapt:` and `safety_measures` (may be empty)
+  std::string algo;    // empty: the config's
+  std::optional<int> trials;
+  std::vector<double> thresholds;  // empty: the map's calibrated one
+  std::optional<double> constraint_scale, delta, kappa, stop_alpha;
+  std::string robot_mode = "sim";        // sim, bridge or manual
+  std::string damage;                    // sim: required; otherwise informative
+  std::string robot_config;              // sim: robot YAML (empty: the map's)
+  bool noise = true;                     // sim: the robot file's per-trial noise
+  std::uint64_t seed = 0;                // sim: seed of the per-trial noise
+  std::string robot_cmd;                 // bridge: command or tcp://HOST:PORT
+  double timeout = 300.0;                // bridge: s per trial
+  std::istream* operator_in = nullptr;   // manual: where the operator answers (default std::cin)
+  std::ostream* operator_out = nullptr;  // manual: where the prompts go (default std::cerr)
+  std::string log;                       // a new log to create
+  std::string resume;                    // or the log of an interrupted run to continue
+};
+
+// The config of a request: defaults, then the --config file, then the explicit settings; `measures`
+// receives the config file's safety measures. Validated (InvalidArgument / ConfigError).
+ite::AdaptConfig resolve_adapt_config(const AdaptRequest& request, std::vector<std::string>& measures);
+
+// An adaptation ready to run: the map, the robot and the session on its log.
+struct Adaptation {
+  MapForAdaptation map;
+  std::unique_ptr<sim::Robot> sim_robot;  // the simulated robot's model (sim mode)
+  std::unique_ptr<ite::Robot> robot;
+  std::unique_ptr<AdaptationSession> session;
+  std::size_t replayed = 0;  // trials replayed from a resumed log
+};
+
+// Loads the map, makes the robot and opens the log (created, or resumed with its trials replayed).
+// Errors name the flag or file at fault.
+Adaptation open_adaptation(const AdaptRequest& request);
+
+}  // namespace safeite::pipeline

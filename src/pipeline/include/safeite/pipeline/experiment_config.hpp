@@ -1,0 +1,41 @@
+#pragma once
+// The config of `safe-ite experiment` (the paper's comparison, Papaspyros et al. 2016, Fig. 2):
+// which maps, damages, algorithms and replicates. docs/experiment.md describes it.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "safeite/ite/adapt_config.hpp"
+#include "safeite/pipeline/map_build_config.hpp"
+
+namespace safeite::pipeline {
+
+struct ExperimentConfig {
+  std::string file;                      // the YAML file this came from
+  std::string map_config;                // map build config (resolved relative to `file`)
+  MapBuildConfig map_build;              // its contents, with the overrides below applied
+  std::vector<std::uint64_t> map_seeds;  // one map per seed
+  std::vector<std::string> map_paths;    // one per map; empty: <out>/maps/map<k>.h5
+  std::vector<std::string> damages;      // names known to the robot (sim::Damage::named)
+  std::vector<std::string> algorithms;   // ite, moite, site, site-delta
+  int replicates = 20;                   // per map
+  std::uint64_t seed = 1;                // base of the replicate seeds (replicate_seed)
+  int trials = 30;
+  bool noise = true;                         // the robot file's per-trial noise
+  std::vector<std::string> safety_measures;  // empty: the map's threshold measure
+  ite::AdaptConfig adapt;                    // shared settings; algorithm and trial budget set per run
+};
+
+// Parses and validates eagerly (unknown keys, damage and algorithm names, the map config, the robot):
+// ConfigError naming the file and key.
+ExperimentConfig load_experiment_config(const std::string& path);
+// The resolved config as YAML (absolute paths, every value filled in); `out` resolves default map paths.
+// Loading it again gives the same experiment.
+std::string to_yaml(const ExperimentConfig& config, const std::string& out);
+// Path of map k (1-based).
+std::string map_path(const ExperimentConfig& config, const std::string& out, int map);
+// The build config of map k (1-based): the experiment's map config with that map's seed.
+MapBuildConfig map_build_config(const ExperimentConfig& config, int map, int threads);
+
+}  // namespace safeite::pipeline

@@ -1,0 +1,24 @@
+#pragma once
+// The maps of an experiment: built if missing, continued if their checkpoint is short of the
+// budget, reused if finished, and refused if they were built with another config.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "safeite/pipeline/experiment_config.hpp"
+#include "safeite/qd/archive_file.hpp"
+
+namespace safeite::pipeline {
+
+// ConfigError unless the map in `file` (at `path`) was built as map `k` of the experiment would
+// build it: the same resolved map config (seed, budget unless `resuming`, episode length, grid,
+// MAP-Elites, threshold rule). A map that stores no config is checked on its seed only.
+void check_experiment_map(const ExperimentConfig& config, int k, const std::string& path,
+                          const qd::ArchiveFile& file, bool resuming);
+
+// Builds map k (1-based) at `path` if missing, continues it if its checkpoint is short of the
+// budget, else reuses it; returns {"map", "path", "seed", "action": built|resumed|reused[, "build"]}.
+nlohmann::json prepare_map(const ExperimentConfig& config, const std::string& path, int k, int threads,
+                           bool quiet);
+
+}  // namespace safeite::pipeline

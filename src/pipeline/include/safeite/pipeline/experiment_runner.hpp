@@ -1,0 +1,27 @@
+#pragma once
+// `safe-ite experiment` end to end: build or reuse the maps, run every (damage, algorithm, map,
+// replicate) adaptation in parallel over runs (threads, or MPI ranks under mpirun), keep every
+// run's trial log, and write runs.csv and curves.csv. docs/experiment.md describes the folder.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "safeite/pipeline/experiment_config.hpp"
+
+namespace safeite::pipeline {
+
+struct ExperimentRequest {
+  std::string out;      // output folder
+  int threads = 0;      // 0: every core
+  bool resume = false;  // continue a folder (finished runs are skipped, partial ones resumed)
+  bool quiet = false;   // no progress line
+};
+
+// Runs the whole experiment into request.out and writes runs.csv and curves.csv (not the report).
+// Returns {"runs", "runs_run", "runs_skipped", "runs_resumed", "maps": [...], "map_time_s",
+// "adaptation_time_s", "threads"}; under mpirun, worker ranks return {"mpi_worker": rank}.
+// Refuses a non-empty folder without resume (IoError), and a map that was built with another
+// config, robot or episode length than the experiment's (ConfigError).
+nlohmann::json run_experiment(const ExperimentConfig& config, const ExperimentRequest& request);
+
+}  // namespace safeite::pipeline

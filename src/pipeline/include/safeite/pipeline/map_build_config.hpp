@@ -1,0 +1,50 @@
+#pragma once
+// The config of a map build (the YAML of `safe-ite map build --config`, also stored in every map):
+// the robot, the budget, the grid, MAP-Elites and the safety-threshold calibration rule.
+
+#include <cstdint>
+#include <string>
+
+#include "safeite/qd/archive_config.hpp"
+#include "safeite/qd/map_elites.hpp"
+
+namespace safeite::pipeline {
+
+// How the safety threshold of the adaptation is calibrated from the intact map:
+// the `percentile`-th percentile of the elites' values of `measure`.
+struct ThresholdRule {
+  std::string measure = "safety";
+  double percentile = 50.0;
+};
+
+struct MapBuildConfig {
+  std::string file;   // the YAML file this came from
+  std::string robot;  // robot YAML (resolved relative to `file`)
+  std::uint64_t seed = 1;
+  std::uint64_t evaluations = 100000;
+  std::uint64_t checkpoint_every = 10000;
+  std::uint64_t stats_every = 1000;
+  int threads = 0;              // 0: every core
+  double episode_duration = 0;  // s; 0: the robot file's value
+  qd::ArchiveConfig archive;    // dimension names must be contact group names or "safety"
+  qd::MapElitesConfig map_elites;
+  ThresholdRule threshold;
+  std::string yaml;  // the resolved config as YAML text (stored in the map)
+};
+
+// Parses and validates a map config; errors name the file and key.
+MapBuildConfig load_map_build_config(const std::string& path);
+// The same from YAML text (`origin` names it in errors), e.g. the config stored in a map; a
+// relative robot path is taken as it is.
+MapBuildConfig parse_map_build_config(const std::string& text, const std::string& origin);
+// The resolved config as YAML (every field, defaults filled in).
+std::string to_yaml(const MapBuildConfig& config);
+
+// The first setting in which two configs would build different maps (seed, episode length, grid,
+// MAP-Elites, threshold rule; `with_budget`: also the evaluation budget), as "seed: 1 vs 2"; empty
+// if they build the same map. Threads, checkpoint and statistics intervals do not change a map and
+// are not compared; nor is the robot's path (the robot is compared by model hash: a map folder may
+// move to another machine).
+std::string map_config_difference(const MapBuildConfig& a, const MapBuildConfig& b, bool with_budget);
+
+}  // namespace safeite::pipeline

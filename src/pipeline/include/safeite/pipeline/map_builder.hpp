@@ -1,0 +1,37 @@
+#pragma once
+// Building a behavior-performance map of the intact simulated robot: MAP-Elites with checkpoints
+// into the output map, resume, statistics, a progress line, the safety-threshold calibration, and
+// MPI when launched by mpirun. Used by `safe-ite map build` and by the experiment.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "safeite/pipeline/map_build_config.hpp"
+#include "safeite/qd/archive.hpp"
+#include "safeite/qd/archive_file.hpp"
+#include "safeite/sim/robot.hpp"
+
+namespace safeite::pipeline {
+
+struct MapBuildRequest {
+  std::string out;         // output map; also the checkpoint
+  bool resume = false;     // continue the checkpoint in `out`
+  bool overwrite = false;  // replace an existing `out`
+  bool quiet = false;      // no progress line
+  bool use_mpi = true;     // under mpirun, spread the evaluations over the ranks (false: threads only)
+};
+
+// Builds (or, with resume, continues) a map as `config` says; writes `out`, <stem>.config.yaml and
+// <stem>.stats.jsonl. Under mpirun every rank calls it: rank 0 returns the summary (the keys of
+// `safe-ite map build --json`), worker ranks {"mpi_worker": rank}. SIGINT/SIGTERM end it cleanly at a
+// batch boundary with a final checkpoint ("interrupted": true).
+nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& request);
+
+// The calibrated threshold (ThresholdRule) of an archive; throws InvalidArgument if it is empty.
+double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule);
+// Metadata of a map built from `config` (config YAML, robot hash, seed, threshold keys).
+qd::ArchiveMetadata map_metadata(const MapBuildConfig& config, const sim::Robot& robot);
+// Adds safety_threshold, safety_threshold_measure and safety_threshold_percentile to `metadata`.
+void store_threshold(qd::ArchiveMetadata& metadata, const qd::Archive& archive, const ThresholdRule& rule);
+
+}  // namespace safeite::pipeline

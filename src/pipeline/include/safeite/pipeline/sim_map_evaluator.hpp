@@ -1,0 +1,31 @@
+#pragma once
+// MAP-Elites' batch evaluator on top of the simulator's threaded batch evaluator: each solution
+// is one episode of the intact robot, turned into an evaluation by measure name.
+
+#include <cstdint>
+#include <vector>
+
+#include "safeite/qd/archive_config.hpp"
+#include "safeite/qd/evaluator.hpp"
+#include "safeite/sim/batch_evaluator.hpp"
+#include "safeite/sim/robot.hpp"
+
+namespace safeite::pipeline {
+
+// Worker threads for `threads` (0: every core).
+int resolve_threads(int threads);
+
+class SimMapEvaluator : public qd::BatchEvaluator {
+ public:
+  // `duration`: the episode length in s (0: the robot file's).
+  SimMapEvaluator(const sim::Robot& robot, const qd::ArchiveConfig& archive, int threads, double duration);
+  void evaluate(const std::vector<std::vector<double>>& solutions, std::uint64_t first_eval_index,
+                std::vector<qd::Evaluation>& results) override;
+
+ private:
+  const sim::Robot& robot_;
+  const qd::ArchiveConfig& archive_;
+  sim::BatchEvaluator batch_;
+};
+
+}  // namespace safeite::pipeline

@@ -1,0 +1,112 @@
+#include "safeite/pipeline/map_build_config.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+#include "safeite/core/config.hpp"
+#include "safeite/core/error.hpp"
+
+namespace safeite::pipeline {
+
+namespace {
+
+std::string resolve_relative(const std::string& base_file, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || base_file.empty()) return path;
+  // Absolute, so that the path stored in the map's metadata works from any directory.
+  return std::filesystem::absolute(std::filesystem::path(base_file).parent_path() / p)
+      .lexically_normal()
+      .string();
+}
+
+ThresholdRule parse_threshold_rule(const config::Node& t) {
+  ThresholdRule rule;
+  t.expect_keys({"measure", "percentile"});
+  rule.measure = t.get<std::string>("measure", rule.measure);
+  rule.percentile = t.get<double>("percentile", rule.percentile);
+  if (rule.percentile < 0 || rule.percentile > 100) t.at("percentile").fail("must be in [0, 100]");
+  return rule;
+}
+
+MapBuildConfig parse_root(const config::Node& root, const std::string& file, bool resolve_robot) {
+  root.expect_keys({"robot", "seed", "evaluations", "checkpoint_every", "stats_every", "threads",
+                    "episode_duration", "archive", "map_elites", "safety_threshold"});
+  MapBuildConfig c;
+  c.file = file;
+  const std::string robot = root.get<std::string>("robot");
+  c.robot = resolve_robot ? resolve_relative(file, robot) : robot;
+  c.seed = root.get<std::uint64_t>("seed", c.seed);
+  c.evaluations = root.get<std::uint64_t>("evaluations", c.evaluations);
+  c.checkpoint_every = root.get<std::uint64_t>("checkpoint_every", c.checkpoint_every);
+  c.stats_every = root.get<std::uint64_t>("stats_every", c.stats_every);
+  c.threads = root.get<int>("threads", c.threads);
+  c.episode_duration = root.get<double>("episode_duration", c.episode_duration);
+  if (c.evaluations == 0) root.at("evaluations").fail("must be > 0");
+  if (c.threads < 0) root.at("threads").fail("must be >= 0 (0: every core)");
+  if (c.episode_duration < 0) root.at("episode_duration").fail("must be >= 0 (0: the robot file's value)");
+  c.archive = qd::parse_archive_config(root.at("archive"));
+  if (root.has("map_elites")) c.map_elites = qd::parse_map_elites_config(root.at("map_elites"));
+  if (root.has("safety_threshold")) c.threshold = parse_threshold_rule(root.at("safety_threshold"));
+  const auto& m = c.archive.measure_names;
+  if (std::find(m.begin(), m.end(), c.threshold.measure) == m.end()) {
+    root.fail("safety_threshold.measure '" + c.threshold.measure + "' must be one of archive.measures");
+  }
+  c.yaml = to_yaml(c);
+  return c;
+}
+
+std::string number(double x) {
+  std::ostringstream o;
+  o.precision(17);
+  o << x;
+  return o.str();
+}
+
+}  // namespace
+
+MapBuildConfig load_map_build_config(const std::string& path) {
+  return parse_root(config::Node::load_file(path), path, /*resolve_robot=*/true);
+}
+
+MapBuildConfig parse_map_build_config(const std::string& text, const std::string& origin) {
+  return parse_root(config::Node::parse(text, origin), "", /*resolve_robot=*/false);
+}
+
+std::string to_yaml(const MapBuildConfig& c) {
+  YAML::Node root;
+  root["robot"] = c.robot;
+  root["seed"] = c.seed;
+  root["evaluations"] = c.evaluations;
+  root["checkpoint_every"] = c.checkpoint_every;
+  root["stats_every"] = c.stats_every;
+  root["threads"] = c.threads;
+  root["episode_duration"] = c.episode_duration;
+  root["safety_threshold"]["measure"] = c.threshold.measure;
+  root["safety_threshold"]["percentile"] = c.threshold.percentile;
+  // The qd parts have their own canonical YAML (and parsers).
+  root["archive"] = YAML::Load(qd::to_yaml(c.archive));
+  root["map_elites"] = qd::to_yaml_node(c.map_elites);
+  return config::to_yaml(root);
+}
+
+std::string map_config_difference(const MapBuildConfig& a, const MapBuildConfig& b, bool with_budget) {
+  if (a.seed != b.seed) return "seed: " + std::to_string(a.seed) + " vs " + std::to_string(b.seed);
+  if (with_budget && a.evaluations != b.evaluations) {
+    return "evaluations: " + std::to_string(a.evaluations) + " vs " + std::to_string(b.evaluations);
+  }
+  if (a.episode_duration != b.episode_duration) {
+    return "episode_duration: " + number(a.episode_duration) + " vs " + number(b.episode_duration);
+  }
+  if (qd::to_yaml(a.archive) != qd::to_yaml(b.archive)) return "archive (grid, measures or replacement rule)";
+  if (config::to_yaml(qd::to_yaml_node(a.map_elites)) != config::to_yaml(qd::to_yaml_node(b.map_elites))) {
+    return "map_elites (batch sizes or variation)";
+  }
+  if (a.threshold.measure != b.threshold.measure || a.threshold.percentile != b.threshold.percentile) {
+    return "safety_threshold: " + a.threshold.measure + " " + number(a.threshold.percentile) + " vs " +
+           b.threshold.measure + " " + number(b.threshold.percentile);
+  }
+  return "";
+}
+
+}  // namespace safeite::pipeline

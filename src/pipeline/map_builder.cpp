@@ -1,0 +1,264 @@
+// Running a map build: MAP-Elites over the simulated robot with checkpoints into the output map,
+// resume, statistics and a progress line; MPI when launched by mpirun. See map_builder.hpp.
+
+#include "safeite/pipeline/map_builder.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
+#include "safeite/core/log.hpp"
+#include "safeite/core/progress.hpp"
+#include "safeite/pipeline/map_robot.hpp"
+#include "safeite/pipeline/measures.hpp"
+#include "safeite/pipeline/sim_map_evaluator.hpp"
+#include "safeite/qd/map_summary.hpp"
+#include "safeite/qd/run.hpp"
+#include "safeite/qd/stats_writer.hpp"
+#include "safeite/sim/evaluator.hpp"
+#ifdef SAFEITE_HAVE_MPI
+#include "safeite/qd/mpi_evaluator.hpp"
+#endif
+
+namespace safeite::pipeline {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted = true; }
+
+std::string stem_path(const std::string& out) {
+  const auto dot = out.rfind(".h5");
+  return dot != std::string::npos && dot + 3 == out.size() ? out.substr(0, dot) : out;
+}
+
+nlohmann::json summary_json(const qd::MapElites& me, const qd::RunSummary& run,
+                            const qd::ArchiveMetadata& meta, const std::string& out) {
+  const auto stats = me.archive().stats();
+  nlohmann::json j = {
+      {"map", out},
+      {"evaluations", me.evaluations()},
+      {"invalid_evaluations", me.invalid_evaluations()},
+      {"evaluations_this_run", run.evaluations_this_run},
+      {"wall_time_s", run.elapsed_s},
+      {"evals_per_s", run.elapsed_s > 0 ? run.evaluations_this_run / run.elapsed_s : 0.0},
+      {"filled_cells", stats.filled_cells},
+      {"cells", stats.num_cells},
+      {"coverage", stats.coverage},
+      {"qd_score", stats.qd_score},
+      {"best_speed_m_per_s", stats.filled_cells ? nlohmann::json(stats.best_objective) : nlohmann::json()},
+      {"interrupted", run.stopped}};
+  if (meta.has_number("safety_threshold")) j["safety_threshold"] = meta.number("safety_threshold");
+  nlohmann::json reasons = nlohmann::json::object();
+  for (const auto& [reason, count] : me.invalid_reasons()) reasons[reason] = count;
+  j["invalid_reasons"] = reasons;
+  return j;
+}
+
+// Under mpirun (and if the request allows it), the MPI session and the evaluator over the ranks;
+// otherwise nothing, and the build runs on threads. The one place of build_map that knows MPI.
+class RankEvaluation {
+ public:
+  RankEvaluation(const MapBuildConfig& config, const MapBuildRequest& request, const sim::Robot& robot) {
+#ifdef SAFEITE_HAVE_MPI
+    if (!request.use_mpi || !qd::launched_by_mpi_launcher()) return;
+    int argc = 0;
+    char** argv = nullptr;
+    session_ = std::make_unique<qd::MpiSession>(argc, argv);
+    rank_evaluator_ = std::make_unique<sim::Evaluator>(robot);
+    if (config.episode_duration > 0) rank_evaluator_->set_duration(config.episode_duration);
+    auto function = [this, &robot, &config](const std::vector<double>& solution, std::uint64_t) {
+      return to_evaluation(rank_evaluator_->evaluate(solution), robot, config.archive);
+    };
+    evaluator_ = std::make_unique<qd::MpiEvaluator>(MPI_COMM_WORLD, function);
+#else
+    (void)config, (void)request, (void)robot;
+#endif
+  }
+  bool active() const { return evaluator() != nullptr; }
+  int rank() const {
+#ifdef SAFEITE_HAVE_MPI
+    if (session_) return session_->rank();
+#endif
+    return 0;
+  }
+  // Worker ranks: evaluate until rank 0 is done.
+  void serve() {
+#ifdef SAFEITE_HAVE_MPI
+    evaluator_->serve();
+#endif
+  }
+  void shutdown() {
+#ifdef SAFEITE_HAVE_MPI
+    if (evaluator_) evaluator_->shutdown();
+#endif
+  }
+  qd::BatchEvaluator* evaluator() const {
+#ifdef SAFEITE_HAVE_MPI
+    return evaluator_.get();
+#else
+    return nullptr;
+#endif
+  }
+  int workers() const {
+#ifdef SAFEITE_HAVE_MPI
+    if (evaluator_) return evaluator_->workers();
+#endif
+    return 0;
+  }
+
+ private:
+#ifdef SAFEITE_HAVE_MPI
+  std::unique_ptr<qd::MpiSession> session_;
+  std::unique_ptr<sim::Evaluator> rank_evaluator_;
+  std::unique_ptr<qd::MpiEvaluator> evaluator_;
+#endif
+};
+
+// Never clobber a map by accident, never resume from something that is not our checkpoint.
+qd::MapElites open_map_elites(const MapBuildConfig& config, const MapBuildRequest& o,
+                              const sim::Robot& robot) {
+  if (!o.resume) {
+    if (io::file_exists(o.out) && !o.overwrite) {
+      throw IoError(o.out + ": exists; pass --resume to continue it or --overwrite to replace it");
+    }
+    return qd::MapElites(config.map_elites, qd::Archive(config.archive, robot.num_params()),
+                         Rng(config.seed));
+  }
+  if (!io::file_exists(o.out))
+    throw IoError(o.out + ": --resume needs an existing map checkpoint (no such file)");
+  qd::ArchiveFile file = qd::load_archive(o.out);
+  if (!file.is_checkpoint()) throw IoError(o.out + ": not a checkpoint (it holds no MAP-Elites state)");
+  check_map_robot(o.out, file.metadata, robot, config.robot);
+  if (file.metadata.seed != config.seed) {
+    throw IoError(o.out + ": built with seed " + std::to_string(file.metadata.seed) + ", not " +
+                  std::to_string(config.seed) + " (pass the same --seed to resume)");
+  }
+  if (qd::to_yaml(file.archive.config()) != qd::to_yaml(config.archive)) {
+    throw IoError(o.out + ": its grid or measures differ from " + config.file);
+  }
+  qd::MapElites me = qd::resume_map_elites(std::move(file));
+  log::info("resuming {} at {} evaluations ({} filled cells)", o.out, me.evaluations(), me.archive().size());
+  return me;
+}
+
+std::string progress_text(const qd::MapElites& m, const qd::RunProgress& p) {
+  const auto s = m.archive().stats();
+  const double left = static_cast<double>(p.max_evaluations - p.evaluations);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "evals %llu/%llu  %.1f/s  cells %zu (%.1f%%)  QD %.2f  best %.3f m/s  invalid %.1f%%  ETA %s",
+                static_cast<unsigned long long>(p.evaluations),
+                static_cast<unsigned long long>(p.max_evaluations), p.evals_per_s, s.filled_cells,
+                100.0 * s.coverage, s.qd_score, s.filled_cells ? s.best_objective : 0.0,
+                100.0 * static_cast<double>(p.invalid_evaluations) / std::max<double>(1.0, p.evaluations),
+                format_duration(p.evals_per_s > 0 ? left / p.evals_per_s : -1).c_str());
+  return line;
+}
+
+// Runs MAP-Elites with SIGINT/SIGTERM asking it to stop at the next batch boundary.
+qd::RunSummary run_interruptible(qd::MapElites& me, qd::BatchEvaluator& evaluator, qd::RunOptions run) {
+  g_interrupted = false;
+  run.should_stop = [] { return g_interrupted.load(); };
+  auto old_int = std::signal(SIGINT, on_interrupt);
+  auto old_term = std::signal(SIGTERM, on_interrupt);
+  struct Restore {
+    decltype(old_int) i, t;
+    ~Restore() {
+      std::signal(SIGINT, i);
+      std::signal(SIGTERM, t);
+    }
+  } restore{old_int, old_term};
+  return qd::run_map_elites(me, evaluator, run);
+}
+
+}  // namespace
+
+nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o) {
+  const sim::Robot robot = sim::Robot::load(config.robot);
+  check_names(config, robot);
+  RankEvaluation ranks(config, o, robot);
+  if (ranks.active() && ranks.rank() != 0) {
+    ranks.serve();
+    return {{"mpi_worker", ranks.rank()}};
+  }
+
+  qd::MapElites me = open_map_elites(config, o, robot);
+  if (me.evaluations() >= config.evaluations) {
+    throw InvalidArgument("the map already has " + std::to_string(me.evaluations()) +
+                          " evaluations; pass a larger --evals to continue it");
+  }
+  const qd::ArchiveMetadata metadata = map_metadata(config, robot);
+  SimMapEvaluator local(robot, config.archive, config.threads, config.episode_duration);
+  qd::BatchEvaluator* evaluator = &local;
+  if (ranks.active()) {
+    evaluator = ranks.evaluator();
+    log::info("MPI: rank 0 runs MAP-Elites, {} worker ranks evaluate", ranks.workers());
+  }
+
+  const std::string stem = stem_path(o.out);
+  io::atomic_write_file(stem + ".config.yaml", config.yaml);
+  qd::StatsWriter stats(stem + ".stats.jsonl", config.stats_every, o.resume, me.evaluations());
+  ProgressLine progress(!o.quiet);
+  qd::RunOptions run;
+  run.max_evaluations = config.evaluations;
+  run.checkpoint_every = config.checkpoint_every;
+  run.on_checkpoint = [&](const qd::MapElites& m) {
+    qd::ArchiveMetadata meta = metadata;
+    store_threshold(meta, m.archive(), config.threshold);
+    qd::save_checkpoint(o.out, m, meta);
+  };
+  run.on_batch = [&](const qd::MapElites& m, const qd::RunProgress& p) {
+    stats.update(m);
+    if (progress.active()) progress.update(progress_text(m, p));
+  };
+  qd::RunSummary summary;
+  try {
+    summary = run_interruptible(me, *evaluator, run);
+  } catch (...) {
+    progress.finish();
+    throw;
+  }
+  progress.finish();
+  stats.update(me, true);
+  ranks.shutdown();
+
+  qd::ArchiveMetadata final_meta = metadata;
+  store_threshold(final_meta, me.archive(), config.threshold);
+  return summary_json(me, summary, final_meta, o.out);
+}
+
+double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule) {
+  std::vector<double> values = qd::measure_values(archive, rule.measure);
+  if (values.empty()) throw InvalidArgument("cannot calibrate a safety threshold on an empty map");
+  std::sort(values.begin(), values.end());
+  // Linear interpolation between order statistics (numpy's default percentile).
+  const double pos = rule.percentile / 100.0 * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const auto hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+qd::ArchiveMetadata map_metadata(const MapBuildConfig& c, const sim::Robot& robot) {
+  qd::ArchiveMetadata m;
+  m.config_yaml = c.yaml;
+  m.robot_model_hash = robot.hash();
+  m.seed = c.seed;
+  m.extra["robot_name"] = robot.name();
+  return m;
+}
+
+void store_threshold(qd::ArchiveMetadata& m, const qd::Archive& archive, const ThresholdRule& rule) {
+  if (archive.empty()) return;
+  m.extra["safety_threshold"] = calibrate_threshold(archive, rule);
+  m.extra["safety_threshold_measure"] = rule.measure;
+  m.extra["safety_threshold_percentile"] = rule.percentile;
+}
+
+}  // namespace safeite::pipeline

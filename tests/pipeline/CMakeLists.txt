@@ -1,0 +1,6 @@
+# safeite::pipeline: its config, planning, analysis and session logic on synthetic inputs (no
+# simulation: unit).
+safeite_add_test(NAME test_pipeline
+  SOURCES test_map_build_config.cpp test_transfer.cpp test_adaptation_session.cpp test_experiment_plan.cpp
+  LIBS safeite::pipeline
+  LABELS unit)
