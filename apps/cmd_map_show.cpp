@@ -81,6 +81,51 @@ void draw_heatmap(const std::string& map, const std::string& png) {
   }
 }
 
+// The text form of `map show` (what the JSON holds, for a person).
+void print_show_text(const ShowOptions& o, const qd::ArchiveFile& file, const std::vector<double>& speed,
+                     const std::vector<double>& safety, double unsafe_share) {
+  const qd::Archive& archive = file.archive;
+  const qd::ArchiveStats stats = archive.stats();
+  const bool has_safety = qd::has_measure(archive, o.safety_measure);
+  const bool has_threshold = file.metadata.has_number("safety_threshold");
+  std::printf("map:              %s%s\n", o.map.c_str(), file.is_checkpoint() ? " (checkpoint)" : "");
+  std::string grid;
+  for (const auto& d : archive.config().dimensions) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s%s: %d bins in [%g, %g]", grid.empty() ? "" : "; ", d.name.c_str(), d.bins,
+                  d.lower, d.upper);
+    grid += buf;
+  }
+  std::printf("grid:             %s\n", grid.c_str());
+  std::printf("filled cells:     %zu of %zu (coverage %.1f%%)\n", stats.filled_cells, stats.num_cells,
+              100.0 * stats.coverage);
+  std::printf("QD-score:         %.6g (sum of objective - %g)\n", stats.qd_score, archive.config().qd_score_offset);
+  std::printf("evaluations:      %llu (%llu invalid), seed %llu\n",
+              static_cast<unsigned long long>(file.metadata.evaluations),
+              static_cast<unsigned long long>(file.metadata.invalid_evaluations),
+              static_cast<unsigned long long>(file.metadata.seed));
+  if (stats.filled_cells > 0) std::printf("best objective:   %.6g\n", stats.best_objective);
+  if (!speed.empty()) std::printf("best %s:%*s%.6g\n", o.speed_measure.c_str(),
+                                  static_cast<int>(std::max<std::size_t>(1, 12 - o.speed_measure.size())), "",
+                                  qd::distribution(speed).max);
+  if (!safety.empty()) {
+    const qd::Distribution d = qd::distribution(safety);
+    std::printf("%s over elites: min %.4g, q1 %.4g, median %.4g, q3 %.4g, max %.4g\n", o.safety_measure.c_str(),
+                d.min, d.q1, d.median, d.q3, d.max);
+  } else if (!has_safety) {
+    std::printf("(no '%s' measure in this map)\n", o.safety_measure.c_str());
+  }
+  if (has_threshold) {
+    std::printf("safety threshold: %.6g\n", file.metadata.number("safety_threshold"));
+    if (!safety.empty()) {
+      std::printf("fastest 10%% of elites unsafe (%s > threshold): %.1f%%\n", o.safety_measure.c_str(),
+                  100.0 * unsafe_share);
+    }
+  }
+  std::printf("software:         safe-ite %s, created %s\n", file.metadata.software_version.c_str(),
+              file.metadata.created_utc.c_str());
+}
+
 void run_show(const ShowOptions& o) {
   if (!o.heatmap.empty()) heatmap_script();  // fail before printing anything
   const qd::ArchiveFile file = qd::load_archive(o.map);
@@ -144,42 +189,7 @@ void run_show(const ShowOptions& o) {
   if (o.json) {
     std::cout << j.dump() << "\n";
   } else {
-    std::printf("map:              %s%s\n", o.map.c_str(), file.is_checkpoint() ? " (checkpoint)" : "");
-    std::string grid;
-    for (const auto& d : archive.config().dimensions) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%s%s: %d bins in [%g, %g]", grid.empty() ? "" : "; ", d.name.c_str(), d.bins,
-                    d.lower, d.upper);
-      grid += buf;
-    }
-    std::printf("grid:             %s\n", grid.c_str());
-    std::printf("filled cells:     %zu of %zu (coverage %.1f%%)\n", stats.filled_cells, stats.num_cells,
-                100.0 * stats.coverage);
-    std::printf("QD-score:         %.6g (sum of objective - %g)\n", stats.qd_score, archive.config().qd_score_offset);
-    std::printf("evaluations:      %llu (%llu invalid), seed %llu\n",
-                static_cast<unsigned long long>(file.metadata.evaluations),
-                static_cast<unsigned long long>(file.metadata.invalid_evaluations),
-                static_cast<unsigned long long>(file.metadata.seed));
-    if (stats.filled_cells > 0) std::printf("best objective:   %.6g\n", stats.best_objective);
-    if (!speed.empty()) std::printf("best %s:%*s%.6g\n", o.speed_measure.c_str(),
-                                    static_cast<int>(std::max<std::size_t>(1, 12 - o.speed_measure.size())), "",
-                                    qd::distribution(speed).max);
-    if (!safety.empty()) {
-      const qd::Distribution d = qd::distribution(safety);
-      std::printf("%s over elites: min %.4g, q1 %.4g, median %.4g, q3 %.4g, max %.4g\n", o.safety_measure.c_str(),
-                  d.min, d.q1, d.median, d.q3, d.max);
-    } else if (!has_safety) {
-      std::printf("(no '%s' measure in this map)\n", o.safety_measure.c_str());
-    }
-    if (has_threshold) {
-      std::printf("safety threshold: %.6g\n", file.metadata.number("safety_threshold"));
-      if (!safety.empty()) {
-        std::printf("fastest 10%% of elites unsafe (%s > threshold): %.1f%%\n", o.safety_measure.c_str(),
-                    100.0 * unsafe_share);
-      }
-    }
-    std::printf("software:         safe-ite %s, created %s\n", file.metadata.software_version.c_str(),
-                file.metadata.created_utc.c_str());
+    print_show_text(o, file, speed, safety, unsafe_share);
   }
   if (!o.heatmap.empty()) {
     draw_heatmap(o.map, o.heatmap);

@@ -1,9 +1,13 @@
 #include "safeite/pipeline/experiment_maps.hpp"
 
+#include <optional>
+
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/pipeline/map_builder.hpp"
+#include "safeite/pipeline/map_robot.hpp"
+#include "safeite/sim/robot.hpp"
 
 namespace safeite::pipeline {
 
@@ -31,6 +35,33 @@ void check_experiment_map(const ExperimentConfig& c, int k, const std::string& p
   }
 }
 
+namespace {
+
+// True if the checkpoint in `file` is short of the budget of `mc` (a build continues it); false
+// if it is finished: MAP-Elites runs whole batches only, so a build stops once the next batch
+// would exceed the budget (qd::run_map_elites).
+bool continues(const qd::ArchiveFile& file, const MapBuildConfig& mc) {
+  if (!file.is_checkpoint()) return false;
+  const std::uint64_t done = file.map_elites_state->evaluations;
+  const auto& me = file.map_elites_config ? *file.map_elites_config : mc.map_elites;
+  const std::uint64_t next_batch = done == 0 ? me.initial_batch : me.batch_size;
+  return done + next_batch <= mc.evaluations;
+}
+
+}  // namespace
+
+void check_existing_maps(const ExperimentConfig& c, const std::string& out) {
+  std::optional<sim::Robot> robot;
+  for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
+    const std::string path = map_path(c, out, k);
+    if (!io::file_exists(path)) continue;
+    const qd::ArchiveFile file = qd::load_archive(path);
+    check_experiment_map(c, k, path, file, continues(file, map_build_config(c, k, 0)));
+    if (!robot) robot.emplace(sim::Robot::load(c.map_build.robot));
+    check_map_robot(path, file.metadata, *robot, c.map_build.robot);
+  }
+}
+
 nlohmann::json prepare_map(const ExperimentConfig& c, const std::string& path, int k, int threads,
                            bool quiet) {
   const MapBuildConfig mc = map_build_config(c, k, threads);
@@ -38,19 +69,15 @@ nlohmann::json prepare_map(const ExperimentConfig& c, const std::string& path, i
   bool resume = false;
   if (io::file_exists(path)) {
     const qd::ArchiveFile file = qd::load_archive(path);
-    const std::uint64_t done = file.is_checkpoint() ? file.map_elites_state->evaluations : 0;
-    // Finished: MAP-Elites runs whole batches only, so a build stops once the next batch would
-    // exceed the budget (qd::run_map_elites).
-    const auto& me = file.map_elites_config ? *file.map_elites_config : mc.map_elites;
-    const std::uint64_t next_batch = done == 0 ? me.initial_batch : me.batch_size;
-    resume = file.is_checkpoint() && done + next_batch <= mc.evaluations;
+    resume = continues(file, mc);
     check_experiment_map(c, k, path, file, resume);
     if (!resume) {
       log::info("map {}: reusing {} ({} filled cells)", k, path, file.archive.size());
       j["action"] = "reused";
       return j;
     }
-    log::info("map {}: {} has {} of {} evaluations: continuing it", k, path, done, mc.evaluations);
+    log::info("map {}: {} has {} of {} evaluations: continuing it", k, path,
+              file.map_elites_state->evaluations, mc.evaluations);
   } else {
     io::make_directories(io::parent_directory(path));
     log::info("map {}: building {} ({} evaluations, seed {})", k, path, mc.evaluations, mc.seed);

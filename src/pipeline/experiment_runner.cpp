@@ -143,6 +143,7 @@ void prepare_folder(const ExperimentConfig& c, const ExperimentRequest& request)
 
 // The part of an experiment before its runs: the folder, then the maps (each build uses every thread).
 nlohmann::json prepare_experiment(const ExperimentConfig& c, const ExperimentRequest& request, int threads) {
+  check_existing_maps(c, request.out);  // a foreign map is refused before anything is written
   prepare_folder(c, request);
   nlohmann::json result = {{"threads", threads}, {"maps", nlohmann::json::array()}};
   const auto t_maps = std::chrono::steady_clock::now();

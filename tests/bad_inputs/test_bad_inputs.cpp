@@ -76,6 +76,10 @@ std::string robot_copy(const std::string& extra, const std::string& from = "", c
   if (!from.empty()) y.replace(y.find(from), from.size(), to);
   return y + extra;
 }
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  return s;
+}
 std::string bridge(const std::string& answer) {
   return "while read l; do echo '" + answer + "'; done\n";
 }
@@ -349,6 +353,37 @@ std::vector<Case> catalogue() {
   c.push_back({"eval_seed_negative", {"eval", "--random", "--seed", "-5"}, "non-negative integer", 2});
   c.push_back({"bridge_no_command", {"adapt", "--map", "map.h5", "--robot", "bridge", "--log", "b.jsonl"},
                "needs --robot-cmd", 1, map_and("", "")});
+  // ---- experiment: a map at maps.paths must be the map the experiment would build (the fixture's
+  // map.h5: the tiny config, seed 3, 300 evaluations, 1 s episodes); refused before anything is written.
+  const std::vector<std::string> experiment = {"experiment", "--config", "exp.yaml", "--out", "out", "--no-report",
+                                               "--quiet"};
+  const auto experiment_on_map = [](const std::string& maps_extra, const std::string& map_config) {
+    return [maps_extra, map_config](const fs::path& dir, const fs::path& fx) {
+      copy_in(fx, dir, "map.h5");
+      spit(dir / "m.yaml", map_config);
+      spit(dir / "exp.yaml", "maps:\n  config: m.yaml\n  seeds: [3]\n  paths: [map.h5]\n" + maps_extra +
+                                 "damages: [locked_hip]\nalgorithms: [site]\nreplicates: 1\ntrials: 2\n");
+    };
+  };
+  c.push_back({"experiment_map_other_episode_length", experiment,
+               "was built with another map config than map 1's (episode_duration: 1 vs 2", 1,
+               experiment_on_map("  episode_duration: 2.0\n", tiny_map_config())});
+  c.push_back({"experiment_map_other_budget", experiment, "(evaluations: 300 vs 200", 1,
+               experiment_on_map("  evaluations: 200\n", tiny_map_config())});
+  c.push_back({"experiment_map_other_grid", experiment, "(archive (grid, measures or replacement rule)", 1,
+               experiment_on_map("", edited_config("bins: 4", "bins: 5"))});
+  c.push_back({"experiment_map_other_seed", experiment, "was built with seed 3, not map 1's seed 4", 1,
+               [&](const fs::path& dir, const fs::path& fx) {
+                 experiment_on_map("", tiny_map_config(4))(dir, fx);
+                 spit(dir / "exp.yaml", replace_all(slurp(dir / "exp.yaml"), "seeds: [3]", "seeds: [4]"));
+               }});
+  c.push_back({"experiment_map_other_robot", experiment, "the map was built for another robot model", 1,
+               [&](const fs::path& dir, const fs::path& fx) {
+                 spit(dir / "r.yaml", robot_copy("# a different robot file\n"));
+                 experiment_on_map("", tiny_map_config(3, 300, (dir / "r.yaml").string()))(dir, fx);
+                 // The copy keeps no damage files: the intact robot.
+                 spit(dir / "exp.yaml", replace_all(slurp(dir / "exp.yaml"), "[locked_hip]", "[intact]"));
+               }});
   return c;
 }
 

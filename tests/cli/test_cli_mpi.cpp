@@ -20,9 +20,9 @@ TEST_F(Cli, MpiBuildWithThreeRanksEqualsTheThreadedBuild) {
 // (runs.csv without wall times) equal the threaded experiment's, and --resume skips every run.
 TEST_F(Cli, MpiExperimentEqualsTheThreadedOneAndResumes) {
   const auto d = fresh("mpi_experiment");
-  std::ofstream(d / "preset.yaml") << "maps:\n  config: " << kSrc << "/configs/map_icub_crawler.yaml\n"
+  // The shared test map, with the config it was built from (a map built otherwise is refused).
+  std::ofstream(d / "preset.yaml") << "maps:\n  config: " << map_config_.string() << "\n"
                                    << "  seeds: [3]\n  paths: [" << map_.string() << "]\n"
-                                   << "  evaluations: 400\n  initial_batch: 200\n  episode_duration: 2.0\n"
                                    << "damages: [locked_hip, combined]\nalgorithms: [ite, site]\n"
                                    << "replicates: 3\nseed: 5\ntrials: 4\nnoise: true\n";
   const std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";

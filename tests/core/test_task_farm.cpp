@@ -1,5 +1,3 @@
-#include "safeite/core/task_farm.hpp"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -11,6 +9,7 @@
 #include <thread>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/task_farm.hpp"
 
 namespace safeite {
 namespace {
@@ -18,12 +17,12 @@ namespace {
 TEST(ThreadTaskFarm, ResultsComeBackInTaskOrderWithTheirIndex) {
   std::vector<int> tasks(200);
   for (int i = 0; i < 200; ++i) tasks[static_cast<std::size_t>(i)] = 3 * i;
-  const ThreadTaskFarm<int, std::string> farm(4, [](const int& t, std::uint64_t index) {
-    return std::to_string(t) + "@" + std::to_string(index);
-  });
+  const ThreadTaskFarm<int, std::string> farm(
+      4, [](const int& t, std::uint64_t index) { return std::to_string(t) + "@" + std::to_string(index); });
   const auto results = farm.run(tasks);
   ASSERT_EQ(results.size(), tasks.size());
-  for (std::size_t i = 0; i < tasks.size(); ++i) EXPECT_EQ(results[i], std::to_string(3 * i) + "@" + std::to_string(i));
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    EXPECT_EQ(results[i], std::to_string(3 * i) + "@" + std::to_string(i));
 }
 
 TEST(ThreadTaskFarm, RunsTasksOnSeveralThreadsAtOnce) {

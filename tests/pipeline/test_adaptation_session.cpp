@@ -1,5 +1,3 @@
-#include "safeite/pipeline/adaptation_session.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +6,7 @@
 #include <sstream>
 
 #include "safeite/core/error.hpp"
+#include "safeite/pipeline/adaptation_session.hpp"
 #include "safeite/pipeline/sim_robot.hpp"
 
 namespace safeite::pipeline {
@@ -114,7 +113,10 @@ TEST(AdaptationSession, AResumedRunEndsAsTheUninterruptedOne) {
   whole.run();
   // Cut the log after trial 3 (header + 3 trials), as a crash would.
   const auto lines = lines_of(dir + "/whole.jsonl");
-  std::ofstream(dir + "/cut.jsonl") << lines[0] << "\n" << lines[1] << "\n" << lines[2] << "\n" << lines[3] << "\n";
+  std::ofstream(dir + "/cut.jsonl") << lines[0] << "\n"
+                                    << lines[1] << "\n"
+                                    << lines[2] << "\n"
+                                    << lines[3] << "\n";
   FakeRobot b;
   AdaptationSession resumed(ite::Adapter(synthetic_prior(), config(8)), b, kRobotJson, 1);
   EXPECT_EQ(resumed.open(dir + "/cut.jsonl"), AdaptationSession::Start::kResumed);

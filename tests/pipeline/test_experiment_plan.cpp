@@ -1,11 +1,10 @@
-#include "safeite/pipeline/experiment_plan.hpp"
-
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "safeite/core/error.hpp"
 #include "safeite/pipeline/experiment_maps.hpp"
+#include "safeite/pipeline/experiment_plan.hpp"
 
 namespace safeite::pipeline {
 namespace {
@@ -54,7 +53,8 @@ TEST(ExperimentMaps, AReusedMapMustMatchTheWholeMapConfig) {
   const ExperimentConfig c = two_by_two();
   const MapBuildConfig map2 = map_build_config(c, 2, 1);
   EXPECT_NO_THROW(check_experiment_map(c, 2, "m.h5", stored_map(map2), false));
-  EXPECT_THROW(check_experiment_map(c, 1, "m.h5", stored_map(map2), false), ConfigError) << "map 1's seed is 4";
+  EXPECT_THROW(check_experiment_map(c, 1, "m.h5", stored_map(map2), false), ConfigError)
+      << "map 1's seed is 4";
   MapBuildConfig other = map2;
   other.episode_duration = 1.5;
   other.yaml = to_yaml(other);
@@ -68,7 +68,8 @@ TEST(ExperimentMaps, AReusedMapMustMatchTheWholeMapConfig) {
   other.evaluations = 10;
   other.yaml = to_yaml(other);
   EXPECT_THROW(check_experiment_map(c, 2, "m.h5", stored_map(other), false), ConfigError);
-  EXPECT_NO_THROW(check_experiment_map(c, 2, "m.h5", stored_map(other), true)) << "a checkpoint being continued";
+  EXPECT_NO_THROW(check_experiment_map(c, 2, "m.h5", stored_map(other), true))
+      << "a checkpoint being continued";
 }
 
 }  // namespace

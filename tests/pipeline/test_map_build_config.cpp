@@ -1,8 +1,7 @@
-#include "safeite/pipeline/map_build_config.hpp"
-
 #include <gtest/gtest.h>
 
 #include "safeite/core/error.hpp"
+#include "safeite/pipeline/map_build_config.hpp"
 #include "safeite/qd/map_elites.hpp"
 
 namespace safeite::pipeline {
@@ -20,7 +19,8 @@ TEST(MapBuildConfig, StoredYamlReadsBackAsTheSameConfig) {
 
 TEST(MapBuildConfig, MapElitesYamlIsBuiltFromTheStructAndParsedByQd) {
   MapBuildConfig c = load_map_build_config(kShipped);
-  for (auto kind : {qd::VariationKind::kGaussian, qd::VariationKind::kPolynomial, qd::VariationKind::kIsoLineDD}) {
+  for (auto kind :
+       {qd::VariationKind::kGaussian, qd::VariationKind::kPolynomial, qd::VariationKind::kIsoLineDD}) {
     c.map_elites.variation.kind = kind;
     c.map_elites.variation.rate = 0.3;
     c.map_elites.variation.line_sigma = 0.123456789012345;

@@ -1,8 +1,8 @@
-#include "safeite/pipeline/transfer.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "safeite/pipeline/transfer.hpp"
 
 namespace safeite::pipeline {
 namespace {

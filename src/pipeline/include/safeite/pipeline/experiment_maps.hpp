@@ -16,6 +16,10 @@ namespace safeite::pipeline {
 void check_experiment_map(const ExperimentConfig& config, int k, const std::string& path,
                           const qd::ArchiveFile& file, bool resuming);
 
+// Checks every map of the experiment that exists already (check_experiment_map, and its robot
+// model against the experiment's robot), before anything is written.
+void check_existing_maps(const ExperimentConfig& config, const std::string& out);
+
 // Builds map k (1-based) at `path` if missing, continues it if its checkpoint is short of the
 // budget, else reuses it; returns {"map", "path", "seed", "action": built|resumed|reused[, "build"]}.
 nlohmann::json prepare_map(const ExperimentConfig& config, const std::string& path, int k, int threads,
