@@ -1,9 +1,11 @@
 // Run with `mpirun -np 3`: rank 0 builds a planar-arm map with the MPI evaluator (2 workers) and
 // checks it equals the serial run with the same seed, that a map it writes loads back, and that a
-// worker's exception reaches rank 0 as an error instead of a hang. Exit code 0 = pass.
+// worker's exception reaches rank 0 as an error instead of a hang; then the typed task farm under
+// it with strings in and integers out. Exit code 0 = pass.
 
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include "safeite/core/error.hpp"
 #include "safeite/qd/archive_file.hpp"
@@ -46,8 +48,14 @@ int main(int argc, char** argv) {
     return e;
   };
   MpiEvaluator evaluator(MPI_COMM_WORLD, function, /*chunk=*/3);
+  // The typed farm under the evaluator, with other types: words in, their length + index out.
+  MpiTaskFarm<std::string, std::uint64_t> words(MPI_COMM_WORLD, [](const std::string& w, std::uint64_t index) {
+    if (w == "boom") throw std::runtime_error("synthetic word failure");
+    return static_cast<std::uint64_t>(w.size()) + 100 * index;
+  });
   if (!evaluator.is_root()) {
     evaluator.serve();
+    words.serve();  // after the evaluator's shutdown
     return 0;
   }
   check(evaluator.workers() == 2, "two worker ranks");
@@ -86,6 +94,20 @@ int main(int argc, char** argv) {
   evaluator.evaluate(batch, 2000, results);
   check(results.size() == 7 && results[6].valid, "workers still serve after a failure");
   evaluator.shutdown();
+
+  const std::vector<std::string> tasks = {"a", "bb", "", "dddd", "eeeee"};
+  std::vector<std::uint64_t> lengths;
+  words.run(tasks, 10, lengths);
+  check(lengths == std::vector<std::uint64_t>({1001, 1102, 1200, 1304, 1405}), "typed farm: results in task order");
+  bool word_reported = false;
+  try {
+    words.run({"x", "boom", "y"}, 0, lengths);
+  } catch (const Error& e) {
+    word_reported = std::string(e.what()).find("failed on task 1: synthetic word failure") != std::string::npos;
+    std::printf("error message: %s\n", e.what());
+  }
+  check(word_reported, "typed farm: a task's exception is reported to rank 0");
+  words.shutdown();
   std::printf("%s\n", failures == 0 ? "PASS" : "FAIL");
   return failures == 0 ? 0 : 1;
 }
