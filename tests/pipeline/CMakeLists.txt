@@ -4,3 +4,4 @@ safeite_add_test(NAME test_pipeline
   SOURCES test_map_build_config.cpp test_transfer.cpp test_adaptation_session.cpp test_experiment_plan.cpp
   LIBS safeite::pipeline
   LABELS unit)
+safeite_add_test(NAME test_pipeline_sim SOURCES test_sim_robot.cpp LIBS safeite::pipeline LABELS sim)

@@ -1,0 +1,36 @@
+// The damaged simulated robot behind ite::Robot, on the built-in crawler (MuJoCo: label sim).
+#include <gtest/gtest.h>
+
+#include "safeite/core/error.hpp"
+#include "safeite/pipeline/measures.hpp"
+#include "safeite/pipeline/sim_robot.hpp"
+
+namespace safeite::pipeline {
+namespace {
+
+TEST(SimRobotOnTheCrawler, ATrialIsOneEpisodeOfTheDamagedModelWithTheTrialsNoise) {
+  const sim::Robot robot = sim::Robot::load(sim::default_robot_path());
+  const sim::Damage damage = sim::Damage::named(robot, "locked_hip");
+  const std::vector<double> params(robot.num_params(), 0.5);
+  SimRobot sim_robot(robot, damage, {"safety", "peak_force"}, {1.5, 3.0}, robot.config().noise, 11, 1.0);
+  EXPECT_EQ(sim_robot.name(), "sim " + robot.name() + " (" + damage.name() + ")");
+  const ite::Observation o = sim_robot.execute({2, 7, params, {}});
+
+  // The same episode straight from the simulator: trial 2's noise, 1 s.
+  sim::BatchEvaluator batch(robot, damage, 1);
+  batch.set_duration(1.0);
+  const sim::EvaluationResult r = batch.evaluate({params}, 2, robot.config().noise, 11).front();
+  ASSERT_TRUE(o.ok);
+  if (r.valid) {
+    EXPECT_EQ(o.speed, r.speed);
+    EXPECT_EQ(o.safety, (std::vector<double>{r.safety, measure_of(r, robot, "peak_force")}));
+  } else {
+    EXPECT_EQ(o.safety, (std::vector<double>{3.0, 6.0})) << "a fallen robot reports 2 x each threshold";
+  }
+  EXPECT_THROW(sim_robot.execute({0, 7, params, {}}), InvalidArgument) << "trials count from 1";
+  EXPECT_THROW(SimRobot(robot, damage, {"safety"}, {1.5, 3.0}, {}, 0), InvalidArgument)
+      << "one threshold each";
+}
+
+}  // namespace
+}  // namespace safeite::pipeline
