@@ -25,6 +25,14 @@ MapElitesConfig parse_map_elites_config(const config::Node& node) {
   return c;
 }
 
+YAML::Node to_yaml_node(const MapElitesConfig& c) {
+  YAML::Node node;
+  node["initial_batch"] = c.initial_batch;
+  node["batch_size"] = c.batch_size;
+  node["variation"] = to_yaml_node(c.variation);
+  return node;
+}
+
 MapElites::MapElites(const MapElitesConfig& config, Archive archive, Rng rng)
     : config_(config), variation_(config.variation), archive_(std::move(archive)), rng_(std::move(rng)) {
   validate(config_);

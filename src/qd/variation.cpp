@@ -42,6 +42,26 @@ void validate(const VariationConfig& c) {
   }
 }
 
+YAML::Node to_yaml_node(const VariationConfig& c) {
+  YAML::Node node;
+  node["operator"] = variation_kind_name(c.kind);
+  switch (c.kind) {
+    case VariationKind::kGaussian:
+      node["sigma"] = c.sigma;
+      node["rate"] = c.rate;
+      break;
+    case VariationKind::kPolynomial:
+      node["eta"] = c.eta;
+      node["rate"] = c.rate;
+      break;
+    case VariationKind::kIsoLineDD:
+      node["iso_sigma"] = c.iso_sigma;
+      node["line_sigma"] = c.line_sigma;
+      break;
+  }
+  return node;
+}
+
 VariationConfig parse_variation_config(const config::Node& node) {
   VariationConfig c;
   const std::string op = node.get<std::string>("operator", variation_kind_name(c.kind));
