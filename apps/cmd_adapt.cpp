@@ -107,7 +107,8 @@ void setup(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--robot-config", o->robot_config,
                   "Robot for --robot sim: a YAML file or a built-in name (default: the one the map was built with)")
-      ->transform(safeite::app::builtin_or_file("configs"));
+      ->transform(safeite::app::builtin_or_file("configs"))
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--no-noise", f->no_noise, "Simulated robot without per-trial noise");
   cmd->add_option("--timeout", o->timeout, "Bridge: seconds to wait for each trial's answer")
       ->check(safeite::app::kPositive)

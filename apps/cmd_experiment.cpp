@@ -83,7 +83,8 @@ void setup_experiment(CLI::App& app) {
       "DIR/curves.csv, then the report (figures, table, paired Wilcoxon tests). docs/experiment.md.");
   cmd->add_option("--config", o->config, "Experiment preset: a YAML file, or a built-in name (quick, paper, perf)")
       ->required()
-      ->transform(safeite::app::builtin_or_file("experiments"));
+      ->transform(safeite::app::builtin_or_file("experiments"))
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Output folder (refused if it exists and is not empty, unless --resume)")
       ->required();
   cmd->add_option("--threads", o->threads, "Worker threads for map building and for the runs (0: every core)")

@@ -80,7 +80,8 @@ void setup(CLI::App& map) {
       "Writes MAP.h5, MAP.config.yaml (resolved config) and MAP.stats.jsonl (statistics).");
   cmd->add_option("--config", opts->config, "Map config: a YAML file, or a built-in name (map_icub_crawler)")
       ->required()
-      ->transform(safeite::app::builtin_or_file("configs"));
+      ->transform(safeite::app::builtin_or_file("configs"))
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", opts->out, "Output map file (HDF5), e.g. maps/map1.h5")->required();
   cmd->add_option("--evals", opts->evals, "Total evaluation budget (overrides the config's `evaluations`)")
       ->check(safeite::app::kPositive);

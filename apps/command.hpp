@@ -7,8 +7,6 @@
 // failure; main() prints "safe-ite: error: <message>" and exits with 1.
 // Command-line syntax errors exit with 2.
 
-#include <sys/stat.h>
-
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -73,9 +71,7 @@ inline CLI::Validator builtin_or_file(const std::string& folder) {
         } catch (const std::exception& e) {
           return std::string(e.what()).substr(2);  // drop resolve's empty "<what>: " prefix
         }
-        struct stat st {};
-        if (::stat(value.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return "no such file: " + value;
-        return {};
+        return {};  // a missing path is left to the option's file check or its reader
       },
       "FILE|NAME", "builtin_or_file");
 }
