@@ -1,5 +1,5 @@
-// `safe-ite adapt`: one adaptation (IT&E, MO-IT&E, sIT&E, site-delta) on the damaged simulated
-// robot, a real robot behind a bridge, or a person at the terminal; every trial is appended to a
+// `safe-ite adapt`: one adaptation (IT&E, MO-IT&E, sIT&E, site-delta, site-budget, safeopt) on the damaged
+// simulated robot, a real robot behind a bridge, or a person at the terminal; every trial is appended to a
 // durable JSON-lines log before the next one starts, and --resume continues an interrupted run.
 
 #include <cstdio>
@@ -168,14 +168,16 @@ void setup(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "adapt",
       "Adapt to a damage in a few trials: choose behaviors from a map with IT&E (ite), MO-IT&E (moite),\n"
-      "sIT&E (site) or sIT&E restricted to P(safe) >= 1 - delta (site-delta), run each on the robot,\n"
+      "sIT&E (site), sIT&E restricted to P(safe) >= 1 - delta (site-delta) or to a run's risk budget\n"
+      "(site-budget), or SafeOpt on the map (safeopt), run each on the robot,\n"
       "update the Gaussian processes, and report the best SAFE trial. Defaults follow the paper\n"
       "(docs/adaptation.md). Every trial is flushed to --log before the next starts.");
   cmd->add_option("--map", o->map, "Behavior-performance map (HDF5) from `safe-ite map build`")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--algo", o->algo, "Algorithm: ite, moite, site or site-delta (default: site, or the --config's)")
-      ->check(CLI::IsMember({"ite", "moite", "site", "site-delta"}));
+  cmd->add_option("--algo", o->algo,
+                  "Algorithm: " + ite::algorithm_list() + " (default: site, or the --config's)")
+      ->check(CLI::IsMember(ite::algorithm_names()));
   cmd->add_option("--damage", o->damage,
                   "Damage of the simulated robot: a name (locked_shoulder, locked_hip, locked_shoulder_angled_elbow,\n"
                   "combined, intact) or a damage YAML file; informative only for bridge/manual robots");

@@ -56,8 +56,6 @@ int resolve_threads(int threads) {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-const std::vector<std::string> kAlgorithms = {"ite", "moite", "site", "site-delta"};
-
 }  // namespace
 
 ExperimentConfig load_experiment_config(const std::string& path) {
@@ -68,7 +66,12 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   c.file = path;
 
   const auto maps = root.at("maps");
-  maps.expect_keys({"config", "seeds", "count", "evaluations", "initial_batch", "episode_duration", "paths"});
+  maps.expect_keys(
+      {"config", "seeds", "count", "evaluations", "initial_batch", "episode_duration", "paths", "threshold"});
+  c.threshold_rule = maps.get<std::string>("threshold", c.threshold_rule);
+  if (c.threshold_rule != "per_map" && c.threshold_rule != "pooled") {
+    maps.at("threshold").fail("must be per_map or pooled, got '" + c.threshold_rule + "'");
+  }
   c.map_config = resolve_relative(path, maps.get<std::string>("config"));
   try {
     c.map_build = load_map_build_config(c.map_config);
@@ -139,8 +142,10 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   c.algorithms = root.get<std::vector<std::string>>("algorithms");
   if (c.algorithms.empty()) algorithms.fail("needs at least one algorithm");
   for (std::size_t i = 0; i < c.algorithms.size(); ++i) {
-    if (std::find(kAlgorithms.begin(), kAlgorithms.end(), c.algorithms[i]) == kAlgorithms.end()) {
-      algorithms.at(i).fail("unknown algorithm '" + c.algorithms[i] + "' (known: ite, moite, site, site-delta)");
+    const auto& known = ite::algorithm_names();
+    if (std::find(known.begin(), known.end(), c.algorithms[i]) == known.end()) {
+      algorithms.at(i).fail("unknown algorithm '" + c.algorithms[i] + "' (known: " + ite::algorithm_list() +
+                            ")");
     }
   }
   if (std::set<std::string>(c.algorithms.begin(), c.algorithms.end()).size() != c.algorithms.size()) {
@@ -164,6 +169,9 @@ ExperimentConfig load_experiment_config(const std::string& path) {
     c.adapt = ite::parse_adapt_config(adapt);
   }
   c.adapt.stopping.max_trials = c.trials;
+  if (c.threshold_rule == "pooled" && (!c.adapt.thresholds.empty() || c.safety_measures.size() > 1)) {
+    maps.at("threshold").fail("pooled needs one safety measure and no adapt.thresholds");
+  }
   try {
     c.adapt.validate();
   } catch (const InvalidArgument& e) {
@@ -189,6 +197,7 @@ std::string to_yaml(const ExperimentConfig& c, const std::string& out) {
   std::vector<std::string> paths;
   for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) paths.push_back(map_path(c, out, k));
   maps["paths"] = paths;
+  if (c.threshold_rule != "per_map") maps["threshold"] = c.threshold_rule;  // absent: older folders resume
   root["maps"] = maps;
   root["damages"] = c.damages;
   root["algorithms"] = c.algorithms;
@@ -395,6 +404,13 @@ std::unique_ptr<LoadedContext> load_context(const ExperimentConfig& c, const std
       throw InvalidArgument(m.path + ": the map was built for another robot model than " + c.map_build.robot);
     }
     run.priors.push_back(make_map_prior(m, c.safety_measures, c.adapt.thresholds));
+  }
+  if (c.threshold_rule == "pooled") {
+    std::vector<double> pooled;
+    for (const auto& p : run.priors)
+      pooled.insert(pooled.end(), p.safety.data(), p.safety.data() + p.safety.rows());
+    const double shared = percentile(pooled, c.map_build.threshold.percentile);
+    for (auto& p : run.priors) p.thresholds = {shared};
   }
   return ctx;
 }

@@ -22,12 +22,15 @@ struct ExperimentConfig {
   std::vector<std::uint64_t> map_seeds;  // one map per seed
   std::vector<std::string> map_paths;    // one per map; empty: <out>/maps/map<k>.h5
   std::vector<std::string> damages;      // names known to the robot (sim::Damage::named)
-  std::vector<std::string> algorithms;   // ite, moite, site, site-delta
+  std::vector<std::string> algorithms;   // ite::algorithm_names()
   int replicates = 20;                   // per map
   std::uint64_t seed = 1;                // base of the replicate seeds (replicate_seed)
   int trials = 30;
   bool noise = true;                     // the robot file's per-trial noise
   std::vector<std::string> safety_measures;  // empty: the map's threshold measure
+  // maps.threshold: "per_map" (each map's calibrated threshold) or "pooled" (one threshold for every map:
+  // the map config's percentile rule over the elites of all maps together).
+  std::string threshold_rule = "per_map";
   ite::AdaptConfig adapt;                // shared settings; algorithm and trial budget set per run
 };
 

@@ -177,15 +177,18 @@ void SimMapEvaluator::evaluate(const std::vector<std::vector<double>>& solutions
   for (std::size_t i = 0; i < sim_results.size(); ++i) results[i] = to_evaluation(sim_results[i], robot_, archive_);
 }
 
-double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule) {
-  std::vector<double> values = qd::measure_values(archive, rule.measure);
+double percentile(std::vector<double> values, double percent) {
   if (values.empty()) throw InvalidArgument("cannot calibrate a safety threshold on an empty map");
   std::sort(values.begin(), values.end());
   // Linear interpolation between order statistics (numpy's default percentile).
-  const double pos = rule.percentile / 100.0 * static_cast<double>(values.size() - 1);
+  const double pos = percent / 100.0 * static_cast<double>(values.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(pos));
   const auto hi = std::min(lo + 1, values.size() - 1);
   return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule) {
+  return percentile(qd::measure_values(archive, rule.measure), rule.percentile);
 }
 
 qd::ArchiveMetadata map_metadata(const MapBuildConfig& c, const sim::Robot& robot) {

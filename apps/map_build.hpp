@@ -69,6 +69,9 @@ class SimMapEvaluator : public qd::BatchEvaluator {
   sim::BatchEvaluator batch_;
 };
 
+// The percent-th percentile of values (linear interpolation, numpy's default); throws InvalidArgument if
+// values is empty.
+double percentile(std::vector<double> values, double percent);
 // The calibrated threshold (ThresholdRule) of an archive; throws InvalidArgument if it is empty.
 double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule);
 struct MapBuildRequest {

@@ -162,6 +162,25 @@ void CandidateGp::remove_last_observation() {
   if (n_ == 0) clear();  // exact prior again, no rounding left over
 }
 
+Eigen::VectorXd CandidateGp::posterior_covariance(Eigen::Index cell) const {
+  const Eigen::Index big_n = num_candidates();
+  if (cell < 0 || cell >= big_n) {
+    std::ostringstream msg;
+    msg << "CandidateGp::posterior_covariance: cell " << cell << " out of range [0, " << big_n << ")";
+    throw InvalidArgument(msg.str());
+  }
+  Eigen::ArrayXd cov = (scaled_candidates_.col(0).array() - scaled_candidates_(cell, 0)).square();
+  for (Eigen::Index k = 1; k < dimension(); ++k) {
+    cov += (scaled_candidates_.col(k).array() - scaled_candidates_(cell, k)).square();
+  }
+  kernel_.apply_to_scaled_sqdist(cov);
+  for (Eigen::Index j = 0; j < n_; ++j) {
+    Eigen::Map<const Eigen::ArrayXd> row(v_.data() + j * big_n, big_n);
+    cov -= row[cell] * row;
+  }
+  return cov.matrix();
+}
+
 Posterior CandidateGp::predict(const Eigen::MatrixXd& xq, const Eigen::VectorXd& prior_mean) const {
   if (xq.cols() != dimension() || prior_mean.size() != xq.rows()) {
     std::ostringstream msg;

@@ -6,12 +6,31 @@
 
 namespace safeite::ite {
 
+namespace {
+constexpr Algorithm kAll[] = {Algorithm::kIte,       Algorithm::kMoIte,      Algorithm::kSite,
+                              Algorithm::kSiteDelta, Algorithm::kSiteBudget, Algorithm::kSafeOpt};
+}  // namespace
+
+const std::vector<std::string>& algorithm_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (Algorithm a : kAll) v.push_back(to_string(a));
+    return v;
+  }();
+  return names;
+}
+
+std::string algorithm_list() {
+  std::string out;
+  for (const auto& n : algorithm_names()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 Algorithm parse_algorithm(const std::string& name) {
-  if (name == "ite") return Algorithm::kIte;
-  if (name == "moite") return Algorithm::kMoIte;
-  if (name == "site") return Algorithm::kSite;
-  if (name == "site-delta") return Algorithm::kSiteDelta;
-  throw InvalidArgument("unknown algorithm '" + name + "' (expected ite, moite, site or site-delta)");
+  for (Algorithm a : kAll) {
+    if (name == to_string(a)) return a;
+  }
+  throw InvalidArgument("unknown algorithm '" + name + "' (expected one of " + algorithm_list() + ")");
 }
 
 std::string to_string(Algorithm algorithm) {
@@ -20,6 +39,8 @@ std::string to_string(Algorithm algorithm) {
     case Algorithm::kMoIte: return "moite";
     case Algorithm::kSite: return "site";
     case Algorithm::kSiteDelta: return "site-delta";
+    case Algorithm::kSiteBudget: return "site-budget";
+    case Algorithm::kSafeOpt: return "safeopt";
   }
   return "?";
 }
@@ -52,6 +73,14 @@ void AdaptConfig::validate() const {
   for (double t : thresholds) require(std::isfinite(t), "thresholds must be finite");
   require(std::isfinite(kappa) && kappa >= 0, "kappa must be >= 0");
   require(std::isfinite(delta) && delta >= 0 && delta <= 1, "delta must be in [0, 1]");
+  require(std::isfinite(budget) && budget >= 0 && budget <= stopping.max_trials,
+          "budget (expected unsafe trials over the run) must be in [0, " +
+              std::to_string(stopping.max_trials) + "] (the run's trials), got " + std::to_string(budget));
+  require(std::isfinite(budget_spending) && budget_spending >= 0 && budget_spending <= 10,
+          "budget_spending must be in [0, 10]");
+  require(budget_accounting == "observed" || budget_accounting == "predicted",
+          "budget_accounting must be observed or predicted, got '" + budget_accounting + "'");
+  require(positive(beta), "beta must be > 0");
   require(std::isfinite(reference_speed), "reference.speed must be finite");
   require(!reference_safety || std::isfinite(*reference_safety), "reference.safety must be finite");
   stopping.validate();
@@ -60,8 +89,8 @@ void AdaptConfig::validate() const {
 AdaptConfig parse_adapt_config(const config::Node& node) {
   AdaptConfig c;
   node.expect_keys({"algorithm", "kernel", "length_scale", "signal_variance", "noise", "offset_variance",
-                    "speed_scale", "constraint_scale", "thresholds", "kappa", "delta", "reference", "allow_repeats",
-                    "stopping"});
+                    "speed_scale", "constraint_scale", "thresholds", "kappa", "delta", "reference",
+                    "allow_repeats", "stopping", "budget", "budget_spending", "budget_accounting", "beta"});
   try {
     if (node.has("algorithm")) c.algorithm = parse_algorithm(node.get<std::string>("algorithm"));
     c.kernel = node.get<std::string>("kernel", c.kernel);
@@ -80,11 +109,19 @@ AdaptConfig parse_adapt_config(const config::Node& node) {
     }
     c.kappa = node.get<double>("kappa", c.kappa);
     c.delta = node.get<double>("delta", c.delta);
+    c.budget = node.get<double>("budget", c.budget);
+    c.budget_spending = node.get<double>("budget_spending", c.budget_spending);
+    c.budget_accounting = node.get<std::string>("budget_accounting", c.budget_accounting);
+    c.beta = node.get<double>("beta", c.beta);
     if (node.has("reference")) {
       const auto r = node.at("reference");
       r.expect_keys({"speed", "safety"});
       c.reference_speed = r.get<double>("speed", c.reference_speed);
-      if (r.has("safety")) c.reference_safety = r.get<double>("safety");
+      // A number (safety units), or map_max (null): the highest safety value in the map.
+      if (r.has("safety") && !r.at("safety").yaml().IsNull() &&
+          !(r.at("safety").is_scalar() && r.at("safety").as<std::string>() == "map_max")) {
+        c.reference_safety = r.get<double>("safety");
+      }
     }
     c.allow_repeats = node.get<bool>("allow_repeats", c.allow_repeats);
     if (node.has("stopping")) {
@@ -120,6 +157,14 @@ nlohmann::json to_json(const AdaptConfig& c) {
        {{"max_trials", c.stopping.max_trials}, {"ratio_rule", c.stopping.ratio_rule}, {"alpha", c.stopping.alpha}}},
   };
   j["reference"]["safety"] = c.reference_safety ? nlohmann::json(*c.reference_safety) : nlohmann::json(nullptr);
+  const AdaptConfig defaults;
+  if (c.algorithm == Algorithm::kSiteBudget || c.budget != defaults.budget ||
+      c.budget_spending != defaults.budget_spending || c.budget_accounting != defaults.budget_accounting) {
+    j["budget"] = c.budget;
+    j["budget_spending"] = c.budget_spending;
+    j["budget_accounting"] = c.budget_accounting;
+  }
+  if (c.algorithm == Algorithm::kSafeOpt || c.beta != defaults.beta) j["beta"] = c.beta;
   return j;
 }
 
@@ -141,6 +186,10 @@ AdaptConfig adapt_config_from_json(const nlohmann::json& j) {
     const auto& rs = j.at("reference").at("safety");
     if (!rs.is_null()) c.reference_safety = rs.get<double>();
     c.allow_repeats = j.at("allow_repeats").get<bool>();
+    c.budget = j.value("budget", c.budget);  // absent in older logs and for the other algorithms
+    c.budget_spending = j.value("budget_spending", c.budget_spending);
+    c.budget_accounting = j.value("budget_accounting", c.budget_accounting);
+    c.beta = j.value("beta", c.beta);
     c.stopping.max_trials = j.at("stopping").at("max_trials").get<int>();
     c.stopping.ratio_rule = j.at("stopping").at("ratio_rule").get<bool>();
     c.stopping.alpha = j.at("stopping").at("alpha").get<double>();

@@ -1,5 +1,6 @@
 #include "safeite/ite/adapter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "safeite/bo/argmax.hpp"
@@ -7,6 +8,8 @@
 #include "safeite/bo/ehvi.hpp"
 #include "safeite/bo/feasibility.hpp"
 #include "safeite/bo/incumbent.hpp"
+#include "safeite/bo/risk_budget.hpp"
+#include "safeite/bo/safeopt.hpp"
 #include "safeite/bo/ucb.hpp"
 #include "safeite/core/error.hpp"
 
@@ -55,6 +58,12 @@ Adapter::Adapter(MapPrior prior, AdaptConfig config) : prior_(std::move(prior)),
     constraint_gps_.back()->reserve(config_.stopping.max_trials);
   }
   tried_.assign(static_cast<std::size_t>(prior_.size()), false);
+  if (config_.algorithm == Algorithm::kSiteBudget) {
+    const auto accounting = config_.budget_accounting == "predicted" ? bo::RiskAccounting::kPredicted
+                                                                     : bo::RiskAccounting::kObserved;
+    budget_ = std::make_unique<bo::RiskBudget>(config_.budget, config_.stopping.max_trials,
+                                               config_.budget_spending, accounting);
+  }
 }
 
 const Proposal& Adapter::ask() {
@@ -82,7 +91,8 @@ void Adapter::choose() {
       break;
     }
     case Algorithm::kSite:
-    case Algorithm::kSiteDelta: {
+    case Algorithm::kSiteDelta:
+    case Algorithm::kSiteBudget: {
       Eigen::VectorXd observed(static_cast<Eigen::Index>(trials_.size()));
       std::vector<bool> feasible;
       Eigen::Index k = 0;
@@ -95,6 +105,10 @@ void Adapter::choose() {
       const bo::Incumbent incumbent = bo::Incumbent::best_feasible(observed, feasible);
       bo::ConstrainedSelectionOptions options;
       if (config_.algorithm == Algorithm::kSiteDelta) options.delta = config_.delta;
+      if (budget_) {
+        p.risk_cap = budget_->cap(static_cast<int>(trials_.size()) + 1);
+        options.delta = p.risk_cap;
+      }
       sel = bo::select_constrained_expected_improvement(speed, constraints, incumbent, options, excluded);
       break;
     }
@@ -121,6 +135,16 @@ void Adapter::choose() {
       f2.variance *= k * k;
       const bo::ExpectedHypervolumeImprovement2d ehvi(observed, reference);
       sel = bo::argmax(ehvi(speed, f2), excluded);
+      break;
+    }
+    case Algorithm::kSafeOpt: {
+      std::vector<const gp::CandidateGp*> models;
+      for (const auto& g : constraint_gps_) models.push_back(g.get());
+      const bo::SafeOptSelection s = bo::select_safeopt(*speed_gp_, models, config_.beta, excluded);
+      sel = s.selection;
+      p.safe_set_size = s.safe_set_size;
+      p.maximisers = s.num_maximisers;
+      p.expander = s.expander;
       break;
     }
   }
@@ -164,6 +188,18 @@ TrialRecord Adapter::tell(const Observation& obs) {
              {"feasibility_only", p.feasibility_only},
              {"threshold_fallback", p.threshold_fallback},
              {"candidate", p.candidate}};
+  if (config_.algorithm == Algorithm::kSafeOpt) {
+    r.extra["safe_set"] = p.safe_set_size;
+    r.extra["maximisers"] = p.maximisers;
+    r.extra["expander"] = p.expander;
+  }
+  if (budget_) {
+    const double charge = 1.0 - p.p_feasible;
+    budget_->charge(charge, r.ok && !r.safe);
+    r.risk_budget = RiskBudgetRecord{
+        budget_->total(),           p.risk_cap,          std::clamp(charge, 0.0, 1.0), budget_->expected(),
+        budget_->unsafe_observed(), budget_->remaining()};
+  }
   if (obs.ok) {
     speed_gp_->observe(p.candidate, obs.speed / speed_scale_);
     for (std::size_t i = 0; i < m; ++i) {

@@ -65,6 +65,22 @@ std::vector<double> numbers(const json& value, const std::string& key) {
   return out;
 }
 
+RiskBudgetRecord risk_budget_from_json(const json& b) {
+  if (!b.is_object()) throw InvalidArgument("\"risk_budget\" must be an object");
+  RiskBudgetRecord r;
+  double* fields[] = {&r.total, &r.cap, &r.charged, &r.expected, &r.remaining};
+  const char* names[] = {"total", "cap", "charged", "expected", "remaining"};
+  for (int i = 0; i < 5; ++i) {
+    const std::string key = std::string("risk_budget.") + names[i];
+    *fields[i] = number(require(b, names[i]), key);
+    if (*fields[i] < 0) throw InvalidArgument("\"" + key + "\" is negative");
+  }
+  const std::int64_t unsafe = integer(require(b, "unsafe"), "risk_budget.unsafe");
+  if (unsafe < 0 || unsafe > 1'000'000'000) throw InvalidArgument("\"risk_budget.unsafe\" is out of range");
+  r.unsafe = static_cast<int>(unsafe);
+  return r;
+}
+
 void expect_type(const json& line, const char* type) {
   if (!line.is_object()) throw InvalidArgument("a log line must be a JSON object");
   const std::string got = text(require(line, "type"), "type");
@@ -237,6 +253,20 @@ json to_json(const TrialRecord& r) {
   line["message"] = r.message;
   line["wall_time"] = r.wall_time;
   if (!r.extra.empty()) line["extra"] = r.extra;
+  if (r.risk_budget) {
+    const RiskBudgetRecord& b = *r.risk_budget;
+    for (const auto& [name, v] : {std::pair<const char*, double>{"total", b.total},
+                                  {"cap", b.cap},
+                                  {"charged", b.charged},
+                                  {"expected", b.expected},
+                                  {"remaining", b.remaining}}) {
+      check_finite(v, std::string("risk_budget.") + name);
+      if (v < 0) throw InvalidArgument(std::string("trial record: risk_budget.") + name + " is negative");
+    }
+    if (b.unsafe < 0) throw InvalidArgument("trial record: risk_budget.unsafe is negative");
+    line["risk_budget"] = {{"total", b.total},       {"cap", b.cap},       {"charged", b.charged},
+                           {"expected", b.expected}, {"unsafe", b.unsafe}, {"remaining", b.remaining}};
+  }
   return line;
 }
 
@@ -278,6 +308,7 @@ TrialRecord trial_from_json(const json& line) {
     if (!line["extra"].is_object()) throw InvalidArgument("\"extra\" must be an object");
     r.extra = line["extra"];
   }
+  if (line.contains("risk_budget")) r.risk_budget = risk_budget_from_json(line["risk_budget"]);
   return r;
 }
 

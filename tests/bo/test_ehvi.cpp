@@ -8,6 +8,7 @@
 #include "safeite/bo/pareto.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
+#include "safeite/gp/candidate_gp.hpp"
 
 namespace safeite::bo {
 namespace {
@@ -120,11 +121,10 @@ TEST(Ehvi, BatchAndNegatedMinimisedObjective) {
 namespace safeite::bo {
 namespace {
 
-// EHVI scales linearly with a positive linear map of either objective (applied to the observations,
-// the reference and the posterior alike), so the candidate it picks does not depend on the units
-// of speed or force. MO-IT&E's choices therefore cannot depend on how its objectives are scaled
-// (docs/results.md discusses why our MO-IT&E is safer than the paper's).
-TEST(Ehvi, ChoiceIsInvariantToTheUnitsOfEachObjective) {
+// EHVI scales linearly with a positive linear map of either objective applied to the observations,
+// the reference AND the posterior (variance by the square). This is arithmetic, not what MO-IT&E does:
+// see the next test.
+TEST(Ehvi, ScalesLinearlyWhenObservationsReferenceAndPosteriorShareOneLinearMap) {
   Rng rng(77);
   const Eigen::MatrixXd observed = observed_points();
   const Eigen::Vector2d ref(0.2, -0.5);
@@ -151,6 +151,50 @@ TEST(Ehvi, ChoiceIsInvariantToTheUnitsOfEachObjective) {
   scaled.maxCoeff(&i_scaled);
   EXPECT_EQ(i_base, i_scaled);
   EXPECT_LT(((scaled / (a * b)) - base).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + base.cwiseAbs().maxCoeff()));
+}
+
+// What the adapter does: each objective is divided by its scale BEFORE the GP sees it (prior mean and
+// observations), and every GP has signal variance 1 in its own units. The posterior variance does not
+// depend on the observed values, so it does not follow the scale: dividing speed by a multiplies the
+// speed means' spread by 1/a while sigma stays put. EHVI's choice therefore depends on speed_scale
+// (and on constraint_scale / the safety range), unlike in the test above.
+TEST(Ehvi, ChoiceDependsOnTheUnitsWhenEachGpHasUnitSignalVariance) {
+  Rng rng(5);
+  const Eigen::Index n = 150;
+  const Eigen::MatrixXd inputs = Eigen::MatrixXd::NullaryExpr(n, 2, [&] { return rng.uniform(); });
+  Eigen::VectorXd speed(n), margin(n);  // map values: a trade-off, fast cells have small safety margins
+  for (Eigen::Index i = 0; i < n; ++i) {
+    speed[i] = 0.4 * inputs(i, 0) + 0.05 * rng.uniform();
+    margin[i] = 0.5 - inputs(i, 0) + 0.2 * inputs(i, 1);
+  }
+  const gp::Kernel k(gp::KernelType::kSquaredExponential, Eigen::VectorXd::Constant(1, 0.1), 1.0);
+  gp::GpOptions o;
+  o.noise_variance = 0.01;
+  const std::vector<Eigen::Index> tried = {3, 40, 77, 120};
+  auto choice = [&](double speed_scale, Eigen::VectorXd* variance) {
+    gp::CandidateGp f1(k, inputs, speed / speed_scale, o), f2(k, inputs, margin, o);
+    Eigen::MatrixXd observed(static_cast<Eigen::Index>(tried.size()), 2);
+    for (std::size_t j = 0; j < tried.size(); ++j) {
+      const Eigen::Index c = tried[j];
+      const double y1 = 0.8 * speed[c] / speed_scale, y2 = margin[c] - 0.1;  // the damaged robot
+      f1.observe(c, y1);
+      f2.observe(c, y2);
+      observed.row(static_cast<Eigen::Index>(j)) << y1, y2;
+    }
+    *variance = f1.posterior().variance;
+    Eigen::Index best = 0;
+    ExpectedHypervolumeImprovement2d(observed, Eigen::Vector2d(0.0, -1.0))(f1.posterior(), f2.posterior())
+        .maxCoeff(&best);
+    return best;
+  };
+  Eigen::VectorXd var_base, var;
+  const Eigen::Index base = choice(1.0, &var_base);
+  int changed = 0;
+  for (double s : {0.05, 0.2, 5.0, 20.0}) {
+    changed += choice(s, &var) != base;
+    EXPECT_LT((var - var_base).cwiseAbs().maxCoeff(), 1e-12) << "the posterior variance ignores the scale";
+  }
+  EXPECT_GT(changed, 0) << "EHVI's choice should move with the speed scale";
 }
 
 }  // namespace

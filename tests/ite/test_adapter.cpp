@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "safeite/bo/expected_improvement.hpp"
+#include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/gp/gaussian_process.hpp"
 #include "safeite/ite/adapter.hpp"
@@ -85,10 +86,11 @@ double best_possible_safe_speed(const Synthetic& s) {
 
 TEST(Adapter, EveryAlgorithmFindsTheOptimumWhenEverythingIsSafe) {
   // Threshold far above every safety value, and the same safety everywhere so that MO-IT&E's
-  // second objective does not pull it away from speed: a single-objective problem for all four.
+  // second objective does not pull it away from speed: a single-objective problem for all of them.
   const Synthetic s = make_map(20, 100.0);
   const double optimum = best_possible_safe_speed(s);
-  for (auto algo : {Algorithm::kIte, Algorithm::kMoIte, Algorithm::kSite, Algorithm::kSiteDelta}) {
+  for (auto algo : {Algorithm::kIte, Algorithm::kMoIte, Algorithm::kSite, Algorithm::kSiteDelta,
+                    Algorithm::kSiteBudget, Algorithm::kSafeOpt}) {
     Adapter a(s.prior, config_for(algo));
     while (!a.done()) {
       const Proposal& p = a.ask();
@@ -177,7 +179,8 @@ TEST(Adapter, ChosenCellIsTheArgmaxOfTheAcquisitionRecomputedFromTheLog) {
 
 TEST(Adapter, ReplayOfALogContinuesIdentically) {
   const Synthetic s = make_map(15, 1.75);
-  for (auto algo : {Algorithm::kIte, Algorithm::kMoIte, Algorithm::kSite, Algorithm::kSiteDelta}) {
+  for (auto algo : {Algorithm::kIte, Algorithm::kMoIte, Algorithm::kSite, Algorithm::kSiteDelta,
+                    Algorithm::kSiteBudget, Algorithm::kSafeOpt}) {
     const auto full = run(s, config_for(algo));
     Adapter resumed(s.prior, config_for(algo));
     for (int t = 0; t < 11; ++t) resumed.replay(full[static_cast<std::size_t>(t)]);
@@ -243,4 +246,135 @@ TEST(Adapter, PredictionsAreInPhysicalUnits) {
   EXPECT_NEAR(p.predictions.at("speed").mean, s.prior.speed(p.candidate), 1e-9);
   EXPECT_NEAR(p.predictions.at("safety").mean, s.prior.safety(p.candidate, 0), 1e-9);
   EXPECT_GT(p.predictions.at("speed").sigma, 0.0);
+}
+
+TEST(Adapter, SiteBudgetChargesEachTrialsPredictedRiskAndLogsTheBudget) {
+  const Synthetic s = make_map(20, 1.75);
+  AdaptConfig c = config_for(Algorithm::kSiteBudget);
+  c.budget = 1.0;
+  const auto trials = run(s, c);
+  ASSERT_EQ(trials.size(), 30u);
+  double expected = 0.0;
+  int unsafe = 0;
+  for (const auto& t : trials) {
+    ASSERT_TRUE(t.risk_budget.has_value()) << "trial " << t.trial;
+    const RiskBudgetRecord& b = *t.risk_budget;
+    const double p_unsafe = 1.0 - t.extra.at("p_feasible").get<double>();
+    EXPECT_NEAR(b.charged, p_unsafe, 1e-12);
+    if (!t.extra.at("threshold_fallback").get<bool>()) {
+      EXPECT_LE(b.charged, b.cap + 1e-12) << "trial " << t.trial;
+    }
+    expected += b.charged;
+    unsafe += t.ok && !t.safe;
+    EXPECT_NEAR(b.expected, expected, 1e-9);
+    EXPECT_EQ(b.unsafe, unsafe);
+    EXPECT_NEAR(b.remaining, std::max(0.0, 1.0 - unsafe), 1e-9);  // observed accounting
+    EXPECT_DOUBLE_EQ(b.total, 1.0);
+  }
+  // Predicted accounting: the predictions themselves spend the budget.
+  AdaptConfig predicted = c;
+  predicted.budget_accounting = "predicted";
+  double charged = 0.0;
+  for (const auto& t : run(s, predicted)) {
+    charged += t.risk_budget->charged;
+    const double spent = std::max(charged, double(t.risk_budget->unsafe));
+    EXPECT_NEAR(t.risk_budget->remaining, std::max(0.0, 1.0 - spent), 1e-9);
+  }
+  EXPECT_LE(charged, 1.0 + 1e-9);
+  const auto site = summarize(run(s, config_for(Algorithm::kSite)), "");
+  const auto budget = summarize(trials, "");
+  EXPECT_LE(budget.unsafe_trials, 2);  // B + 1
+  EXPECT_LE(budget.unsafe_trials, site.unsafe_trials);
+  ASSERT_TRUE(budget.best_safe.has_value());
+  // The log line carries the budget and reads back; the other algorithms' lines do not have the key.
+  const TrialRecord back = trial_from_json(to_json(trials[4]));
+  ASSERT_TRUE(back.risk_budget.has_value());
+  EXPECT_DOUBLE_EQ(back.risk_budget->remaining, trials[4].risk_budget->remaining);
+  EXPECT_FALSE(run(s, config_for(Algorithm::kSite))[0].risk_budget.has_value());
+  EXPECT_FALSE(to_json(run(s, config_for(Algorithm::kSite))[0]).contains("risk_budget"));
+}
+
+TEST(Adapter, SiteBudgetReplaysFromItsLog) {
+  const Synthetic s = make_map(10, 1.75);
+  AdaptConfig c = config_for(Algorithm::kSiteBudget);
+  c.budget = 2.0;
+  const auto trials = run(s, c);
+  Adapter b(s.prior, c);
+  for (std::size_t i = 0; i < 12; ++i) b.replay(trial_from_json(to_json(trials[i])));
+  const Proposal& p = b.ask();
+  EXPECT_EQ(p.cell, trials[12].cell);
+  EXPECT_NEAR(b.risk_budget()->expected(), trials[11].risk_budget->expected, 1e-12);
+}
+
+TEST(Adapter, AbsurdRiskBudgetsAreErrors) {
+  const Synthetic s = make_map(5, 1.75);
+  for (double bad : {-1.0, double(NAN), 31.0, double(INFINITY)}) {
+    AdaptConfig c = config_for(Algorithm::kSiteBudget);
+    c.budget = bad;
+    EXPECT_THROW(Adapter(s.prior, c), InvalidArgument) << bad;
+  }
+  AdaptConfig c = config_for(Algorithm::kSiteBudget);
+  c.stopping.max_trials = 10;
+  c.budget = 10.5;  // more unsafe trials than the run has
+  EXPECT_THROW(c.validate(), InvalidArgument);
+  c.budget = 2.0;
+  c.budget_spending = -1.0;
+  EXPECT_THROW(c.validate(), InvalidArgument);
+  c.budget_spending = 1.0;
+  c.budget_accounting = "hoped";
+  EXPECT_THROW(c.validate(), InvalidArgument);
+  const auto yaml = config::Node::parse("budget: 40\n", "test");
+  EXPECT_THROW(parse_adapt_config(yaml), ConfigError);
+  try {
+    parse_adapt_config(yaml);
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("budget"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Adapter, SafeOptOnlyTriesCellsInItsSafeSet) {
+  const Synthetic s = make_map(20, 1.75);
+  Adapter a(s.prior, config_for(Algorithm::kSafeOpt));
+  while (!a.done()) {
+    const Proposal& p = a.ask();
+    if (!p.threshold_fallback) {
+      // The chosen cell's constraint lower bound (beta = 2) is non-negative.
+      const auto& post = a.constraint_model(0).posterior();
+      EXPECT_GE(post.mean(p.candidate) - 2.0 * std::sqrt(post.variance(p.candidate)), 0.0)
+          << "trial " << p.trial;
+    }
+    EXPECT_GT(p.safe_set_size, 0);
+    a.tell(observe(s.prior, p.candidate));
+  }
+  const Summary sum = summarize(a.trials(), "");
+  EXPECT_EQ(sum.unsafe_trials, 0);
+  ASSERT_TRUE(sum.best_safe.has_value());
+  EXPECT_TRUE(a.trials()[0].extra.contains("safe_set"));
+}
+
+TEST(Adapter, AlgorithmNamesAreOneList) {
+  for (const auto& name : algorithm_names()) EXPECT_EQ(to_string(parse_algorithm(name)), name);
+  EXPECT_EQ(algorithm_names().size(), 6u);
+  try {
+    parse_algorithm("safe-opt");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find(algorithm_list()), std::string::npos);
+  }
+}
+
+TEST(Adapter, OlderConfigsKeepTheirResolvedJson) {
+  // Keys of the new algorithms stay out of the other algorithms' resolved config (their log headers,
+  // hence resume of older logs), unless set away from their defaults.
+  AdaptConfig c = config_for(Algorithm::kSite);
+  EXPECT_FALSE(to_json(c).contains("budget"));
+  EXPECT_FALSE(to_json(c).contains("beta"));
+  EXPECT_TRUE(to_json(config_for(Algorithm::kSiteBudget)).contains("budget"));
+  EXPECT_TRUE(to_json(config_for(Algorithm::kSafeOpt)).contains("beta"));
+  c.budget = 2.0;
+  EXPECT_DOUBLE_EQ(adapt_config_from_json(to_json(c)).budget, 2.0);
+  nlohmann::json old = to_json(config_for(Algorithm::kSite));
+  EXPECT_DOUBLE_EQ(adapt_config_from_json(old).beta, 2.0);
+  const auto yaml = config::Node::parse("reference: {safety: map_max}\n", "test");
+  EXPECT_FALSE(parse_adapt_config(yaml).reference_safety.has_value());
 }

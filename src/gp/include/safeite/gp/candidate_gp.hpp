@@ -54,6 +54,9 @@ class CandidateGp {
 
   // Posterior over all N candidates, always up to date (no work on call).
   const Posterior& posterior() const { return posterior_; }
+  // Posterior covariance between every candidate and candidate `cell` (N values; entry `cell` is its
+  // variance): k(C, x) - V^T V[:, cell], O(nN). SafeOpt's expanders use it for hypothetical updates.
+  Eigen::VectorXd posterior_covariance(Eigen::Index cell) const;
   // Posterior at arbitrary inputs (rows of xq, m x d) with their prior mean values (m), in matrix form.
   Posterior predict(const Eigen::MatrixXd& xq, const Eigen::VectorXd& prior_mean) const;
 

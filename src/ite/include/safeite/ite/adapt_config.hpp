@@ -14,13 +14,19 @@
 namespace safeite::ite {
 
 enum class Algorithm {
-  kIte,        // IT&E: speed GP + UCB (Cully et al. 2015)
-  kMoIte,      // MO-IT&E: speed and safety GPs + EHVI
-  kSite,       // sIT&E: speed GP + one GP per constraint, ECI (Papaspyros et al. 2016)
-  kSiteDelta,  // sIT&E restricted to candidates with P(safe) >= 1 - delta (beyond the paper)
+  kIte,         // IT&E: speed GP + UCB (Cully et al. 2015)
+  kMoIte,       // MO-IT&E: speed and safety GPs + EHVI
+  kSite,        // sIT&E: speed GP + one GP per constraint, ECI (Papaspyros et al. 2016)
+  kSiteDelta,   // sIT&E restricted to candidates with P(safe) >= 1 - delta (beyond the paper)
+  kSiteBudget,  // sIT&E under a whole-run risk budget of B expected unsafe trials (beyond the paper)
+  kSafeOpt,     // SafeOpt on the map (Berkenkamp et al. 2016; Sui et al. 2015), the paper's future work
 };
 
-// "ite", "moite", "site", "site-delta"; parse throws InvalidArgument listing them.
+// Every algorithm's name, in this order: the one list the CLI and experiments check against.
+const std::vector<std::string>& algorithm_names();
+// The names joined for messages: "ite, moite, site, site-delta, site-budget, safeopt".
+std::string algorithm_list();
+// Parse throws InvalidArgument listing algorithm_names().
 Algorithm parse_algorithm(const std::string& name);
 std::string to_string(Algorithm algorithm);
 
@@ -48,6 +54,14 @@ struct AdaptConfig {
 
   double kappa = 0.05;  // ite: UCB exploration weight (IT&E's 0.05)
   double delta = 0.1;   // site-delta: eligible iff P(all constraints) >= 1 - delta
+  // site-budget: B, the expected number of unsafe trials accepted over the run (in [0, max_trials]), and
+  // gamma, how front-loaded its spending is (bo::RiskBudget: trial t's weight is t^-gamma).
+  // budget_accounting: observed (a trial's charge settles to its outcome) or predicted (charges stay at
+  // the predicted P(unsafe)); bo::RiskAccounting.
+  double budget = 1.0;
+  double budget_spending = 1.0;
+  std::string budget_accounting = "observed";
+  double beta = 2.0;  // safeopt: confidence bounds mu +- beta sigma (the safeopt library's default)
 
   // moite: EHVI reference point (speed in m/s, safety in the safety unit). Unset safety reference:
   // the highest safety value in the map.
@@ -69,9 +83,12 @@ struct AdaptConfig {
 //   offset_variance: 0
 //   thresholds: [..]     kappa: 0.05                   delta: 0.1
 //   reference: {speed: 0.0, safety: 2.5}               allow_repeats: false
+//   budget: 1.0          budget_spending: 1.0          budget_accounting: observed   beta: 2.0
 //   stopping: {max_trials: 30, ratio_rule: false, alpha: 0.9}
 AdaptConfig parse_adapt_config(const config::Node& node);
-// The resolved config (every field), for logs and results.
+// The resolved config, for logs and results: every field, except that the budget keys (beta) are
+// left out when the algorithm is not site-budget (safeopt) and they hold their defaults, so that the
+// logs of the older algorithms keep their headers (and stay resumable).
 nlohmann::json to_json(const AdaptConfig& config);
 AdaptConfig adapt_config_from_json(const nlohmann::json& json);
 

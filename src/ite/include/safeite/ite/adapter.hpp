@@ -11,18 +11,20 @@
 //   constraint GP i  on c_i = (threshold_i - safety_i) / constraint_scale_i   (safe iff c_i >= 0).
 // Acquisitions: ite = UCB on speed; site = ECI (Gardner et al. 2014; Papaspyros et al. 2016) with
 // the best safe observation as incumbent; site-delta = ECI among candidates with P(safe) >= 1 - delta;
+// site-budget = ECI among candidates with P(unsafe) <= the cap of a whole-run risk budget (bo::RiskBudget);
 // moite = 2-D EHVI on (speed, -safety_1) (Emmerich et al. 2006), i.e. fast and low force, both scaled
-// to span about [0, 1] over the map.
+// to span about [0, 1] over the map; safeopt = SafeOpt's expanders and maximisers in the safe set of the
+// map-prior GPs (bo::select_safeopt; Sui et al. 2015, Berkenkamp et al. 2016).
 // There is no randomness: the same map, config and observations give the same trials.
 
 #include <Eigen/Core>
-
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "safeite/bo/risk_budget.hpp"
 #include "safeite/gp/candidate_gp.hpp"
 #include "safeite/ite/adapt_config.hpp"
 #include "safeite/ite/map_prior.hpp"
@@ -41,10 +43,15 @@ struct Proposal {
   std::vector<double> descriptor;
   // Predictions at the candidate in physical units: "speed" in m/s, each safety name in its unit.
   std::map<std::string, ModelPrediction> predictions;
-  double acquisition = 0.0;      // score at the candidate (log ECI for site / site-delta)
-  double p_feasible = 1.0;       // model probability that every constraint holds
-  bool feasibility_only = false; // site: no safe observation yet, so the score was P(safe) alone
-  bool threshold_fallback = false;  // site-delta: no candidate reached 1 - delta; the safest was chosen
+  double acquisition = 0.0;         // score at the candidate (log ECI for site / site-delta)
+  double p_feasible = 1.0;          // model probability that every constraint holds
+  bool feasibility_only = false;    // site: no safe observation yet, so the score was P(safe) alone
+  bool threshold_fallback = false;  // site-delta / site-budget: no candidate within the cap, the safest was
+                                    // chosen; safeopt: the safe set was empty
+  double risk_cap = 1.0;            // site-budget: this trial's cap on P(unsafe)
+  Eigen::Index safe_set_size = 0;   // safeopt: cells in the safe set
+  Eigen::Index maximisers = 0;      // safeopt: untried maximisers
+  bool expander = false;            // safeopt: the choice is an expander
 
   TrialRequest request() const { return {trial, cell, params, descriptor}; }
 };
@@ -82,6 +89,8 @@ class Adapter {
   const gp::CandidateGp& constraint_model(std::size_t i) const { return *constraint_gps_.at(i); }
   // Candidates excluded from the next proposal (tried cells), one flag per candidate.
   const std::vector<bool>& excluded() const { return tried_; }
+  // site-budget's budget (nullptr for the other algorithms).
+  const bo::RiskBudget* risk_budget() const { return budget_.get(); }
 
  private:
   void choose();
@@ -96,6 +105,7 @@ class Adapter {
   std::unique_ptr<gp::CandidateGp> speed_gp_;
   std::vector<std::unique_ptr<gp::CandidateGp>> constraint_gps_;
   std::vector<bool> tried_;
+  std::unique_ptr<bo::RiskBudget> budget_;  // site-budget only
   std::vector<TrialRecord> trials_;
   std::optional<Proposal> pending_;
   StopDecision stop_;

@@ -1,0 +1,31 @@
+# Our recommended setup: the paper's maps, damages and models, our choices where the paper leaves them
+# open, and the algorithms beyond the paper (site-delta, site-budget, safeopt), against the paper's three.
+# 4 maps x 4 damages x 6 algorithms x 20 replicates = 1,920 adaptations of 30 trials.
+#   safe-ite experiment --config experiments/safe-ite.yaml --out results/safe-ite --threads 2
+# It can share the paper preset's maps: maps.paths: [../results/paper/maps/map1.h5, ...].
+# experiments/paper.yaml names the source of every paper choice; here the differences are:
+maps:
+  config: ../configs/map_icub_crawler.yaml
+  seeds: [1, 2, 3, 4]
+damages: [locked_shoulder, locked_hip, locked_shoulder_angled_elbow, combined]
+algorithms: [ite, moite, site, site-delta, site-budget, safeopt]
+replicates: 20
+seed: 1
+trials: 30
+noise: true
+safety_measures: []
+adapt:
+  kernel: squared_exponential
+  length_scale: 0.1
+  signal_variance: 1.0
+  noise: 0.01
+  kappa: 0.05
+  speed_scale: 0                # the map's best speed
+  constraint_scale: 0.25
+  thresholds: []                # each map's own calibrated threshold (the median of its elites' safety)
+  allow_repeats: false          # a tried cell is not proposed again
+  reference: {speed: 0.0, safety: map_max}   # MO-IT&E's reference at the map's highest safety value
+  delta: 0.1                    # site-delta: P(safe) >= 0.9 for every trial
+  budget: 2.0                   # site-budget: 2 unsafe trials expected over the whole run
+  budget_spending: 1.0          # site-budget: front-loaded (trial t's weight 1/t)
+  beta: 2.0                     # safeopt: mu +- 2 sigma
