@@ -73,6 +73,9 @@ void AdaptConfig::validate() const {
   for (double t : thresholds) require(std::isfinite(t), "thresholds must be finite");
   require(std::isfinite(kappa) && kappa >= 0, "kappa must be >= 0");
   require(std::isfinite(delta) && delta >= 0 && delta <= 1, "delta must be in [0, 1]");
+  require(std::isfinite(reference_speed), "reference.speed must be finite");
+  require(!reference_safety || std::isfinite(*reference_safety), "reference.safety must be finite");
+  stopping.validate();  // first: the budget's bound is the trial budget
   require(std::isfinite(budget) && budget >= 0 && budget <= stopping.max_trials,
           "budget (expected unsafe trials over the run) must be in [0, " +
               std::to_string(stopping.max_trials) + "] (the run's trials), got " + std::to_string(budget));
@@ -80,17 +83,16 @@ void AdaptConfig::validate() const {
           "budget_spending must be in [0, 10]");
   require(budget_accounting == "observed" || budget_accounting == "predicted",
           "budget_accounting must be observed or predicted, got '" + budget_accounting + "'");
+  require(budget_acquisition == "eci" || budget_acquisition == "ei",
+          "budget_acquisition must be eci or ei, got '" + budget_acquisition + "'");
   require(positive(beta), "beta must be > 0");
-  require(std::isfinite(reference_speed), "reference.speed must be finite");
-  require(!reference_safety || std::isfinite(*reference_safety), "reference.safety must be finite");
-  stopping.validate();
 }
 
 AdaptConfig parse_adapt_config(const config::Node& node) {
   AdaptConfig c;
   node.expect_keys({"algorithm", "kernel", "length_scale", "signal_variance", "noise", "offset_variance",
                     "speed_scale", "constraint_scale", "thresholds", "kappa", "delta", "reference",
-                    "allow_repeats", "stopping", "budget", "budget_spending", "budget_accounting", "beta"});
+                    "allow_repeats", "stopping", "budget", "budget_spending", "budget_accounting", "budget_acquisition", "beta"});
   try {
     if (node.has("algorithm")) c.algorithm = parse_algorithm(node.get<std::string>("algorithm"));
     c.kernel = node.get<std::string>("kernel", c.kernel);
@@ -112,6 +114,7 @@ AdaptConfig parse_adapt_config(const config::Node& node) {
     c.budget = node.get<double>("budget", c.budget);
     c.budget_spending = node.get<double>("budget_spending", c.budget_spending);
     c.budget_accounting = node.get<std::string>("budget_accounting", c.budget_accounting);
+    c.budget_acquisition = node.get<std::string>("budget_acquisition", c.budget_acquisition);
     c.beta = node.get<double>("beta", c.beta);
     if (node.has("reference")) {
       const auto r = node.at("reference");
@@ -159,10 +162,11 @@ nlohmann::json to_json(const AdaptConfig& c) {
   j["reference"]["safety"] = c.reference_safety ? nlohmann::json(*c.reference_safety) : nlohmann::json(nullptr);
   const AdaptConfig defaults;
   if (c.algorithm == Algorithm::kSiteBudget || c.budget != defaults.budget ||
-      c.budget_spending != defaults.budget_spending || c.budget_accounting != defaults.budget_accounting) {
+      c.budget_spending != defaults.budget_spending || c.budget_accounting != defaults.budget_accounting || c.budget_acquisition != defaults.budget_acquisition) {
     j["budget"] = c.budget;
     j["budget_spending"] = c.budget_spending;
     j["budget_accounting"] = c.budget_accounting;
+    j["budget_acquisition"] = c.budget_acquisition;
   }
   if (c.algorithm == Algorithm::kSafeOpt || c.beta != defaults.beta) j["beta"] = c.beta;
   return j;
@@ -189,6 +193,7 @@ AdaptConfig adapt_config_from_json(const nlohmann::json& j) {
     c.budget = j.value("budget", c.budget);  // absent in older logs and for the other algorithms
     c.budget_spending = j.value("budget_spending", c.budget_spending);
     c.budget_accounting = j.value("budget_accounting", c.budget_accounting);
+    c.budget_acquisition = j.value("budget_acquisition", c.budget_acquisition);
     c.beta = j.value("beta", c.beta);
     c.stopping.max_trials = j.at("stopping").at("max_trials").get<int>();
     c.stopping.ratio_rule = j.at("stopping").at("ratio_rule").get<bool>();

@@ -6,6 +6,7 @@
 #include "safeite/bo/argmax.hpp"
 #include "safeite/bo/constrained_ei.hpp"
 #include "safeite/bo/ehvi.hpp"
+#include "safeite/bo/expected_improvement.hpp"
 #include "safeite/bo/feasibility.hpp"
 #include "safeite/bo/incumbent.hpp"
 #include "safeite/bo/risk_budget.hpp"
@@ -109,14 +110,20 @@ void Adapter::choose() {
         p.risk_cap = budget_->cap(static_cast<int>(trials_.size()) + 1);
         options.delta = p.risk_cap;
       }
-      sel = bo::select_constrained_expected_improvement(speed, constraints, incumbent, options, excluded);
+      if (budget_ && config_.budget_acquisition == "ei" && incumbent.has_value()) {
+        // The cap handles safety; EI alone ranks the cells within it.
+        sel = bo::argmax_with_feasibility_threshold(bo::log_expected_improvement(speed, incumbent.value()), log_pf,
+                                                    *options.delta, excluded);
+      } else {
+        sel = bo::select_constrained_expected_improvement(speed, constraints, incumbent, options, excluded);
+      }
       break;
     }
     case Algorithm::kMoIte: {
       // Two maximised objectives: f1 = speed / speed_scale and f2 = (threshold - safety) / range, where
-      // range is the spread of the map's safety values. The scales only fix units (EHVI's argmax is
-      // invariant to a linear map of either objective); the reference point is what weighs the two.
-      // f2 is the first constraint GP rescaled (exact: a linear map).
+      // range is the spread of the map's safety values. Every GP has its own unit signal variance, so
+      // these scales, like the reference point, weigh the two objectives (docs/adaptation.md).
+      // f2 is the first constraint GP rescaled (exact: a linear map, mean and variance together).
       const double k = constraint_scale_[0] / safety_range_;
       Eigen::MatrixXd observed(static_cast<Eigen::Index>(trials_.size()), 2);
       Eigen::Index row = 0;

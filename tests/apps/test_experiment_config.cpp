@@ -78,7 +78,7 @@ TEST(ExperimentConfig, MissingMapConfigIsNamed) {
 
 TEST(ExperimentConfig, ShippedPresetsAreValid) {
   const std::string dir = scratch_dir("presets");
-  for (const char* preset : {"paper", "quick", "perf"}) {
+  for (const char* preset : {"paper", "safe-ite", "quick", "perf"}) {
     const CommandResult r = run_safe_ite(std::string("experiment --dry-run --config ") + SAFEITE_SOURCE_DIR +
                                          "/experiments/" + preset + ".yaml --out " + dir + "/out");
     ASSERT_EQ(r.exit_code, 0) << preset << ": " << r.err;
@@ -87,7 +87,7 @@ TEST(ExperimentConfig, ShippedPresetsAreValid) {
   }
   const CommandResult paper = run_safe_ite(std::string("experiment --dry-run --config ") + SAFEITE_SOURCE_DIR +
                                            "/experiments/paper.yaml --out " + dir + "/out");
-  EXPECT_NE(paper.out.find("1280 runs of 30 trials"), std::string::npos) << paper.out;
+  EXPECT_NE(paper.out.find("960 runs of 30 trials"), std::string::npos) << paper.out;
   EXPECT_NE(paper.out.find("seeds: [1, 2, 3, 4]"), std::string::npos) << paper.out;
   EXPECT_NE(paper.out.find("evaluations: 30000"), std::string::npos) << paper.out;
 }

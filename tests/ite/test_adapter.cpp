@@ -378,3 +378,33 @@ TEST(Adapter, OlderConfigsKeepTheirResolvedJson) {
   const auto yaml = config::Node::parse("reference: {safety: map_max}\n", "test");
   EXPECT_FALSE(parse_adapt_config(yaml).reference_safety.has_value());
 }
+
+TEST(Adapter, SiteBudgetWithEiPicksTheBestEiWithinTheCap) {
+  const Synthetic s = make_map(12, 1.75);
+  AdaptConfig c = config_for(Algorithm::kSiteBudget);
+  c.budget = 2.0;
+  c.budget_acquisition = "ei";
+  Adapter a(s.prior, c);
+  int checked = 0;
+  while (!a.done()) {
+    const Proposal& p = a.ask();
+    double best_safe = -1e300;
+    for (const auto& t : a.trials()) {
+      if (t.ok && t.safe) best_safe = std::max(best_safe, t.speed / a.speed_scale());
+    }
+    if (best_safe > -1e300 && !p.threshold_fallback) {
+      const auto& f = a.speed_model().posterior();
+      const auto& g = a.constraint_model(0).posterior();
+      const double chosen = bo::log_expected_improvement(f.mean(p.candidate), std::sqrt(f.variance(p.candidate)), best_safe);
+      for (Eigen::Index i = 0; i < s.prior.size(); ++i) {
+        const double pf = 0.5 * std::erfc(-g.mean(i) / std::sqrt(2.0 * g.variance(i)));
+        if (a.excluded()[static_cast<std::size_t>(i)] || pf < 1.0 - p.risk_cap) continue;
+        EXPECT_LE(bo::log_expected_improvement(f.mean(i), std::sqrt(f.variance(i)), best_safe), chosen + 1e-9)
+            << "trial " << p.trial << " cell " << i;
+      }
+      ++checked;
+    }
+    a.tell(observe(s.prior, p.candidate));
+  }
+  EXPECT_GT(checked, 10);
+}

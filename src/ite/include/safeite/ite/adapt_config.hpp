@@ -61,6 +61,7 @@ struct AdaptConfig {
   double budget = 1.0;
   double budget_spending = 1.0;
   std::string budget_accounting = "observed";
+  std::string budget_acquisition = "eci";  // site-budget: eci (sIT&E's) or ei within the cap
   double beta = 2.0;  // safeopt: confidence bounds mu +- beta sigma (the safeopt library's default)
 
   // moite: EHVI reference point (speed in m/s, safety in the safety unit). Unset safety reference:

@@ -11,7 +11,7 @@
 //   constraint GP i  on c_i = (threshold_i - safety_i) / constraint_scale_i   (safe iff c_i >= 0).
 // Acquisitions: ite = UCB on speed; site = ECI (Gardner et al. 2014; Papaspyros et al. 2016) with
 // the best safe observation as incumbent; site-delta = ECI among candidates with P(safe) >= 1 - delta;
-// site-budget = ECI among candidates with P(unsafe) <= the cap of a whole-run risk budget (bo::RiskBudget);
+// site-budget = ECI (or EI) among candidates with P(unsafe) <= the cap of a whole-run risk budget (bo::RiskBudget);
 // moite = 2-D EHVI on (speed, -safety_1) (Emmerich et al. 2006), i.e. fast and low force, both scaled
 // to span about [0, 1] over the map; safeopt = SafeOpt's expanders and maximisers in the safe set of the
 // map-prior GPs (bo::select_safeopt; Sui et al. 2015, Berkenkamp et al. 2016).
