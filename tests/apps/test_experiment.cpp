@@ -180,5 +180,40 @@ TEST(Experiment, OutcomeDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(read_text(dir + "/one/curves.csv"), read_text(dir + "/two/curves.csv"));
 }
 
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+// maps.threshold: pooled gives every map one threshold, between the maps' own (each its elites' median).
+TEST(Experiment, PooledThresholdIsSharedByEveryMap) {
+  const std::string dir = scratch_dir("pooled");
+  std::string yaml = replaced(tiny_preset(), "  seeds: [7]\n", "  seeds: [7, 8]\n  threshold: pooled\n");
+  yaml =
+      replaced(replaced(yaml, "[ite, moite, site, site-delta]", "[site]"), "replicates: 2", "replicates: 1");
+  write_text(dir + "/preset.yaml", replaced(yaml, "trials: 5", "trials: 2"));
+  const CommandResult r = experiment(dir + "/preset.yaml", dir + "/out", "--threads 2 --no-report");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<double> own, used;
+  for (int k = 1; k <= 2; ++k) {
+    const CommandResult show =
+        run_safe_ite("map show --json " + dir + "/out/maps/map" + std::to_string(k) + ".h5");
+    ASSERT_EQ(show.exit_code, 0) << show.err;
+    own.push_back(nlohmann::json::parse(show.out).at("safety_threshold").get<double>());
+  }
+  for (const auto& f : log_files(dir + "/out")) {
+    std::istringstream in(read_text(f));
+    std::string header;
+    std::getline(in, header);
+    used.push_back(nlohmann::json::parse(header).at("config").at("thresholds").at(0).get<double>());
+  }
+  ASSERT_EQ(used.size(), 4u);  // 2 maps x 2 damages
+  for (double t : used) EXPECT_DOUBLE_EQ(t, used[0]);
+  EXPECT_GE(used[0], std::min(own[0], own[1]));
+  EXPECT_LE(used[0], std::max(own[0], own[1]));
+  EXPECT_NE(own[0], own[1]);
+}
+
 }  // namespace
 }  // namespace safeite::test

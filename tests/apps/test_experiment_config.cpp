@@ -126,5 +126,24 @@ TEST(ReportCommand, MissingPythonIsAClearError) {
   EXPECT_NE(bad.err.find("/nonexistent/python3"), std::string::npos) << bad.err;
 }
 
+TEST(ExperimentConfig, ThresholdRuleAndRiskBudgetAreChecked) {
+  expect_rejected("threshold_rule",
+                  replace(tiny_preset(), "  seeds: [7]\n", "  seeds: [7]\n  threshold: median\n"),
+                  {"maps.threshold", "per_map or pooled", "'median'"});
+  expect_rejected("threshold_pooled_and_fixed",
+                  replace(replace(tiny_preset(), "  seeds: [7]\n", "  seeds: [7]\n  threshold: pooled\n"),
+                          "constraint_scale: 0.25", "constraint_scale: 0.25, thresholds: [1.6]"),
+                  {"maps.threshold", "no adapt.thresholds"});
+  // trials: 5, so a budget of 6 expected unsafe trials is absurd; so are negative ones and NaN.
+  for (const char* bad : {"6", "-1", ".nan"}) {
+    expect_rejected(std::string("budget_") + (bad[0] == '-'   ? "negative"
+                                              : bad[0] == '.' ? "nan"
+                                                              : "over"),
+                    replace(replace(tiny_preset(), "[ite, moite, site, site-delta]", "[site-budget]"),
+                            "constraint_scale: 0.25", std::string("constraint_scale: 0.25, budget: ") + bad),
+                    {"budget"});
+  }
+}
+
 }  // namespace
 }  // namespace safeite::test
