@@ -75,6 +75,63 @@ const Proposal& Adapter::ask() {
   return *pending_;
 }
 
+// sIT&E's ECI with the best safe observation as incumbent; site-delta and site-budget restrict it to
+// candidates within their P(unsafe) cap.
+bo::Selection Adapter::choose_constrained(const gp::Posterior& speed,
+                                          const std::vector<const gp::Posterior*>& constraints,
+                                          const Eigen::VectorXd& log_pf, const std::vector<bool>& excluded,
+                                          Proposal* p) const {
+  Eigen::VectorXd observed(static_cast<Eigen::Index>(trials_.size()));
+  std::vector<bool> feasible;
+  Eigen::Index k = 0;
+  for (const auto& t : trials_) {
+    if (!t.ok) continue;
+    observed(k++) = t.speed / speed_scale_;
+    feasible.push_back(t.safe);
+  }
+  observed.conservativeResize(k);
+  const bo::Incumbent incumbent = bo::Incumbent::best_feasible(observed, feasible);
+  bo::ConstrainedSelectionOptions options;
+  if (config_.algorithm == Algorithm::kSiteDelta) options.delta = config_.delta;
+  if (budget_) {
+    p->risk_cap = budget_->cap(static_cast<int>(trials_.size()) + 1);
+    options.delta = p->risk_cap;
+  }
+  if (budget_ && config_.budget_acquisition == "ei" && incumbent.has_value()) {
+    // The cap handles safety; EI alone ranks the cells within it.
+    return bo::argmax_with_feasibility_threshold(bo::log_expected_improvement(speed, incumbent.value()),
+                                                 log_pf, *options.delta, excluded);
+  }
+  return bo::select_constrained_expected_improvement(speed, constraints, incumbent, options, excluded);
+}
+
+bo::Selection Adapter::choose_ehvi(const gp::Posterior& speed, const gp::Posterior& constraint,
+                                   const std::vector<bool>& excluded) const {
+  // Two maximised objectives: f1 = speed / speed_scale and f2 = (threshold - safety) / range, where
+  // range is the spread of the map's safety values. Every GP has its own unit signal variance, so
+  // these scales, like the reference point, weigh the two objectives (docs/adaptation.md).
+  // f2 is the first constraint GP rescaled (exact: a linear map, mean and variance together).
+  const double k = constraint_scale_[0] / safety_range_;
+  Eigen::MatrixXd observed(static_cast<Eigen::Index>(trials_.size()), 2);
+  Eigen::Index row = 0;
+  for (const auto& t : trials_) {
+    if (!t.ok) continue;
+    observed(row, 0) = t.speed / speed_scale_;
+    observed(row, 1) = (thresholds_[0] - t.safety[0]) / safety_range_;
+    ++row;
+  }
+  observed.conservativeResize(row, 2);
+  const double ref_safety =
+      config_.reference_safety ? *config_.reference_safety : prior_.safety.col(0).maxCoeff();
+  const Eigen::Vector2d reference(config_.reference_speed / speed_scale_,
+                                  (thresholds_[0] - ref_safety) / safety_range_);
+  gp::Posterior f2 = constraint;
+  f2.mean *= k;
+  f2.variance *= k * k;
+  const bo::ExpectedHypervolumeImprovement2d ehvi(observed, reference);
+  return bo::argmax(ehvi(speed, f2), excluded);
+}
+
 void Adapter::choose() {
   const auto n = prior_.size();
   const std::vector<bool> none;
@@ -94,54 +151,11 @@ void Adapter::choose() {
     case Algorithm::kSite:
     case Algorithm::kSiteDelta:
     case Algorithm::kSiteBudget: {
-      Eigen::VectorXd observed(static_cast<Eigen::Index>(trials_.size()));
-      std::vector<bool> feasible;
-      Eigen::Index k = 0;
-      for (const auto& t : trials_) {
-        if (!t.ok) continue;
-        observed(k++) = t.speed / speed_scale_;
-        feasible.push_back(t.safe);
-      }
-      observed.conservativeResize(k);
-      const bo::Incumbent incumbent = bo::Incumbent::best_feasible(observed, feasible);
-      bo::ConstrainedSelectionOptions options;
-      if (config_.algorithm == Algorithm::kSiteDelta) options.delta = config_.delta;
-      if (budget_) {
-        p.risk_cap = budget_->cap(static_cast<int>(trials_.size()) + 1);
-        options.delta = p.risk_cap;
-      }
-      if (budget_ && config_.budget_acquisition == "ei" && incumbent.has_value()) {
-        // The cap handles safety; EI alone ranks the cells within it.
-        sel = bo::argmax_with_feasibility_threshold(bo::log_expected_improvement(speed, incumbent.value()), log_pf,
-                                                    *options.delta, excluded);
-      } else {
-        sel = bo::select_constrained_expected_improvement(speed, constraints, incumbent, options, excluded);
-      }
+      sel = choose_constrained(speed, constraints, log_pf, excluded, &p);
       break;
     }
     case Algorithm::kMoIte: {
-      // Two maximised objectives: f1 = speed / speed_scale and f2 = (threshold - safety) / range, where
-      // range is the spread of the map's safety values. Every GP has its own unit signal variance, so
-      // these scales, like the reference point, weigh the two objectives (docs/adaptation.md).
-      // f2 is the first constraint GP rescaled (exact: a linear map, mean and variance together).
-      const double k = constraint_scale_[0] / safety_range_;
-      Eigen::MatrixXd observed(static_cast<Eigen::Index>(trials_.size()), 2);
-      Eigen::Index row = 0;
-      for (const auto& t : trials_) {
-        if (!t.ok) continue;
-        observed(row, 0) = t.speed / speed_scale_;
-        observed(row, 1) = (thresholds_[0] - t.safety[0]) / safety_range_;
-        ++row;
-      }
-      observed.conservativeResize(row, 2);
-      const double ref_safety = config_.reference_safety ? *config_.reference_safety : prior_.safety.col(0).maxCoeff();
-      const Eigen::Vector2d reference(config_.reference_speed / speed_scale_,
-                                      (thresholds_[0] - ref_safety) / safety_range_);
-      gp::Posterior f2 = *constraints[0];
-      f2.mean *= k;
-      f2.variance *= k * k;
-      const bo::ExpectedHypervolumeImprovement2d ehvi(observed, reference);
-      sel = bo::argmax(ehvi(speed, f2), excluded);
+      sel = choose_ehvi(speed, *constraints[0], excluded);
       break;
     }
     case Algorithm::kSafeOpt: {

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "safeite/bo/argmax.hpp"
 #include "safeite/bo/risk_budget.hpp"
 #include "safeite/gp/candidate_gp.hpp"
 #include "safeite/ite/adapt_config.hpp"
@@ -94,6 +95,12 @@ class Adapter {
 
  private:
   void choose();
+  bo::Selection choose_constrained(const gp::Posterior& speed,
+                                   const std::vector<const gp::Posterior*>& constraints,
+                                   const Eigen::VectorXd& log_pf, const std::vector<bool>& excluded,
+                                   Proposal* proposal) const;
+  bo::Selection choose_ehvi(const gp::Posterior& speed, const gp::Posterior& constraint,
+                            const std::vector<bool>& excluded) const;
   void update_stop();
 
   MapPrior prior_;
