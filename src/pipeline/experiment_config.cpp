@@ -26,7 +26,6 @@ std::string resolve_relative(const std::string& file, const std::string& p) {
 
 std::string absolute(const std::string& p) { return fs::absolute(fs::path(p)).lexically_normal().string(); }
 
-const std::vector<std::string> kAlgorithms = {"ite", "moite", "site", "site-delta"};
 
 void parse_map_seeds(const config::Node& maps, ExperimentConfig& c) {
   if (maps.has("seeds")) {
@@ -72,7 +71,12 @@ void parse_map_overrides(const config::Node& maps, MapBuildConfig& mb) {
 }
 
 void parse_maps(const config::Node& maps, const std::string& path, ExperimentConfig& c) {
-  maps.expect_keys({"config", "seeds", "count", "evaluations", "initial_batch", "episode_duration", "paths"});
+  maps.expect_keys(
+      {"config", "seeds", "count", "evaluations", "initial_batch", "episode_duration", "paths", "threshold"});
+  c.threshold_rule = maps.get<std::string>("threshold", c.threshold_rule);
+  if (c.threshold_rule != "per_map" && c.threshold_rule != "pooled") {
+    maps.at("threshold").fail("must be per_map or pooled, got '" + c.threshold_rule + "'");
+  }
   c.map_config = resolve_relative(path, maps.get<std::string>("config"));
   try {
     c.map_build = load_map_build_config(c.map_config);
@@ -119,6 +123,9 @@ void parse_adapt(const config::Node& root, ExperimentConfig& c) {
     c.adapt = ite::parse_adapt_config(adapt);
   }
   c.adapt.stopping.max_trials = c.trials;
+  if (c.threshold_rule == "pooled" && (!c.adapt.thresholds.empty() || c.safety_measures.size() > 1)) {
+    root.at("maps").at("threshold").fail("pooled needs one safety measure and no adapt.thresholds");
+  }
   try {
     c.adapt.validate();
   } catch (const InvalidArgument& e) {
@@ -144,8 +151,9 @@ ExperimentConfig load_experiment_config(const std::string& path) {
     }
   });
   c.algorithms = parse_names(root, "algorithms", "algorithm", "an", [](const std::string& a) {
-    if (std::find(kAlgorithms.begin(), kAlgorithms.end(), a) == kAlgorithms.end()) {
-      throw InvalidArgument("unknown algorithm '" + a + "' (known: ite, moite, site, site-delta)");
+    const auto& known = ite::algorithm_names();
+    if (std::find(known.begin(), known.end(), a) == known.end()) {
+      throw InvalidArgument("unknown algorithm '" + a + "' (known: " + ite::algorithm_list() + ")");
     }
   });
   c.replicates = root.get<int>("replicates", 20);
@@ -184,6 +192,7 @@ std::string to_yaml(const ExperimentConfig& c, const std::string& out) {
   std::vector<std::string> paths;
   for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) paths.push_back(map_path(c, out, k));
   maps["paths"] = paths;
+  if (c.threshold_rule != "per_map") maps["threshold"] = c.threshold_rule;  // absent: older folders resume
   root["maps"] = maps;
   root["damages"] = c.damages;
   root["algorithms"] = c.algorithms;

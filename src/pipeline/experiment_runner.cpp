@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/stats.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/core/progress.hpp"
@@ -74,6 +75,12 @@ std::unique_ptr<RunContext> load_context(const ExperimentConfig& c, const std::s
     check_map_robot(m.path, m.file->metadata, robot, c.map_build.robot);
     check_episode_length(c, m);
     ctx->priors.push_back(make_map_prior(m, c.safety_measures, c.adapt.thresholds));
+  }
+  if (c.threshold_rule == "pooled") {
+    std::vector<double> pooled;
+    for (const auto& p : ctx->priors) pooled.insert(pooled.end(), p.safety.data(), p.safety.data() + p.safety.rows());
+    const double shared = stats::percentile(pooled, c.map_build.threshold.percentile);
+    for (auto& p : ctx->priors) p.thresholds = {shared};
   }
   return ctx;
 }
