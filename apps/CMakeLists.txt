@@ -3,7 +3,7 @@ file(GLOB SAFEITE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(safe-ite main.cpp map_build.cpp map_builder.cpp adaptation.cpp sim_robot.cpp experiment.cpp ${SAFEITE_COMMAND_SOURCES})
 
 set(_app_libs safeite::core)
-foreach(lib gp bo qd sim ite)
+foreach(lib gp bo qd sim ite dashboard)
   if(TARGET safeite::${lib})
     list(APPEND _app_libs safeite::${lib})
   endif()

@@ -1,0 +1,75 @@
+#pragma once
+// Small real inputs for the dashboard's tests: a synthetic map (qd archive file, 3-D grid, measures
+// speed and safety, a calibrated threshold) and a trial log written by the real ite::Adapter and
+// TrialLogWriter against a made-up damaged robot (slower, higher forces than the map says).
+
+#include <cmath>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "safeite/core/io.hpp"
+#include "safeite/ite/adapter.hpp"
+#include "safeite/ite/trial_log.hpp"
+#include "safeite/qd/archive_file.hpp"
+
+namespace safeite::dashboard::fixture {
+
+inline constexpr double kThreshold = 1.6;
+
+inline void make_map(const std::string& path) {
+  qd::ArchiveConfig cfg;
+  cfg.dimensions = {{"contact_front", 8, 0.0, 1.0}, {"contact_back", 8, 0.0, 1.0}, {"safety", 6, 0.0, 3.0}};
+  cfg.measure_names = {"speed", "safety"};
+  qd::Archive archive(cfg, 3);
+  std::uint64_t state = 12345;
+  auto uniform = [&state] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (std::uint64_t i = 0; i < 600; ++i) {
+    const double a = uniform(), b = uniform(), c = uniform();
+    const double safety = 0.6 + 2.2 * a * b + 0.3 * c;
+    const double speed = 0.05 + 0.3 * std::exp(-((a - 0.7) * (a - 0.7) + (b - 0.6) * (b - 0.6)) / 0.1);
+    archive.add({a, b, c}, speed, {a, b, safety}, {speed, safety}, i);
+  }
+  qd::ArchiveMetadata meta;
+  meta.seed = 1;
+  meta.extra["safety_threshold"] = kThreshold;
+  meta.extra["safety_threshold_measure"] = std::string("safety");
+  qd::save_archive(path, archive, meta);
+}
+
+// Appends trials to `log` (creating it, or resuming it) until it holds `trials` trials.
+inline void write_log(const std::string& map_path, const std::string& log, int trials, int budget = 20) {
+  const qd::ArchiveFile file = qd::load_archive(map_path);
+  const std::string hash = io::hex64(io::fnv1a64(io::read_file(map_path)));
+  ite::AdaptConfig cfg;
+  cfg.stopping.max_trials = budget;
+  ite::Adapter adapter(ite::map_prior_from_archive(file.archive, {"safety"}, {kThreshold}, hash), cfg);
+  const nlohmann::json config = {{"adapt", ite::to_json(cfg)},
+                                 {"safety_measures", {"safety"}},
+                                 {"thresholds", {kThreshold}},
+                                 {"robot", {{"mode", "bridge"}}}};
+  ite::LogHeader header = ite::make_header(hash, "site", config, 1);
+  header.robot = "fixture robot";
+  std::optional<ite::TrialLogWriter> writer;
+  if (io::file_exists(log)) {
+    auto resumed = ite::TrialLogWriter::resume(log, header);
+    for (const auto& r : resumed.contents.trials) adapter.replay(r);
+    writer.emplace(std::move(resumed.writer));
+  } else {
+    writer.emplace(ite::TrialLogWriter::create(log, header));
+  }
+  while (static_cast<int>(adapter.trials().size()) < trials && !adapter.done()) {
+    const ite::Proposal& p = adapter.ask();
+    const auto candidate = p.candidate;
+    ite::Observation o;
+    o.speed = 0.7 * adapter.prior().speed(candidate) + 0.01;
+    o.safety = {adapter.prior().safety(candidate, 0) + 0.25};
+    o.wall_time = 3.0;
+    writer->append_trial(adapter.tell(o));
+  }
+}
+
+}  // namespace safeite::dashboard::fixture
