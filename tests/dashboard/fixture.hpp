@@ -41,17 +41,19 @@ inline void make_map(const std::string& path) {
 }
 
 // Appends trials to `log` (creating it, or resuming it) until it holds `trials` trials.
-inline void write_log(const std::string& map_path, const std::string& log, int trials, int budget = 20) {
+inline void write_log(const std::string& map_path, const std::string& log, int trials, int budget = 20,
+                      const std::string& algorithm = "site") {
   const qd::ArchiveFile file = qd::load_archive(map_path);
   const std::string hash = io::hex64(io::fnv1a64(io::read_file(map_path)));
   ite::AdaptConfig cfg;
+  cfg.algorithm = ite::parse_algorithm(algorithm);
   cfg.stopping.max_trials = budget;
   ite::Adapter adapter(ite::map_prior_from_archive(file.archive, {"safety"}, {kThreshold}, hash), cfg);
   const nlohmann::json config = {{"adapt", ite::to_json(cfg)},
                                  {"safety_measures", {"safety"}},
                                  {"thresholds", {kThreshold}},
                                  {"robot", {{"mode", "bridge"}}}};
-  ite::LogHeader header = ite::make_header(hash, "site", config, 1);
+  ite::LogHeader header = ite::make_header(hash, algorithm, config, 1);
   header.robot = "fixture robot";
   std::optional<ite::TrialLogWriter> writer;
   if (io::file_exists(log)) {
@@ -65,11 +67,13 @@ inline void write_log(const std::string& map_path, const std::string& log, int t
     const ite::Proposal& p = adapter.ask();
     const auto candidate = p.candidate;
     ite::Observation o;
+    o.ok = true;
     o.speed = 0.7 * adapter.prior().speed(candidate) + 0.01;
     o.safety = {adapter.prior().safety(candidate, 0) + 0.25};
     o.wall_time = 3.0;
     writer->append_trial(adapter.tell(o));
   }
+  if (adapter.done()) writer->append_summary(ite::to_json(adapter.summary()));
 }
 
 }  // namespace safeite::dashboard::fixture

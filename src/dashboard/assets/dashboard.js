@@ -26,6 +26,7 @@ function el(tag, attrs = {}, text) {
 async function embed(name, target, spec) {
   spec.$schema = "https://vega.github.io/schema/vega-lite/v5.json";
   spec.config = Object.assign({view: {stroke: null}, axis: {labelFontSize: 11, titleFontSize: 12}}, spec.config || {});
+  if (spec.width === "container") spec.autosize = {type: "fit-x", contains: "padding"};
   if (views[name]) views[name].finalize();
   const result = await vegaEmbed(target, spec, {renderer: "svg", actions: false});
   views[name] = result.view;
@@ -113,6 +114,8 @@ function trialRows() {
   });
 }
 
+const TRIAL_X = {field: "trial", type: "ordinal", title: "trial", axis: {labelAngle: 0, labelOverlap: true}};
+
 function verdictColour() {
   return {field: "verdict", type: "nominal", title: "trial",
           scale: {domain: ["safe", "unsafe"], range: [SAFE, UNSAFE]}};
@@ -121,16 +124,17 @@ function verdictColour() {
 function speedSpec() {
   return {
     width: "container", height: 230, data: {name: "trials"},
-    encoding: {x: {field: "trial", type: "quantitative", title: "trial", axis: {tickMinStep: 1}}},
+    encoding: {x: TRIAL_X},
     layer: [
       {mark: {type: "rule", color: PRED, strokeWidth: 2},
        encoding: {y: {field: "speed_lo", type: "quantitative", title: "speed (m/s)"}, y2: {field: "speed_hi"}}},
-      {mark: {type: "tick", color: PRED, thickness: 2, size: 10}, encoding: {y: {field: "pred_speed", type: "quantitative"}}},
-      {mark: {type: "line", interpolate: "step-after", color: SAFE, strokeDash: [4, 2]},
-       encoding: {y: {field: "best_safe", type: "quantitative"}}},
+      {mark: {type: "tick", color: PRED, thickness: 2, size: 10},
+       encoding: {y: {field: "pred_speed", type: "quantitative", title: "speed (m/s)"}}},
+      {mark: {type: "line", interpolate: "step", color: SAFE, strokeDash: [4, 2]},
+       encoding: {y: {field: "best_safe", type: "quantitative", title: "speed (m/s)"}}},
       {name: "trial_points", transform: [{filter: "datum.speed !== null"}],
        mark: {type: "point", filled: true, size: 70, opacity: 1},
-       encoding: {y: {field: "speed", type: "quantitative"}, color: verdictColour(),
+       encoding: {y: {field: "speed", type: "quantitative", title: "speed (m/s)"}, color: verdictColour(),
                   tooltip: [{field: "trial"}, {field: "cell"}, {field: "speed", format: ".3f", title: "speed (m/s)"},
                             {field: "pred_speed", format: ".3f", title: "predicted"},
                             {field: "speed_sigma", format: ".3f", title: "sigma"}, {field: "verdict"}]}},
@@ -140,19 +144,19 @@ function speedSpec() {
 
 function safetySpec() {
   const th = threshold();
+  const y = (field) => ({field, type: "quantitative", title: safetyName()});
   return {
     width: "container", height: 230,
     layer: [
       {data: {name: "trials"}, mark: {type: "rule", color: PRED, strokeWidth: 2},
-       encoding: {x: {field: "trial", type: "quantitative", title: "trial", axis: {tickMinStep: 1}},
-                  y: {field: "safety_lo", type: "quantitative", title: safetyName()}, y2: {field: "safety_hi"}}},
+       encoding: {x: TRIAL_X, y: y("safety_lo"), y2: {field: "safety_hi"}}},
       {data: {name: "trials"}, mark: {type: "tick", color: PRED, thickness: 2, size: 10},
-       encoding: {x: {field: "trial", type: "quantitative"}, y: {field: "pred_safety", type: "quantitative"}}},
+       encoding: {x: TRIAL_X, y: y("pred_safety")}},
       {data: {values: th === null ? [] : [{threshold: th}]}, mark: {type: "rule", color: UNSAFE, strokeDash: [6, 4]},
-       encoding: {y: {field: "threshold", type: "quantitative"}}},
+       encoding: {y: y("threshold")}},
       {data: {name: "trials"}, name: "safety_points", transform: [{filter: "datum.safety !== null"}],
        mark: {type: "point", filled: true, size: 70, opacity: 1},
-       encoding: {x: {field: "trial", type: "quantitative"}, y: {field: "safety", type: "quantitative"},
+       encoding: {x: TRIAL_X, y: y("safety"),
                   color: verdictColour(),
                   tooltip: [{field: "trial"}, {field: "safety", format: ".3f"},
                             {field: "pred_safety", format: ".3f", title: "predicted"}, {field: "verdict"}]}},
@@ -162,16 +166,17 @@ function safetySpec() {
 
 function riskSpec() {
   const budget = riskBudget();
-  const unsafeLayers = [{mark: {type: "line", point: true, color: UNSAFE, interpolate: "step-after"},
-                         encoding: {y: {field: "unsafe_total", type: "quantitative", title: "unsafe trials so far",
-                                        axis: {tickMinStep: 1, titleColor: UNSAFE}}}}];
+  const unsafeY = (field) => ({field, type: "quantitative", title: "unsafe trials so far",
+                                axis: {labelExpr: "datum.value % 1 ? '' : datum.label", titleColor: UNSAFE}});
+  const unsafeLayers = [{mark: {type: "line", point: {color: UNSAFE}, color: UNSAFE, interpolate: "step"},
+                         encoding: {y: unsafeY("unsafe_total")}}];
   if (budget) {
     unsafeLayers.push({data: {values: [{budget: budget.value}]}, mark: {type: "rule", color: UNSAFE, strokeDash: [2, 2]},
-                       encoding: {y: {field: "budget", type: "quantitative"}}});
+                       encoding: {y: unsafeY("budget")}});
   }
   return {
     width: "container", height: 200, data: {name: "trials"},
-    encoding: {x: {field: "trial", type: "ordinal", title: "trial"}},
+    encoding: {x: TRIAL_X},
     layer: [
       {mark: {type: "bar", color: "#74a9cf", opacity: 0.8},
        encoding: {y: {field: "p_safe", type: "quantitative", title: "P(safe) of the chosen cell",
@@ -188,7 +193,7 @@ function mapValues() {
   const m = A.map, models = A.models && A.models.available ? A.models : null;
   const ix = +$("map-x").value, iy = +$("map-y").value;
   const dx = m.dimensions[ix], dy = m.dimensions[iy];
-  const centre = (d, c) => +(d.lower + (c + 0.5) * (d.upper - d.lower) / d.bins).toFixed(3);
+  const centre = (d, c) => +(d.lower + (c + 0.5) * (d.upper - d.lower) / d.bins).toFixed(2);
   const safetyValues = m.values[safetyName()] || m.values[m.threshold_measure] || [];
   const rows = [], byCell = new Map();
   for (let i = 0; i < m.cell.length; i++) {
@@ -219,7 +224,7 @@ function mapSpec(dx, dy) {
   const scheme = colour === "p_safe" ? {scheme: "redyellowgreen", domain: [0, 1]}
                : colour === "safety" ? {scheme: "orangered"} : {scheme: "viridis"};
   const axis = (d) => ({field: d === dx ? "x" : "y", type: "ordinal", title: d.name + " (bin centre)",
-                        sort: d === dy ? "descending" : "ascending", axis: {labelOverlap: true}});
+                        sort: d === dy ? "descending" : "ascending", axis: {labelOverlap: true, labelAngle: 0}});
   return {
     width: "container", height: 300,
     layer: [
@@ -431,7 +436,7 @@ function initFilters() {
   X.filtersReady = true;
 }
 
-function fig2Spec() {
+function fig2Spec(runs) {
   const box = (field, title) => ({
     mark: {type: "boxplot", extent: 1.5, size: 22},
     encoding: {x: {field: "algorithm", type: "nominal", title: null, axis: {labelAngle: 0}},
@@ -439,7 +444,7 @@ function fig2Spec() {
                color: {field: "algorithm", type: "nominal", legend: null}},
   });
   return {
-    data: {name: "runs"},
+    data: {values: runs},
     vconcat: [
       {facet: {column: {field: "damage", type: "nominal", title: null}}, spec: Object.assign({width: 200, height: 180},
         box("best", "best safe speed (m/s)"))},
@@ -450,9 +455,9 @@ function fig2Spec() {
   };
 }
 
-function curvesSpec() {
+function curvesSpec(rows) {
   return {
-    data: {name: "curves"},
+    data: {values: rows},
     facet: {column: {field: "damage", type: "nominal", title: null}},
     spec: {
       width: 200, height: 200,
@@ -513,9 +518,11 @@ function drawStats() {
   ], (s.tests || []).filter((t) => (d === "" || t.damage === d) && algos.has(t.a) && algos.has(t.b)));
 }
 
+// Faceted charts are embedded again with the data (their layout depends on the facets present).
 async function drawExperiment() {
   const runs = selectedRuns();
-  await Promise.all([replaceData("fig2", "runs", runs), replaceData("curves", "curves", curveRows(runs))]);
+  await embed("fig2", "#chart-fig2", fig2Spec(runs));
+  await embed("curves", "#chart-curves", curvesSpec(curveRows(runs)));
   drawStats();
 }
 
@@ -549,8 +556,6 @@ async function pollExperiment() {
 
 async function startExperiment() {
   $("experiment").hidden = false;
-  await embed("fig2", "#chart-fig2", fig2Spec());
-  await embed("curves", "#chart-curves", curvesSpec());
   for (const id of ["f-damage", "f-map"]) $(id).addEventListener("change", () => drawExperiment());
   await pollExperiment();
   await drawExperiment();
@@ -581,5 +586,6 @@ function loop(poll, ms = POLL_MS) {
   } catch (e) {
     setLive(false, "error");
     $("status").textContent = String(e.message || e);
+    console.error(e);  // the browser test fails on console errors
   }
 })();
