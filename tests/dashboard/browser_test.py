@@ -76,20 +76,37 @@ def screenshot(driver, path):
     driver.set_window_size(1400, 600)
     time.sleep(0.3)
     height = driver.execute_script("return document.documentElement.scrollHeight")
-    driver.set_window_size(1400, min(max(height, 600), 4000))
+    driver.set_window_size(1400, min(max(height + 120, 600), 4000))
     time.sleep(0.5)  # the charts fit their new width
     driver.save_screenshot(path)
     driver.set_window_size(1400, 1900)
+    try:  # a 256-colour palette keeps the committed PNGs small
+        from PIL import Image
+        Image.open(path).convert("RGB").quantize(colors=256).save(path, optimize=True)
+    except ImportError:
+        pass
 
 
 def console_errors(driver):
     return [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
 
 
+def first_lines(src, n):
+    with open(src) as f:
+        return [line for line in f if '"type":"summary"' not in line.replace(" ", "")][:n]
+
+
 def adaptation_view(driver, args, work, shots):
     mp, log = os.path.join(work, "map.h5"), os.path.join(work, "run.jsonl")
     subprocess.run([args.fixture, "map", mp], check=True)
-    subprocess.run([args.fixture, "log", mp, log, "6"], check=True)
+    if args.log:  # a real run's first 6 trials (header + 6 lines), then its 7th
+        mp = args.map
+        with open(log, "w") as f:
+            f.writelines(first_lines(args.log, 7))
+        append = lambda: open(log, "a").writelines(first_lines(args.log, 8)[7:])
+    else:
+        subprocess.run([args.fixture, "log", mp, log, "6"], check=True)
+        append = lambda: subprocess.run([args.fixture, "log", mp, log, "7"], check=True)
     proc, url = start_dashboard(args.safe_ite, ["--log", log, "--map", mp])
     try:
         driver.get(url)
@@ -107,7 +124,7 @@ def adaptation_view(driver, args, work, shots):
         if shots:
             screenshot(driver, os.path.join(shots, "dashboard_adaptation.png"))
         start = time.monotonic()
-        subprocess.run([args.fixture, "log", mp, log, "7"], check=True)
+        append()
         n = wait_for(lambda: count(driver, points) == 7 and 7, 10) or count(driver, points)
         check(n == 7, "appending trial 7 to the log draws a 7th point (%.2f s after the line was written)"
               % (time.monotonic() - start))
@@ -175,7 +192,11 @@ def main():
     p.add_argument("--work", required=True, help="scratch folder (emptied first)")
     p.add_argument("--screenshots", help="save the documentation's screenshots into this folder")
     p.add_argument("--experiment", help="show this experiment folder instead of a synthetic one")
+    p.add_argument("--log", help="with --map: show this real trial log's first trials instead of the fixture's")
+    p.add_argument("--map", help="the map of --log")
     args = p.parse_args()
+    if bool(args.log) != bool(args.map):
+        p.error("--log and --map go together")
     for tool in (CHROMIUM, DRIVER):
         if not os.access(tool, os.X_OK):
             print("skipped: %s is not installed (apt-get install chromium chromium-driver)" % tool)

@@ -167,6 +167,7 @@ function safetySpec() {
 function riskSpec() {
   const budget = riskBudget();
   const unsafeY = (field) => ({field, type: "quantitative", title: "unsafe trials so far",
+                                scale: {domain: {unionWith: [0, 1]}},
                                 axis: {labelExpr: "datum.value % 1 ? '' : datum.label", titleColor: UNSAFE}});
   const unsafeLayers = [{mark: {type: "line", point: {color: UNSAFE}, color: UNSAFE, interpolate: "step"},
                          encoding: {y: unsafeY("unsafe_total")}}];
