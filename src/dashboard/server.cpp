@@ -261,9 +261,11 @@ int DashboardServer::start() {
         "img-src 'self' data: blob:; media-src 'self'; connect-src 'self'"}});
   const bool loopback_only = is_loopback_host(m.options.host);
   // Against DNS rebinding: a page of another site must not read the served files through a name
-  // that resolves to 127.0.0.1, so on loopback only loopback names are answered.
+  // that resolves to 127.0.0.1, so on loopback only loopback names are answered (browsers always
+  // send a Host; a request without one, e.g. HTTP/1.0 from a script, is not a rebinding attack).
   m.http.set_pre_routing_handler([loopback_only](const httplib::Request& req, httplib::Response& res) {
-    if (loopback_only && !is_loopback_host(strip_port(req.get_header_value("Host")))) {
+    const std::string host = req.get_header_value("Host");
+    if (loopback_only && !host.empty() && !is_loopback_host(strip_port(host))) {
       send_error(res, 403, "Host header names no loopback address");
       return httplib::Server::HandlerResponse::Handled;
     }

@@ -157,6 +157,9 @@ TEST(DashboardServer, BadRequestsGetAClientErrorAndTheServerGoesOn) {
   const int garbage = raw_status(s.port, "GARBAGE\r\n\r\n");
   EXPECT_TRUE(garbage == 400 || garbage == 0) << garbage;
   EXPECT_EQ(raw_status(s.port, "GET / HTTP/1.1\r\nHost: evil.example:80\r\nConnection: close\r\n\r\n"), 403);
+  EXPECT_EQ(raw_status(s.port, "GET /api/info HTTP/1.1\r\nHost: localhost:1\r\nConnection: close\r\n\r\n"),
+            200);
+  EXPECT_EQ(raw_status(s.port, "GET /api/info HTTP/1.0\r\n\r\n"), 200);  // no Host at all
   const int post = raw_status(s.port,
                               "POST /api/log HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 3\r\n"
                               "Connection: close\r\n\r\nabc");
