@@ -66,6 +66,7 @@ endif()
 list(APPEND SAFEITE_LIBS ite)
 if(SAFEITE_WITH_SIM)
   list(APPEND SAFEITE_LIBS pipeline)   # between the libraries and the CLI; needs the simulator
+  list(APPEND SAFEITE_LIBS dashboard)
 endif()
 foreach(lib IN LISTS SAFEITE_LIBS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${lib}/CMakeLists.txt)

@@ -4,7 +4,7 @@ file(GLOB SAFEITE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(safe-ite main.cpp ${SAFEITE_COMMAND_SOURCES})
 
 set(_app_libs safeite::core)
-foreach(lib gp bo qd sim ite pipeline)
+foreach(lib gp bo qd sim ite pipeline dashboard)
   if(TARGET safeite::${lib})
     list(APPEND _app_libs safeite::${lib})
   endif()

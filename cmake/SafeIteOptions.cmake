@@ -34,6 +34,8 @@ endfunction()
 #   slow     > 20 s (end-to-end experiments, kill-and-resume, the installed package);
 #   mpi      under mpirun;
 #   threads  the threaded evaluators (also run under TSan).
+# One more label is given by add_test directly: browser (tests/dashboard/browser_test.py, the
+# dashboard in headless Chromium driven by python3-selenium; skipped when they are missing).
 function(safeite_add_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})

@@ -384,6 +384,16 @@ std::vector<Case> catalogue() {
                  // The copy keeps no damage files: the intact robot.
                  spit(dir / "exp.yaml", replace_all(slurp(dir / "exp.yaml"), "[locked_hip]", "[intact]"));
                }});
+  // ---- dashboard (the HTTP layer's bad requests, traversal and changing logs: tests/dashboard)
+  c.push_back({"dashboard_no_input", {"dashboard"}, "give --log LOG.jsonl or --experiment DIR"});
+  c.push_back({"dashboard_log_and_experiment", {"dashboard", "--log", "a.jsonl", "--experiment", "."}, "excludes", 2});
+  c.push_back({"dashboard_remote_host", {"dashboard", "--log", "a.jsonl", "--host", "0.0.0.0", "--port", "0"},
+               "not a loopback address", 1});
+  c.push_back({"dashboard_port_out_of_range", {"dashboard", "--log", "a.jsonl", "--port", "70000"}, "--port", 2});
+  c.push_back({"dashboard_experiment_missing", {"dashboard", "--experiment", "nosuch"}, "nosuch", 2});
+  c.push_back({"dashboard_map_missing", {"dashboard", "--log", "a.jsonl", "--map", "missing.h5"}, "missing.h5", 2});
+  c.push_back({"dashboard_map_not_a_map", {"dashboard", "--log", "a.jsonl", "--map", "bogus.h5", "--port", "0"},
+               "bogus.h5", 1, write("bogus.h5", "not an HDF5 file\n")});
   return c;
 }
 
