@@ -61,7 +61,7 @@ endif()
 
 set(SAFEITE_LIBS core gp bo qd)
 if(SAFEITE_WITH_SIM)
-  list(APPEND SAFEITE_LIBS sim ite)
+  list(APPEND SAFEITE_LIBS sim render ite)
 endif()
 foreach(lib IN LISTS SAFEITE_LIBS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${lib}/CMakeLists.txt)

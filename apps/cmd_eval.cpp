@@ -42,32 +42,6 @@ struct EvalOptions {
   double duration = 0.0;
 };
 
-std::vector<double> parse_params(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto b = item.find_first_not_of(" \t");
-    const auto e = item.find_last_not_of(" \t");
-    if (b == std::string::npos)
-      throw InvalidArgument("--params: empty value at position " + std::to_string(values.size()));
-    item = item.substr(b, e - b + 1);
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size()) {
-      throw InvalidArgument("--params: value " + std::to_string(values.size()) + " ('" + item +
-                            "') is not a number");
-    }
-    values.push_back(v);
-  }
-  return values;
-}
-
 std::string fmt(double v, int precision = 3) {
   if (!std::isfinite(v)) return "nan";
   char buf[64];
@@ -203,7 +177,7 @@ void run_eval(const EvalOptions& o) {
       solutions.push_back(x);
     }
   } else {
-    solutions.push_back(parse_params(o.params));
+    solutions.push_back(sim::parse_solution(o.params, "--params"));
     sim::PeriodicController::validate(robot.config(), solutions.back());
   }
   const sim::NoiseConfig noise = o.noise ? robot.config().noise : sim::NoiseConfig{};

@@ -2,6 +2,6 @@
 # single-episode and multi-threaded batch evaluation.
 safeite_add_library(NAME sim
   SOURCES robot.cpp controller.cpp damage.cpp noise.cpp evaluation_result.cpp evaluator.cpp
-          batch_evaluator.cpp model_ptr.cpp
+          batch_evaluator.cpp model_ptr.cpp step_trace.cpp
   DEPS safeite::core mujoco::mujoco Threads::Threads)
 target_compile_definitions(safeite_sim PRIVATE SAFEITE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "safeite/core/error.hpp"
 
@@ -53,6 +54,32 @@ void PeriodicController::targets(double t, double* ctrl) const {
     const double q = ch.center + r * (ch.offset + ch.amplitude * std::sin(omega_t + ch.phase));
     ctrl[ch.actuator] = std::clamp(q, ch.lo, ch.hi);
   }
+}
+
+std::vector<double> parse_solution(const std::string& text, const std::string& what) {
+  std::vector<double> values;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto b = item.find_first_not_of(" \t");
+    const auto e = item.find_last_not_of(" \t");
+    if (b == std::string::npos)
+      throw InvalidArgument(what + ": empty value at position " + std::to_string(values.size()));
+    item = item.substr(b, e - b + 1);
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size()) {
+      throw InvalidArgument(what + ": value " + std::to_string(values.size()) + " ('" + item +
+                            "') is not a number");
+    }
+    values.push_back(v);
+  }
+  return values;
 }
 
 }  // namespace safeite::sim

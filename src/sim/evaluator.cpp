@@ -25,15 +25,6 @@ std::string at_time(const char* what, double t) {
   return buf;
 }
 
-// Nearest-rank percentile; reorders `values`.
-double percentile(std::vector<double>& values, double p) {
-  if (values.empty()) return EvaluationResult::kNaN;
-  std::size_t rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size())));
-  rank = std::clamp<std::size_t>(rank, 1, values.size()) - 1;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
-  return values[rank];
-}
-
 }  // namespace
 
 Evaluator::Evaluator(const Robot& robot, ModelPtr model)
@@ -50,6 +41,16 @@ Evaluator::Evaluator(const Robot& robot, ModelPtr model)
 void Evaluator::set_duration(double seconds) {
   if (!std::isfinite(seconds)) throw InvalidArgument("Evaluator::set_duration: expected a finite duration");
   duration_ = seconds > 0 ? seconds : robot_->config().episode.duration;
+}
+
+void Evaluator::begin_trace() {
+  const RobotConfig& cfg = robot_->config();
+  trace_->clear();
+  trace_->dt = model_->opt.timestep;
+  trace_->body_weight = robot_->body_weight();
+  trace_->safety_percentile = cfg.episode.safety_percentile;
+  trace_->groups.clear();
+  for (const ContactGroup& g : cfg.contact_groups) trace_->groups.push_back(g.name);
 }
 
 const mjModel& Evaluator::prepare_model(const NoiseConfig& noise, Rng& rng) {
@@ -112,6 +113,7 @@ EvaluationResult Evaluator::evaluate(const std::vector<double>& params, const No
   const auto n_steps = static_cast<std::int64_t>(std::llround(duration_ / dt));
   force_.clear();
   force_.reserve(static_cast<std::size_t>(n_steps));
+  if (trace_ != nullptr) begin_trace();
   double torque_sum = 0.0;
   double physics = 0.0;
   double heading[2] = {1, 0};
@@ -183,6 +185,10 @@ EvaluationResult Evaluator::evaluate(const std::vector<double>& params, const No
     start[0] = d->xpos[3 * sbody];
     start[1] = d->xpos[3 * sbody + 1];
   }
+  if (trace_ != nullptr) {
+    trace_->heading = {heading[0], heading[1]};
+    trace_->start = {start[0], start[1]};
+  }
 
   std::int64_t measured = 0;
   for (std::int64_t k = 0; k < n_steps && ok; ++k) {
@@ -211,6 +217,12 @@ EvaluationResult Evaluator::evaluate(const std::vector<double>& params, const No
     force_.push_back(fsum);
     for (std::size_t g = 0; g < n_groups; ++g) touch_steps[g] += touching[g];
     for (const ControlledJoint& j : cfg.joints) torque_sum += std::fabs(d->actuator_force[j.actuator_id]);
+    if (trace_ != nullptr) {
+      trace_->force.push_back(fsum);
+      trace_->touching.insert(trace_->touching.end(), touching.begin(), touching.end());
+      trace_->position.push_back(d->xpos[3 * sbody]);
+      trace_->position.push_back(d->xpos[3 * sbody + 1]);
+    }
     if (observer_) observer_(m, *d);
   }
 
@@ -233,7 +245,7 @@ EvaluationResult Evaluator::evaluate(const std::vector<double>& params, const No
     }
     r.mean_force = force_.empty() ? 0.0 : sum / static_cast<double>(force_.size()) / bw;
     r.peak_force = peak / bw;
-    r.safety = percentile(force_, cfg.episode.safety_percentile) / bw;
+    r.safety = nearest_rank_percentile(force_, cfg.episode.safety_percentile) / bw;
     r.mean_torque =
         measured > 0
             ? torque_sum / static_cast<double>(measured * static_cast<std::int64_t>(cfg.joints.size()))

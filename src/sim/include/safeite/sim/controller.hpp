@@ -6,6 +6,7 @@
 // clamped to the actuator's control range; r(t) ramps smoothly from 0 to 1 over `ramp` seconds so
 // that no controller starts with a jump. Every x in [0,1]^n is a valid controller.
 
+#include <string>
 #include <vector>
 
 #include "safeite/sim/robot.hpp"
@@ -38,5 +39,10 @@ class PeriodicController {
   double frequency_;
   double ramp_;
 };
+
+// Parses a solution written as comma-separated numbers ("0.5,0.2,..."); InvalidArgument naming
+// `what` (e.g. "--params") and the position of a value that is empty or not a number. The range is
+// checked by PeriodicController::validate.
+std::vector<double> parse_solution(const std::string& text, const std::string& what);
 
 }  // namespace safeite::sim

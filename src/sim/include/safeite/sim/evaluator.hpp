@@ -18,6 +18,7 @@
 #include "safeite/sim/model_ptr.hpp"
 #include "safeite/sim/noise.hpp"
 #include "safeite/sim/robot.hpp"
+#include "safeite/sim/step_trace.hpp"
 
 namespace safeite::sim {
 
@@ -36,6 +37,10 @@ class Evaluator {
   using StepObserver = std::function<void(const mjModel&, const mjData&)>;
   void set_step_observer(StepObserver observer) { observer_ = std::move(observer); }
 
+  // Records the next episodes' measured steps into `trace` (cleared at each episode start), or
+  // stops recording (nullptr, the default). The trace must outlive its use.
+  void set_trace(StepTrace* trace) { trace_ = trace; }
+
   // Episode duration override (s); <= 0 restores the robot file's value.
   void set_duration(double seconds);
 
@@ -44,12 +49,14 @@ class Evaluator {
 
  private:
   const mjModel& prepare_model(const NoiseConfig& noise, Rng& rng);
+  void begin_trace();
 
   const Robot* robot_;
   ModelPtr model_;
   std::shared_ptr<mjModel> noisy_model_;  // friction noise only
   DataPtr data_;
   StepObserver observer_;
+  StepTrace* trace_ = nullptr;
   double duration_;
   std::vector<double> force_;  // per-step summed normal force (N)
 };

@@ -1,0 +1,18 @@
+# safeite::render: videos and stills of gaits with MuJoCo's renderer on a headless OpenGL context
+# (EGL, Mesa's software rasterizer), encoded by ffmpeg; force and gait-diagram plots. libEGL is
+# opened at run time (dlopen), so only its headers are needed here and the binary starts without it.
+find_path(SAFEITE_EGL_INCLUDE_DIR EGL/egl.h)
+if(NOT SAFEITE_EGL_INCLUDE_DIR)
+  message(FATAL_ERROR "safe-ite render needs the EGL headers: apt-get install libegl-dev")
+endif()
+find_package(PNG)
+if(NOT PNG_FOUND)
+  message(FATAL_ERROR "safe-ite render writes PNG files with libpng: apt-get install libpng-dev")
+endif()
+safeite_add_library(NAME render
+  SOURCES gl_context.cpp recording.cpp image.cpp scene_renderer.cpp frame_writer.cpp gait_plot.cpp
+          gait_video.cpp
+  DEPS safeite::sim
+  PRIVATE_DEPS PNG::PNG ${CMAKE_DL_LIBS})
+target_include_directories(safeite_render PRIVATE ${SAFEITE_EGL_INCLUDE_DIR})
+target_compile_definitions(safeite_render PRIVATE SAFEITE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

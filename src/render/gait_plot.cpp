@@ -1,0 +1,103 @@
+#include "safeite/render/gait_plot.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+#include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
+
+extern char** environ;
+
+namespace safeite::render {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string script_path() {
+  const char* env = std::getenv("SAFEITE_SCRIPTS_DIR");
+  const std::string dir = env != nullptr && *env != '\0' ? env : std::string(SAFEITE_SOURCE_DIR) + "/scripts";
+  const std::string script = dir + "/gait_plot.py";
+  if (!io::file_exists(script))
+    throw IoError(script + ": plot script not found (set SAFEITE_SCRIPTS_DIR to the folder holding it)");
+  return script;
+}
+
+void run_script(std::vector<std::string> args) {
+  const char* env = std::getenv("SAFEITE_PYTHON");
+  const std::string python = env != nullptr && *env != '\0' ? env : "/usr/bin/python3";
+  args.insert(args.begin(), {python, script_path()});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+    throw IoError(python + ": cannot run the Python interpreter for the gait plot");
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw IoError("gait plot: " + args[1] + " failed (exit status " +
+                  std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                  "); it needs python3-matplotlib");
+  }
+}
+
+// A private temporary folder, removed with everything in it.
+struct TempDir {
+  std::string path;
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "safe-ite-plot.XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw IoError("cannot create a temporary folder in " + pattern);
+    path = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+std::string trace_file(const TempDir& dir, const sim::StepTrace& trace, const PlotOptions& o) {
+  if (trace.steps() == 0) throw InvalidArgument("gait plot: the episode has no measured step to plot");
+  nlohmann::json j = trace.to_json();
+  j["threshold"] = o.threshold ? nlohmann::json(*o.threshold) : nlohmann::json(nullptr);
+  j["title"] = o.title;
+  j["seconds"] = o.seconds;
+  j["width"] = o.width;
+  j["height"] = o.height;
+  const std::string path = dir.path + "/trace.json";
+  io::atomic_write_file(path, j.dump());
+  return path;
+}
+
+}  // namespace
+
+void write_gait_plot(const sim::StepTrace& trace, const std::string& png, const PlotOptions& options) {
+  script_path();  // fail before anything else
+  TempDir dir;
+  const std::string tmp = dir.path + "/plot.png";
+  run_script({trace_file(dir, trace, options), tmp});
+  io::atomic_write_file(png, io::read_file(tmp));
+}
+
+PlotStrip gait_plot_strip(const sim::StepTrace& trace, const PlotOptions& options) {
+  TempDir dir;
+  const std::string raw = dir.path + "/plot.rgb";
+  run_script({trace_file(dir, trace, options), "--raw", raw});
+  const auto layout = nlohmann::json::parse(io::read_file(raw + ".json"));
+  PlotStrip strip;
+  strip.image = Image(layout.at("width").get<int>(), layout.at("height").get<int>());
+  const std::string bytes = io::read_file(raw);
+  if (bytes.size() != strip.image.rgb.size())
+    throw IoError(raw + ": the plot has the wrong number of pixels");
+  std::copy(bytes.begin(), bytes.end(), strip.image.rgb.begin());
+  strip.x_start = layout.at("x_start").get<double>();
+  strip.x_end = layout.at("x_end").get<double>();
+  strip.seconds = layout.at("seconds").get<double>();
+  return strip;
+}
+
+}  // namespace safeite::render

@@ -1,0 +1,36 @@
+#pragma once
+// The contact-force picture of a gait: total ground normal force over time with the safety
+// statistic and the threshold marked, and the per-limb footfall diagram. Drawn by matplotlib
+// (scripts/gait_plot.py, run with /usr/bin/python3 or $SAFEITE_PYTHON; the scripts folder is
+// $SAFEITE_SCRIPTS_DIR or the source tree's scripts/).
+
+#include <optional>
+#include <string>
+
+#include "safeite/render/image.hpp"
+#include "safeite/sim/step_trace.hpp"
+
+namespace safeite::render {
+
+struct PlotOptions {
+  std::optional<double> threshold;  // BW, the map's safety threshold
+  std::string title;
+  double seconds = 0.0;  // time axis length (s); 0: the trace's
+  int width = 900;       // pixels
+  int height = 500;
+};
+
+// Writes the picture to `png`. Throws IoError (script missing or failing, path unwritable).
+void write_gait_plot(const sim::StepTrace& trace, const std::string& png, const PlotOptions& options);
+
+// The picture as pixels, for a strip under a video, with the pixel columns of t = 0 and of the
+// end of the time axis (for a moving cursor).
+struct PlotStrip {
+  Image image;
+  double x_start = 0.0;
+  double x_end = 0.0;
+  double seconds = 0.0;
+};
+PlotStrip gait_plot_strip(const sim::StepTrace& trace, const PlotOptions& options);
+
+}  // namespace safeite::render
