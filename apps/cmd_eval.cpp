@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "command.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
+#include "safeite/render/gait_plot.hpp"
 #include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/controller.hpp"
 #include "safeite/sim/damage.hpp"
@@ -40,6 +42,8 @@ struct EvalOptions {
   bool json = false;
   bool noise = false;
   double duration = 0.0;
+  std::string plot;
+  std::optional<double> threshold;
 };
 
 std::string fmt(double v, int precision = 3) {
@@ -191,6 +195,9 @@ void run_eval(const EvalOptions& o) {
   }
   if (damages.size() > 1 && solutions.size() > 1)
     throw InvalidArgument("--damage all takes one controller, not --count > 1");
+  if (!o.plot.empty() && (damages.size() > 1 || o.random))
+    throw InvalidArgument(
+        "--plot draws one controller (--params or --reference) on one robot, not --damage all");
 
   if (damages.size() > 1 && !o.json) {
     std::printf("%-30s %10s %11s %-23s %6s %8s\n", "damage", "speed_m/s", "safety_BW",
@@ -231,6 +238,17 @@ void run_eval(const EvalOptions& o) {
   }
 }
 
+// `--plot`: one noise-free episode of the (single) controller, drawn by the render library.
+void plot(const EvalOptions& o) {
+  const sim::Robot robot = sim::Robot::load(o.robot.empty() ? sim::default_robot_path() : o.robot);
+  const std::vector<double> x =
+      o.reference ? robot.config().reference : sim::parse_solution(o.params, "--params");
+  render::PlotOptions options;
+  options.threshold = o.threshold;
+  render::plot_gait(robot, sim::Damage::named(robot, o.damage), x, o.duration, o.plot, options);
+  if (!o.json) std::cout << "plot:        " << o.plot << "\n";
+}
+
 void setup_eval(CLI::App& app) {
   auto opts = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand(
@@ -249,7 +267,9 @@ void setup_eval(CLI::App& app) {
                   "Controller parameters: comma-separated values in [0,1] (3 per joint + 1)");
   cmd->add_flag("--random", opts->random, "Evaluate uniformly random controllers drawn from --seed");
   cmd->add_flag("--reference", opts->reference, "Evaluate the robot's reference gait");
-  cmd->add_option("--seed", opts->seed, "Seed for random controllers and for noise")->check(safeite::app::kSeed)->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "Seed for random controllers and for noise")
+      ->check(safeite::app::kSeed)
+      ->capture_default_str();
   cmd->add_option("--count", opts->count, "With --random: number of controllers")->capture_default_str();
   cmd->add_option("--threads", opts->threads, "Worker threads")->capture_default_str();
   cmd->add_flag("--summary", opts->summary,
@@ -259,7 +279,15 @@ void setup_eval(CLI::App& app) {
                 "Apply the robot file's replicate noise (initial state, friction, measurement)");
   cmd->add_option("--duration", opts->duration, "Episode duration in s (default: the robot file's)");
   cmd->add_flag("--json", opts->json, "Print JSON (one object per line) instead of text");
-  cmd->callback([opts] { run_eval(*opts); });
+  cmd->add_option("--plot", opts->plot,
+                  "Also draw the gait's contact force over time (safety statistic marked) and its footfall\n"
+                  "diagram into this PNG (one noise-free episode; scripts/gait_plot.py)");
+  cmd->add_option("--threshold", opts->threshold, "With --plot: mark this safety threshold (body weights)")
+      ->check(safeite::app::kPositive);
+  cmd->callback([opts] {
+    run_eval(*opts);
+    if (!opts->plot.empty()) plot(*opts);
+  });
 }
 
 }  // namespace

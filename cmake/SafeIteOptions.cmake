@@ -28,7 +28,8 @@ endfunction()
 
 # safeite_add_test(NAME test_gp_kernel SOURCES a.cpp LIBS safeite::gp LABELS unit)
 # One GoogleTest binary, each TEST registered with CTest with the given label:
-# unit (fast, no MuJoCo), sim (MuJoCo), slow (> 20 s), mpi (mpirun), threads (also run under TSan).
+# unit (fast, no MuJoCo), sim (MuJoCo), slow (> 20 s), mpi (mpirun), threads (also run under TSan),
+# render (headless OpenGL through EGL/Mesa, ffmpeg, Xvfb: docs/rendering.md).
 function(safeite_add_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
@@ -41,7 +42,7 @@ function(safeite_add_test)
   # One label per test binary: gtest_discover_tests flattens a list of labels.
   list(LENGTH ARG_LABELS _n)
   if(NOT _n EQUAL 1)
-    message(FATAL_ERROR "safeite_add_test(${ARG_NAME}): give exactly one label (unit, sim, slow, mpi or threads)")
+    message(FATAL_ERROR "safeite_add_test(${ARG_NAME}): give exactly one label (unit, sim, slow, mpi, threads or render)")
   endif()
   set(_labels ${ARG_LABELS})
   gtest_discover_tests(${ARG_NAME}

@@ -4,12 +4,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
 
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/render/recording.hpp"
 
 extern char** environ;
 
@@ -42,7 +44,7 @@ void run_script(std::vector<std::string> args) {
   if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw IoError("gait plot: " + args[1] + " failed (exit status " +
                   std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                  "); it needs python3-matplotlib");
+                  "; its message is above); it needs python3-matplotlib");
   }
 }
 
@@ -81,6 +83,22 @@ void write_gait_plot(const sim::StepTrace& trace, const std::string& png, const 
   const std::string tmp = dir.path + "/plot.png";
   run_script({trace_file(dir, trace, options), tmp});
   io::atomic_write_file(png, io::read_file(tmp));
+}
+
+sim::EvaluationResult plot_gait(const sim::Robot& robot, const sim::Damage& damage,
+                                const std::vector<double>& params, double seconds, const std::string& png,
+                                PlotOptions options) {
+  script_path();
+  const Recording rec = record_gait(robot, damage, params, {seconds, 1.0});
+  if (options.title.empty()) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s: speed %.3f m/s, safety %.2f BW%s", rec.damage.c_str(),
+                  rec.result.speed, rec.result.safety, rec.result.valid ? "" : " (invalid)");
+    options.title = buf;
+  }
+  if (options.seconds <= 0) options.seconds = rec.seconds;
+  write_gait_plot(rec.trace, png, options);
+  return rec.result;
 }
 
 PlotStrip gait_plot_strip(const sim::StepTrace& trace, const PlotOptions& options) {

@@ -51,6 +51,20 @@ std::string encode_png(const Image& image) {
   return bytes;
 }
 
+Image read_png(const std::string& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_file(&png, path.c_str()) == 0)
+    throw IoError(path + ": not a readable PNG (" + png.message + ")");
+  png.format = PNG_FORMAT_RGB;
+  Image image(static_cast<int>(png.width), static_cast<int>(png.height));
+  if (png_image_finish_read(&png, nullptr, image.rgb.data(), 0, nullptr) == 0) {
+    png_image_free(&png);
+    throw IoError(path + ": corrupt PNG (" + png.message + ")");
+  }
+  return image;
+}
+
 void write_png(const std::string& path, const Image& image) {
   io::atomic_write_file(path, encode_png(image));
 }

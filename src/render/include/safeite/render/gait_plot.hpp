@@ -8,6 +8,9 @@
 #include <string>
 
 #include "safeite/render/image.hpp"
+#include "safeite/sim/damage.hpp"
+#include "safeite/sim/evaluation_result.hpp"
+#include "safeite/sim/robot.hpp"
 #include "safeite/sim/step_trace.hpp"
 
 namespace safeite::render {
@@ -22,6 +25,12 @@ struct PlotOptions {
 
 // Writes the picture to `png`. Throws IoError (script missing or failing, path unwritable).
 void write_gait_plot(const sim::StepTrace& trace, const std::string& png, const PlotOptions& options);
+
+// Runs `params` once on `robot` with `damage` (no noise; `seconds` <= 0: the robot file's episode)
+// and writes its picture to `png`: what `safe-ite eval --plot` does. Returns the episode's result.
+sim::EvaluationResult plot_gait(const sim::Robot& robot, const sim::Damage& damage,
+                                const std::vector<double>& params, double seconds, const std::string& png,
+                                PlotOptions options);
 
 // The picture as pixels, for a strip under a video, with the pixel columns of t = 0 and of the
 // end of the time axis (for a moving cursor).

@@ -26,6 +26,8 @@ struct Image {
 // Encodes `image` as PNG (no time stamp: the same image gives the same bytes) and writes it
 // atomically. Throws IoError naming the path.
 void write_png(const std::string& path, const Image& image);
+// Reads an 8-bit PNG as RGB (tests and tools); IoError naming the path.
+Image read_png(const std::string& path);
 // The PNG bytes of `image`.
 std::string encode_png(const Image& image);
 
