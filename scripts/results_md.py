@@ -246,6 +246,8 @@ def main():
     L.append("")
     L.append(f"{n_met} of {len(tg)} target checks met.")
     L.append("")
+    import videos_md  # the clips of `safe-ite videos DIR`, if it was run
+    L.extend(videos_md.section(args.dir, out_dir, stem))
     if args.transfer:
         import prior_diagnostics
         L.append("## Why: what the maps predicted, and what the damaged robot allowed")
