@@ -109,10 +109,25 @@ Gait from_log(const GaitSourceOptions& o) {
   return g;
 }
 
+Gait from_params(const GaitSourceOptions& o) {
+  Gait g{sim::Robot::load(o.robot.empty() ? sim::default_robot_path() : o.robot),
+         {},
+         o.damage.empty() ? "intact" : o.damage,
+         o.threshold,
+         0.0,
+         o.reference ? "reference gait" : "--params"};
+  if (o.reference && g.robot.config().reference.empty())
+    throw ConfigError(g.robot.config().file + ": no 'reference' gait defined for robot '" + g.robot.name() +
+                      "'");
+  g.params = o.reference ? g.robot.config().reference : sim::parse_solution(o.params, "--params");
+  return g;
+}
+
 }  // namespace
 
 void add_gait_source_options(CLI::App& cmd, GaitSourceOptions& o) {
   cmd.add_option("--params", o.params, "The gait: controller parameters, comma-separated values in [0,1]");
+  cmd.add_flag("--reference", o.reference, "The gait: the robot file's reference gait");
   cmd.add_option("--map", o.map, "The gait from this map (HDF5): with --cell N or --best");
   cmd.add_option("--cell", o.cell, "With --map: the elite of this cell (flat index, as in `map export`)")
       ->check(kNonNegative);
@@ -130,8 +145,10 @@ void add_gait_source_options(CLI::App& cmd, GaitSourceOptions& o) {
 }
 
 Gait resolve_gait(const GaitSourceOptions& o) {
-  const int sources = (o.params.empty() ? 0 : 1) + (o.map.empty() ? 0 : 1) + (o.log.empty() ? 0 : 1);
-  if (sources != 1) throw InvalidArgument("give exactly one gait source: --params, --map MAP, or --log LOG");
+  const int sources =
+      (o.params.empty() ? 0 : 1) + (o.reference ? 1 : 0) + (o.map.empty() ? 0 : 1) + (o.log.empty() ? 0 : 1);
+  if (sources != 1)
+    throw InvalidArgument("give exactly one gait source: --params, --reference, --map MAP, or --log LOG");
   if (!o.map.empty() && (o.cell >= 0) == o.best)
     throw InvalidArgument("--map needs exactly one of --cell N and --best");
   if (!o.log.empty() && (o.trial != 0) == o.best_safe)
@@ -141,14 +158,7 @@ Gait resolve_gait(const GaitSourceOptions& o) {
     throw InvalidArgument("--trial and --best-safe need --log");
   if (o.threshold && !(std::isfinite(*o.threshold) && *o.threshold > 0))
     throw InvalidArgument("--threshold: expected a force > 0 in body weights");
-  Gait g = !o.map.empty()   ? from_map(o)
-           : !o.log.empty() ? from_log(o)
-                            : Gait{sim::Robot::load(o.robot.empty() ? sim::default_robot_path() : o.robot),
-                                   sim::parse_solution(o.params, "--params"),
-                                   o.damage.empty() ? "intact" : o.damage,
-                                   o.threshold,
-                                   0.0,
-                                   "--params"};
+  Gait g = !o.map.empty() ? from_map(o) : !o.log.empty() ? from_log(o) : from_params(o);
   sim::PeriodicController::validate(g.robot.config(), g.params);
   return g;
 }

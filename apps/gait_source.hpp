@@ -1,5 +1,6 @@
 #pragma once
-// Where `safe-ite render` and `view` take a gait from: explicit parameters, a map's cell or best
+// Where `safe-ite render` and `videos` take a gait from: explicit parameters, the robot's reference
+// gait, a map's cell or best
 // elite, or a trial log's trial or best safe trial; with the robot, damage, safety threshold and
 // episode length that go with it (from the map's or the log's recorded configuration).
 
@@ -15,6 +16,7 @@ namespace safeite::app {
 
 struct GaitSourceOptions {
   std::string params;
+  bool reference = false;
   std::string map;
   std::int64_t cell = -1;
   bool best = false;
@@ -35,7 +37,8 @@ struct Gait {
   std::string label;                // where it comes from, for the overlay and messages
 };
 
-// --params, --map, --cell, --best, --log, --trial, --best-safe, --robot, --damage, --threshold.
+// --params, --reference, --map, --cell, --best, --log, --trial, --best-safe, --robot, --damage,
+// --threshold.
 void add_gait_source_options(CLI::App& cmd, GaitSourceOptions& options);
 
 // Resolves exactly one source (InvalidArgument if none or several; an empty cell, a trial not in
