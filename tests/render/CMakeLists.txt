@@ -5,3 +5,4 @@ safeite_add_test(NAME test_render_cli SOURCES test_render_cli.cpp
                  LIBS safeite::render safeite::qd nlohmann_json::nlohmann_json LABELS render TIMEOUT 600)
 add_dependencies(test_render_cli safe-ite)
 target_include_directories(test_render_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_compile_definitions(test_render_cli PRIVATE SAFEITE_PYTHON_FOR_TESTS="${SAFEITE_PYTHON}")

@@ -117,6 +117,41 @@ TEST_F(Render, BadInputsGiveClearErrors) {
   EXPECT_NE(ok.out.find("locked_hip"), std::string::npos) << ok.out;  // the log's damage
 }
 
+TEST_F(Render, VideosOfAnExperimentFolder) {
+  const auto d = fresh("videos");
+  for (const char* algo : {"site", "ite"}) {
+    const auto folder = d / "logs" / "locked_hip" / algo;
+    fs::create_directories(folder);
+    const auto r = run(kBin + " adapt --map " + map_.string() + " --algo " + algo +
+                           " --damage locked_hip --trials 3 --seed 1 --quiet --log " +
+                           (folder / "map1_rep1.jsonl").string(),
+                       d);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  const auto r = run(kBin + " videos " + d.string() + " --size 96x64 --fps 5 --seconds 0.4", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto index = nlohmann::json::parse(safeite::io::read_file((d / "videos" / "index.json").string()));
+  ASSERT_GE(index.size(), 1u);  // IT&E always has a best trial; sIT&E only if a trial was safe
+  bool has_ite = false;
+  for (const auto& e : index) {
+    EXPECT_TRUE(fs::exists(d / "videos" / e["video"].get<std::string>()));
+    EXPECT_TRUE(fs::exists(d / "videos" / e["plot"].get<std::string>()));
+    has_ite = has_ite || e["algorithm"] == "ite";
+    if (e["algorithm"] == "site") EXPECT_TRUE(e["logged_safe"].get<bool>());
+  }
+  EXPECT_TRUE(has_ite);
+  EXPECT_NE(safeite::io::read_file((d / "videos" / "index.md").string()).find("## locked_hip"),
+            std::string::npos);
+  // The results page section links the copied clips.
+  const auto md = run(std::string(SAFEITE_PYTHON_FOR_TESTS) + " " + kSrc + "/scripts/videos_md.py " +
+                          d.string() + " " + (d / "page").string() + " results",
+                      d);
+  ASSERT_EQ(md.code, 0) << md.err;
+  EXPECT_NE(md.out.find("results_videos/locked_hip_ite.gif"), std::string::npos) << md.out;
+  EXPECT_TRUE(fs::exists(d / "page" / "results_videos" / "locked_hip_ite.gif"));
+  EXPECT_EQ(run(kBin + " videos " + (d / "nope").string(), d).code, 1);
+}
+
 TEST_F(Render, EvalPlot) {
   const auto d = fresh("plot");
   const auto r = run(kBin + " eval --reference --damage locked_hip --duration 1 --threshold 1.6 --plot " +
