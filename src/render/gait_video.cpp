@@ -31,7 +31,8 @@ void check_request(const VideoRequest& r) {
   if (r.views.empty() || r.views.size() > 2) throw InvalidArgument("a video shows 1 or 2 gaits side by side");
   if (r.width < 16 || r.height < 16 || r.width > 4096 || r.height > 4096)
     throw InvalidArgument("--size: each side must be 16..4096 pixels");
-  if (r.strip && r.width < 200) throw InvalidArgument("--strip: the plot needs views at least 200 pixels wide");
+  if (r.strip && r.width < 200)
+    throw InvalidArgument("--strip: the plot needs views at least 200 pixels wide");
   for (const Recording* v : r.views) {
     if (v->frames() != r.views[0]->frames())
       throw InvalidArgument("the gaits of a video must have the same length");

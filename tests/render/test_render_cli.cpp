@@ -99,6 +99,11 @@ TEST_F(Render, BadInputsGiveClearErrors) {
   expect_error("--map " + map_.string() + " --best --size 161x120 --out x.mp4", "even width");
   expect_error("--map " + map_.string() + " --best --out x.mp4", "apt-get install ffmpeg",
                "PATH=/nonexistent");
+  // No EGL vendor (as without libegl-mesa0): the error names the packages.
+  expect_error(
+      "--map " + map_.string() + " --best --size 96x64 --seconds 0.2 --out " + (d / "nogl.png").string(),
+      "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri",
+      "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
   expect_error("--params 0.5,0.5 --out x.png", "expected 37 values");
   expect_error("--out x.png", "exactly one gait source");
 
