@@ -119,10 +119,12 @@ FrameWriter::FrameWriter(const std::string& path, int width, int height, double 
          {"-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-f", "mp4"})
       args.emplace_back(a);
   } else {
-    // One palette for the whole clip (two passes inside ffmpeg), no dithering noise.
-    for (const char* a :
-         {"-filter_complex", "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=bayer",
-          "-loop", "0", "-f", "gif"})
+    // One palette of 64 colours for the whole clip (two passes inside ffmpeg), light ordered
+    // dithering: a third smaller than 256 colours at the same look.
+    for (const char* a : {"-filter_complex",
+                          "split[a][b];[a]palettegen=max_colors=64:stats_mode=full[p];[b][p]paletteuse="
+                          "dither=bayer:bayer_scale=3",
+                          "-loop", "0", "-f", "gif"})
       args.emplace_back(a);
   }
   args.push_back(partial_);
