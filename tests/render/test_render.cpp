@@ -45,6 +45,7 @@ TEST(Recording, FramesFollowTheEpisode) {
   EXPECT_NEAR(rec.trace.speed_until(199), rec.result.speed, 1e-12);
   EXPECT_NE(rec.qpos[0], rec.qpos[10]);
   EXPECT_THROW(record_gait(icub(), sim::Damage(), icub().config().reference, {1.0, 0.0}), InvalidArgument);
+  EXPECT_THROW(record_gait(icub(), sim::Damage(), icub().config().reference, {0.001, 10.0}), InvalidArgument);
   EXPECT_THROW(record_gait(icub(), sim::Damage(), {0.5}, {1.0, 10.0}), InvalidArgument);
 }
 

@@ -38,7 +38,8 @@ struct Recording {
 };
 
 // Runs `params` once, without noise, on `robot` with `damage` (names validated: ConfigError).
-// Throws InvalidArgument for a bad solution or options (fps not in (0, 240], seconds > 600).
+// Throws InvalidArgument for a bad solution or options (fps not in (0, 240], seconds not in
+// [0.05, 600]).
 Recording record_gait(const sim::Robot& robot, const sim::Damage& damage, const std::vector<double>& params,
                       const RecordOptions& options);
 
