@@ -61,7 +61,7 @@ endif()
 
 set(SAFEITE_LIBS core gp bo qd)
 if(SAFEITE_WITH_SIM)
-  list(APPEND SAFEITE_LIBS sim)
+  list(APPEND SAFEITE_LIBS sim render)
 endif()
 list(APPEND SAFEITE_LIBS ite)
 if(SAFEITE_WITH_SIM)

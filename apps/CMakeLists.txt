@@ -1,15 +1,21 @@
 # The `safe-ite` CLI: main.cpp plus one cmd_*.cpp per area of subcommands, each parsing its flags
 # and calling the libraries (the pipeline's code lives in src/pipeline).
 file(GLOB SAFEITE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(safe-ite main.cpp ${SAFEITE_COMMAND_SOURCES})
+add_executable(safe-ite main.cpp gait_source.cpp ${SAFEITE_COMMAND_SOURCES})
 
 set(_app_libs safeite::core)
-foreach(lib gp bo qd sim ite pipeline dashboard)
+foreach(lib gp bo qd sim render ite pipeline dashboard)
   if(TARGET safeite::${lib})
     list(APPEND _app_libs safeite::${lib})
   endif()
 endforeach()
-target_link_libraries(safe-ite PRIVATE ${_app_libs} CLI11::CLI11 safeite::options)
+# `safe-ite view` opens a window with GLFW (linked: a small shared library; no display is opened
+# unless `view` runs, so headless machines only need the package installed).
+find_package(glfw3 3.3 QUIET)
+if(NOT glfw3_FOUND)
+  message(FATAL_ERROR "safe-ite view needs GLFW: apt-get install libglfw3-dev")
+endif()
+target_link_libraries(safe-ite PRIVATE ${_app_libs} CLI11::CLI11 safeite::options glfw)
 install(TARGETS safe-ite RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # The manual page, generated from `safe-ite --help` and --version plus docs/safe-ite.h2m (commands,

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
 #include "safeite/core/stats.hpp"
+#include "safeite/render/gait_plot.hpp"
 #include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/controller.hpp"
 #include "safeite/sim/damage.hpp"
@@ -41,33 +43,9 @@ struct EvalOptions {
   bool json = false;
   bool noise = false;
   double duration = 0.0;
+  std::string plot;
+  std::optional<double> threshold;
 };
-
-std::vector<double> parse_params(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto b = item.find_first_not_of(" \t");
-    const auto e = item.find_last_not_of(" \t");
-    if (b == std::string::npos)
-      throw InvalidArgument("--params: empty value at position " + std::to_string(values.size()));
-    item = item.substr(b, e - b + 1);
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size()) {
-      throw InvalidArgument("--params: value " + std::to_string(values.size()) + " ('" + item +
-                            "') is not a number");
-    }
-    values.push_back(v);
-  }
-  return values;
-}
 
 std::string fmt(double v, int precision = 3) {
   if (!std::isfinite(v)) return "nan";
@@ -189,7 +167,7 @@ void run_eval(const EvalOptions& o) {
       solutions.push_back(x);
     }
   } else {
-    solutions.push_back(parse_params(o.params));
+    solutions.push_back(sim::parse_solution(o.params, "--params"));
     sim::PeriodicController::validate(robot.config(), solutions.back());
   }
   const sim::NoiseConfig noise = o.noise ? robot.config().noise : sim::NoiseConfig{};
@@ -203,6 +181,9 @@ void run_eval(const EvalOptions& o) {
   }
   if (damages.size() > 1 && solutions.size() > 1)
     throw InvalidArgument("--damage all takes one controller, not --count > 1");
+  if (!o.plot.empty() && (damages.size() > 1 || o.random))
+    throw InvalidArgument(
+        "--plot draws one controller (--params or --reference) on one robot, not --damage all");
 
   if (damages.size() > 1 && !o.json) {
     std::printf("%-30s %10s %11s %-23s %6s %8s\n", "damage", "speed_m/s", "safety_BW",
@@ -243,6 +224,17 @@ void run_eval(const EvalOptions& o) {
   }
 }
 
+// `--plot`: one noise-free episode of the (single) controller, drawn by the render library.
+void plot(const EvalOptions& o) {
+  const sim::Robot robot = sim::Robot::load(o.robot.empty() ? sim::default_robot_path() : o.robot);
+  const std::vector<double> x =
+      o.reference ? robot.config().reference : sim::parse_solution(o.params, "--params");
+  render::PlotOptions options;
+  options.threshold = o.threshold;
+  render::plot_gait(robot, sim::Damage::named(robot, o.damage), x, o.duration, o.plot, options);
+  if (!o.json) std::cout << "plot:        " << o.plot << "\n";
+}
+
 void setup_eval(CLI::App& app) {
   auto opts = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand(
@@ -262,7 +254,9 @@ void setup_eval(CLI::App& app) {
                   "Controller parameters: comma-separated values in [0,1] (3 per joint + 1)");
   cmd->add_flag("--random", opts->random, "Evaluate uniformly random controllers drawn from --seed");
   cmd->add_flag("--reference", opts->reference, "Evaluate the robot's reference gait");
-  cmd->add_option("--seed", opts->seed, "Seed for random controllers and for noise")->check(safeite::app::kSeed)->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "Seed for random controllers and for noise")
+      ->check(safeite::app::kSeed)
+      ->capture_default_str();
   cmd->add_option("--count", opts->count, "With --random: number of controllers")->capture_default_str();
   cmd->add_option("--threads", opts->threads, "Worker threads")->capture_default_str();
   cmd->add_flag("--summary", opts->summary,
@@ -272,7 +266,15 @@ void setup_eval(CLI::App& app) {
                 "Apply the robot file's replicate noise (initial state, friction, measurement)");
   cmd->add_option("--duration", opts->duration, "Episode duration in s (default: the robot file's)");
   cmd->add_flag("--json", opts->json, "Print JSON (one object per line) instead of text");
-  cmd->callback([opts] { run_eval(*opts); });
+  cmd->add_option("--plot", opts->plot,
+                  "Also draw the gait's contact force over time (safety statistic marked) and its footfall\n"
+                  "diagram into this PNG (one noise-free episode; scripts/gait_plot.py)");
+  cmd->add_option("--threshold", opts->threshold, "With --plot: mark this safety threshold (body weights)")
+      ->check(safeite::app::kPositive);
+  cmd->callback([opts] {
+    run_eval(*opts);
+    if (!opts->plot.empty()) plot(*opts);
+  });
 }
 
 }  // namespace

@@ -36,6 +36,7 @@ endfunction()
 #   threads  the threaded evaluators (also run under TSan).
 # One more label is given by add_test directly: browser (tests/dashboard/browser_test.py, the
 # dashboard in headless Chromium driven by python3-selenium; skipped when they are missing).
+# render: headless OpenGL through EGL/Mesa, ffmpeg, Xvfb (docs/rendering.md).
 function(safeite_add_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
@@ -48,7 +49,7 @@ function(safeite_add_test)
   # One label per test binary: gtest_discover_tests flattens a list of labels.
   list(LENGTH ARG_LABELS _n)
   if(NOT _n EQUAL 1)
-    message(FATAL_ERROR "safeite_add_test(${ARG_NAME}): give exactly one label (unit, cli, sim, slow, mpi or threads)")
+    message(FATAL_ERROR "safeite_add_test(${ARG_NAME}): give exactly one label (unit, cli, sim, slow, mpi, threads or render)")
   endif()
   set(_labels ${ARG_LABELS})
   gtest_discover_tests(${ARG_NAME}

@@ -44,6 +44,16 @@ void Evaluator::set_duration(double seconds) {
   duration_ = seconds > 0 ? seconds : robot_->config().episode.duration;
 }
 
+void Evaluator::begin_trace() {
+  const RobotConfig& cfg = robot_->config();
+  trace_->clear();
+  trace_->dt = model_->opt.timestep;
+  trace_->body_weight = robot_->body_weight();
+  trace_->safety_percentile = cfg.episode.safety_percentile;
+  trace_->groups.clear();
+  for (const ContactGroup& g : cfg.contact_groups) trace_->groups.push_back(g.name);
+}
+
 const mjModel& Evaluator::prepare_model(const NoiseConfig& noise, Rng& rng) {
   if (noise.friction_range <= 0) return *model_;
   if (!noisy_model_) noisy_model_ = copy_model(*model_);
@@ -104,6 +114,7 @@ EvaluationResult Evaluator::evaluate(const std::vector<double>& params, const No
   const auto n_steps = static_cast<std::int64_t>(std::llround(duration_ / dt));
   force_.clear();
   force_.reserve(static_cast<std::size_t>(n_steps));
+  if (trace_ != nullptr) begin_trace();
   double torque_sum = 0.0;
   double physics = 0.0;
   double heading[2] = {1, 0};
@@ -175,6 +186,10 @@ EvaluationResult Evaluator::evaluate(const std::vector<double>& params, const No
     start[0] = d->xpos[3 * sbody];
     start[1] = d->xpos[3 * sbody + 1];
   }
+  if (trace_ != nullptr) {
+    trace_->heading = {heading[0], heading[1]};
+    trace_->start = {start[0], start[1]};
+  }
 
   std::int64_t measured = 0;
   for (std::int64_t k = 0; k < n_steps && ok; ++k) {
@@ -203,6 +218,12 @@ EvaluationResult Evaluator::evaluate(const std::vector<double>& params, const No
     force_.push_back(fsum);
     for (std::size_t g = 0; g < n_groups; ++g) touch_steps[g] += touching[g];
     for (const ControlledJoint& j : cfg.joints) torque_sum += std::fabs(d->actuator_force[j.actuator_id]);
+    if (trace_ != nullptr) {
+      trace_->force.push_back(fsum);
+      trace_->touching.insert(trace_->touching.end(), touching.begin(), touching.end());
+      trace_->position.push_back(d->xpos[3 * sbody]);
+      trace_->position.push_back(d->xpos[3 * sbody + 1]);
+    }
     if (observer_) observer_(m, *d);
   }
 
