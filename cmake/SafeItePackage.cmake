@@ -23,7 +23,8 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME safe-ite)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS
     "python3, python3-numpy, python3-scipy, python3-matplotlib, python3-h5py, python3-yaml")
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "openmpi-bin")
+# mpirun for MPI runs; `safe-ite render` opens libEGL at run time (dlopen) and encodes with ffmpeg.
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "openmpi-bin, ffmpeg, libegl1, libegl-mesa0, libgl1-mesa-dri")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
     "A damaged robot finds a new, safe way to move in a handful of trials:\n"
     "MAP-Elites maps built in a MuJoCo simulation are the prior of Gaussian\n"
