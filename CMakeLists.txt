@@ -72,6 +72,14 @@ if(SAFEITE_WITH_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
   add_subdirectory(apps)
 endif()
 
+# The safeite Python module (pybind11, python/), for Debian's /usr/bin/python3: SAFEITE_WITH_PYTHON.
+if(SAFEITE_WITH_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  if(SAFEITE_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(python)
+endif()
+
 if(SAFEITE_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)

@@ -14,6 +14,7 @@
 #include "safeite/qd/archive_file.hpp"
 #include "safeite/qd/evaluator.hpp"
 #include "safeite/qd/map_elites.hpp"
+#include "safeite/qd/run.hpp"
 #include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/evaluation_result.hpp"
 #include "safeite/sim/robot.hpp"
@@ -77,6 +78,12 @@ struct MapBuildRequest {
   bool overwrite = false;  // replace an existing `out`
   bool quiet = false;      // no progress line
   bool use_mpi = true;     // under mpirun, spread the evaluations over the ranks (false: threads only)
+  // For embedding (the Python module): false leaves SIGINT/SIGTERM alone, `should_stop` is polled at
+  // every batch boundary instead (true: final checkpoint, then return with "interrupted": true), and
+  // `on_progress` sees each batch.
+  bool handle_signals = true;
+  std::function<bool()> should_stop = {};
+  std::function<void(const qd::RunProgress&, const qd::ArchiveStats&)> on_progress = {};
 };
 
 // Builds (or, with resume, continues) a map as `config` says; writes `out`, <stem>.config.yaml and

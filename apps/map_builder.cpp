@@ -143,6 +143,7 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o)
   };
   run.on_batch = [&](const qd::MapElites& m, const qd::RunProgress& p) {
     stats.update(m);
+    if (o.on_progress) o.on_progress(p, m.archive().stats());
     if (!progress.active()) return;
     const auto s = m.archive().stats();
     const double left = static_cast<double>(p.max_evaluations - p.evaluations);
@@ -156,20 +157,27 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o)
     progress.update(line);
   };
   g_interrupted = false;
-  run.should_stop = [] { return g_interrupted.load(); };
-  auto old_int = std::signal(SIGINT, on_interrupt);
-  auto old_term = std::signal(SIGTERM, on_interrupt);
+  run.should_stop = [&o] { return g_interrupted.load() || (o.should_stop && o.should_stop()); };
+  using Handler = void (*)(int);
+  Handler old_int = SIG_DFL, old_term = SIG_DFL;
+  if (o.handle_signals) {
+    old_int = std::signal(SIGINT, on_interrupt);
+    old_term = std::signal(SIGTERM, on_interrupt);
+  }
+  auto restore = [&] {
+    if (!o.handle_signals) return;
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+  };
   qd::RunSummary summary;
   try {
     summary = qd::run_map_elites(*me, *evaluator, run);
   } catch (...) {
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
+    restore();
     progress.finish();
     throw;
   }
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
+  restore();
   progress.finish();
   stats.update(*me, true);
 #ifdef SAFEITE_HAVE_MPI

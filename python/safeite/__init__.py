@@ -1,0 +1,57 @@
+"""safe-ite from Python: behavior-performance maps, the simulated robot, ask/tell adaptation
+(IT&E, MO-IT&E, sIT&E) with any robot, Gaussian processes and acquisitions, map building.
+
+See docs/python.md. Built for Debian's /usr/bin/python3 (the interpreter with Debian's numpy).
+"""
+
+import sys as _sys
+from typing import Any, Callable, Dict, Optional
+
+from ._safeite import (  # noqa: F401  (re-exported)
+    Adapter,
+    BestTrial,
+    ConfigError,
+    Error,
+    EvaluationResult,
+    InvalidArgument,
+    IoError,
+    Map,
+    NumericError,
+    Prediction,
+    Proposal,
+    Robot,
+    RobotError,
+    SimulatedRobot,
+    StateError,
+    TrialRecord,
+    __version__,
+    build_commit,
+    build_map,
+    gp,
+    mix_seed,
+)
+
+_sys.modules[__name__ + ".gp"] = gp
+
+
+def run(adapter: Adapter, robot: Callable[[Proposal], Dict[str, Any]],
+        max_trials: Optional[int] = None) -> Dict[str, Any]:
+    """Runs trials until the adapter is done (or max_trials more trials): robot(proposal) returns a
+    dict of tell()'s arguments (speed, safety, and optionally ok, message, wall_time).
+    Returns the adapter's summary."""
+    n = 0
+    while not adapter.done and (max_trials is None or n < max_trials):
+        outcome = robot(adapter.ask())
+        if not isinstance(outcome, dict):
+            raise TypeError("robot: expected it to return a dict of tell()'s arguments, got "
+                            + type(outcome).__name__)
+        adapter.tell(**outcome)
+        n += 1
+    return adapter.summary
+
+
+__all__ = [
+    "Adapter", "BestTrial", "ConfigError", "Error", "EvaluationResult", "InvalidArgument", "IoError",
+    "Map", "NumericError", "Prediction", "Proposal", "Robot", "RobotError", "SimulatedRobot",
+    "StateError", "TrialRecord", "__version__", "build_commit", "build_map", "gp", "mix_seed", "run",
+]

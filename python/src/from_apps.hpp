@@ -1,0 +1,61 @@
+#pragma once
+// Everything the Python module takes from apps/ (the CLI's code, not yet a library): loading a map
+// for adaptation, the robot a map was built with, the damaged simulated robot of `safe-ite adapt`,
+// and `safe-ite map build`. Only from_apps.cpp includes apps/ headers; when the pipeline library
+// (src/pipeline) lands, that file alone switches to it.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "safeite/ite/map_prior.hpp"
+#include "safeite/ite/robot.hpp"
+#include "safeite/qd/archive_file.hpp"
+#include "safeite/qd/run.hpp"
+#include "safeite/sim/robot.hpp"
+
+namespace safeite::python {
+
+// A map file as `safe-ite adapt` loads it (app::MapForAdaptation).
+struct LoadedMap {
+  std::string path;
+  std::string hash;  // FNV-1a of the file's bytes: trial logs refer to it
+  std::shared_ptr<const qd::ArchiveFile> file;
+  std::string threshold_measure;
+  std::optional<double> threshold;
+  std::string robot_path;       // robot file of its config, may be empty
+  double episode_duration = 0;  // s; 0: the robot file's
+};
+
+LoadedMap load_map(const std::string& path);
+// The adaptation's candidates (app::make_map_prior): empty measures/thresholds = the map's.
+ite::MapPrior map_prior(const LoadedMap& map, const std::vector<std::string>& measures,
+                        const std::vector<double>& thresholds);
+// The robot for `map` (`robot_path` if not empty, else the one it was built with, else the
+// built-in), refused if the map was built for another model.
+sim::Robot robot_for_map(const LoadedMap& map, const std::string& robot_path, std::string* resolved_path);
+// The damaged simulated robot of `safe-ite adapt --robot sim` (fallen robot: speed 0, safety 2x
+// threshold); `robot` must outlive it.
+std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::Robot& robot, const std::string& damage,
+                                                  const std::vector<std::string>& safety_measures,
+                                                  const std::vector<double>& thresholds, bool noise,
+                                                  std::uint64_t seed, double duration);
+
+struct BuildRequest {
+  std::string config;  // map config YAML
+  std::string out;
+  std::optional<std::uint64_t> evals, seed, checkpoint_every;
+  std::optional<int> threads;
+  bool resume = false, overwrite = false;
+  std::function<bool()> should_stop;
+  std::function<void(const qd::RunProgress&, const qd::ArchiveStats&)> on_progress;
+};
+// `safe-ite map build --json`'s summary (interrupted: true when should_stop ended it).
+nlohmann::json build_map(const BuildRequest& request);
+
+}  // namespace safeite::python

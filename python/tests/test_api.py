@@ -1,0 +1,164 @@
+"""The API of safeite: maps, the robot, the adapter, the GP and acquisitions, against their
+definitions (numpy formulas, the map's own grid arithmetic)."""
+
+import math
+
+import numpy as np
+import pytest
+
+import safeite
+from safeite import gp
+
+
+def test_version_and_commit():
+    assert safeite.__version__.count(".") == 2
+    assert isinstance(safeite.build_commit, str)
+
+
+def test_map_arrays_and_attributes(small_map):
+    m = small_map
+    n = len(m)
+    assert n > 10
+    assert m.descriptors.shape == (n, 5) and m.solutions.shape == (n, 37)
+    assert m.objectives.shape == (n,) and m.measures.shape == (n, 3) and m.cells.shape == (n,)
+    assert m.measure_names == ["speed", "safety", "peak_force"]
+    assert [d["name"] for d in m.grid] == ["left_arm", "right_arm", "left_leg", "right_leg", "safety"]
+    assert m.num_cells == 3 ** 4 * 4
+    assert m.threshold is not None and m.threshold_measure == "safety"
+    assert m.metadata["seed"] == 3 and m.metadata["safety_threshold"] == m.threshold
+    # The threshold is the median of the elites' safety (the config's default rule).
+    assert m.threshold == pytest.approx(np.percentile(m.measures[:, 1], 50), rel=1e-9)
+    np.testing.assert_array_equal(m.measures[:, 0], m.objectives)  # measure "speed" is the objective
+    assert all(m.cell_of(d) == c for d, c in zip(m.descriptors, m.cells))
+    assert m.row_of_cell(int(m.cells[3])) == 3
+    assert not m.descriptors.flags.writeable
+    with pytest.raises(ValueError):
+        m.objectives[0] = 1.0
+
+
+def test_map_save_round_trip(small_map, tmp_path):
+    out = tmp_path / "copy.h5"
+    small_map.save(str(out))
+    m2 = safeite.Map.load(str(out))
+    for a in ("descriptors", "objectives", "measures", "solutions", "cells"):
+        np.testing.assert_array_equal(getattr(m2, a), getattr(small_map, a))
+    assert m2.threshold == small_map.threshold
+
+
+def test_map_from_arrays(tmp_path):
+    rng = np.random.default_rng(0)
+    grid = [{"name": "a", "bins": 10, "lower": 0.0, "upper": 1.0}, {"name": "b", "bins": 10, "lower": 0.0, "upper": 1.0}]
+    desc = rng.random((300, 2))
+    m = safeite.Map.from_arrays(grid, rng.random((300, 4)), rng.random(300), desc, rng.random((300, 1)), ["safety"],
+                                threshold=0.5)
+    assert 0 < len(m) <= 100 and m.threshold == 0.5
+    # One elite per cell, the best of the rows in it.
+    cells = np.array([m.cell_of(d) for d in desc])
+    assert set(m.cells) == set(cells)
+    m.save(str(tmp_path / "syn.h5"))
+    assert len(safeite.Map.load(str(tmp_path / "syn.h5"))) == len(m)
+
+
+def test_robot_evaluate(robot):
+    assert robot.damages == ["locked_shoulder", "locked_hip", "locked_shoulder_angled_elbow", "combined"]
+    r = robot.evaluate(robot.reference, duration=1.0)
+    assert r.valid and r.speed > 0 and len(r.contacts) == 4 and r.safety > 0.5
+    assert r.to_dict()["speed"] == r.speed
+    # Deterministic without noise; the damage changes the outcome; noise depends on seed and index.
+    assert robot.evaluate(robot.reference, duration=1.0).speed == r.speed
+    assert robot.evaluate(robot.reference, damage="locked_hip", duration=1.0).speed != r.speed
+    a = robot.evaluate(robot.reference, seed=1, noise=True, duration=1.0)
+    b = robot.evaluate(robot.reference, seed=1, noise=True, index=1, duration=1.0)
+    assert a.speed != b.speed
+    batch = robot.evaluate_batch(np.stack([robot.reference] * 2), seed=1, noise=True, threads=2, duration=1.0)
+    assert [x.speed for x in batch] == [a.speed, b.speed]
+
+
+def test_adapter_ask_tell(small_map):
+    ad = safeite.Adapter(small_map, algorithm="site", trials=4)
+    assert ad.algorithm == "site" and ad.num_candidates == len(small_map) and ad.safety_names == ["safety"]
+    p = ad.ask()
+    row = p.candidate
+    assert p.cell == small_map.cells[row]
+    np.testing.assert_array_equal(p.params, small_map.solutions[row])
+    assert set(p.predictions) == {"speed", "safety"}
+    assert p.predictions["speed"].mean == pytest.approx(small_map.objectives[row])
+    with pytest.raises(safeite.StateError):
+        ad.ask()
+    rec = ad.tell(speed=0.2, safety=[ad.thresholds[0] - 0.1])
+    assert rec.trial == 1 and rec.safe and rec.cell == p.cell
+    assert ad.best_safe.speed == 0.2
+    while not ad.done:
+        ad.ask()
+        ad.tell(ok=False, message="could not run")
+    assert ad.summary["trials"] == 4 and ad.summary["failed_trials"] == 3
+    assert "budget" in ad.stop_reason
+    with pytest.raises(safeite.StateError):
+        ad.ask()
+
+
+def test_run_helper(small_map):
+    ad = safeite.Adapter(small_map, algorithm="ite", trials=3)
+    summary = safeite.run(ad, lambda p: {"speed": float(p.params.mean()), "safety": 1.0})
+    assert summary["trials"] == 3 and len(ad.trials) == 3
+
+
+def exact_posterior(x, prior, obs_idx, y, ls=0.1, sf2=1.0, sn2=0.01):
+    def k(a, b):
+        d2 = ((a[:, None, :] - b[None, :, :]) ** 2).sum(-1) / ls ** 2
+        return sf2 * np.exp(-0.5 * d2)
+    xo = x[obs_idx]
+    kxx = k(xo, xo) + sn2 * np.eye(len(obs_idx))
+    kxc = k(xo, x)
+    alpha = np.linalg.solve(kxx, y - prior[obs_idx])
+    mean = prior + kxc.T @ alpha
+    var = sf2 - np.einsum("ij,ij->j", kxc, np.linalg.solve(kxx, kxc))
+    return mean, var
+
+
+def test_candidate_gp_matches_the_formula():
+    rng = np.random.default_rng(1)
+    x = rng.random((50, 3))
+    prior = rng.random(50)
+    g = gp.CandidateGP(x, prior, length_scale=0.3)
+    idx, y = [3, 17, 40], np.array([0.5, -0.2, 1.0])
+    for i, v in zip(idx, y):
+        g.add(i, v)
+    mean, var = exact_posterior(x, prior, idx, y, ls=0.3)
+    post = g.posterior()
+    np.testing.assert_allclose(post.mean, mean, atol=1e-9)
+    np.testing.assert_allclose(post.variance, var, atol=1e-9)
+    q = g.predict(x[:5], prior[:5])
+    np.testing.assert_allclose(q.mean, mean[:5], atol=1e-9)
+    g.remove_last()
+    assert g.num_observations == 2
+    np.testing.assert_allclose(g.posterior().mean, exact_posterior(x, prior, idx[:2], y[:2], ls=0.3)[0], atol=1e-9)
+
+
+def test_acquisitions():
+    post = gp.Posterior([0.0, 1.0, 0.5], [1.0, 0.25, 0.0])
+    sd = np.sqrt(post.variance)
+    np.testing.assert_allclose(gp.upper_confidence_bound(post, 0.5), post.mean + 0.5 * sd)
+    ei = gp.expected_improvement(post, 0.2)
+    for mu, s, e in zip(post.mean, sd, ei):
+        if s == 0:
+            assert e == pytest.approx(max(mu - 0.2, 0))
+            continue
+        z = (mu - 0.2) / s
+        pdf = math.exp(-z * z / 2) / math.sqrt(2 * math.pi)
+        cdf = 0.5 * (1 + math.erf(z / math.sqrt(2)))
+        assert e == pytest.approx(s * (pdf + z * cdf), rel=1e-12)
+    np.testing.assert_allclose(gp.expected_improvement(post, 0.2, log=True)[:2], np.log(ei[:2]), rtol=1e-12)
+    c = gp.Posterior([1.0, -1.0, 0.0], [1.0, 1.0, 1.0])
+    lpf = gp.log_probability_of_feasibility([c], 3)
+    np.testing.assert_allclose(np.exp(lpf), [0.8413447460685429, 0.15865525393145707, 0.5], rtol=1e-12)
+    log_eci, log_pf, only = gp.constrained_expected_improvement(post, [c], incumbent=0.2)
+    assert not only
+    np.testing.assert_allclose(log_eci[:2], np.log(ei[:2]) + lpf[:2], rtol=1e-12)
+    _, _, only = gp.constrained_expected_improvement(post, [c])
+    assert only
+    assert gp.argmax([0.1, 0.3, 0.3]) == 1
+    assert gp.argmax([0.1, 0.3, 0.3], excluded=[False, True, False]) == 2
+    assert gp.argmax([-math.inf, 0.0]) == 1
+    ehvi = gp.expected_hypervolume_improvement(post, post, np.zeros((0, 2)), [-10.0, -10.0])
+    assert ehvi.shape == (3,) and (ehvi > 0).all()
