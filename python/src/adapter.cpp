@@ -41,8 +41,11 @@ struct PyAdapter {
     h.robot = robot_name;
     return h;
   }
+  // The summary line once the run is done; the log is then complete, so its lock is released.
   void finish_log() {
-    if (log && adapter->done()) log->append_summary(ite::to_json(adapter->summary()));
+    if (!log || !adapter->done()) return;
+    log->append_summary(ite::to_json(adapter->summary()));
+    log->close();
   }
 };
 
