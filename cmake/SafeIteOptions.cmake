@@ -29,6 +29,7 @@ endfunction()
 # safeite_add_test(NAME test_gp_kernel SOURCES a.cpp LIBS safeite::gp LABELS unit)
 # One GoogleTest binary, each TEST registered with CTest with the given label:
 # unit (fast, no MuJoCo), sim (MuJoCo), slow (> 20 s), mpi (mpirun), threads (also run under TSan).
+# The pytest suites of the Python module (python/tests) carry the label python.
 function(safeite_add_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})

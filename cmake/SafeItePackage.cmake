@@ -23,6 +23,9 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME safe-ite)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS
     "python3, python3-numpy, python3-scipy, python3-matplotlib, python3-h5py, python3-yaml")
+if(SAFEITE_PYTHON_DEB_DEPENDS)  # the safeite Python module (python/CMakeLists.txt)
+  string(APPEND CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS ", ${SAFEITE_PYTHON_DEB_DEPENDS}")
+endif()
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "openmpi-bin")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
     "A damaged robot finds a new, safe way to move in a handful of trials: MAP-Elites maps built in\n"

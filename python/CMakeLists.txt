@@ -9,6 +9,11 @@ set_property(CACHE SAFEITE_WITH_PYTHON PROPERTY STRINGS AUTO ON OFF)
 if(SAFEITE_WITH_PYTHON STREQUAL "OFF")
   return()
 endif()
+# A sanitized extension cannot load into an uninstrumented interpreter (scripts/sanitize, scripts/fuzz).
+if(SAFEITE_SANITIZE AND SAFEITE_WITH_PYTHON STREQUAL "AUTO")
+  message(STATUS "safe-ite: no Python module in a sanitizer build (SAFEITE_SANITIZE=${SAFEITE_SANITIZE})")
+  return()
+endif()
 set(_py_default /usr/bin/python3)
 if(NOT EXISTS ${_py_default})
   set(_py_default ${SAFEITE_PYTHON})
@@ -71,7 +76,11 @@ foreach(f IN LISTS _py_files)
   install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/safeite/${f} DESTINATION ${SAFEITE_PYTHON_INSTALL_DIR}/safeite
           COMPONENT runtime)
 endforeach()
-set(SAFEITE_PYTHON_MODULE_BUILT ON PARENT_SCOPE)
+# The .deb: the module is built for this interpreter's minor version (dpkg-shlibdeps cannot see it:
+# extension modules do not link libpython). Read by cmake/SafeItePackage.cmake.
+set(SAFEITE_PYTHON_DEB_DEPENDS
+    "python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}), python3 (<< ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}.999)"
+    PARENT_SCOPE)
 
 if(SAFEITE_BUILD_TESTS)
   add_subdirectory(tests)
