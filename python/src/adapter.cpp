@@ -3,9 +3,12 @@
 // resume() write and continue the CLI's durable trial log: the same header (map hash, algorithm,
 // resolved config, seed), one fsynced line per trial, the summary line when the run is done.
 
+#include "safeite/ite/adapter.hpp"
+
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <mutex>
 #include <optional>
 
 #include "bindings.hpp"
@@ -14,7 +17,6 @@
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/ite/adapt_config.hpp"
-#include "safeite/ite/adapter.hpp"
 #include "safeite/ite/summary.hpp"
 #include "safeite/ite/trial_log.hpp"
 
@@ -34,9 +36,12 @@ struct PyAdapter {
 
   // The header `safe-ite adapt` writes (cmd_adapt.cpp), with `robot` as its "robot" entry.
   ite::LogHeader header(const py::object& robot, const std::string& robot_name) const {
-    nlohmann::json robot_json = robot.is_none() ? nlohmann::json{{"mode", "python"}} : to_json(robot, "robot");
-    const nlohmann::json config_json = {{"adapt", ite::to_json(config)}, {"safety_measures", safety_names},
-                                        {"thresholds", thresholds}, {"robot", robot_json}};
+    nlohmann::json robot_json =
+        robot.is_none() ? nlohmann::json{{"mode", "python"}} : to_json(robot, "robot");
+    const nlohmann::json config_json = {{"adapt", ite::to_json(config)},
+                                        {"safety_measures", safety_names},
+                                        {"thresholds", thresholds},
+                                        {"robot", robot_json}};
     ite::LogHeader h = ite::make_header(map->map.hash, ite::to_string(config.algorithm), config_json, seed);
     h.robot = robot_name;
     return h;
@@ -53,7 +58,8 @@ ite::AdaptConfig parse_config(const py::object& config, const std::optional<std:
                               const std::optional<int>& trials, std::vector<std::string>* measures) {
   ite::AdaptConfig cfg;
   if (!config.is_none()) {
-    if (!py::isinstance<py::dict>(config)) throw py::type_error("config: expected a dict (the `adapt:` mapping of docs/adaptation.md)");
+    if (!py::isinstance<py::dict>(config))
+      throw py::type_error("config: expected a dict (the `adapt:` mapping of docs/adaptation.md)");
     nlohmann::json j = to_json(config, "config");
     if (j.contains("safety_measures")) {  // accepted here too, as in an adapt --config file
       *measures = j["safety_measures"].get<std::vector<std::string>>();
@@ -63,7 +69,8 @@ ite::AdaptConfig parse_config(const py::object& config, const std::optional<std:
   }
   if (algorithm) cfg.algorithm = ite::parse_algorithm(*algorithm);
   if (trials) {
-    if (*trials <= 0) throw InvalidArgument("trials: expected a positive number, got " + std::to_string(*trials));
+    if (*trials <= 0)
+      throw InvalidArgument("trials: expected a positive number, got " + std::to_string(*trials));
     cfg.stopping.max_trials = *trials;
   }
   cfg.validate();
@@ -81,25 +88,34 @@ py::dict observation_dict(const ite::Observation& o) {
 }
 
 void bind_records(py::module_& m) {
-  py::class_<ite::ModelPrediction>(m, "Prediction", "A model's prediction at a cell: mean and standard deviation (sigma).")
+  py::class_<ite::ModelPrediction>(m, "Prediction",
+                                   "A model's prediction at a cell: mean and standard deviation (sigma).")
       .def_readonly("mean", &ite::ModelPrediction::mean)
       .def_readonly("sigma", &ite::ModelPrediction::sigma)
       .def("__repr__", [](const ite::ModelPrediction& p) {
         return "Prediction(mean=" + std::to_string(p.mean) + ", sigma=" + std::to_string(p.sigma) + ")";
       });
   using P = ite::Proposal;
-  py::class_<P>(m, "Proposal", "The next trial: a map cell, its controller and the models' predictions there.")
+  py::class_<P>(m, "Proposal",
+                "The next trial: a map cell, its controller and the models' predictions there.")
       .def_readonly("trial", &P::trial, "Number of the trial (1, 2, ...).")
       .def_readonly("candidate", &P::candidate, "Row of the cell in the Map's arrays.")
       .def_readonly("cell", &P::cell, "Archive cell index.")
-      .def_property_readonly("params", [](const P& p) { return to_numpy(p.params); }, "Controller parameters to run.")
-      .def_property_readonly("descriptor", [](const P& p) { return to_numpy(p.descriptor); }, "The cell's elite's descriptor.")
-      .def_readonly("predictions", &P::predictions, "Predictions by model ('speed' in m/s, each safety measure in its unit).")
+      .def_property_readonly(
+          "params", [](const P& p) { return to_numpy(p.params); }, "Controller parameters to run.")
+      .def_property_readonly(
+          "descriptor", [](const P& p) { return to_numpy(p.descriptor); }, "The cell's elite's descriptor.")
+      .def_readonly("predictions", &P::predictions,
+                    "Predictions by model ('speed' in m/s, each safety measure in its unit).")
       .def_readonly("acquisition", &P::acquisition, "Acquisition score (log ECI for site / site-delta).")
       .def_readonly("p_feasible", &P::p_feasible, "Model probability that every constraint holds.")
-      .def_readonly("feasibility_only", &P::feasibility_only, "site: no safe observation yet, the score was P(safe).")
-      .def_readonly("threshold_fallback", &P::threshold_fallback, "site-delta: no cell reached 1 - delta; the safest was chosen.")
-      .def("__repr__", [](const P& p) { return "Proposal(trial=" + std::to_string(p.trial) + ", cell=" + std::to_string(p.cell) + ")"; });
+      .def_readonly("feasibility_only", &P::feasibility_only,
+                    "site: no safe observation yet, the score was P(safe).")
+      .def_readonly("threshold_fallback", &P::threshold_fallback,
+                    "site-delta: no cell reached 1 - delta; the safest was chosen.")
+      .def("__repr__", [](const P& p) {
+        return "Proposal(trial=" + std::to_string(p.trial) + ", cell=" + std::to_string(p.cell) + ")";
+      });
   using T = ite::TrialRecord;
   py::class_<T>(m, "TrialRecord", "One trial as the trial log records it.")
       .def_readonly("trial", &T::trial)
@@ -114,8 +130,12 @@ void bind_records(py::module_& m) {
       .def_readonly("safe", &T::safe, "Every safety value within its threshold (False when not ok).")
       .def_readonly("message", &T::message)
       .def_readonly("wall_time", &T::wall_time)
-      .def_property_readonly("extra", [](const T& t) { return from_json(t.extra); }, "Algorithm-specific numbers (p_feasible, ...).")
-      .def("to_dict", [](const T& t) { return from_json(ite::to_json(t)); }, "The record as its trial-log line.")
+      .def_property_readonly(
+          "extra", [](const T& t) { return from_json(t.extra); },
+          "Algorithm-specific numbers (p_feasible, ...).")
+      .def(
+          "to_dict", [](const T& t) { return from_json(ite::to_json(t)); },
+          "The record as its trial-log line.")
       .def("__repr__", [](const T& t) {
         return "TrialRecord(trial=" + std::to_string(t.trial) + ", cell=" + std::to_string(t.cell) +
                ", speed=" + std::to_string(t.speed) + ", safe=" + (t.safe ? "True" : "False") + ")";
@@ -125,12 +145,13 @@ void bind_records(py::module_& m) {
       .def_readonly("cell", &ite::BestTrial::cell)
       .def_readonly("speed", &ite::BestTrial::speed, "m/s")
       .def("__repr__", [](const ite::BestTrial& b) {
-        return "BestTrial(trial=" + std::to_string(b.trial) + ", cell=" + std::to_string(b.cell) + ", speed=" + std::to_string(b.speed) + ")";
+        return "BestTrial(trial=" + std::to_string(b.trial) + ", cell=" + std::to_string(b.cell) +
+               ", speed=" + std::to_string(b.speed) + ")";
       });
 }
 
-PyAdapter make_adapter(std::shared_ptr<PyMap> map, const std::optional<std::string>& algorithm, const py::object& config,
-                       std::uint64_t seed, const std::optional<int>& trials,
+PyAdapter make_adapter(std::shared_ptr<PyMap> map, const std::optional<std::string>& algorithm,
+                       const py::object& config, std::uint64_t seed, const std::optional<int>& trials,
                        const std::optional<std::vector<std::string>>& safety_measures) {
   PyAdapter a;
   std::vector<std::string> measures;
@@ -150,7 +171,8 @@ ite::TrialRecord tell(PyAdapter& a, const py::object& speed, const py::object& s
   ite::Observation o;
   o.ok = ok;
   o.message = message;
-  if (!std::isfinite(wall_time) || wall_time < 0) throw InvalidArgument("wall_time: expected a finite time >= 0 s");
+  if (!std::isfinite(wall_time) || wall_time < 0)
+    throw InvalidArgument("wall_time: expected a finite time >= 0 s");
   o.wall_time = wall_time;
   if (ok) {
     if (speed.is_none()) throw InvalidArgument("speed: required when ok=True");
@@ -182,46 +204,72 @@ void bind_adapter(py::module_& m) {
 ask() proposes the next trial, the caller runs it on its robot, tell() gives the measured speed
 and safety and returns the trial's record. The same map, config and observations give the same
 trials as `safe-ite adapt`.)")
-      .def(py::init(&make_adapter), py::arg("map"), py::arg("algorithm") = py::none(), py::arg("config") = py::none(),
-           py::arg("seed") = 0, py::arg("trials") = py::none(), py::arg("safety_measures") = py::none(),
-           "map: a safeite.Map. algorithm: 'ite', 'moite', 'site' or 'site-delta' (default: the config's, else 'site').\n"
+      .def(py::init(&make_adapter), py::arg("map"), py::arg("algorithm") = py::none(),
+           py::arg("config") = py::none(), py::arg("seed") = 0, py::arg("trials") = py::none(),
+           py::arg("safety_measures") = py::none(),
+           "map: a safeite.Map. algorithm: 'ite', 'moite', 'site' or 'site-delta' (default: the config's, "
+           "else 'site').\n"
            "config: the `adapt:` mapping of docs/adaptation.md as a dict. seed: recorded in the log (the\n"
            "simulated robot's noise seed in the CLI). trials: the budget (config stopping.max_trials).\n"
            "safety_measures: map measures used as constraints (default: the map's threshold measure).")
-      .def("ask", [](PyAdapter& a) {
-             const auto t0 = std::chrono::steady_clock::now();
-             ite::Proposal p = a.adapter->ask();
-             a.native_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-             return p;
-           }, "The next trial (safeite.StateError if one is pending or the run is done).")
+      .def(
+          "ask",
+          [](PyAdapter& a) {
+            const auto t0 = std::chrono::steady_clock::now();
+            ite::Proposal p = a.adapter->ask();
+            a.native_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            return p;
+          },
+          "The next trial (safeite.StateError if one is pending or the run is done).")
       .def("tell", &tell, py::arg("speed") = py::none(), py::arg("safety") = py::none(), py::arg("ok") = true,
            py::arg("message") = "", py::arg("wall_time") = 0.0,
-           "The outcome of the pending trial: speed (m/s) and safety (one value per measure), or ok=False if the\n"
+           "The outcome of the pending trial: speed (m/s) and safety (one value per measure), or ok=False if "
+           "the\n"
            "robot could not run it. Returns the TrialRecord (also appended to the log, if any).")
-      .def_property_readonly("done", [](const PyAdapter& a) { return a.adapter->done(); }, "The run has stopped.")
-      .def_property_readonly("stop_reason", [](const PyAdapter& a) { return a.adapter->stop_decision().reason; }, "Why it stopped (empty while running).")
-      .def_property_readonly("best_safe", [](const PyAdapter& a) { return a.adapter->summary().best_safe; }, "The best safe trial, or None.")
-      .def_property_readonly("trials", [](const PyAdapter& a) { return a.adapter->trials(); }, "Every trial record so far.")
-      .def_property_readonly("summary", [](const PyAdapter& a) { return from_json(ite::to_json(a.adapter->summary())); },
-                             "The summary (the log's last line): trials, unsafe_trials, best_safe, ...")
-      .def_property_readonly("thresholds", [](const PyAdapter& a) { return a.thresholds; }, "Safety thresholds, one per measure.")
-      .def_property_readonly("safety_names", [](const PyAdapter& a) { return a.safety_names; }, "Safety measures, in the order of tell()'s safety.")
-      .def_property_readonly("algorithm", [](const PyAdapter& a) { return ite::to_string(a.config.algorithm); }, "The algorithm's name.")
-      .def_property_readonly("config", [](const PyAdapter& a) { return from_json(ite::to_json(a.config)); }, "The resolved configuration.")
-      .def_property_readonly("map", [](const PyAdapter& a) { return a.map; }, "The map adapted from.")
-      .def_property_readonly("native_seconds", [](const PyAdapter& a) { return a.native_seconds; },
-                             "Seconds spent inside the C++ Adapter's ask() and tell() so far (benchmarks).")
-      .def_property_readonly("num_candidates", [](const PyAdapter& a) { return a.adapter->prior().size(); }, "Candidate cells.")
+      .def_property_readonly(
+          "done", [](const PyAdapter& a) { return a.adapter->done(); }, "The run has stopped.")
+      .def_property_readonly(
+          "stop_reason", [](const PyAdapter& a) { return a.adapter->stop_decision().reason; },
+          "Why it stopped (empty while running).")
+      .def_property_readonly(
+          "best_safe", [](const PyAdapter& a) { return a.adapter->summary().best_safe; },
+          "The best safe trial, or None.")
+      .def_property_readonly(
+          "trials", [](const PyAdapter& a) { return a.adapter->trials(); }, "Every trial record so far.")
+      .def_property_readonly(
+          "summary", [](const PyAdapter& a) { return from_json(ite::to_json(a.adapter->summary())); },
+          "The summary (the log's last line): trials, unsafe_trials, best_safe, ...")
+      .def_property_readonly(
+          "thresholds", [](const PyAdapter& a) { return a.thresholds; },
+          "Safety thresholds, one per measure.")
+      .def_property_readonly(
+          "safety_names", [](const PyAdapter& a) { return a.safety_names; },
+          "Safety measures, in the order of tell()'s safety.")
+      .def_property_readonly(
+          "algorithm", [](const PyAdapter& a) { return ite::to_string(a.config.algorithm); },
+          "The algorithm's name.")
+      .def_property_readonly(
+          "config", [](const PyAdapter& a) { return from_json(ite::to_json(a.config)); },
+          "The resolved configuration.")
+      .def_property_readonly(
+          "map", [](const PyAdapter& a) { return a.map; }, "The map adapted from.")
+      .def_property_readonly(
+          "native_seconds", [](const PyAdapter& a) { return a.native_seconds; },
+          "Seconds spent inside the C++ Adapter's ask() and tell() so far (benchmarks).")
+      .def_property_readonly(
+          "num_candidates", [](const PyAdapter& a) { return a.adapter->prior().size(); }, "Candidate cells.")
       .def(
           "log_to",
-          [](PyAdapter& a, const std::string& path, const py::object& robot, const std::string& robot_name, bool overwrite) {
+          [](PyAdapter& a, const std::string& path, const py::object& robot, const std::string& robot_name,
+             bool overwrite) {
             if (a.log) throw StateError("log_to: this adapter already logs to " + a.log->path());
             auto writer = ite::TrialLogWriter::create(path, a.header(robot, robot_name), overwrite);
             for (const auto& r : a.adapter->trials()) writer.append_trial(r);
             a.log.emplace(std::move(writer));
             a.finish_log();
           },
-          py::arg("path"), py::arg("robot") = py::none(), py::arg("robot_name") = "python", py::arg("overwrite") = false,
+          py::arg("path"), py::arg("robot") = py::none(), py::arg("robot_name") = "python",
+          py::arg("overwrite") = false,
           "Starts the durable trial log of `safe-ite adapt` (trials so far are written first). robot: the\n"
           "header's robot description (default {'mode': 'python'}; SimulatedRobot.info for a simulated one).")
       .def(
@@ -240,14 +288,20 @@ trials as `safe-ite adapt`.)")
           py::arg("path"), py::arg("robot") = py::none(), py::arg("robot_name") = "python",
           "Continues the interrupted run recorded in a trial log (same map, algorithm, config and seed):\n"
           "replays its trials into the models and appends to it. Returns the number of trials replayed.")
-      .def_property_readonly("log_path", [](const PyAdapter& a) -> std::optional<std::string> {
-        if (!a.log) return std::nullopt;
-        return a.log->path();
-      }, "The trial log's path, or None.")
-      .def("close", [](PyAdapter& a) {
-        if (a.log) a.log->close();
-        a.log.reset();
-      }, "Closes the log (releases its lock); further trials are not logged.");
+      .def_property_readonly(
+          "log_path",
+          [](const PyAdapter& a) -> std::optional<std::string> {
+            if (!a.log) return std::nullopt;
+            return a.log->path();
+          },
+          "The trial log's path, or None.")
+      .def(
+          "close",
+          [](PyAdapter& a) {
+            if (a.log) a.log->close();
+            a.log.reset();
+          },
+          "Closes the log (releases its lock); further trials are not logged.");
 }
 
 // The damaged simulated robot of `safe-ite adapt --robot sim`, as a Python robot callable.
@@ -256,28 +310,36 @@ struct PySimulatedRobot {
   std::unique_ptr<sim::Robot> robot;
   std::unique_ptr<ite::Robot> trials;
   nlohmann::json info;
+  std::mutex mutex;  // two Python threads must not share its evaluator (it runs without the GIL)
 };
 }  // namespace
 
 void bind_simulated_robot(py::module_& m) {
-  py::class_<PySimulatedRobot>(m, "SimulatedRobot",
-                               "The damaged simulated robot of `safe-ite adapt --robot sim` for a map: call it with a Proposal.")
-      .def(py::init([](const std::shared_ptr<PyMap>& map, const std::string& damage, std::uint64_t seed, bool noise,
-                       const std::optional<std::string>& robot, const std::optional<std::vector<std::string>>& safety_measures,
+  py::class_<PySimulatedRobot>(
+      m, "SimulatedRobot",
+      "The damaged simulated robot of `safe-ite adapt --robot sim` for a map: call it with a Proposal.")
+      .def(py::init([](const std::shared_ptr<PyMap>& map, const std::string& damage, std::uint64_t seed,
+                       bool noise, const std::optional<std::string>& robot,
+                       const std::optional<std::vector<std::string>>& safety_measures,
                        const std::optional<std::vector<double>>& thresholds) {
              auto s = std::make_unique<PySimulatedRobot>();
              std::string path;
              s->robot = std::make_unique<sim::Robot>(robot_for_map(map->map, robot.value_or(""), &path));
-             const ite::MapPrior prior = map_prior(map->map, safety_measures.value_or(std::vector<std::string>{}),
-                                                   thresholds.value_or(std::vector<double>{}));
-             s->trials = simulated_trial_robot(*s->robot, damage, prior.safety_names, prior.thresholds, noise, seed,
-                                               map->map.episode_duration);
-             s->info = {{"mode", "sim"}, {"robot", path}, {"damage", damage}, {"noise", noise},
+             const ite::MapPrior prior =
+                 map_prior(map->map, safety_measures.value_or(std::vector<std::string>{}),
+                           thresholds.value_or(std::vector<double>{}));
+             s->trials = simulated_trial_robot(*s->robot, damage, prior.safety_names, prior.thresholds, noise,
+                                               seed, map->map.episode_duration);
+             s->info = {{"mode", "sim"},
+                        {"robot", path},
+                        {"damage", damage},
+                        {"noise", noise},
                         {"episode_duration", map->map.episode_duration}};
              return s;
            }),
-           py::arg("map"), py::arg("damage"), py::arg("seed") = 0, py::arg("noise") = true, py::arg("robot") = py::none(),
-           py::arg("safety_measures") = py::none(), py::arg("thresholds") = py::none(),
+           py::arg("map"), py::arg("damage"), py::arg("seed") = 0, py::arg("noise") = true,
+           py::arg("robot") = py::none(), py::arg("safety_measures") = py::none(),
+           py::arg("thresholds") = py::none(),
            "The map's robot (or `robot`) under `damage`; trial t's noise is drawn from mix_seed(seed, t).")
       .def(
           "__call__",
@@ -286,14 +348,18 @@ void bind_simulated_robot(py::module_& m) {
             ite::Observation o;
             {
               py::gil_scoped_release release;
+              std::lock_guard<std::mutex> lock(s.mutex);
               o = s.trials->execute(request);
             }
             return observation_dict(o);
           },
-          py::arg("proposal"), "Runs the trial: a dict with speed, safety, ok, message, wall_time (tell(**result)).")
-      .def_property_readonly("info", [](const PySimulatedRobot& s) { return from_json(s.info); },
-                             "The robot entry of the trial-log header `safe-ite adapt --robot sim` writes.")
-      .def_property_readonly("name", [](const PySimulatedRobot& s) { return s.trials->name(); }, "The header's robot name.");
+          py::arg("proposal"),
+          "Runs the trial: a dict with speed, safety, ok, message, wall_time (tell(**result)).")
+      .def_property_readonly(
+          "info", [](const PySimulatedRobot& s) { return from_json(s.info); },
+          "The robot entry of the trial-log header `safe-ite adapt --robot sim` writes.")
+      .def_property_readonly(
+          "name", [](const PySimulatedRobot& s) { return s.trials->name(); }, "The header's robot name.");
 }
 
 }  // namespace safeite::python

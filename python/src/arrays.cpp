@@ -14,12 +14,14 @@ using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecas
 DoubleArray as_array(py::handle obj, const std::string& name) {
   if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj) ||
       py::isinstance<py::dict>(obj)) {
-    throw py::type_error(name + ": expected an array of numbers, got " + std::string(py::str(obj.get_type().attr("__name__"))));
+    throw py::type_error(name + ": expected an array of numbers, got " +
+                         std::string(py::str(obj.get_type().attr("__name__"))));
   }
   DoubleArray a = DoubleArray::ensure(obj);
   if (!a) {
     PyErr_Clear();
-    throw py::type_error(name + ": expected an array of numbers, got " + std::string(py::str(obj.get_type().attr("__name__"))));
+    throw py::type_error(name + ": expected an array of numbers, got " +
+                         std::string(py::str(obj.get_type().attr("__name__"))));
   }
   return a;
 }
@@ -27,7 +29,8 @@ DoubleArray as_array(py::handle obj, const std::string& name) {
 void check_finite(const double* data, std::size_t n, const std::string& name, bool finite = true) {
   for (std::size_t i = 0; i < n; ++i) {
     if (finite ? !std::isfinite(data[i]) : std::isnan(data[i])) {
-      throw InvalidArgument(name + ": value " + std::to_string(i) + " is not finite (" + std::to_string(data[i]) + ")");
+      throw InvalidArgument(name + ": value " + std::to_string(i) + " is not finite (" +
+                            std::to_string(data[i]) + ")");
     }
   }
 }
@@ -36,9 +39,11 @@ void check_finite(const double* data, std::size_t n, const std::string& name, bo
 
 std::vector<double> vector_arg(py::handle obj, const std::string& name, std::ptrdiff_t size, bool finite) {
   const DoubleArray a = as_array(obj, name);
-  if (a.ndim() != 1) throw InvalidArgument(name + ": expected a 1-D array, got " + std::to_string(a.ndim()) + "-D");
+  if (a.ndim() != 1)
+    throw InvalidArgument(name + ": expected a 1-D array, got " + std::to_string(a.ndim()) + "-D");
   if (size >= 0 && a.shape(0) != size) {
-    throw InvalidArgument(name + ": expected " + std::to_string(size) + " values, got " + std::to_string(a.shape(0)));
+    throw InvalidArgument(name + ": expected " + std::to_string(size) + " values, got " +
+                          std::to_string(a.shape(0)));
   }
   check_finite(a.data(), static_cast<std::size_t>(a.size()), name, finite);
   return std::vector<double>(a.data(), a.data() + a.size());
@@ -51,18 +56,21 @@ Eigen::VectorXd eigen_vector_arg(py::handle obj, const std::string& name, std::p
 
 RowMatrix matrix_arg(py::handle obj, const std::string& name, std::ptrdiff_t cols) {
   const DoubleArray a = as_array(obj, name);
-  if (a.ndim() != 2) throw InvalidArgument(name + ": expected a 2-D array, got " + std::to_string(a.ndim()) + "-D");
+  if (a.ndim() != 2)
+    throw InvalidArgument(name + ": expected a 2-D array, got " + std::to_string(a.ndim()) + "-D");
   if (cols >= 0 && a.shape(1) != cols) {
-    throw InvalidArgument(name + ": expected " + std::to_string(cols) + " columns, got " + std::to_string(a.shape(1)));
+    throw InvalidArgument(name + ": expected " + std::to_string(cols) + " columns, got " +
+                          std::to_string(a.shape(1)));
   }
   check_finite(a.data(), static_cast<std::size_t>(a.size()), name);
   return Eigen::Map<const RowMatrix>(a.data(), a.shape(0), a.shape(1));
 }
 
 double number_arg(py::handle obj, const std::string& name) {
-  if (py::isinstance<py::bool_>(obj) || !(py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj) ||
-                                          py::hasattr(obj, "__float__"))) {
-    throw py::type_error(name + ": expected a number, got " + std::string(py::str(obj.get_type().attr("__name__"))));
+  if (py::isinstance<py::bool_>(obj) ||
+      !(py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj) || py::hasattr(obj, "__float__"))) {
+    throw py::type_error(name + ": expected a number, got " +
+                         std::string(py::str(obj.get_type().attr("__name__"))));
   }
   const double v = obj.cast<double>();
   if (!std::isfinite(v)) throw InvalidArgument(name + ": expected a finite number, got " + std::to_string(v));
@@ -72,7 +80,8 @@ double number_arg(py::handle obj, const std::string& name) {
 py::array readonly_view(const double* data, std::ptrdiff_t rows, std::ptrdiff_t cols, py::handle owner) {
   py::array a = cols < 0 ? py::array(py::dtype::of<double>(), {rows}, {sizeof(double)}, data, owner)
                          : py::array(py::dtype::of<double>(), {rows, cols},
-                                     {static_cast<py::ssize_t>(cols * sizeof(double)), static_cast<py::ssize_t>(sizeof(double))},
+                                     {static_cast<py::ssize_t>(cols * sizeof(double)),
+                                      static_cast<py::ssize_t>(sizeof(double))},
                                      data, owner);
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return a;
@@ -96,7 +105,8 @@ nlohmann::json to_json(py::handle obj, const std::string& where) {
   if (py::isinstance<py::int_>(obj)) return obj.cast<long long>();
   if (py::isinstance<py::float_>(obj)) {
     const double v = obj.cast<double>();
-    if (!std::isfinite(v)) throw InvalidArgument(where + ": expected a finite number, got " + std::to_string(v));
+    if (!std::isfinite(v))
+      throw InvalidArgument(where + ": expected a finite number, got " + std::to_string(v));
     return v;
   }
   if (py::isinstance<py::str>(obj)) return obj.cast<std::string>();
@@ -121,12 +131,18 @@ nlohmann::json to_json(py::handle obj, const std::string& where) {
 
 py::object from_json(const nlohmann::json& j) {
   switch (j.type()) {
-    case nlohmann::json::value_t::null: return py::none();
-    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
-    case nlohmann::json::value_t::number_integer: return py::int_(j.get<long long>());
-    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<unsigned long long>());
-    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
-    case nlohmann::json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::json::value_t::null:
+      return py::none();
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(j.get<long long>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(j.get<unsigned long long>());
+    case nlohmann::json::value_t::number_float:
+      return py::float_(j.get<double>());
+    case nlohmann::json::value_t::string:
+      return py::str(j.get<std::string>());
     case nlohmann::json::value_t::array: {
       py::list l;
       for (const auto& e : j) l.append(from_json(e));
@@ -137,7 +153,8 @@ py::object from_json(const nlohmann::json& j) {
       for (const auto& [k, v] : j.items()) d[py::str(k)] = from_json(v);
       return std::move(d);
     }
-    default: return py::none();
+    default:
+      return py::none();
   }
 }
 

@@ -7,9 +7,7 @@
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
-
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
@@ -29,7 +27,8 @@ void bind_simulated_robot(py::module_& m);
 
 // A 1-D array of finite numbers (any sequence numpy converts); `size` >= 0 requires that length.
 // finite = false admits +-inf (log scores), never NaN.
-std::vector<double> vector_arg(py::handle obj, const std::string& name, std::ptrdiff_t size = -1, bool finite = true);
+std::vector<double> vector_arg(py::handle obj, const std::string& name, std::ptrdiff_t size = -1,
+                               bool finite = true);
 Eigen::VectorXd eigen_vector_arg(py::handle obj, const std::string& name, std::ptrdiff_t size = -1);
 // A 2-D array of finite numbers; `cols` >= 0 requires that many columns.
 RowMatrix matrix_arg(py::handle obj, const std::string& name, std::ptrdiff_t cols = -1);

@@ -30,14 +30,17 @@ py::dict progress_dict(const qd::RunProgress& p, const qd::ArchiveStats& s) {
   return d;
 }
 
-py::object build(const std::string& config, const std::string& out, std::optional<std::uint64_t> evals, std::optional<int> threads,
-                 const py::object& progress, std::optional<std::uint64_t> seed, std::optional<std::uint64_t> checkpoint_every,
-                 bool resume, bool overwrite) {
+py::object build(const std::string& config, const std::string& out, std::optional<std::uint64_t> evals,
+                 std::optional<int> threads, const py::object& progress, std::optional<std::uint64_t> seed,
+                 std::optional<std::uint64_t> checkpoint_every, bool resume, bool overwrite) {
   if (resume && overwrite) throw InvalidArgument("resume and overwrite exclude each other");
-  if (threads && *threads < 0) throw InvalidArgument("threads: expected >= 0 (0: every core), got " + std::to_string(*threads));
+  if (threads && *threads < 0)
+    throw InvalidArgument("threads: expected >= 0 (0: every core), got " + std::to_string(*threads));
   if (evals && *evals == 0) throw InvalidArgument("evals: expected a positive number");
-  if (checkpoint_every && *checkpoint_every == 0) throw InvalidArgument("checkpoint_every: expected a positive number");
-  if (!progress.is_none() && !PyCallable_Check(progress.ptr())) throw py::type_error("progress: expected a callable or None");
+  if (checkpoint_every && *checkpoint_every == 0)
+    throw InvalidArgument("checkpoint_every: expected a positive number");
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
+    throw py::type_error("progress: expected a callable or None");
   BuildRequest r;
   r.config = data::resolve(config, "configs", "config");
   r.out = out;
@@ -81,9 +84,9 @@ py::object build(const std::string& config, const std::string& out, std::optiona
 }  // namespace
 
 void bind_build(py::module_& m) {
-  m.def("build_map", &build, py::arg("config"), py::arg("out"), py::arg("evals") = py::none(), py::arg("threads") = py::none(),
-        py::arg("progress") = py::none(), py::arg("seed") = py::none(), py::arg("checkpoint_every") = py::none(),
-        py::arg("resume") = false, py::arg("overwrite") = false,
+  m.def("build_map", &build, py::arg("config"), py::arg("out"), py::arg("evals") = py::none(),
+        py::arg("threads") = py::none(), py::arg("progress") = py::none(), py::arg("seed") = py::none(),
+        py::arg("checkpoint_every") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
         R"(Builds a map as `safe-ite map build` does: config is a map YAML file or a built-in name
 (map_icub_crawler); out is the map, also the checkpoint (with <stem>.config.yaml and
 <stem>.stats.jsonl). evals, threads, seed and checkpoint_every override the config's (threads 0:

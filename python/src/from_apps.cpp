@@ -48,8 +48,8 @@ std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::Robot& robot, const
   std::vector<double> fallen;
   for (double t : thresholds) fallen.push_back(2.0 * t);  // as cmd_adapt.cpp
   const sim::NoiseConfig n = noise ? robot.config().noise : sim::NoiseConfig{};
-  return std::make_unique<app::SimRobot>(robot, sim::Damage::named(robot, damage), safety_measures, fallen, n, seed,
-                                         duration);
+  return std::make_unique<app::SimRobot>(robot, sim::Damage::named(robot, damage), safety_measures, fallen, n,
+                                         seed, duration);
 }
 
 nlohmann::json build_map(const BuildRequest& r) {

@@ -67,8 +67,8 @@ py::list grid_list(const qd::ArchiveConfig& c) {
 // placed in the cell of its descriptor; two rows in one cell keep the better one (the archive's rule).
 std::shared_ptr<PyMap> from_arrays(const py::list& grid, py::handle solutions, py::handle objectives,
                                    py::handle descriptors, py::handle measures,
-                                   const std::vector<std::string>& measure_names, std::optional<double> threshold,
-                                   const std::string& threshold_measure) {
+                                   const std::vector<std::string>& measure_names,
+                                   std::optional<double> threshold, const std::string& threshold_measure) {
   qd::ArchiveConfig config;
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const py::dict d = grid[i].cast<py::dict>();
@@ -84,13 +84,17 @@ std::shared_ptr<PyMap> from_arrays(const py::list& grid, py::handle solutions, p
   const RowMatrix x = matrix_arg(solutions, "solutions");
   const auto n = x.rows();
   const Eigen::VectorXd f = eigen_vector_arg(objectives, "objectives", n);
-  const RowMatrix d = matrix_arg(descriptors, "descriptors", static_cast<std::ptrdiff_t>(config.descriptor_dim()));
+  const RowMatrix d =
+      matrix_arg(descriptors, "descriptors", static_cast<std::ptrdiff_t>(config.descriptor_dim()));
   const RowMatrix mm = matrix_arg(measures, "measures", static_cast<std::ptrdiff_t>(config.measure_dim()));
-  if (d.rows() != n || mm.rows() != n) throw InvalidArgument("descriptors, measures: expected one row per solution");
+  if (d.rows() != n || mm.rows() != n)
+    throw InvalidArgument("descriptors, measures: expected one row per solution");
   if (x.cols() == 0) throw InvalidArgument("solutions: expected at least one column");
-  auto file = std::make_shared<qd::ArchiveFile>(qd::ArchiveFile{qd::Archive(config, static_cast<std::size_t>(x.cols())), {}, {}, {}});
+  auto file = std::make_shared<qd::ArchiveFile>(
+      qd::ArchiveFile{qd::Archive(config, static_cast<std::size_t>(x.cols())), {}, {}, {}});
   for (Eigen::Index i = 0; i < n; ++i) {
-    file->archive.add(x.row(i).data(), f[i], d.row(i).data(), mm.row(i).data(), static_cast<std::uint64_t>(i));
+    file->archive.add(x.row(i).data(), f[i], d.row(i).data(), mm.row(i).data(),
+                      static_cast<std::uint64_t>(i));
   }
   if (threshold) {
     if (!std::isfinite(*threshold)) throw InvalidArgument("threshold: expected a finite number");
@@ -108,41 +112,46 @@ std::shared_ptr<PyMap> from_arrays(const py::list& grid, py::handle solutions, p
 }  // namespace
 
 void bind_map(py::module_& m) {
-  py::class_<PyMap, std::shared_ptr<PyMap>> cls(m, "Map", R"(A behavior-performance map (HDF5 file of `safe-ite map build`).
+  py::class_<PyMap, std::shared_ptr<PyMap>> cls(
+      m, "Map", R"(A behavior-performance map (HDF5 file of `safe-ite map build`).
 
 Arrays are read-only numpy views in the map's filled order (row i is the adaptation's
 candidate i); they keep the Map alive.)");
   cls.def_static(
-         "load",
-         [](const std::string& path) {
-           return std::make_shared<PyMap>(load_map(path));
-         },
-         py::arg("path"), "Loads and validates a map file (safeite.IoError if corrupt or foreign, InvalidArgument if empty).")
-      .def_static("from_arrays", &from_arrays, py::arg("grid"), py::arg("solutions"), py::arg("objectives"),
-                  py::arg("descriptors"), py::arg("measures"), py::arg("measure_names"), py::arg("threshold") = py::none(),
-                  py::arg("threshold_measure") = "safety",
-                  "A map from arrays (one elite per row, kept if best in its cell); grid as the `grid` attribute.\n"
-                  "Not backed by a file (path and hash are empty): save() it, then load() it to adapt with a trial log.")
+         "load", [](const std::string& path) { return std::make_shared<PyMap>(load_map(path)); },
+         py::arg("path"),
+         "Loads and validates a map file (safeite.IoError if corrupt or foreign, InvalidArgument if empty).")
+      .def_static(
+          "from_arrays", &from_arrays, py::arg("grid"), py::arg("solutions"), py::arg("objectives"),
+          py::arg("descriptors"), py::arg("measures"), py::arg("measure_names"),
+          py::arg("threshold") = py::none(), py::arg("threshold_measure") = "safety",
+          "A map from arrays (one elite per row, kept if best in its cell); grid as the `grid` attribute.\n"
+          "Not backed by a file (path and hash are empty): save() it, then load() it to adapt with a trial "
+          "log.")
       .def_property_readonly(
-          "descriptors", [](py::object self) {
+          "descriptors",
+          [](py::object self) {
             auto& s = self.cast<PyMap&>();
             return readonly_view(s.descriptors.data(), s.descriptors.rows(), s.descriptors.cols(), self);
           },
           "Each elite's descriptor, N x d (unscaled, as stored).")
       .def_property_readonly(
-          "objectives", [](py::object self) {
+          "objectives",
+          [](py::object self) {
             auto& s = self.cast<PyMap&>();
             return readonly_view(s.objectives.data(), s.objectives.size(), -1, self);
           },
           "Each elite's objective (speed, m/s), N values.")
       .def_property_readonly(
-          "measures", [](py::object self) {
+          "measures",
+          [](py::object self) {
             auto& s = self.cast<PyMap&>();
             return readonly_view(s.measures.data(), s.measures.rows(), s.measures.cols(), self);
           },
           "Each elite's measures, N x m, columns named by measure_names.")
       .def_property_readonly(
-          "solutions", [](py::object self) {
+          "solutions",
+          [](py::object self) {
             auto& s = self.cast<PyMap&>();
             return readonly_view(s.solutions.data(), s.solutions.rows(), s.solutions.cols(), self);
           },
@@ -157,31 +166,44 @@ candidate i); they keep the Map alive.)");
             return a;
           },
           "Each elite's archive cell index (row-major over the grid), N values.")
-      .def_property_readonly("grid", [](const PyMap& s) { return grid_list(s.map.file->archive.config()); },
-                             "The grid: one dict {name, bins, lower, upper} per descriptor dimension.")
-      .def_property_readonly("measure_names", [](const PyMap& s) { return s.map.file->archive.config().measure_names; },
-                             "Names of the measures columns.")
-      .def_property_readonly("metadata", [](const PyMap& s) { return metadata_dict(s.map.file->metadata); },
-                             "The map's metadata: config_yaml, robot_model_hash, seed, evaluations, ... and extra keys.")
-      .def_property_readonly("threshold", [](const PyMap& s) { return s.map.threshold; },
-                             "The calibrated safety threshold stored in the map, or None.")
-      .def_property_readonly("threshold_measure", [](const PyMap& s) { return s.map.threshold_measure; },
-                             "The measure the threshold applies to (default 'safety').")
-      .def_property_readonly("path", [](const PyMap& s) { return s.map.path; }, "The file it was loaded from.")
-      .def_property_readonly("hash", [](const PyMap& s) { return s.map.hash; },
-                             "FNV-1a hash of the file's bytes (trial logs refer to it).")
-      .def_property_readonly("robot_path", [](const PyMap& s) { return s.map.robot_path; },
-                             "Robot file of the map's config (may be empty).")
-      .def_property_readonly("episode_duration", [](const PyMap& s) { return s.map.episode_duration; },
-                             "Episode length the elites were rated with (s; 0: the robot file's).")
-      .def_property_readonly("num_cells", [](const PyMap& s) { return s.map.file->archive.num_cells(); },
-                             "Number of cells of the grid (filled or not).")
-      .def("__len__", [](const PyMap& s) { return s.map.file->archive.size(); }, "Number of elites (filled cells).")
+      .def_property_readonly(
+          "grid", [](const PyMap& s) { return grid_list(s.map.file->archive.config()); },
+          "The grid: one dict {name, bins, lower, upper} per descriptor dimension.")
+      .def_property_readonly(
+          "measure_names", [](const PyMap& s) { return s.map.file->archive.config().measure_names; },
+          "Names of the measures columns.")
+      .def_property_readonly(
+          "metadata", [](const PyMap& s) { return metadata_dict(s.map.file->metadata); },
+          "The map's metadata: config_yaml, robot_model_hash, seed, evaluations, ... and extra keys.")
+      .def_property_readonly(
+          "threshold", [](const PyMap& s) { return s.map.threshold; },
+          "The calibrated safety threshold stored in the map, or None.")
+      .def_property_readonly(
+          "threshold_measure", [](const PyMap& s) { return s.map.threshold_measure; },
+          "The measure the threshold applies to (default 'safety').")
+      .def_property_readonly(
+          "path", [](const PyMap& s) { return s.map.path; }, "The file it was loaded from.")
+      .def_property_readonly(
+          "hash", [](const PyMap& s) { return s.map.hash; },
+          "FNV-1a hash of the file's bytes (trial logs refer to it).")
+      .def_property_readonly(
+          "robot_path", [](const PyMap& s) { return s.map.robot_path; },
+          "Robot file of the map's config (may be empty).")
+      .def_property_readonly(
+          "episode_duration", [](const PyMap& s) { return s.map.episode_duration; },
+          "Episode length the elites were rated with (s; 0: the robot file's).")
+      .def_property_readonly(
+          "num_cells", [](const PyMap& s) { return s.map.file->archive.num_cells(); },
+          "Number of cells of the grid (filled or not).")
+      .def(
+          "__len__", [](const PyMap& s) { return s.map.file->archive.size(); },
+          "Number of elites (filled cells).")
       .def(
           "cell_of",
           [](const PyMap& s, py::handle descriptor) {
             const qd::Archive& a = s.map.file->archive;
-            const auto d = vector_arg(descriptor, "descriptor", static_cast<std::ptrdiff_t>(a.descriptor_dim()));
+            const auto d =
+                vector_arg(descriptor, "descriptor", static_cast<std::ptrdiff_t>(a.descriptor_dim()));
             return a.cell_index(d);
           },
           py::arg("descriptor"), "The cell of a descriptor (clipped into the grid).")

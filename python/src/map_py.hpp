@@ -1,11 +1,11 @@
 #pragma once
 // The C++ side of safeite.Map, shared with the Adapter and Robot bindings.
 
-#include "bindings.hpp"
-#include "from_apps.hpp"
-
 #include <cstdint>
 #include <vector>
+
+#include "bindings.hpp"
+#include "from_apps.hpp"
 
 namespace safeite::python {
 

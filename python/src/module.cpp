@@ -14,6 +14,7 @@ PYBIND11_MODULE(_safeite, m) {
   sp::bind_adapter(m);
   sp::bind_simulated_robot(m);
   sp::bind_build(m);
-  pybind11::module_ gp = m.def_submodule("gp", "Gaussian processes over a candidate set and the acquisitions of safeite::bo");
+  pybind11::module_ gp =
+      m.def_submodule("gp", "Gaussian processes over a candidate set and the acquisitions of safeite::bo");
   sp::bind_gp(gp);
 }

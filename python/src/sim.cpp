@@ -54,16 +54,19 @@ sim::EvaluationResult evaluate(PyRobot& r, const std::vector<double>& params, co
 
 double duration_arg(const std::optional<double>& d) {
   if (!d) return 0.0;
-  if (!std::isfinite(*d) || *d <= 0) throw InvalidArgument("duration: expected a duration > 0 s, got " + std::to_string(*d));
+  if (!std::isfinite(*d) || *d <= 0)
+    throw InvalidArgument("duration: expected a duration > 0 s, got " + std::to_string(*d));
   return *d;
 }
 
 void bind_result(py::module_& m) {
   using R = sim::EvaluationResult;
-  py::class_<R>(m, "EvaluationResult", "What one episode measured (speed m/s, contacts, safety in body weights, ...).")
+  py::class_<R>(m, "EvaluationResult",
+                "What one episode measured (speed m/s, contacts, safety in body weights, ...).")
       .def_readonly("speed", &R::speed, "Forward speed (m/s); NaN when not valid.")
       .def_readonly("contacts", &R::contacts, "Per contact group, the fraction of steps touching the ground.")
-      .def_readonly("safety", &R::safety, "95th percentile of the summed ground normal force (body weights); NaN when not valid.")
+      .def_readonly("safety", &R::safety,
+                    "95th percentile of the summed ground normal force (body weights); NaN when not valid.")
       .def_readonly("valid", &R::valid, "False if the robot flipped, collapsed or the physics diverged.")
       .def_readonly("reason", &R::reason, "Why it is not valid (empty when valid).")
       .def_readonly("steps", &R::steps, "Physics steps taken, settling included.")
@@ -74,10 +77,13 @@ void bind_result(py::module_& m) {
       .def_readonly("mean_torque", &R::mean_torque, "Mean |actuator torque| (N m).")
       .def_readonly("lateral_speed", &R::lateral_speed, "Sideways speed (m/s).")
       .def_readonly("physics_time", &R::physics_time, "Wall-clock seconds inside mj_step.")
-      .def("to_dict", [](const R& r) { return from_json(r.to_json()); }, "The result as `safe-ite eval --json` writes it (NaN as None).")
+      .def(
+          "to_dict", [](const R& r) { return from_json(r.to_json()); },
+          "The result as `safe-ite eval --json` writes it (NaN as None).")
       .def("__repr__", [](const R& r) {
         return "EvaluationResult(speed=" + std::to_string(r.speed) + ", safety=" + std::to_string(r.safety) +
-               ", valid=" + (r.valid ? "True" : "False") + (r.valid ? "" : ", reason='" + r.reason + "'") + ")";
+               ", valid=" + (r.valid ? "True" : "False") + (r.valid ? "" : ", reason='" + r.reason + "'") +
+               ")";
       });
 }
 
@@ -85,62 +91,92 @@ void bind_result(py::module_& m) {
 
 void bind_sim(py::module_& m) {
   bind_result(m);
-  py::class_<PyRobot, std::shared_ptr<PyRobot>>(m, "Robot", "A simulated robot: a robot YAML file (or a built-in name) and its MuJoCo model.")
+  py::class_<PyRobot, std::shared_ptr<PyRobot>>(
+      m, "Robot", "A simulated robot: a robot YAML file (or a built-in name) and its MuJoCo model.")
       .def(py::init([](const std::optional<std::string>& path) {
-             const std::string p = path ? data::resolve(*path, "configs", "yaml_path") : sim::default_robot_path();
+             const std::string p =
+                 path ? data::resolve(*path, "configs", "yaml_path") : sim::default_robot_path();
              py::gil_scoped_release release;
              return std::make_shared<PyRobot>(p);
            }),
-           py::arg("yaml_path") = py::none(), "Loads a robot file, or a built-in name such as 'icub_crawler' (default).")
+           py::arg("yaml_path") = py::none(),
+           "Loads a robot file, or a built-in name such as 'icub_crawler' (default).")
       .def(
           "evaluate",
-          [](PyRobot& r, py::handle params, const std::optional<std::string>& damage, std::optional<std::uint64_t> seed,
-             bool noise, std::uint64_t index, std::optional<double> duration) {
+          [](PyRobot& r, py::handle params, const std::optional<std::string>& damage,
+             std::optional<std::uint64_t> seed, bool noise, std::uint64_t index,
+             std::optional<double> duration) {
             const auto p = vector_arg(params, "params", static_cast<std::ptrdiff_t>(r.robot.num_params()));
             const double d = duration_arg(duration);
             py::gil_scoped_release release;
             return evaluate(r, p, damage_name(damage), seed.value_or(0), noise, index, d);
           },
-          py::arg("params"), py::arg("damage") = py::none(), py::arg("seed") = py::none(), py::arg("noise") = false,
-          py::arg("index") = 0, py::arg("duration") = py::none(),
+          py::arg("params"), py::arg("damage") = py::none(), py::arg("seed") = py::none(),
+          py::arg("noise") = false, py::arg("index") = 0, py::arg("duration") = py::none(),
           "One episode of a controller (params in [0, 1]), intact or under a damage (name or YAML file).\n"
           "Noise (noise=True: the robot file's replicate noise) is drawn from mix_seed(seed, index).\n"
           "Runs without the GIL.")
       .def(
           "evaluate_batch",
-          [](PyRobot& r, py::handle params, const std::optional<std::string>& damage, std::optional<std::uint64_t> seed,
-             bool noise, std::uint64_t first_index, int threads, std::optional<double> duration) {
-            const RowMatrix p = matrix_arg(params, "params", static_cast<std::ptrdiff_t>(r.robot.num_params()));
-            if (threads < 0) throw InvalidArgument("threads: expected >= 0 (0: every core), got " + std::to_string(threads));
+          [](PyRobot& r, py::handle params, const std::optional<std::string>& damage,
+             std::optional<std::uint64_t> seed, bool noise, std::uint64_t first_index, int threads,
+             std::optional<double> duration) {
+            const RowMatrix p =
+                matrix_arg(params, "params", static_cast<std::ptrdiff_t>(r.robot.num_params()));
+            if (threads < 0)
+              throw InvalidArgument("threads: expected >= 0 (0: every core), got " + std::to_string(threads));
             const double d = duration_arg(duration);
             std::vector<std::vector<double>> rows(static_cast<std::size_t>(p.rows()));
-            for (Eigen::Index i = 0; i < p.rows(); ++i) rows[static_cast<std::size_t>(i)].assign(p.row(i).data(), p.row(i).data() + p.cols());
+            for (Eigen::Index i = 0; i < p.rows(); ++i)
+              rows[static_cast<std::size_t>(i)].assign(p.row(i).data(), p.row(i).data() + p.cols());
             const std::string dn = damage_name(damage);
-            const int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+            const int n =
+                threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
             py::gil_scoped_release release;
-            sim::BatchEvaluator batch(r.robot, sim::Damage::named(r.robot, dn), std::max(1, std::min<int>(n, static_cast<int>(rows.size()))));
+            sim::BatchEvaluator batch(r.robot, sim::Damage::named(r.robot, dn),
+                                      std::max(1, std::min<int>(n, static_cast<int>(rows.size()))));
             batch.set_duration(d);
             return batch.evaluate(rows, first_index, r.noise(noise), seed.value_or(0));
           },
-          py::arg("params"), py::arg("damage") = py::none(), py::arg("seed") = py::none(), py::arg("noise") = false,
-          py::arg("first_index") = 0, py::arg("threads") = 0, py::arg("duration") = py::none(),
+          py::arg("params"), py::arg("damage") = py::none(), py::arg("seed") = py::none(),
+          py::arg("noise") = false, py::arg("first_index") = 0, py::arg("threads") = 0,
+          py::arg("duration") = py::none(),
           "Evaluates every row of a 2-D array on `threads` threads (0: every core) without the GIL;\n"
           "row i draws its noise from mix_seed(seed, first_index + i), as `safe-ite eval`.")
-      .def_property_readonly("damages", [](const PyRobot& r) { return r.robot.damage_names(); }, "Names of the robot's damages.")
-      .def_property_readonly("name", [](const PyRobot& r) { return r.robot.name(); }, "The robot's name.")
-      .def_property_readonly("path", [](const PyRobot& r) { return r.robot.config().file; }, "The robot YAML file.")
-      .def_property_readonly("num_params", [](const PyRobot& r) { return r.robot.num_params(); }, "Controller parameters (solution dimension).")
-      .def_property_readonly("contact_groups", [](const PyRobot& r) {
-             std::vector<std::string> names;
-             for (const auto& g : r.robot.config().contact_groups) names.push_back(g.name);
-             return names;
-           }, "Contact group names (descriptor dimensions), in order.")
-      .def_property_readonly("reference", [](const PyRobot& r) { return to_numpy(r.robot.config().reference); }, "The reference gait (a solution).")
-      .def_property_readonly("episode_duration", [](const PyRobot& r) { return r.robot.config().episode.duration; }, "Episode length of the robot file (s).")
-      .def_property_readonly("body_weight", [](const PyRobot& r) { return r.robot.body_weight(); }, "Total weight (N): the unit of the safety measure.")
-      .def_property_readonly("hash", [](const PyRobot& r) { return r.robot.hash(); }, "FNV-1a hash of the robot and model files (maps record it).")
-      .def("__repr__", [](const PyRobot& r) { return "<safeite.Robot '" + r.robot.name() + "' (" + r.robot.config().file + ")>"; });
-  m.def("mix_seed", &mix_seed, py::arg("seed"), py::arg("index"), "The noise seed of evaluation `index` of a run seeded with `seed`.");
+      .def_property_readonly(
+          "damages", [](const PyRobot& r) { return r.robot.damage_names(); }, "Names of the robot's damages.")
+      .def_property_readonly(
+          "name", [](const PyRobot& r) { return r.robot.name(); }, "The robot's name.")
+      .def_property_readonly(
+          "path", [](const PyRobot& r) { return r.robot.config().file; }, "The robot YAML file.")
+      .def_property_readonly(
+          "num_params", [](const PyRobot& r) { return r.robot.num_params(); },
+          "Controller parameters (solution dimension).")
+      .def_property_readonly(
+          "contact_groups",
+          [](const PyRobot& r) {
+            std::vector<std::string> names;
+            for (const auto& g : r.robot.config().contact_groups) names.push_back(g.name);
+            return names;
+          },
+          "Contact group names (descriptor dimensions), in order.")
+      .def_property_readonly(
+          "reference", [](const PyRobot& r) { return to_numpy(r.robot.config().reference); },
+          "The reference gait (a solution).")
+      .def_property_readonly(
+          "episode_duration", [](const PyRobot& r) { return r.robot.config().episode.duration; },
+          "Episode length of the robot file (s).")
+      .def_property_readonly(
+          "body_weight", [](const PyRobot& r) { return r.robot.body_weight(); },
+          "Total weight (N): the unit of the safety measure.")
+      .def_property_readonly(
+          "hash", [](const PyRobot& r) { return r.robot.hash(); },
+          "FNV-1a hash of the robot and model files (maps record it).")
+      .def("__repr__", [](const PyRobot& r) {
+        return "<safeite.Robot '" + r.robot.name() + "' (" + r.robot.config().file + ")>";
+      });
+  m.def("mix_seed", &mix_seed, py::arg("seed"), py::arg("index"),
+        "The noise seed of evaluation `index` of a run seeded with `seed`.");
 }
 
 }  // namespace safeite::python
