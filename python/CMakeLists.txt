@@ -78,8 +78,9 @@ foreach(f IN LISTS _py_files)
 endforeach()
 # The .deb: the module is built for this interpreter's minor version (dpkg-shlibdeps cannot see it:
 # extension modules do not link libpython). Read by cmake/SafeItePackage.cmake.
+math(EXPR _next_minor "${Python_VERSION_MINOR} + 1")
 set(SAFEITE_PYTHON_DEB_DEPENDS
-    "python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}), python3 (<< ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}.999)"
+    "python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}), python3 (<< ${Python_VERSION_MAJOR}.${_next_minor})"
     PARENT_SCOPE)
 
 if(SAFEITE_BUILD_TESTS)
