@@ -71,12 +71,22 @@ std::shared_ptr<PyMap> from_arrays(const py::list& grid, py::handle solutions, p
                                    std::optional<double> threshold, const std::string& threshold_measure) {
   qd::ArchiveConfig config;
   for (std::size_t i = 0; i < grid.size(); ++i) {
+    const std::string where = "grid[" + std::to_string(i) + "]";
+    if (!py::isinstance<py::dict>(grid[i]))
+      throw py::type_error(where + ": expected a dict {name, bins, lower, upper}");
     const py::dict d = grid[i].cast<py::dict>();
+    for (const char* key : {"name", "bins", "lower", "upper"}) {
+      if (!d.contains(key)) throw InvalidArgument(where + ": missing key '" + key + "'");
+    }
+    if (!py::isinstance<py::str>(d["name"])) throw py::type_error(where + ".name: expected a string");
+    if (!py::isinstance<py::int_>(d["bins"]) || py::isinstance<py::bool_>(d["bins"])) {
+      throw py::type_error(where + ".bins: expected an integer");
+    }
     qd::GridDimension dim;
     dim.name = d["name"].cast<std::string>();
     dim.bins = d["bins"].cast<int>();
-    dim.lower = number_arg(d["lower"], "grid[" + std::to_string(i) + "].lower");
-    dim.upper = number_arg(d["upper"], "grid[" + std::to_string(i) + "].upper");
+    dim.lower = number_arg(d["lower"], where + ".lower");
+    dim.upper = number_arg(d["upper"], where + ".upper");
     config.dimensions.push_back(dim);
   }
   config.measure_names = measure_names;

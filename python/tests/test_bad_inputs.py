@@ -191,3 +191,22 @@ def test_gp_bad_calls():
         gp.argmax([0.1, 0.2], excluded=[True, True])
     with pytest.raises(ValueError, match="excluded"):
         gp.argmax([0.1, 0.2], excluded=[True])
+
+
+def test_map_from_arrays_bad_calls():
+    x, f, d, m = np.random.rand(10, 3), np.random.rand(10), np.random.rand(10, 1), np.random.rand(10, 1)
+    good = [{"name": "a", "bins": 4, "lower": 0.0, "upper": 1.0}]
+    for grid, exc, words in [([{"name": "a"}], ValueError, "missing key 'bins'"),
+                             ([dict(good[0], bins="x")], TypeError, "bins"),
+                             ([dict(good[0], bins=0)], ValueError, "bins"),
+                             ([dict(good[0], lower=NAN)], ValueError, "lower"),
+                             ([3], TypeError, "grid[0]")]:
+        with pytest.raises(exc, match=words.replace("[", r"\[").replace("]", r"\]")):
+            safeite.Map.from_arrays(grid, x, f, d, m, ["safety"])
+    with pytest.raises(ValueError, match=r"\[0, 1\]"):
+        safeite.Map.from_arrays(good, x * 3, f, d, m, ["safety"])
+    with pytest.raises(ValueError, match="one row per solution"):
+        safeite.Map.from_arrays(good, x, f, d[:5], m, ["safety"])
+    unsaved = safeite.Map.from_arrays(good, x, f, d, m, ["safety"], threshold=0.5)
+    with pytest.raises(ValueError, match="map_hash"):  # save() and load() it first
+        safeite.Adapter(unsaved).log_to("/tmp/never-written.jsonl")
