@@ -5,9 +5,10 @@
 
 #include <cstdint>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "safeite/qd/archive.hpp"
 #include "safeite/qd/archive_file.hpp"
@@ -28,18 +29,18 @@ struct ThresholdRule {
 };
 
 struct MapBuildConfig {
-  std::string file;   // the YAML file this came from
-  std::string robot;  // robot YAML (resolved relative to `file`)
+  std::string file;            // the YAML file this came from
+  std::string robot;           // robot YAML (resolved relative to `file`)
   std::uint64_t seed = 1;
   std::uint64_t evaluations = 100000;
   std::uint64_t checkpoint_every = 10000;
   std::uint64_t stats_every = 1000;
-  int threads = 0;              // 0: every core
+  int threads = 0;             // 0: every core
   double episode_duration = 0;  // s; 0: the robot file's value
-  qd::ArchiveConfig archive;    // dimension names must be contact group names or "safety"
+  qd::ArchiveConfig archive;   // dimension names must be contact group names or "safety"
   qd::MapElitesConfig map_elites;
   ThresholdRule threshold;
-  std::string yaml;  // the resolved config as YAML text (stored in the map)
+  std::string yaml;            // the resolved config as YAML text (stored in the map)
 };
 
 // Parses and validates a map config; errors name the file and key.

@@ -31,22 +31,21 @@ std::string stem_path(const std::string& out) {
   return dot != std::string::npos && dot + 3 == out.size() ? out.substr(0, dot) : out;
 }
 
-nlohmann::json summary_json(const qd::MapElites& me, const qd::RunSummary& run,
-                            const qd::ArchiveMetadata& meta, const std::string& out) {
+nlohmann::json summary_json(const qd::MapElites& me, const qd::RunSummary& run, const qd::ArchiveMetadata& meta,
+                            const std::string& out) {
   const auto stats = me.archive().stats();
-  nlohmann::json j = {
-      {"map", out},
-      {"evaluations", me.evaluations()},
-      {"invalid_evaluations", me.invalid_evaluations()},
-      {"evaluations_this_run", run.evaluations_this_run},
-      {"wall_time_s", run.elapsed_s},
-      {"evals_per_s", run.elapsed_s > 0 ? run.evaluations_this_run / run.elapsed_s : 0.0},
-      {"filled_cells", stats.filled_cells},
-      {"cells", stats.num_cells},
-      {"coverage", stats.coverage},
-      {"qd_score", stats.qd_score},
-      {"best_speed_m_per_s", stats.filled_cells ? nlohmann::json(stats.best_objective) : nlohmann::json()},
-      {"interrupted", run.stopped}};
+  nlohmann::json j = {{"map", out},
+                      {"evaluations", me.evaluations()},
+                      {"invalid_evaluations", me.invalid_evaluations()},
+                      {"evaluations_this_run", run.evaluations_this_run},
+                      {"wall_time_s", run.elapsed_s},
+                      {"evals_per_s", run.elapsed_s > 0 ? run.evaluations_this_run / run.elapsed_s : 0.0},
+                      {"filled_cells", stats.filled_cells},
+                      {"cells", stats.num_cells},
+                      {"coverage", stats.coverage},
+                      {"qd_score", stats.qd_score},
+                      {"best_speed_m_per_s", stats.filled_cells ? nlohmann::json(stats.best_objective) : nlohmann::json()},
+                      {"interrupted", run.stopped}};
   if (meta.has_number("safety_threshold")) j["safety_threshold"] = meta.number("safety_threshold");
   nlohmann::json reasons = nlohmann::json::object();
   for (const auto& [reason, count] : me.invalid_reasons()) reasons[reason] = count;
@@ -93,8 +92,7 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o)
   std::optional<qd::MapElites> me;
   qd::ArchiveMetadata metadata = app::map_metadata(config, robot);
   if (o.resume) {
-    if (!io::file_exists(o.out))
-      throw IoError(o.out + ": --resume needs an existing map checkpoint (no such file)");
+    if (!io::file_exists(o.out)) throw IoError(o.out + ": --resume needs an existing map checkpoint (no such file)");
     qd::ArchiveFile file = qd::load_archive(o.out);
     if (!file.is_checkpoint()) throw IoError(o.out + ": not a checkpoint (it holds no MAP-Elites state)");
     if (file.metadata.robot_model_hash != robot.hash()) {
@@ -109,8 +107,7 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o)
       throw IoError(o.out + ": its grid or measures differ from " + config.file);
     }
     me.emplace(qd::resume_map_elites(std::move(file)));
-    log::info("resuming {} at {} evaluations ({} filled cells)", o.out, me->evaluations(),
-              me->archive().size());
+    log::info("resuming {} at {} evaluations ({} filled cells)", o.out, me->evaluations(), me->archive().size());
   } else {
     if (io::file_exists(o.out) && !o.overwrite) {
       throw IoError(o.out + ": exists; pass --resume to continue it or --overwrite to replace it");
@@ -151,14 +148,12 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o)
     const auto s = m.archive().stats();
     const double left = static_cast<double>(p.max_evaluations - p.evaluations);
     char line[256];
-    std::snprintf(
-        line, sizeof line,
-        "evals %llu/%llu  %.1f/s  cells %zu (%.1f%%)  QD %.2f  best %.3f m/s  invalid %.1f%%  ETA %s",
-        static_cast<unsigned long long>(p.evaluations), static_cast<unsigned long long>(p.max_evaluations),
-        p.evals_per_s, s.filled_cells, 100.0 * s.coverage, s.qd_score,
-        s.filled_cells ? s.best_objective : 0.0,
-        100.0 * static_cast<double>(p.invalid_evaluations) / std::max<double>(1.0, p.evaluations),
-        format_duration(p.evals_per_s > 0 ? left / p.evals_per_s : -1).c_str());
+    std::snprintf(line, sizeof line,
+                  "evals %llu/%llu  %.1f/s  cells %zu (%.1f%%)  QD %.2f  best %.3f m/s  invalid %.1f%%  ETA %s",
+                  static_cast<unsigned long long>(p.evaluations), static_cast<unsigned long long>(p.max_evaluations),
+                  p.evals_per_s, s.filled_cells, 100.0 * s.coverage, s.qd_score, s.filled_cells ? s.best_objective : 0.0,
+                  100.0 * static_cast<double>(p.invalid_evaluations) / std::max<double>(1.0, p.evaluations),
+                  format_duration(p.evals_per_s > 0 ? left / p.evals_per_s : -1).c_str());
     progress.update(line);
   };
   g_interrupted = false;
