@@ -19,7 +19,9 @@ def test_sigint_from_the_progress_callback(small_map_config, tmp_path):
     def progress(p):
         calls.append(p["evaluations"])
         if len(calls) == 2:
-            os.kill(os.getpid(), signal.SIGINT)
+            # To this thread, so that the handler has run before the next batch boundary (a
+            # process-directed os.kill may be delivered to a worker thread, a little later).
+            signal.raise_signal(signal.SIGINT)
 
     with pytest.raises(KeyboardInterrupt):
         safeite.build_map(str(small_map_config), str(out), progress=progress, checkpoint_every=1000)
