@@ -37,6 +37,7 @@ endfunction()
 # One more label is given by add_test directly: browser (tests/dashboard/browser_test.py, the
 # dashboard in headless Chromium driven by python3-selenium; skipped when they are missing).
 # render: headless OpenGL through EGL/Mesa, ffmpeg, Xvfb (docs/rendering.md).
+# The pytest suites of the Python module (python/tests) carry the label python.
 function(safeite_add_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})

@@ -163,10 +163,13 @@ std::string progress_text(const qd::MapElites& m, const qd::RunProgress& p) {
   return line;
 }
 
-// Runs MAP-Elites with SIGINT/SIGTERM asking it to stop at the next batch boundary.
-qd::RunSummary run_interruptible(qd::MapElites& me, qd::BatchEvaluator& evaluator, qd::RunOptions run) {
+// Runs MAP-Elites until done or asked to stop at a batch boundary: by SIGINT/SIGTERM (unless the
+// request leaves signals to its embedder) or by the request's own `should_stop`.
+qd::RunSummary run_interruptible(qd::MapElites& me, qd::BatchEvaluator& evaluator, qd::RunOptions run,
+                                 const MapBuildRequest& o) {
   g_interrupted = false;
-  run.should_stop = [] { return g_interrupted.load(); };
+  run.should_stop = [&o] { return g_interrupted.load() || (o.should_stop && o.should_stop()); };
+  if (!o.handle_signals) return qd::run_map_elites(me, evaluator, run);
   auto old_int = std::signal(SIGINT, on_interrupt);
   auto old_term = std::signal(SIGTERM, on_interrupt);
   struct Restore {
@@ -217,11 +220,12 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o)
   };
   run.on_batch = [&](const qd::MapElites& m, const qd::RunProgress& p) {
     stats.update(m);
+    if (o.on_progress) o.on_progress(p, m.archive().stats());
     if (progress.active()) progress.update(progress_text(m, p));
   };
   qd::RunSummary summary;
   try {
-    summary = run_interruptible(me, *evaluator, run);
+    summary = run_interruptible(me, *evaluator, run, o);
   } catch (...) {
     progress.finish();
     throw;

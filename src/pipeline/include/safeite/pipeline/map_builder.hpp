@@ -7,7 +7,10 @@
 #include <string>
 
 #include "safeite/pipeline/map_build_config.hpp"
+#include <functional>
+
 #include "safeite/qd/archive.hpp"
+#include "safeite/qd/run.hpp"
 #include "safeite/qd/archive_file.hpp"
 #include "safeite/sim/robot.hpp"
 
@@ -19,6 +22,12 @@ struct MapBuildRequest {
   bool overwrite = false;  // replace an existing `out`
   bool quiet = false;      // no progress line
   bool use_mpi = true;     // under mpirun, spread the evaluations over the ranks (false: threads only)
+  // For embedding (the Python module): false leaves SIGINT/SIGTERM alone, `should_stop` is polled at
+  // every batch boundary instead (true: final checkpoint, then return with "interrupted": true), and
+  // `on_progress` sees each batch.
+  bool handle_signals = true;
+  std::function<bool()> should_stop = {};
+  std::function<void(const qd::RunProgress&, const qd::ArchiveStats&)> on_progress = {};
 };
 
 // Builds (or, with resume, continues) a map as `config` says; writes `out`, <stem>.config.yaml and
