@@ -211,7 +211,7 @@ void run_view(const ViewOptions& o) {
         "view needs a desktop: no display (DISPLAY is not set); on a headless machine use "
         "`safe-ite render`, or run under xvfb-run");
   const pipeline::MapForAdaptation map = pipeline::load_map_for_adaptation(o.map);
-  const sim::Robot robot = pipeline::load_robot_for(map, pipeline::robot_path_for(map, o.robot));
+  const sim::Robot robot = pipeline::load_robot_for(map, o.robot, nullptr);
   const std::string damage_name = !o.damage.empty()              ? o.damage
                                   : robot.damage_names().empty() ? "intact"
                                                                  : robot.damage_names().front();

@@ -19,7 +19,6 @@ namespace safeite::app {
 using pipeline::load_map_for_adaptation;
 using pipeline::load_robot_for;
 using pipeline::MapForAdaptation;
-using pipeline::robot_path_for;
 
 namespace {
 
@@ -50,7 +49,7 @@ Gait from_map(const GaitSourceOptions& o) {
                             std::to_string(archive.size()) +
                             " filled cells; `safe-ite map export` lists them)");
   }
-  Gait g{load_robot_for(map, robot_path_for(map, o.robot)),
+  Gait g{load_robot_for(map, o.robot, nullptr),
          {},
          o.damage.empty() ? "intact" : o.damage,
          o.threshold ? o.threshold : map.threshold,
