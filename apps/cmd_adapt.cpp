@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "safeite/core/io.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/pipeline/adaptation.hpp"
 
@@ -18,8 +19,27 @@ struct AdaptFlags {
   pipeline::AdaptRequest request;
   bool json = false;
   bool quiet = false;
-  bool no_noise = false;
+  std::string resume_value;  // `--resume LOG`, the old spelling: refused with a hint
 };
+
+// The modes of the old `--robot sim|bridge|manual`, refused with a hint; otherwise a robot file.
+CLI::Validator robot_file() {
+  const CLI::Validator file = safeite::app::builtin_or_file("configs");
+  return CLI::Validator(
+      [file](std::string& value) -> std::string {
+        if ((value == "sim" || value == "bridge" || value == "manual") && !io::file_exists(value)) {
+          return "now names the robot file (a YAML file or a built-in name); use --robot-mode " + value;
+        }
+        return file(value);
+      },
+      "FILE|NAME", "robot_file");
+}
+
+std::string default_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
 
 std::string fmt(double v, int digits = 3) {
   char b[64];
@@ -48,7 +68,7 @@ void print_trial(const ite::TrialRecord& r, const std::string& safety_name) {
 
 void run_adapt(const pipeline::AdaptRequest& request, bool json, bool quiet) {
   const pipeline::Adaptation a = pipeline::open_adaptation(request);
-  if (!request.resume.empty()) log::info("resumed {}: {} trials replayed", request.resume, a.replayed);
+  if (request.resume) log::info("resumed {}: {} trials replayed", request.log, a.replayed);
   const bool show = !quiet && !json;
   if (show) print_start(a);
   const std::string safety_name = a.session->adapter().prior().safety_names.at(0);
@@ -79,53 +99,73 @@ void setup(CLI::App& app) {
   cmd->add_option("--map", o->map, "Behavior-performance map (HDF5) from `safe-ite map build`")
       ->required()
       ->check(CLI::ExistingFile);
+  const ite::AdaptConfig defaults{};
   cmd->add_option("--algo", o->algo,
-                  "Algorithm: ite, moite, site or site-delta (default: site, or the --config's)")
+                  "Algorithm: ite, moite, site or site-delta (default: " +
+                      ite::to_string(defaults.algorithm) + ", or the --config's)")
       ->check(CLI::IsMember({"ite", "moite", "site", "site-delta"}));
-  cmd->add_option(
-      "--damage", o->damage,
-      "Damage of the simulated robot: a name (locked_shoulder, locked_hip, locked_shoulder_angled_elbow,\n"
-      "combined, intact) or a damage YAML file; informative only for bridge/manual robots");
-  cmd->add_option("--trials", o->trials, "Trial budget (default 30, the paper's)")
+  cmd->add_option("--damage", o->damage,
+                  "Damage of the simulated robot: 'intact', a named damage of the robot (`safe-ite eval\n"
+                  "--reference --damage all` lists them) or a damage YAML file; informative only for the\n"
+                  "bridge and manual modes");
+  cmd->add_option("--trials", o->trials,
+                  "Trial budget (default " + std::to_string(defaults.stopping.max_trials) + ", the paper's)")
       ->check(safeite::app::kPositive);
   cmd->add_option("--seed", o->seed, "Seed of the simulated robot's per-trial noise")
       ->check(safeite::app::kSeed)
       ->capture_default_str();
-  cmd->add_option("--log", o->log, "Trial log to create (JSON lines); refuses to overwrite an existing log");
+  cmd->add_option("--log", o->log,
+                  "Trial log (JSON lines): created, refusing to overwrite an existing one; with --resume,\n"
+                  "the interrupted run's log to continue");
+  cmd->add_option("--resume", f->resume_value, "Flag: continue the interrupted run recorded in --log")
+      ->expected(0, 1)
+      ->type_name("")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            if (value.empty()) return {};
+            return "is a flag now: continue the log named by --log (--log " + value + " --resume)";
+          },
+          "", "resume_flag"));
   cmd->add_flag("--json", f->json, "Print the summary as one JSON object");
-  cmd->add_option("--robot", o->robot_mode,
-                  "sim (damaged simulated robot), bridge (--robot-cmd) or manual (operator)")
+  cmd->add_option("--robot", o->robot_config,
+                  "Robot for --robot-mode sim: a YAML file or a built-in name (default: the one the map was "
+                  "built with)")
+      ->transform(robot_file());
+  cmd->add_option("--robot-mode", o->robot_mode,
+                  "Who runs the trials: sim (damaged simulated robot), bridge (--robot-cmd) or manual "
+                  "(operator)")
       ->check(CLI::IsMember({"sim", "bridge", "manual"}))
       ->capture_default_str();
   cmd->add_option("--robot-cmd", o->robot_cmd,
                   "Bridge: a shell command speaking JSON lines on stdin/stdout, or tcp://HOST:PORT "
                   "(docs/robot-bridge.md)");
-  cmd->add_option("--resume", o->resume, "Continue the interrupted run recorded in this trial log")
-      ->check(CLI::ExistingFile);
   cmd->add_option("--config", o->config,
                   "YAML with an `adapt:` mapping (docs/adaptation.md) and `safety_measures`")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--robot-config", o->robot_config,
-                  "Robot for --robot sim: a YAML file or a built-in name (default: the one the map was built with)")
-      ->transform(safeite::app::builtin_or_file("configs"));
-  cmd->add_flag("--no-noise", f->no_noise, "Simulated robot without per-trial noise");
+  safeite::app::add_renamed_option(cmd, "--robot-config", "renamed; use --robot FILE|NAME");
+  cmd->add_flag("--noise,!--no-noise", o->noise,
+                "Simulated robot with (default) or without the robot file's per-trial noise");
   cmd->add_option("--timeout", o->timeout, "Bridge: seconds to wait for each trial's answer")
       ->check(safeite::app::kPositive)
       ->capture_default_str();
   cmd->add_option("--threshold", o->thresholds, "Safety threshold(s), overriding the map's calibrated one");
   cmd->add_option("--constraint-scale", o->constraint_scale,
-                  "Force margin per constraint-GP unit (default 0.25)")
+                  "Force margin per constraint-GP unit (default " +
+                      default_text(defaults.constraint_scale.at(0)) + ")")
       ->check(safeite::app::kPositive);
-  cmd->add_option("--delta", o->delta, "site-delta: eligible iff P(safe) >= 1 - delta (default 0.1)")
+  cmd->add_option(
+         "--delta", o->delta,
+         "site-delta: eligible iff P(safe) >= 1 - delta (default " + default_text(defaults.delta) + ")")
       ->check(safeite::app::kUnitInterval);
-  cmd->add_option("--kappa", o->kappa, "ite: UCB exploration weight (default 0.05)")
+  cmd->add_option("--kappa", o->kappa,
+                  "ite: UCB exploration weight (default " + default_text(defaults.kappa) + ")")
       ->check(safeite::app::kNonNegative);
   cmd->add_option("--stop-alpha", o->stop_alpha,
                   "Also stop once the best (safe) speed >= alpha x the maximum predicted speed (IT&E's rule)")
       ->check(safeite::app::kPositive);
   cmd->add_flag("--quiet", f->quiet, "Only the summary");
-  cmd->callback([f] {
-    f->request.noise = !f->no_noise;
+  cmd->callback([f, cmd] {
+    f->request.resume = cmd->count("--resume") > 0;
     run_adapt(f->request, f->json, f->quiet);
   });
 }

@@ -19,6 +19,7 @@
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
 #include "safeite/core/stats.hpp"
+#include "safeite/pipeline/sim_map_evaluator.hpp"
 #include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/controller.hpp"
 #include "safeite/sim/damage.hpp"
@@ -167,7 +168,6 @@ void run_eval(const EvalOptions& o) {
   const int modes = (o.params.empty() ? 0 : 1) + (o.random ? 1 : 0) + (o.reference ? 1 : 0);
   if (modes != 1) throw InvalidArgument("eval: give exactly one of --params, --random, --reference");
   if (o.count < 1) throw InvalidArgument("--count: expected >= 1, got " + std::to_string(o.count));
-  if (o.threads < 1) throw InvalidArgument("--threads: expected >= 1, got " + std::to_string(o.threads));
   if (o.count > 1 && !o.random) throw InvalidArgument("--count > 1 needs --random");
   if (o.duration < 0 || !std::isfinite(o.duration))
     throw InvalidArgument("--duration: expected a duration > 0 s");
@@ -193,6 +193,7 @@ void run_eval(const EvalOptions& o) {
     sim::PeriodicController::validate(robot.config(), solutions.back());
   }
   const sim::NoiseConfig noise = o.noise ? robot.config().noise : sim::NoiseConfig{};
+  const int threads = pipeline::resolve_threads(o.threads);
 
   std::vector<std::string> damages;
   if (o.damage == "all") {
@@ -210,13 +211,13 @@ void run_eval(const EvalOptions& o) {
   }
   for (const auto& name : damages) {
     const sim::Damage damage = sim::Damage::named(robot, name);
-    sim::BatchEvaluator batch(robot, damage, o.threads);
+    sim::BatchEvaluator batch(robot, damage, threads);
     if (o.duration > 0) batch.set_duration(o.duration);
     const auto t0 = std::chrono::steady_clock::now();
     const auto results = batch.evaluate(solutions, 0, noise, o.seed);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (o.summary) {
-      print_summary(results, wall, o.threads, o.json);
+      print_summary(results, wall, threads, o.json);
     } else if (damages.size() > 1) {
       const auto& r = results[0];
       if (o.json) {
@@ -254,22 +255,26 @@ void setup_eval(CLI::App& app) {
                   "Robot: a YAML file or a built-in name (default: icub_crawler, the iCub crawler)")
       ->transform(safeite::app::builtin_or_file("configs"));
   cmd->add_option("--damage", opts->damage,
-                  "Damage: 'intact', a named damage of the robot (locked_shoulder, locked_hip,\n"
-                  "locked_shoulder_angled_elbow, combined), a damage YAML file, or 'all' for a table of\n"
-                  "the intact robot and every named damage")
+                  "Damage: 'intact', a named damage of the robot file, a damage YAML file, or 'all' for a\n"
+                  "table of the intact robot and every named damage (`--reference --damage all` lists them)")
       ->capture_default_str();
   cmd->add_option("--params", opts->params,
                   "Controller parameters: comma-separated values in [0,1] (3 per joint + 1)");
   cmd->add_flag("--random", opts->random, "Evaluate uniformly random controllers drawn from --seed");
   cmd->add_flag("--reference", opts->reference, "Evaluate the robot's reference gait");
-  cmd->add_option("--seed", opts->seed, "Seed for random controllers and for noise")->check(safeite::app::kSeed)->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "Seed for random controllers and for noise")
+      ->check(safeite::app::kSeed)
+      ->capture_default_str();
   cmd->add_option("--count", opts->count, "With --random: number of controllers")->capture_default_str();
-  cmd->add_option("--threads", opts->threads, "Worker threads")->capture_default_str();
+  cmd->add_option("--threads", opts->threads, "Worker threads (0: every core)")
+      ->check(safeite::app::kNonNegative)
+      ->capture_default_str();
   cmd->add_flag("--summary", opts->summary,
                 "Print statistics instead of each result: share valid, min/median/max of speed and safety,\n"
                 "correlation of speed and safety among the fastest 10%");
-  cmd->add_flag("--noise", opts->noise,
-                "Apply the robot file's replicate noise (initial state, friction, measurement)");
+  cmd->add_flag("--noise,!--no-noise", opts->noise,
+                "With or without (default) the robot file's replicate noise (initial state, friction,\n"
+                "measurement)");
   cmd->add_option("--duration", opts->duration, "Episode duration in s (default: the robot file's)");
   cmd->add_flag("--json", opts->json, "Print JSON (one object per line) instead of text");
   cmd->callback([opts] { run_eval(*opts); });

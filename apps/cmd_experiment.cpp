@@ -81,7 +81,9 @@ void setup_experiment(CLI::App& app) {
       "x\n"
       "replicate adaptation in parallel (each run's trial log kept under DIR/logs), write DIR/runs.csv and\n"
       "DIR/curves.csv, then the report (figures, table, paired Wilcoxon tests). docs/experiment.md.");
-  cmd->add_option("--config", o->config, "Experiment preset: a YAML file, or a built-in name (quick, paper, perf)")
+  cmd->add_option("--config", o->config,
+                  "Experiment preset: a YAML file, or a built-in name (" +
+                      safeite::app::builtin_list("experiments") + ")")
       ->required()
       ->transform(safeite::app::builtin_or_file("experiments"));
   cmd->add_option("--out", o->out, "Output folder (refused if it exists and is not empty, unless --resume)")

@@ -10,7 +10,6 @@
 #include <sys/stat.h>
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>
@@ -80,6 +79,26 @@ inline CLI::Validator builtin_or_file(const std::string& folder) {
       "FILE|NAME", "builtin_or_file");
 }
 
+// The built-in names of a folder, for --help: "quick, paper, perf". --help must work even when no
+// data folder is found, so that case reads "none found".
+inline std::string builtin_list(const std::string& folder) {
+  std::string text;
+  try {
+    for (const std::string& name : data::builtin_names(folder)) text += (text.empty() ? "" : ", ") + name;
+  } catch (const std::exception&) {
+  }
+  return text.empty() ? "none found" : text;
+}
+
+// An old spelling of a renamed flag: still recognised (hidden from --help) only to be refused with a
+// syntax error (exit 2) that names the new spelling, e.g. "--robot-config: renamed; use --robot FILE".
+// (A callback, not a validator: CLI11 drops a hidden option's name from a validator's message.)
+inline void add_renamed_option(CLI::App* cmd, const std::string& old_name, const std::string& hint) {
+  cmd->add_option_function<std::string>(
+         old_name, [old_name, hint](const std::string&) { throw CLI::ValidationError(old_name, hint); })
+      ->group("");
+}
+
 struct CommandRegistration {
   CommandRegistration(std::string parent, int order, std::function<void(CLI::App&)> setup) {
     command_registry().push_back({std::move(parent), order, std::move(setup)});
@@ -90,5 +109,6 @@ struct CommandRegistration {
 
 #define SAFEITE_CONCAT_INNER(a, b) a##b
 #define SAFEITE_CONCAT(a, b) SAFEITE_CONCAT_INNER(a, b)
-#define SAFEITE_REGISTER_COMMAND(parent, order, setup_fn) \
-  static ::safeite::app::CommandRegistration SAFEITE_CONCAT(safeite_command_, __LINE__)(parent, order, setup_fn)
+#define SAFEITE_REGISTER_COMMAND(parent, order, setup_fn)                                              \
+  static ::safeite::app::CommandRegistration SAFEITE_CONCAT(safeite_command_, __LINE__)(parent, order, \
+                                                                                        setup_fn)

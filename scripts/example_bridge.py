@@ -10,8 +10,8 @@ Standard library only; runs with any Python 3.6+.
 
     stdin/stdout:  python3 scripts/example_bridge.py
     TCP:           python3 scripts/example_bridge.py --tcp 5555
-    then:          safe-ite adapt ... --robot bridge --robot-cmd "python3 scripts/example_bridge.py"
-              or:  safe-ite adapt ... --robot bridge --robot-cmd tcp://127.0.0.1:5555
+    then:          safe-ite adapt ... --robot-mode bridge --robot-cmd "python3 scripts/example_bridge.py"
+              or:  safe-ite adapt ... --robot-mode bridge --robot-cmd tcp://127.0.0.1:5555
 
 Protocol lines go to stdout (or the socket) only; everything else to stderr.
 """

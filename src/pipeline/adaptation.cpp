@@ -42,7 +42,7 @@ std::unique_ptr<ite::Robot> make_robot(const AdaptRequest& o, Adaptation& a, con
   const std::vector<double>& thresholds = adapter.thresholds();
   const std::vector<std::string>& names = adapter.prior().safety_names;
   if (o.robot_mode == "sim") {
-    if (o.damage.empty()) throw InvalidArgument("--robot sim needs --damage NAME|FILE (or 'intact')");
+    if (o.damage.empty()) throw InvalidArgument("--robot-mode sim needs --damage NAME|FILE (or 'intact')");
     std::string robot_path;
     a.sim_robot = std::make_unique<sim::Robot>(load_robot_for(a.map, o.robot_config, &robot_path));
     const sim::Damage damage = sim::Damage::named(*a.sim_robot, o.damage);
@@ -56,7 +56,7 @@ std::unique_ptr<ite::Robot> make_robot(const AdaptRequest& o, Adaptation& a, con
   if (!o.damage.empty()) robot_json["damage"] = o.damage;
   if (o.robot_mode == "bridge") {
     if (o.robot_cmd.empty())
-      throw InvalidArgument("--robot bridge needs --robot-cmd \"COMMAND\" or tcp://HOST:PORT");
+      throw InvalidArgument("--robot-mode bridge needs --robot-cmd \"COMMAND\" or tcp://HOST:PORT");
     ite::BridgeOptions bo;
     bo.safety_count = thresholds.size();
     bo.timeout_s = o.timeout;
@@ -69,7 +69,7 @@ std::unique_ptr<ite::Robot> make_robot(const AdaptRequest& o, Adaptation& a, con
                                               o.operator_out ? *o.operator_out : std::cerr, thresholds.size(),
                                               names);
   }
-  throw InvalidArgument("--robot must be sim, bridge or manual, got '" + o.robot_mode + "'");
+  throw InvalidArgument("--robot-mode must be sim, bridge or manual, got '" + o.robot_mode + "'");
 }
 
 }  // namespace
@@ -83,11 +83,11 @@ Adaptation open_adaptation(const AdaptRequest& o) {
   nlohmann::json robot_json;
   a.robot = make_robot(o, a, adapter, robot_json);
   a.session = std::make_unique<AdaptationSession>(std::move(adapter), *a.robot, robot_json, o.seed);
-  if (!o.resume.empty()) {
-    if (!o.log.empty() && o.log != o.resume) throw InvalidArgument("--log and --resume name different files");
-    a.replayed = a.session->resume(o.resume);
+  if (o.log.empty())
+    throw InvalidArgument("--log LOG.jsonl is required (with --resume to continue that log)");
+  if (o.resume) {
+    a.replayed = a.session->resume(o.log);
   } else {
-    if (o.log.empty()) throw InvalidArgument("--log LOG.jsonl is required (or --resume LOG to continue one)");
     a.session->create(o.log);
   }
   return a;

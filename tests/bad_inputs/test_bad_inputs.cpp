@@ -239,7 +239,7 @@ std::vector<Case> catalogue() {
                }});
   c.push_back({"adapt_map_empty_archive", with(adapt, {}), "the map is empty", 1,
                [](const fs::path& dir, const fs::path& fx) { copy_in(fx, dir, "empty_map.h5", "map.h5"); }});
-  c.push_back({"adapt_map_other_robot", with(adapt, {"--robot-config", kSrc + "/tests/data/robots/quadruped.yaml"}),
+  c.push_back({"adapt_map_other_robot", with(adapt, {"--robot", kSrc + "/tests/data/robots/quadruped.yaml"}),
                "built for another robot model", 1, map_and("", "")});
   c.push_back({"adapt_unknown_damage", {"adapt", "--map", "map.h5", "--damage", "no_such", "--log", "new.jsonl"},
                "unknown damage 'no_such'", 1, map_and("", "")});
@@ -261,7 +261,18 @@ std::vector<Case> catalogue() {
   c.push_back({"adapt_trials_zero", with(adapt, {"--trials", "0"}), "--trials: expected a number > 0, got '0'", 2, map_and("", "")});
   c.push_back({"adapt_delta_out_of_range", with(adapt, {"--algo", "site-delta", "--delta", "2"}), "--delta: expected a number in [0, 1], got '2'", 2,
                map_and("", "")});
-  c.push_back({"adapt_unknown_robot_mode", with(adapt, {"--robot", "drone"}), "--robot", 2, map_and("", "")});
+  c.push_back({"adapt_unknown_robot_mode", with(adapt, {"--robot-mode", "drone"}), "--robot-mode", 2, map_and("", "")});
+  c.push_back({"adapt_unknown_robot", with(adapt, {"--robot", "drone"}), "--robot", 2, map_and("", "")});
+  // ---- renamed flags: the old spellings are refused with the new one (CHANGELOG "Renamed flags")
+  for (const std::string mode : {"sim", "bridge", "manual"}) {
+    c.push_back({"renamed_robot_" + mode, with(adapt, {"--robot", mode}), "use --robot-mode " + mode, 2,
+                 map_and("", "")});
+  }
+  c.push_back({"renamed_robot_config", with(adapt, {"--robot-config", "icub_crawler"}), "use --robot FILE", 2,
+               map_and("", "")});
+  c.push_back({"renamed_resume_log",
+               {"adapt", "--map", "map.h5", "--damage", "locked_hip", "--resume", "log.jsonl", "--quiet"},
+               "--log log.jsonl --resume", 2, map_and_log("log.jsonl", [](const std::string& s) { return s; })});
   // ---- adapt: --config files
   c.push_back({"adapt_config_unknown_key", with(adapt, {"--config", "a.yaml"}), "unknown key 'adapt.colour'", 1,
                map_and("a.yaml", "adapt: {colour: 1}\n")});
@@ -278,11 +289,11 @@ std::vector<Case> catalogue() {
   c.push_back({"adapt_config_bad_yaml", with(adapt, {"--config", "a.yaml"}), "malformed YAML", 1,
                map_and("a.yaml", "adapt: {noise: [\n")});
   // ---- adapt --resume: logs
-  const std::vector<std::string> resume_base = {"adapt", "--map", "map.h5", "--damage", "locked_hip", "--resume",
-                                                "log.jsonl", "--quiet"};
+  const std::vector<std::string> resume_base = {"adapt", "--map", "map.h5", "--damage", "locked_hip", "--log",
+                                                "log.jsonl", "--resume", "--quiet"};
   const std::vector<std::string> resume = with(resume_base, {"--algo", "site", "--trials", "5"});
   auto keep = [](const std::string& s) { return s; };
-  c.push_back({"resume_log_missing", resume, "log.jsonl", 2, map_and("", "")});
+  c.push_back({"resume_log_missing", resume, "log.jsonl", 1, map_and("", "")});
   c.push_back({"resume_log_empty", resume, "no complete header line", 1,
                map_and_log("log.jsonl", [](const std::string&) { return std::string(); })});
   c.push_back({"resume_log_torn_header", resume, "no complete header line", 1,
@@ -318,12 +329,12 @@ std::vector<Case> catalogue() {
                  copy_in(fx, dir, "map.h5");
                  copy_in(fx, dir, "full.jsonl", "log.jsonl");
                }});
-  c.push_back({"resume_and_log_differ", with(resume, {"--log", "other.jsonl"}), "name different files", 1,
-               map_and_log("log.jsonl", keep)});
-  // ---- adapt --robot bridge: faulty bridges (the log, if created, holds only its header)
+  c.push_back({"resume_without_log", {"adapt", "--map", "map.h5", "--damage", "locked_hip", "--resume"},
+               "--log LOG.jsonl is required", 1, map_and_log("log.jsonl", keep)});
+  // ---- adapt --robot-mode bridge: faulty bridges (the log, if created, holds only its header)
   auto bridge_case = [&](const std::string& name, const std::string& script, const std::string& expect) {
     c.push_back({name,
-                 {"adapt", "--map", "map.h5", "--robot", "bridge", "--robot-cmd", "sh b.sh", "--trials", "3", "--log",
+                 {"adapt", "--map", "map.h5", "--robot-mode", "bridge", "--robot-cmd", "sh b.sh", "--trials", "3", "--log",
                   "b.jsonl", "--timeout", "1", "--quiet"},
                  expect, 1, map_and("b.sh", script), {"b.jsonl"}});
   };
@@ -340,18 +351,18 @@ std::vector<Case> catalogue() {
               "echo '{\"hello\": \"x\", \"protocol\": 99}'\n" + bridge("{\"speed\": 1, \"safety\": [1], \"ok\": true}"),
               "protocol 99");
   c.push_back({"bridge_tcp_refused",
-               {"adapt", "--map", "map.h5", "--robot", "bridge", "--robot-cmd", "tcp://127.0.0.1:1", "--log", "b.jsonl",
+               {"adapt", "--map", "map.h5", "--robot-mode", "bridge", "--robot-cmd", "tcp://127.0.0.1:1", "--log", "b.jsonl",
                 "--timeout", "1"},
                "cannot connect", 1, map_and("", ""), {"b.jsonl"}});
   c.push_back({"bridge_tcp_bad_endpoint",
-               {"adapt", "--map", "map.h5", "--robot", "bridge", "--robot-cmd", "tcp://nohost", "--log", "b.jsonl"},
+               {"adapt", "--map", "map.h5", "--robot-mode", "bridge", "--robot-cmd", "tcp://nohost", "--log", "b.jsonl"},
                "tcp://HOST:PORT", 1, map_and("", ""), {"b.jsonl"}});
   c.push_back({"manual_end_of_input",
-               {"adapt", "--map", "map.h5", "--robot", "manual", "--trials", "2", "--log", "b.jsonl"},
+               {"adapt", "--map", "map.h5", "--robot-mode", "manual", "--trials", "2", "--log", "b.jsonl"},
                "end of input while asking for speed", 1, map_and("", ""), {"b.jsonl"}});
   c.push_back({"adapt_seed_negative", with(adapt, {"--seed", "-1"}), "--seed", 2, map_and("", "")});
   c.push_back({"eval_seed_negative", {"eval", "--random", "--seed", "-5"}, "non-negative integer", 2});
-  c.push_back({"bridge_no_command", {"adapt", "--map", "map.h5", "--robot", "bridge", "--log", "b.jsonl"},
+  c.push_back({"bridge_no_command", {"adapt", "--map", "map.h5", "--robot-mode", "bridge", "--log", "b.jsonl"},
                "needs --robot-cmd", 1, map_and("", "")});
   // ---- experiment: a map at maps.paths must be the map the experiment would build (the fixture's
   // map.h5: the tiny config, seed 3, 300 evaluations, 1 s episodes); refused before anything is written.

@@ -119,8 +119,10 @@ TEST(CrashResume, KilledMapBuildResumesToTheUninterruptedMap) {
 }
 
 std::vector<std::string> adapt_args(const std::string& log, bool resume) {
-  return {"adapt", "--map", "map.h5", "--algo", "site", "--damage", "locked_hip", "--trials", "15", "--seed", "5",
-          resume ? "--resume" : "--log", log, "--quiet"};
+  std::vector<std::string> a = {"adapt", "--map", "map.h5", "--algo", "site", "--damage", "locked_hip", "--trials",
+                                "15", "--seed", "5", "--log", log, "--quiet"};
+  if (resume) a.push_back("--resume");
+  return a;
 }
 
 void expect_same_trial(const safeite::ite::TrialRecord& a, const safeite::ite::TrialRecord& b) {

@@ -17,3 +17,7 @@ endif()
 # The installed package (find_package(safe-ite)) builds and runs a consumer.
 add_test(NAME package_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package_consumer PROPERTIES LABELS slow TIMEOUT 600)
+
+# Every subcommand's --help, enumerated from the binary's own help (fast, no simulation).
+safeite_add_test(NAME test_cli_help SOURCES test_cli_help.cpp LIBS safeite::core safeite::qd nlohmann_json::nlohmann_json LABELS cli TIMEOUT 120)
+add_dependencies(test_cli_help safe-ite)

@@ -60,7 +60,7 @@ TEST_F(Cli, ResumedAdaptationEqualsTheUninterruptedOne) {
     for (int i = 0; i < 4; ++i) pos = full.find('\n', pos) + 1;
     const auto cut = full.substr(0, pos) + full.substr(pos, 40);
     std::ofstream(d / "cut.jsonl") << cut;
-    const auto r = run(common + " --resume " + (d / "cut.jsonl").string(), d);
+    const auto r = run(common + " --log " + (d / "cut.jsonl").string() + " --resume", d);
     ASSERT_EQ(r.code, 0) << algo << ": " << r.err;
     const auto a = read_lines(d / "full.jsonl"), b = read_lines(d / "cut.jsonl");
     ASSERT_EQ(a.size(), b.size()) << algo;
@@ -75,7 +75,7 @@ TEST_F(Cli, ResumedAdaptationEqualsTheUninterruptedOne) {
 TEST_F(Cli, ExampleBridgeRunsEndToEnd) {
   const auto d = fresh("bridge");
   const std::string python = std::string(SAFEITE_PYTHON).empty() ? "python3" : SAFEITE_PYTHON;
-  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo site --trials 4 --robot bridge --robot-cmd '" +
+  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo site --trials 4 --robot-mode bridge --robot-cmd '" +
                          python + " " + kSrc + "/scripts/example_bridge.py' --log " + (d / "b.jsonl").string() +
                          " --json",
                      d);
@@ -87,7 +87,7 @@ TEST_F(Cli, ExampleBridgeRunsEndToEnd) {
 TEST_F(Cli, ADeadBridgeIsAClearErrorAndTheLogStaysValid) {
   const auto d = fresh("dead_bridge");
   std::ofstream(d / "dies.sh") << "read line; echo '{\"speed\": 0.1, \"safety\": [1.2], \"ok\": true}'; read line; exit 3\n";
-  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo ite --trials 5 --robot bridge --robot-cmd 'sh " +
+  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo ite --trials 5 --robot-mode bridge --robot-cmd 'sh " +
                          (d / "dies.sh").string() + "' --timeout 5 --log " + (d / "l.jsonl").string(),
                      d);
   EXPECT_EQ(r.code, 1);

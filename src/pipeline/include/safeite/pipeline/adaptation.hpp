@@ -25,17 +25,17 @@ struct AdaptRequest {
   std::optional<int> trials;
   std::vector<double> thresholds;  // empty: the map's calibrated one
   std::optional<double> constraint_scale, delta, kappa, stop_alpha;
-  std::string robot_mode = "sim";        // sim, bridge or manual
+  std::string robot_mode = "sim";        // --robot-mode: sim, bridge or manual
   std::string damage;                    // sim: required; otherwise informative
-  std::string robot_config;              // sim: robot YAML (empty: the map's)
+  std::string robot_config;              // sim: robot YAML, --robot (empty: the map's)
   bool noise = true;                     // sim: the robot file's per-trial noise
   std::uint64_t seed = 0;                // sim: seed of the per-trial noise
   std::string robot_cmd;                 // bridge: command or tcp://HOST:PORT
   double timeout = 300.0;                // bridge: s per trial
   std::istream* operator_in = nullptr;   // manual: where the operator answers (default std::cin)
   std::ostream* operator_out = nullptr;  // manual: where the prompts go (default std::cerr)
-  std::string log;                       // a new log to create
-  std::string resume;                    // or the log of an interrupted run to continue
+  std::string log;                       // the trial log: created, or continued with `resume`
+  bool resume = false;                   // continue the interrupted run recorded in `log`
 };
 
 // The config of a request: defaults, then the --config file, then the explicit settings; `measures`
