@@ -99,7 +99,7 @@ std::vector<Case> catalogue() {
   c.push_back({"eval_params_not_a_number", {"eval", "--params", params(37, "0.5", "abc")}, "('abc') is not a number"});
   c.push_back({"eval_params_empty_value", {"eval", "--params", "0.5,,0.5"}, "empty value"});
   c.push_back({"eval_unknown_damage", {"eval", "--reference", "--damage", "nosuch"}, "unknown damage 'nosuch'"});
-  c.push_back({"eval_missing_robot", {"eval", "--reference", "--robot", "missing.yaml"}, "missing.yaml"});
+  c.push_back({"eval_missing_robot", {"eval", "--reference", "--robot", "missing.yaml"}, "missing.yaml", 2});
   c.push_back({"eval_damage_unknown_joint", {"eval", "--reference", "--damage", "dmg.yaml"},
                "unknown joint 'no_such_joint'", 1,
                write("dmg.yaml", "name: x\nchanges:\n  - {type: lock_joint, joint: no_such_joint, angle: 1}\n")});
@@ -362,6 +362,7 @@ std::vector<Case> catalogue() {
                "end of input while asking for speed", 1, map_and("", ""), {"b.jsonl"}});
   c.push_back({"adapt_seed_negative", with(adapt, {"--seed", "-1"}), "--seed", 2, map_and("", "")});
   c.push_back({"eval_seed_negative", {"eval", "--random", "--seed", "-5"}, "non-negative integer", 2});
+  c.push_back({"eval_threads_negative", {"eval", "--reference", "--threads", "-1"}, "--threads: expected a number >= 0", 2});
   c.push_back({"bridge_no_command", {"adapt", "--map", "map.h5", "--robot-mode", "bridge", "--log", "b.jsonl"},
                "needs --robot-cmd", 1, map_and("", "")});
   // ---- experiment: a map at maps.paths must be the map the experiment would build (the fixture's

@@ -1,5 +1,7 @@
 // safe-ite map build and adapt, end to end through the binary: a small map, adaptations on the
 // simulated robot and through the example bridge, resume equivalence.
+#include <thread>
+
 #include "cli_fixture.hpp"
 
 using namespace cli;
@@ -148,4 +150,23 @@ TEST_F(Cli, MapTransferReproducesTheMapIntactAndAgreesWithItsCsv) {
   ASSERT_FALSE(j["best_safe"].is_null());
   EXPECT_DOUBLE_EQ(j["best_safe"]["speed"].get<double>(), best);
   EXPECT_LE(j["top_safe"].get<std::size_t>(), 5u);
+}
+
+// Flags with one meaning in every command: `eval --threads 0` is every core (as in map build,
+// map transfer and experiment), and eval takes the `--noise/--no-noise` pair of adapt.
+TEST(CliFlags, EvalThreadsZeroIsEveryCoreAndNoiseIsAPair) {
+  const fs::path d = fs::path(SAFEITE_BINARY_DIR) / "test_cli_flags";
+  fs::create_directories(d);
+  const std::string eval = kBin + " eval --duration 0.5 --json";
+  const auto r = run(eval + " --random --count 2 --threads 0 --summary", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["threads"].get<unsigned>(), std::max(1u, std::thread::hardware_concurrency()));
+  const auto speed = [&](const std::string& flags) {
+    const auto e = run(eval + " --reference --seed 4" + flags, d);
+    EXPECT_EQ(e.code, 0) << flags << ": " << e.err;
+    return e.code == 0 ? nlohmann::json::parse(e.out)["speed"].get<double>() : 0.0;
+  };
+  const double plain = speed("");
+  EXPECT_EQ(speed(" --no-noise"), plain);  // eval's default stays noise-free
+  EXPECT_NE(speed(" --noise"), plain);
 }
