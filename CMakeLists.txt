@@ -61,11 +61,12 @@ endif()
 
 set(SAFEITE_LIBS core gp bo qd)
 if(SAFEITE_WITH_SIM)
-  list(APPEND SAFEITE_LIBS sim)
+  list(APPEND SAFEITE_LIBS sim render)
 endif()
 list(APPEND SAFEITE_LIBS ite)
 if(SAFEITE_WITH_SIM)
   list(APPEND SAFEITE_LIBS pipeline)   # between the libraries and the CLI; needs the simulator
+  list(APPEND SAFEITE_LIBS dashboard)
 endif()
 foreach(lib IN LISTS SAFEITE_LIBS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${lib}/CMakeLists.txt)
@@ -75,6 +76,14 @@ endforeach()
 
 if(SAFEITE_WITH_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
   add_subdirectory(apps)
+endif()
+
+# The safeite Python module (pybind11, python/), for Debian's /usr/bin/python3: SAFEITE_WITH_PYTHON.
+if(SAFEITE_WITH_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  if(SAFEITE_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(python)
 endif()
 
 if(SAFEITE_BUILD_TESTS)

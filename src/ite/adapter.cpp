@@ -1,12 +1,16 @@
 #include "safeite/ite/adapter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "safeite/bo/argmax.hpp"
 #include "safeite/bo/constrained_ei.hpp"
 #include "safeite/bo/ehvi.hpp"
+#include "safeite/bo/expected_improvement.hpp"
 #include "safeite/bo/feasibility.hpp"
 #include "safeite/bo/incumbent.hpp"
+#include "safeite/bo/risk_budget.hpp"
+#include "safeite/bo/safeopt.hpp"
 #include "safeite/bo/ucb.hpp"
 #include "safeite/core/error.hpp"
 
@@ -55,6 +59,12 @@ Adapter::Adapter(MapPrior prior, AdaptConfig config) : prior_(std::move(prior)),
     constraint_gps_.back()->reserve(config_.stopping.max_trials);
   }
   tried_.assign(static_cast<std::size_t>(prior_.size()), false);
+  if (config_.algorithm == Algorithm::kSiteBudget) {
+    const auto accounting = config_.budget_accounting == "predicted" ? bo::RiskAccounting::kPredicted
+                                                                     : bo::RiskAccounting::kObserved;
+    budget_ = std::make_unique<bo::RiskBudget>(config_.budget, config_.stopping.max_trials,
+                                               config_.budget_spending, accounting);
+  }
 }
 
 const Proposal& Adapter::ask() {
@@ -63,6 +73,63 @@ const Proposal& Adapter::ask() {
   if (done()) throw StateError("adaptation: the run is finished (" + stop_.reason + ")");
   choose();
   return *pending_;
+}
+
+// sIT&E's ECI with the best safe observation as incumbent; site-delta and site-budget restrict it to
+// candidates within their P(unsafe) cap.
+bo::Selection Adapter::choose_constrained(const gp::Posterior& speed,
+                                          const std::vector<const gp::Posterior*>& constraints,
+                                          const Eigen::VectorXd& log_pf, const std::vector<bool>& excluded,
+                                          Proposal* p) const {
+  Eigen::VectorXd observed(static_cast<Eigen::Index>(trials_.size()));
+  std::vector<bool> feasible;
+  Eigen::Index k = 0;
+  for (const auto& t : trials_) {
+    if (!t.ok) continue;
+    observed(k++) = t.speed / speed_scale_;
+    feasible.push_back(t.safe);
+  }
+  observed.conservativeResize(k);
+  const bo::Incumbent incumbent = bo::Incumbent::best_feasible(observed, feasible);
+  bo::ConstrainedSelectionOptions options;
+  if (config_.algorithm == Algorithm::kSiteDelta) options.delta = config_.delta;
+  if (budget_) {
+    p->risk_cap = budget_->cap(static_cast<int>(trials_.size()) + 1);
+    options.delta = p->risk_cap;
+  }
+  if (budget_ && config_.budget_acquisition == "ei" && incumbent.has_value()) {
+    // The cap handles safety; EI alone ranks the cells within it.
+    return bo::argmax_with_feasibility_threshold(bo::log_expected_improvement(speed, incumbent.value()),
+                                                 log_pf, *options.delta, excluded);
+  }
+  return bo::select_constrained_expected_improvement(speed, constraints, incumbent, options, excluded);
+}
+
+bo::Selection Adapter::choose_ehvi(const gp::Posterior& speed, const gp::Posterior& constraint,
+                                   const std::vector<bool>& excluded) const {
+  // Two maximised objectives: f1 = speed / speed_scale and f2 = (threshold - safety) / range, where
+  // range is the spread of the map's safety values. Every GP has its own unit signal variance, so
+  // these scales, like the reference point, weigh the two objectives (docs/adaptation.md).
+  // f2 is the first constraint GP rescaled (exact: a linear map, mean and variance together).
+  const double k = constraint_scale_[0] / safety_range_;
+  Eigen::MatrixXd observed(static_cast<Eigen::Index>(trials_.size()), 2);
+  Eigen::Index row = 0;
+  for (const auto& t : trials_) {
+    if (!t.ok) continue;
+    observed(row, 0) = t.speed / speed_scale_;
+    observed(row, 1) = (thresholds_[0] - t.safety[0]) / safety_range_;
+    ++row;
+  }
+  observed.conservativeResize(row, 2);
+  const double ref_safety =
+      config_.reference_safety ? *config_.reference_safety : prior_.safety.col(0).maxCoeff();
+  const Eigen::Vector2d reference(config_.reference_speed / speed_scale_,
+                                  (thresholds_[0] - ref_safety) / safety_range_);
+  gp::Posterior f2 = constraint;
+  f2.mean *= k;
+  f2.variance *= k * k;
+  const bo::ExpectedHypervolumeImprovement2d ehvi(observed, reference);
+  return bo::argmax(ehvi(speed, f2), excluded);
 }
 
 void Adapter::choose() {
@@ -82,45 +149,23 @@ void Adapter::choose() {
       break;
     }
     case Algorithm::kSite:
-    case Algorithm::kSiteDelta: {
-      Eigen::VectorXd observed(static_cast<Eigen::Index>(trials_.size()));
-      std::vector<bool> feasible;
-      Eigen::Index k = 0;
-      for (const auto& t : trials_) {
-        if (!t.ok) continue;
-        observed(k++) = t.speed / speed_scale_;
-        feasible.push_back(t.safe);
-      }
-      observed.conservativeResize(k);
-      const bo::Incumbent incumbent = bo::Incumbent::best_feasible(observed, feasible);
-      bo::ConstrainedSelectionOptions options;
-      if (config_.algorithm == Algorithm::kSiteDelta) options.delta = config_.delta;
-      sel = bo::select_constrained_expected_improvement(speed, constraints, incumbent, options, excluded);
+    case Algorithm::kSiteDelta:
+    case Algorithm::kSiteBudget: {
+      sel = choose_constrained(speed, constraints, log_pf, excluded, &p);
       break;
     }
     case Algorithm::kMoIte: {
-      // Two maximised objectives: f1 = speed / speed_scale and f2 = (threshold - safety) / range, where
-      // range is the spread of the map's safety values. The scales only fix units (EHVI's argmax is
-      // invariant to a linear map of either objective); the reference point is what weighs the two.
-      // f2 is the first constraint GP rescaled (exact: a linear map).
-      const double k = constraint_scale_[0] / safety_range_;
-      Eigen::MatrixXd observed(static_cast<Eigen::Index>(trials_.size()), 2);
-      Eigen::Index row = 0;
-      for (const auto& t : trials_) {
-        if (!t.ok) continue;
-        observed(row, 0) = t.speed / speed_scale_;
-        observed(row, 1) = (thresholds_[0] - t.safety[0]) / safety_range_;
-        ++row;
-      }
-      observed.conservativeResize(row, 2);
-      const double ref_safety = config_.reference_safety ? *config_.reference_safety : prior_.safety.col(0).maxCoeff();
-      const Eigen::Vector2d reference(config_.reference_speed / speed_scale_,
-                                      (thresholds_[0] - ref_safety) / safety_range_);
-      gp::Posterior f2 = *constraints[0];
-      f2.mean *= k;
-      f2.variance *= k * k;
-      const bo::ExpectedHypervolumeImprovement2d ehvi(observed, reference);
-      sel = bo::argmax(ehvi(speed, f2), excluded);
+      sel = choose_ehvi(speed, *constraints[0], excluded);
+      break;
+    }
+    case Algorithm::kSafeOpt: {
+      std::vector<const gp::CandidateGp*> models;
+      for (const auto& g : constraint_gps_) models.push_back(g.get());
+      const bo::SafeOptSelection s = bo::select_safeopt(*speed_gp_, models, config_.beta, excluded);
+      sel = s.selection;
+      p.safe_set_size = s.safe_set_size;
+      p.maximisers = s.num_maximisers;
+      p.expander = s.expander;
       break;
     }
   }
@@ -164,6 +209,18 @@ TrialRecord Adapter::tell(const Observation& obs) {
              {"feasibility_only", p.feasibility_only},
              {"threshold_fallback", p.threshold_fallback},
              {"candidate", p.candidate}};
+  if (config_.algorithm == Algorithm::kSafeOpt) {
+    r.extra["safe_set"] = p.safe_set_size;
+    r.extra["maximisers"] = p.maximisers;
+    r.extra["expander"] = p.expander;
+  }
+  if (budget_) {
+    const double charge = 1.0 - p.p_feasible;
+    budget_->charge(charge, r.ok && !r.safe);
+    r.risk_budget = RiskBudgetRecord{
+        budget_->total(),           p.risk_cap,          std::clamp(charge, 0.0, 1.0), budget_->expected(),
+        budget_->unsafe_observed(), budget_->remaining()};
+  }
   if (obs.ok) {
     speed_gp_->observe(p.candidate, obs.speed / speed_scale_);
     for (std::size_t i = 0; i < m; ++i) {

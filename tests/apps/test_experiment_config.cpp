@@ -78,7 +78,7 @@ TEST(ExperimentConfig, MissingMapConfigIsNamed) {
 
 TEST(ExperimentConfig, ShippedPresetsAreValid) {
   const std::string dir = scratch_dir("presets");
-  for (const char* preset : {"paper", "quick", "perf"}) {
+  for (const char* preset : {"paper", "safe-ite", "quick", "perf"}) {
     const CommandResult r = run_safe_ite(std::string("experiment --dry-run --config ") + SAFEITE_SOURCE_DIR +
                                          "/experiments/" + preset + ".yaml --out " + dir + "/out");
     ASSERT_EQ(r.exit_code, 0) << preset << ": " << r.err;
@@ -87,7 +87,7 @@ TEST(ExperimentConfig, ShippedPresetsAreValid) {
   }
   const CommandResult paper = run_safe_ite(std::string("experiment --dry-run --config ") + SAFEITE_SOURCE_DIR +
                                            "/experiments/paper.yaml --out " + dir + "/out");
-  EXPECT_NE(paper.out.find("1280 runs of 30 trials"), std::string::npos) << paper.out;
+  EXPECT_NE(paper.out.find("960 runs of 30 trials"), std::string::npos) << paper.out;
   EXPECT_NE(paper.out.find("seeds: [1, 2, 3, 4]"), std::string::npos) << paper.out;
   EXPECT_NE(paper.out.find("evaluations: 30000"), std::string::npos) << paper.out;
 }
@@ -124,6 +124,25 @@ TEST(ReportCommand, MissingPythonIsAClearError) {
   }();
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("/nonexistent/python3"), std::string::npos) << bad.err;
+}
+
+TEST(ExperimentConfig, ThresholdRuleAndRiskBudgetAreChecked) {
+  expect_rejected("threshold_rule",
+                  replace(tiny_preset(), "  seeds: [7]\n", "  seeds: [7]\n  threshold: median\n"),
+                  {"maps.threshold", "per_map or pooled", "'median'"});
+  expect_rejected("threshold_pooled_and_fixed",
+                  replace(replace(tiny_preset(), "  seeds: [7]\n", "  seeds: [7]\n  threshold: pooled\n"),
+                          "constraint_scale: 0.25", "constraint_scale: 0.25, thresholds: [1.6]"),
+                  {"maps.threshold", "no adapt.thresholds"});
+  // trials: 5, so a budget of 6 expected unsafe trials is absurd; so are negative ones and NaN.
+  for (const char* bad : {"6", "-1", ".nan"}) {
+    expect_rejected(std::string("budget_") + (bad[0] == '-'   ? "negative"
+                                              : bad[0] == '.' ? "nan"
+                                                              : "over"),
+                    replace(replace(tiny_preset(), "[ite, moite, site, site-delta]", "[site-budget]"),
+                            "constraint_scale: 0.25", std::string("constraint_scale: 0.25, budget: ") + bad),
+                    {"budget"});
+  }
 }
 
 }  // namespace

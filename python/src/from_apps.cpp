@@ -1,0 +1,71 @@
+// The Python module's calls into safeite::pipeline (see from_apps.hpp): the same functions
+// `safe-ite adapt` and `safe-ite map build` run, so that Python and the CLI cannot drift apart.
+
+#include "from_apps.hpp"
+
+#include "safeite/pipeline/map_build_config.hpp"
+#include "safeite/pipeline/map_builder.hpp"
+#include "safeite/pipeline/map_for_adaptation.hpp"
+#include "safeite/pipeline/sim_robot.hpp"
+#include "safeite/sim/damage.hpp"
+
+namespace safeite::python {
+
+LoadedMap load_map(const std::string& path) {
+  const pipeline::MapForAdaptation m = pipeline::load_map_for_adaptation(path);
+  return {m.path, m.hash, m.file, m.threshold_measure, m.threshold, m.robot_path, m.episode_duration};
+}
+
+namespace {
+pipeline::MapForAdaptation to_pipeline(const LoadedMap& m) {
+  pipeline::MapForAdaptation a;
+  a.path = m.path;
+  a.hash = m.hash;
+  a.file = m.file;
+  a.threshold_measure = m.threshold_measure;
+  a.threshold = m.threshold;
+  a.robot_path = m.robot_path;
+  a.episode_duration = m.episode_duration;
+  return a;
+}
+}  // namespace
+
+ite::MapPrior map_prior(const LoadedMap& map, const std::vector<std::string>& measures,
+                        const std::vector<double>& thresholds) {
+  return pipeline::make_map_prior(to_pipeline(map), measures, thresholds);
+}
+
+sim::Robot robot_for_map(const LoadedMap& map, const std::string& robot_path, std::string* resolved_path) {
+  return pipeline::load_robot_for(to_pipeline(map), robot_path, resolved_path);
+}
+
+std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::Robot& robot, const std::string& damage,
+                                                  const std::vector<std::string>& safety_measures,
+                                                  const std::vector<double>& thresholds, bool noise,
+                                                  std::uint64_t seed, double duration) {
+  const sim::NoiseConfig n = noise ? robot.config().noise : sim::NoiseConfig{};
+  return std::make_unique<pipeline::SimRobot>(robot, sim::Damage::named(robot, damage), safety_measures, thresholds,
+                                              n, seed, duration);
+}
+
+nlohmann::json build_map(const BuildRequest& r) {
+  // As cmd_map_build.cpp: the config file, then the overrides, then the resolved YAML.
+  pipeline::MapBuildConfig config = pipeline::load_map_build_config(r.config);
+  if (r.evals) config.evaluations = *r.evals;
+  if (r.threads) config.threads = *r.threads;
+  if (r.seed) config.seed = *r.seed;
+  if (r.checkpoint_every) config.checkpoint_every = *r.checkpoint_every;
+  config.yaml = pipeline::to_yaml(config);
+  pipeline::MapBuildRequest request;
+  request.out = r.out;
+  request.resume = r.resume;
+  request.overwrite = r.overwrite;
+  request.quiet = true;
+  request.use_mpi = false;
+  request.handle_signals = false;  // Python's SIGINT handler stays; should_stop polls it
+  request.should_stop = r.should_stop;
+  request.on_progress = r.on_progress;
+  return pipeline::build_map(config, request);
+}
+
+}  // namespace safeite::python
