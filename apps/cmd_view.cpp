@@ -273,7 +273,8 @@ void setup_view(CLI::App& app) {
           kKeys);
   cmd->add_option("map", o->map, "Map file (HDF5) written by `safe-ite map build`")->required();
   cmd->add_option("--cell", o->cell, "First cell to play (default: the best)")->check(app::kNonNegative);
-  cmd->add_option("--robot", o->robot, "Robot YAML file (default: the map's)");
+  cmd->add_option("--robot", o->robot, "Robot: a YAML file or a built-in name (default: the map's)")
+      ->transform(app::builtin_or_file("configs"));
   cmd->add_option("--damage", o->damage, "Damage toggled with 'd' (default: the robot's first named damage)");
   cmd->add_option("--seconds", o->seconds, "Episode length in s (default: the map's)")->check(app::kPositive);
   cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();

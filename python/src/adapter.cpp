@@ -304,7 +304,7 @@ trials as `safe-ite adapt`.)")
           "Closes the log (releases its lock); further trials are not logged.");
 }
 
-// The damaged simulated robot of `safe-ite adapt --robot sim`, as a Python robot callable.
+// The damaged simulated robot of `safe-ite adapt --robot-mode sim`, as a Python robot callable.
 namespace {
 struct PySimulatedRobot {
   std::unique_ptr<sim::Robot> robot;
@@ -317,7 +317,7 @@ struct PySimulatedRobot {
 void bind_simulated_robot(py::module_& m) {
   py::class_<PySimulatedRobot>(
       m, "SimulatedRobot",
-      "The damaged simulated robot of `safe-ite adapt --robot sim` for a map: call it with a Proposal.")
+      "The damaged simulated robot of `safe-ite adapt --robot-mode sim` for a map: call it with a Proposal.")
       .def(py::init([](const std::shared_ptr<PyMap>& map, const std::string& damage, std::uint64_t seed,
                        bool noise, const std::optional<std::string>& robot,
                        const std::optional<std::vector<std::string>>& safety_measures,
@@ -357,7 +357,7 @@ void bind_simulated_robot(py::module_& m) {
           "Runs the trial: a dict with speed, safety, ok, message, wall_time (tell(**result)).")
       .def_property_readonly(
           "info", [](const PySimulatedRobot& s) { return from_json(s.info); },
-          "The robot entry of the trial-log header `safe-ite adapt --robot sim` writes.")
+          "The robot entry of the trial-log header `safe-ite adapt --robot-mode sim` writes.")
       .def_property_readonly(
           "name", [](const PySimulatedRobot& s) { return s.trials->name(); }, "The header's robot name.");
 }

@@ -37,7 +37,7 @@ ite::MapPrior map_prior(const LoadedMap& map, const std::vector<std::string>& me
 // The robot for `map` (`robot_path` if not empty, else the one it was built with, else the
 // built-in), refused if the map was built for another model.
 sim::Robot robot_for_map(const LoadedMap& map, const std::string& robot_path, std::string* resolved_path);
-// The damaged simulated robot of `safe-ite adapt --robot sim` (fallen robot: speed 0, safety 2x
+// The damaged simulated robot of `safe-ite adapt --robot-mode sim` (fallen robot: speed 0, safety 2x
 // threshold); `robot` must outlive it.
 std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::Robot& robot, const std::string& damage,
                                                   const std::vector<std::string>& safety_measures,

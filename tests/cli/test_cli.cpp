@@ -1,5 +1,7 @@
 // safe-ite map build and adapt, end to end through the binary: a small map, adaptations on the
 // simulated robot and through the example bridge, resume equivalence.
+#include <thread>
+
 #include "cli_fixture.hpp"
 
 using namespace cli;
@@ -60,7 +62,7 @@ TEST_F(Cli, ResumedAdaptationEqualsTheUninterruptedOne) {
     for (int i = 0; i < 4; ++i) pos = full.find('\n', pos) + 1;
     const auto cut = full.substr(0, pos) + full.substr(pos, 40);
     std::ofstream(d / "cut.jsonl") << cut;
-    const auto r = run(common + " --resume " + (d / "cut.jsonl").string(), d);
+    const auto r = run(common + " --log " + (d / "cut.jsonl").string() + " --resume", d);
     ASSERT_EQ(r.code, 0) << algo << ": " << r.err;
     const auto a = read_lines(d / "full.jsonl"), b = read_lines(d / "cut.jsonl");
     ASSERT_EQ(a.size(), b.size()) << algo;
@@ -75,7 +77,7 @@ TEST_F(Cli, ResumedAdaptationEqualsTheUninterruptedOne) {
 TEST_F(Cli, ExampleBridgeRunsEndToEnd) {
   const auto d = fresh("bridge");
   const std::string python = std::string(SAFEITE_PYTHON).empty() ? "python3" : SAFEITE_PYTHON;
-  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo site --trials 4 --robot bridge --robot-cmd '" +
+  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo site --trials 4 --robot-mode bridge --robot-cmd '" +
                          python + " " + kSrc + "/scripts/example_bridge.py' --log " + (d / "b.jsonl").string() +
                          " --json",
                      d);
@@ -87,7 +89,7 @@ TEST_F(Cli, ExampleBridgeRunsEndToEnd) {
 TEST_F(Cli, ADeadBridgeIsAClearErrorAndTheLogStaysValid) {
   const auto d = fresh("dead_bridge");
   std::ofstream(d / "dies.sh") << "read line; echo '{\"speed\": 0.1, \"safety\": [1.2], \"ok\": true}'; read line; exit 3\n";
-  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo ite --trials 5 --robot bridge --robot-cmd 'sh " +
+  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo ite --trials 5 --robot-mode bridge --robot-cmd 'sh " +
                          (d / "dies.sh").string() + "' --timeout 5 --log " + (d / "l.jsonl").string(),
                      d);
   EXPECT_EQ(r.code, 1);
@@ -148,4 +150,23 @@ TEST_F(Cli, MapTransferReproducesTheMapIntactAndAgreesWithItsCsv) {
   ASSERT_FALSE(j["best_safe"].is_null());
   EXPECT_DOUBLE_EQ(j["best_safe"]["speed"].get<double>(), best);
   EXPECT_LE(j["top_safe"].get<std::size_t>(), 5u);
+}
+
+// Flags with one meaning in every command: `eval --threads 0` is every core (as in map build,
+// map transfer and experiment), and eval takes the `--noise/--no-noise` pair of adapt.
+TEST(CliFlags, EvalThreadsZeroIsEveryCoreAndNoiseIsAPair) {
+  const fs::path d = fs::path(SAFEITE_BINARY_DIR) / "test_cli_flags";
+  fs::create_directories(d);
+  const std::string eval = kBin + " eval --duration 0.5 --json";
+  const auto r = run(eval + " --random --count 2 --threads 0 --summary", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["threads"].get<unsigned>(), std::max(1u, std::thread::hardware_concurrency()));
+  const auto speed = [&](const std::string& flags) {
+    const auto e = run(eval + " --reference --seed 4" + flags, d);
+    EXPECT_EQ(e.code, 0) << flags << ": " << e.err;
+    return e.code == 0 ? nlohmann::json::parse(e.out)["speed"].get<double>() : 0.0;
+  };
+  const double plain = speed("");
+  EXPECT_EQ(speed(" --no-noise"), plain);  // eval's default stays noise-free
+  EXPECT_NE(speed(" --noise"), plain);
 }
