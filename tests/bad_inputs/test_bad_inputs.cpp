@@ -99,7 +99,7 @@ std::vector<Case> catalogue() {
   c.push_back({"eval_params_not_a_number", {"eval", "--params", params(37, "0.5", "abc")}, "('abc') is not a number"});
   c.push_back({"eval_params_empty_value", {"eval", "--params", "0.5,,0.5"}, "empty value"});
   c.push_back({"eval_unknown_damage", {"eval", "--reference", "--damage", "nosuch"}, "unknown damage 'nosuch'"});
-  c.push_back({"eval_missing_robot", {"eval", "--reference", "--robot", "missing.yaml"}, "missing.yaml", 2});
+  c.push_back({"eval_missing_robot", {"eval", "--reference", "--robot", "missing.yaml"}, "missing.yaml", 1});
   c.push_back({"eval_damage_unknown_joint", {"eval", "--reference", "--damage", "dmg.yaml"},
                "unknown joint 'no_such_joint'", 1,
                write("dmg.yaml", "name: x\nchanges:\n  - {type: lock_joint, joint: no_such_joint, angle: 1}\n")});
