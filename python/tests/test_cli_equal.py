@@ -39,6 +39,7 @@ def strip(line):
     line = dict(line)
     line.pop("wall_time", None)
     line.pop("start_time", None)
+    line.pop("wall_time_s", None)  # the run's duration, in the CLI's summary line
     return line
 
 
