@@ -11,32 +11,15 @@
 
 namespace safeite::python {
 
-LoadedMap load_map(const std::string& path) {
-  const pipeline::MapForAdaptation m = pipeline::load_map_for_adaptation(path);
-  return {m.path, m.hash, m.file, m.threshold_measure, m.threshold, m.robot_path, m.episode_duration};
-}
-
-namespace {
-pipeline::MapForAdaptation to_pipeline(const LoadedMap& m) {
-  pipeline::MapForAdaptation a;
-  a.path = m.path;
-  a.hash = m.hash;
-  a.file = m.file;
-  a.threshold_measure = m.threshold_measure;
-  a.threshold = m.threshold;
-  a.robot_path = m.robot_path;
-  a.episode_duration = m.episode_duration;
-  return a;
-}
-}  // namespace
+LoadedMap load_map(const std::string& path) { return pipeline::load_map_for_adaptation(path); }
 
 ite::MapPrior map_prior(const LoadedMap& map, const std::vector<std::string>& measures,
                         const std::vector<double>& thresholds) {
-  return pipeline::make_map_prior(to_pipeline(map), measures, thresholds);
+  return pipeline::make_map_prior(map, measures, thresholds);
 }
 
 sim::Robot robot_for_map(const LoadedMap& map, const std::string& robot_path, std::string* resolved_path) {
-  return pipeline::load_robot_for(to_pipeline(map), robot_path, resolved_path);
+  return pipeline::load_robot_for(map, robot_path, resolved_path);
 }
 
 std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::Robot& robot, const std::string& damage,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "safeite/ite/map_prior.hpp"
+#include "safeite/pipeline/map_for_adaptation.hpp"
 #include "safeite/ite/robot.hpp"
 #include "safeite/qd/archive_file.hpp"
 #include "safeite/qd/run.hpp"
@@ -19,16 +20,8 @@
 
 namespace safeite::python {
 
-// A map file as `safe-ite adapt` loads it (app::MapForAdaptation).
-struct LoadedMap {
-  std::string path;
-  std::string hash;  // FNV-1a of the file's bytes: trial logs refer to it
-  std::shared_ptr<const qd::ArchiveFile> file;
-  std::string threshold_measure;
-  std::optional<double> threshold;
-  std::string robot_path;       // robot file of its config, may be empty
-  double episode_duration = 0;  // s; 0: the robot file's
-};
+// A map file as `safe-ite adapt` loads it.
+using LoadedMap = pipeline::MapForAdaptation;
 
 LoadedMap load_map(const std::string& path);
 // The adaptation's candidates (app::make_map_prior): empty measures/thresholds = the map's.
