@@ -1,5 +1,6 @@
 // `safe-ite bench cvt [--centroids K] [--dims D] [--json]`: the k-means time for K centroids in D
-// dimensions, and the nearest-centroid lookup by kd-tree against brute force (one thread).
+// dimensions, and the nearest-centroid lookup by kd-tree and bucket grid against brute force
+// (one thread).
 
 #include <cstdio>
 #include <iostream>
@@ -13,13 +14,11 @@ namespace {
 
 using namespace safeite;
 
-// `safe-ite bench cvt`: k-means time for K centroids in d dimensions, and the nearest-centroid
-// lookup by kd-tree vs brute force.
 void setup_bench_cvt(CLI::App& app) {
   auto c = std::make_shared<qd::CvtBenchmarkConfig>();
   auto json = std::make_shared<bool>(false);
   CLI::App* cmd =
-      app.add_subcommand("cvt", "CVT centroids: k-means time, kd-tree vs brute-force lookup (one thread)");
+      app.add_subcommand("cvt", "CVT centroids: k-means time; kd-tree, bucket-grid and brute-force lookup (one thread)");
   cmd->add_option("--centroids", c->centroids, "K")->capture_default_str()->check(CLI::Range(1, 1 << 22));
   cmd->add_option("--dims", c->dimensions, "Descriptor dimensions")
       ->capture_default_str()
@@ -47,8 +46,11 @@ void setup_bench_cvt(CLI::App& app) {
                                   {"initial_error", r.initial_error},
                                   {"final_error", r.final_error},
                                   {"kdtree_ns", r.kdtree_ns},
+                                  {"bucket_grid_ns", r.bucket_grid_ns},
+                                  {"search", qd::to_string(r.chosen)},
                                   {"brute_force_ns", r.brute_force_ns},
-                                  {"mismatches", r.mismatches}}
+                                  {"mismatches", r.mismatches},
+                                  {"grid_mismatches", r.grid_mismatches}}
                        .dump()
                 << "\n";
       return;
@@ -59,9 +61,11 @@ void setup_bench_cvt(CLI::App& app) {
     std::printf("quantisation error (mean squared distance, unit cube): %.4g -> %.4g\n", r.initial_error,
                 r.final_error);
     std::printf(
-        "nearest centroid: kd-tree %.0f ns, brute force %.0f ns per lookup (CPU; %zu of %zu queries "
-        "compared, %zu mismatches)\n",
-        r.kdtree_ns, r.brute_force_ns, r.brute_force_lookups, c->lookups, r.mismatches);
+        "nearest centroid: kd-tree %.0f ns, bucket grid %.0f ns (side by side; archives use the %s), "
+        "brute force %.0f ns per lookup\n",
+        r.kdtree_ns, r.bucket_grid_ns, qd::to_string(r.chosen), r.brute_force_ns);
+    std::printf("checked against brute force: %zu of %zu queries, %zu kd-tree and %zu bucket-grid mismatches\n",
+                r.brute_force_lookups, c->lookups, r.mismatches, r.grid_mismatches);
   });
 }
 

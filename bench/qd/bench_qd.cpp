@@ -5,6 +5,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
+#include <vector>
+
 #include "safeite/qd/archive.hpp"
 #include "safeite/qd/cvt.hpp"
 #include "safeite/qd/map_elites.hpp"
@@ -117,24 +120,25 @@ BENCHMARK(BM_PlanarArmBenchmarkRun)->Unit(benchmark::kMillisecond);
 
 // Nearest centroid among K uniform points of the unit square (the arm's 2-D descriptor): the
 // kd-tree (arg 1) against brute force (arg 0), the measurement behind the CVT archive's lookup.
+// Arg: 0 brute force, 1 kd-tree, 2 bucket grid (what 2-D archives use).
 void BM_NearestCentroid(benchmark::State& state) {
   Rng rng(4);
   const std::size_t k = 10'000;
   std::vector<double> points(2 * k), queries(2 * 4096);
   for (double& x : points) x = rng.uniform();
   for (double& x : queries) x = rng.uniform();
-  const CentroidIndex index(points, 2);
-  const bool tree = state.range(0) == 1;
+  const int method = static_cast<int>(state.range(0));
+  const CentroidIndex index(points, 2, method == 2 ? NearestSearch::kBucketGrid : NearestSearch::kKdTree);
   std::size_t i = 0;
   for (auto _ : state) {
     const double* q = &queries[2 * i];
-    benchmark::DoNotOptimize(tree ? index.nearest(q) : index.nearest_brute_force(q));
+    benchmark::DoNotOptimize(method == 0 ? index.nearest_brute_force(q) : index.nearest(q));
     i = (i + 1) % 4096;
   }
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel(tree ? "kd-tree, K = 10000, 2-D" : "brute force, K = 10000, 2-D");
+  state.SetLabel(std::string(method == 0 ? "brute force" : to_string(index.search())) + ", K = 10000, 2-D");
 }
-BENCHMARK(BM_NearestCentroid)->Arg(0)->Arg(1);
+BENCHMARK(BM_NearestCentroid)->Arg(0)->Arg(1)->Arg(2);
 
 // The `safe-ite bench qd --archive cvt` task: 10,000 centroids (k-means outside the timing).
 void BM_PlanarArmBenchmarkRunCvt(benchmark::State& state) {

@@ -2,7 +2,7 @@
 # Never includes MuJoCo or MPI. Archive files use the serial HDF5 C++ API.
 # HDF5 is found in cmake/SafeIteDependencies.cmake.
 safeite_add_library(NAME qd
-  SOURCES archive_config.cpp archive.cpp cvt.cpp variation.cpp evaluator.cpp map_elites.cpp planar_arm.cpp
+  SOURCES archive_config.cpp archive.cpp cvt.cpp bucket_grid.cpp variation.cpp evaluator.cpp map_elites.cpp planar_arm.cpp
           run.cpp stats_writer.cpp archive_file.cpp planar_arm_benchmark.cpp
           map_summary.cpp cvt_benchmark.cpp
   DEPS safeite::core)

@@ -1,20 +1,27 @@
 #include "safeite/qd/cvt.hpp"
 
+#include <cmath>
 #include <limits>
 #include <nanoflann.hpp>
 
+#include "bucket_grid.hpp"
 #include "safeite/core/error.hpp"
 
 namespace safeite::qd {
 
 namespace {
 
-// nanoflann's view of the row-major point array.
+// nanoflann's view of the row-major point array. With DIM > 0 the row stride is a constant, so
+// the leaf scans compile to unrolled loads without a multiply by a runtime dimension.
+template <int DIM>
 struct PointCloud {
-  const std::vector<double>* points;
+  const double* points;
+  std::size_t count;
   std::size_t dim;
-  std::size_t kdtree_get_point_count() const { return points->size() / dim; }
-  double kdtree_get_pt(std::size_t i, std::size_t k) const { return (*points)[i * dim + k]; }
+  std::size_t kdtree_get_point_count() const { return count; }
+  double kdtree_get_pt(std::size_t i, std::size_t k) const {
+    return points[i * (DIM > 0 ? static_cast<std::size_t>(DIM) : dim) + k];
+  }
   template <class Box>
   bool kdtree_get_bbox(Box&) const {
     return false;  // let nanoflann compute it
@@ -25,9 +32,33 @@ struct PointCloud {
 // vector on the stack and unroll the loops: about 2x faster lookups than DIM = -1 (which allocates
 // per query), so dimensions 1-8 get their own tree and the others the generic one.
 template <int DIM>
-using KdTree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud, double, std::size_t>,
-                                        PointCloud, DIM, std::size_t>;
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
+    nanoflann::L2_Simple_Adaptor<double, PointCloud<DIM>, double, std::size_t>, PointCloud<DIM>, DIM, std::size_t>;
+
+// A result set of one point for nanoflann's search: what KNNResultSet(1) does, without its
+// insertion loop, and with brute force's tie rule. nanoflann offers only candidates closer than
+// worstDist(), so that is a hair above the best distance, to be offered an equally near point
+// too; addPoint() keeps the lower index of the two. (nanoflann compares a leaf's points with
+// worstDist() as it was on entering the leaf, so addPoint() compares again.)
+class NearestResult {
+ public:
+  double worstDist() const { return bound_; }
+  bool addPoint(double distance2, std::size_t index) {
+    if (distance2 < distance2_ || (distance2 == distance2_ && index < index_)) {
+      distance2_ = distance2;
+      bound_ = std::nextafter(distance2, std::numeric_limits<double>::infinity());
+      index_ = index;
+    }
+    return true;  // keep searching: a closer point may follow
+  }
+  bool full() const { return true; }
+  std::size_t index() const { return index_; }
+
+ private:
+  double distance2_ = std::numeric_limits<double>::infinity();
+  double bound_ = std::numeric_limits<double>::infinity();
+  std::size_t index_ = std::numeric_limits<std::size_t>::max();
+};
 
 }  // namespace
 
@@ -40,20 +71,23 @@ namespace {
 
 template <int DIM>
 struct TreeOf final : CentroidIndex::Tree {
-  PointCloud cloud;
+  PointCloud<DIM> cloud;
   KdTree<DIM> tree;
-  // Leaves of 10 points (nanoflann's default).
+  // Leaves of 10 points (nanoflann's default; 4, 20 and 40 were slower in `bench cvt`).
   TreeOf(const std::vector<double>* points, std::size_t dim)
-      : cloud{points, dim},
+      : cloud{points->data(), points->size() / dim, dim},
         tree(static_cast<int>(dim), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {}
   std::size_t nearest(const double* query) const override {
-    std::size_t index = 0;
-    double distance2 = 0.0;
-    nanoflann::KNNResultSet<double, std::size_t> result(1);
-    result.init(&index, &distance2);
+    NearestResult result;
     tree.findNeighbors(result, query, nanoflann::SearchParams());
-    return index;
+    return result.index();
   }
+};
+
+struct GridOf final : CentroidIndex::Tree {
+  BucketGrid grid;
+  GridOf(const std::vector<double>* points, std::size_t dim) : grid(points->data(), points->size() / dim, dim) {}
+  std::size_t nearest(const double* query) const override { return grid.nearest(query); }
 };
 
 std::unique_ptr<CentroidIndex::Tree> make_tree(const std::vector<double>* points, std::size_t dim) {
@@ -81,8 +115,20 @@ std::unique_ptr<CentroidIndex::Tree> make_tree(const std::vector<double>* points
 
 }  // namespace
 
-CentroidIndex::CentroidIndex(std::vector<double> points, std::size_t dim)
-    : points_(std::move(points)), dim_(dim) {
+const char* to_string(NearestSearch search) {
+  switch (search) {
+    case NearestSearch::kAuto:
+      return "auto";
+    case NearestSearch::kKdTree:
+      return "kd-tree";
+    case NearestSearch::kBucketGrid:
+      return "bucket grid";
+  }
+  return "?";
+}
+
+CentroidIndex::CentroidIndex(std::vector<double> points, std::size_t dim, NearestSearch search)
+    : points_(std::move(points)), dim_(dim), search_(search) {
   if (dim_ < 1 || dim_ > kMaxCvtDimensions) {
     throw InvalidArgument("CentroidIndex: dim must be in [1, " + std::to_string(kMaxCvtDimensions) +
                           "], got " + std::to_string(dim_));
@@ -91,7 +137,14 @@ CentroidIndex::CentroidIndex(std::vector<double> points, std::size_t dim)
     throw InvalidArgument("CentroidIndex: expected K x " + std::to_string(dim_) +
                           " values with K >= 1, got " + std::to_string(points_.size()));
   }
-  tree_ = make_tree(&points_, dim_);
+  if (search_ == NearestSearch::kAuto) {
+    search_ = dim_ <= kBucketGridMaxDim ? NearestSearch::kBucketGrid : NearestSearch::kKdTree;
+  }
+  if (search_ == NearestSearch::kBucketGrid) {
+    tree_ = std::make_unique<GridOf>(&points_, dim_);
+  } else {
+    tree_ = make_tree(&points_, dim_);
+  }
 }
 
 CentroidIndex::~CentroidIndex() = default;

@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <string>
 
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
@@ -75,18 +76,63 @@ TEST(CvtCentroids, KMeansIsSane) {
   EXPECT_THROW(lloyd_kmeans(samples, 2, 3001, 1), InvalidArgument);
 }
 
-TEST(CentroidIndex, MatchesBruteForceOnRandomPoints) {
-  for (std::size_t d : {1u, 2u, 5u}) {
-    const CentroidIndex index(random_points(1500, d, 10 + d), d);
-    // Queries inside and around the cube.
-    const std::vector<double> q = random_points(3000, d, 20 + d, -0.3, 1.3);
-    for (std::size_t i = 0; i < 3000; ++i) {
+namespace {
+
+// Both searches against brute force (lowest index on a tie) on `points`, for queries in and
+// around their box.
+void expect_both_searches_exact(const std::vector<double>& points, std::size_t d, const std::vector<double>& q,
+                                const std::string& what) {
+  for (NearestSearch search : {NearestSearch::kKdTree, NearestSearch::kBucketGrid}) {
+    const CentroidIndex index(points, d, search);
+    ASSERT_EQ(index.search(), search);
+    for (std::size_t i = 0; i < q.size() / d; ++i) {
       ASSERT_EQ(index.nearest(&q[i * d]), index.nearest_brute_force(&q[i * d]))
-          << "d " << d << " query " << i;
+          << what << ", " << to_string(search) << ", d " << d << ", query " << i;
     }
+  }
+}
+
+}  // namespace
+
+TEST(CentroidIndex, BothSearchesMatchBruteForceOnRandomPoints) {
+  for (std::size_t d : {1u, 2u, 3u, 4u, 5u}) {
+    const std::vector<double> q = random_points(3000, d, 20 + d, -0.3, 1.3);
+    expect_both_searches_exact(random_points(1500, d, 10 + d), d, q, "uniform");
+    // Clustered: most points in a corner, a few far away, so most buckets are empty.
+    std::vector<double> clustered = random_points(1000, d, 30 + d, 0.0, 0.05);
+    for (std::size_t k = 0; k < 3 * d; ++k) clustered.push_back(0.9 + 0.03 * static_cast<double>(k % 3));
+    expect_both_searches_exact(clustered, d, q, "clustered");
   }
   EXPECT_THROW(CentroidIndex({}, 2), InvalidArgument);
   EXPECT_THROW(CentroidIndex({0.1, 0.2, 0.3}, 2), InvalidArgument);
+}
+
+TEST(CentroidIndex, BothSearchesHandleTiesFlatDimensionsAndFarQueries) {
+  // Duplicated points: brute force keeps the lowest index, so must both searches.
+  const std::vector<double> lattice = {0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.5, 0.5, 0.0, 0.0};
+  const std::vector<double> lattice_queries = {0.0, 0.0, 1.0, 0.0, 0.5, 0.5, 0.5, 0.0, 0.25, 0.25, 9.0, 0.0};
+  expect_both_searches_exact(lattice, 2, lattice_queries, "ties");
+  // More copies of one point than a kd-tree leaf holds, among other points.
+  std::vector<double> copies = random_points(200, 2, 4);
+  for (std::size_t i = 0; i < 200; i += 3) copies[2 * i] = copies[2 * i + 1] = 0.5;
+  expect_both_searches_exact(copies, 2, {0.5, 0.5, 0.49, 0.51, 0.52, 0.5}, "copies");
+  // A single point; one flat dimension (every point has y = 3); a box far from the origin.
+  expect_both_searches_exact({0.4, 0.6}, 2, random_points(50, 2, 5, -10.0, 10.0), "one point");
+  std::vector<double> flat = random_points(400, 2, 6);
+  for (std::size_t i = 0; i < 400; ++i) flat[2 * i + 1] = 3.0;
+  expect_both_searches_exact(flat, 2, random_points(500, 2, 7, -1.0, 4.0), "flat");
+  std::vector<double> far = random_points(600, 3, 8, 1e6, 1e6 + 1e-3);
+  expect_both_searches_exact(far, 3, random_points(600, 3, 9, 1e6 - 1e-4, 1e6 + 1.1e-3), "far");
+  // Queries far outside the box (the archive clips nothing before the lookup).
+  expect_both_searches_exact(random_points(300, 2, 11), 2, random_points(300, 2, 12, -1e9, 1e9), "far queries");
+}
+
+TEST(CentroidIndex, AutoTakesTheBucketGridUpToThreeDimensions) {
+  for (std::size_t d = 1; d <= 6; ++d) {
+    const CentroidIndex index(random_points(20, d, d), d);
+    EXPECT_EQ(index.search(), d <= kBucketGridMaxDim ? NearestSearch::kBucketGrid : NearestSearch::kKdTree) << d;
+  }
+  EXPECT_STREQ(to_string(NearestSearch::kBucketGrid), "bucket grid");
 }
 
 TEST(CvtArchive, CellsAreTheNearestCentroids) {

@@ -18,30 +18,43 @@
 
 namespace safeite::qd {
 
-// Nearest-centroid lookup: a kd-tree (nanoflann, Blanco & Rai 2014) over K points of the unit cube.
-// Immutable once built; safe to query from several threads.
+// How CentroidIndex finds the nearest point: a kd-tree (nanoflann, Blanco & Rai 2014), or a
+// uniform grid of buckets searched ring by ring (src/qd/bucket_grid.hpp). Both are exact.
+// kAuto takes the bucket grid up to kBucketGridMaxDim dimensions, where it measured faster
+// (`safe-ite bench cvt`, docs/performance.md), and the kd-tree above.
+enum class NearestSearch { kAuto, kKdTree, kBucketGrid };
+inline constexpr std::size_t kBucketGridMaxDim = 3;
+
+const char* to_string(NearestSearch search);
+
+// Nearest-centroid lookup over K points of the unit cube. Immutable once built; safe to query
+// from several threads.
 class CentroidIndex {
  public:
-  // `points`: K x dim values, row-major; K >= 1, dim in [1, kMaxCvtDimensions].
-  CentroidIndex(std::vector<double> points, std::size_t dim);
+  // `points`: K x dim values, row-major, finite; K >= 1, dim in [1, kMaxCvtDimensions].
+  CentroidIndex(std::vector<double> points, std::size_t dim, NearestSearch search = NearestSearch::kAuto);
   ~CentroidIndex();
   CentroidIndex(const CentroidIndex&) = delete;
   CentroidIndex& operator=(const CentroidIndex&) = delete;
 
-  // Index of the point nearest to `query` (dim values; Euclidean distance). Exact, not approximate.
+  // Index of the point nearest to `query` (dim values; Euclidean distance). Exact, not
+  // approximate, and the lowest index among equally near points, whichever the search.
   std::size_t nearest(const double* query) const;
   // Same by scanning every point (lowest index on a tie); the reference for tests and benchmarks.
   std::size_t nearest_brute_force(const double* query) const;
 
+  // The search in use (never kAuto).
+  NearestSearch search() const { return search_; }
   std::size_t size() const { return points_.size() / dim_; }
   std::size_t dim() const { return dim_; }
   const double* point(std::size_t i) const { return &points_[i * dim_]; }
 
-  struct Tree;  // the kd-tree (src/qd/cvt.cpp)
+  struct Tree;  // the kd-tree or bucket grid (src/qd/cvt.cpp)
 
  private:
   std::vector<double> points_;
   std::size_t dim_;
+  NearestSearch search_;
   std::unique_ptr<Tree> tree_;
 };
 

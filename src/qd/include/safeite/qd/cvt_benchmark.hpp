@@ -1,10 +1,13 @@
 #pragma once
 // The CVT benchmark (`safe-ite bench cvt`, docs/performance.md): the k-means that places K
-// centroids in a d-dimensional box, then the nearest-centroid lookup by kd-tree and by brute
-// force on the same random queries (the measurement behind the kd-tree choice, src/qd/cvt.hpp).
+// centroids in a d-dimensional box, then the nearest-centroid lookup by kd-tree, by bucket grid
+// and by brute force on the same random queries (the measurement behind NearestSearch::kAuto,
+// src/qd/cvt.hpp).
 
 #include <cstddef>
 #include <cstdint>
+
+#include "safeite/qd/cvt.hpp"
 
 namespace safeite::qd {
 
@@ -23,9 +26,12 @@ struct CvtBenchmarkResult {
   int iterations = 0;
   double initial_error = 0.0, final_error = 0.0;  // mean squared distance, unit-cube units
   double kdtree_ns = 0.0;                         // per lookup, CPU time
+  double bucket_grid_ns = 0.0;                    // per lookup, CPU time, timed side by side with the tree
+  NearestSearch chosen = NearestSearch::kAuto;    // what archives of this dimension use
   double brute_force_ns = 0.0;                    // per lookup, CPU time (fewer queries when K x d is large)
   std::size_t brute_force_lookups = 0;
-  std::size_t mismatches = 0;  // queries where the two lookups disagree (expected 0)
+  std::size_t mismatches = 0;       // queries where the kd-tree disagrees with brute force (expected 0)
+  std::size_t grid_mismatches = 0;  // same for the bucket grid
 };
 
 CvtBenchmarkResult run_cvt_benchmark(const CvtBenchmarkConfig& config);
