@@ -17,8 +17,8 @@ using namespace safeite;
 void setup_bench_cvt(CLI::App& app) {
   auto c = std::make_shared<qd::CvtBenchmarkConfig>();
   auto json = std::make_shared<bool>(false);
-  CLI::App* cmd =
-      app.add_subcommand("cvt", "CVT centroids: k-means time; kd-tree, bucket-grid and brute-force lookup (one thread)");
+  CLI::App* cmd = app.add_subcommand(
+      "cvt", "CVT centroids: k-means time; kd-tree, bucket-grid and brute-force lookup (one thread)");
   cmd->add_option("--centroids", c->centroids, "K")->capture_default_str()->check(CLI::Range(1, 1 << 22));
   cmd->add_option("--dims", c->dimensions, "Descriptor dimensions")
       ->capture_default_str()
@@ -64,8 +64,9 @@ void setup_bench_cvt(CLI::App& app) {
         "nearest centroid: kd-tree %.0f ns, bucket grid %.0f ns (side by side; archives use the %s), "
         "brute force %.0f ns per lookup\n",
         r.kdtree_ns, r.bucket_grid_ns, qd::to_string(r.chosen), r.brute_force_ns);
-    std::printf("checked against brute force: %zu of %zu queries, %zu kd-tree and %zu bucket-grid mismatches\n",
-                r.brute_force_lookups, c->lookups, r.mismatches, r.grid_mismatches);
+    std::printf(
+        "checked against brute force: %zu of %zu queries, %zu kd-tree and %zu bucket-grid mismatches\n",
+        r.brute_force_lookups, c->lookups, r.mismatches, r.grid_mismatches);
   });
 }
 

@@ -19,29 +19,24 @@ double points_per_bucket(std::size_t dim) { return dim <= 2 ? 1.0 : 0.5; }
 }  // namespace
 
 BucketGrid::BucketGrid(const double* points, std::size_t count, std::size_t dim)
-    : dim_(dim),
-      lower_(dim),
-      width_(dim),
-      inverse_width_(dim),
-      slack_(dim),
-      counts_(dim),
-      strides_(dim) {
+    : dim_(dim), lower_(dim), width_(dim), inverse_width_(dim), slack_(dim), counts_(dim), strides_(dim) {
   if (count == 0 || dim == 0 || dim > kMaxCvtDimensions) {
-    throw InvalidArgument("BucketGrid: need at least one point and 1 to " + std::to_string(kMaxCvtDimensions) +
-                          " dimensions");
+    throw InvalidArgument("BucketGrid: need at least one point and 1 to " +
+                          std::to_string(kMaxCvtDimensions) + " dimensions");
   }
   std::vector<double> upper(dim, -std::numeric_limits<double>::infinity());
   std::fill(lower_.begin(), lower_.end(), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < count; ++i) {
     for (std::size_t k = 0; k < dim; ++k) {
       const double x = points[i * dim + k];
-      if (!std::isfinite(x)) throw InvalidArgument("BucketGrid: point " + std::to_string(i) + " is not finite");
+      if (!std::isfinite(x))
+        throw InvalidArgument("BucketGrid: point " + std::to_string(i) + " is not finite");
       lower_[k] = std::min(lower_[k], x);
       upper[k] = std::max(upper[k], x);
     }
   }
-  const long per_dim = std::max(
-      1L, static_cast<long>(std::floor(std::pow(static_cast<double>(count) / points_per_bucket(dim), 1.0 / dim))));
+  const long per_dim = std::max(1L, static_cast<long>(std::floor(std::pow(
+                                        static_cast<double>(count) / points_per_bucket(dim), 1.0 / dim))));
   std::size_t total = 1;
   for (std::size_t k = dim; k-- > 0;) {
     const double range = upper[k] - lower_[k];
@@ -73,7 +68,8 @@ BucketGrid::BucketGrid(const double* points, std::size_t count, std::size_t dim)
   for (std::size_t i = 0; i < count; ++i) {
     const std::size_t j = next[bucket_of[i]]++;
     index_[j] = i;
-    std::copy(points + i * dim, points + (i + 1) * dim, coords_.begin() + static_cast<std::ptrdiff_t>(j * dim));
+    std::copy(points + i * dim, points + (i + 1) * dim,
+              coords_.begin() + static_cast<std::ptrdiff_t>(j * dim));
   }
 }
 
@@ -96,7 +92,8 @@ std::size_t BucketGrid::nearest_in(const double* query) const {
   long centre[kMaxCvtDimensions];
   for (std::size_t k = 0; k < dim; ++k) {
     const double x = (query[k] - lower_[k]) * inverse_width_[k];
-    centre[k] = !(x > 0.0) ? 0 : (x >= static_cast<double>(counts_[k]) ? counts_[k] - 1 : static_cast<long>(x));
+    centre[k] =
+        !(x > 0.0) ? 0 : (x >= static_cast<double>(counts_[k]) ? counts_[k] - 1 : static_cast<long>(x));
   }
   double best_d2 = std::numeric_limits<double>::infinity();
   std::size_t best = 0;
@@ -108,11 +105,13 @@ std::size_t BucketGrid::nearest_in(const double* query) const {
     for (std::size_t k = 0; k < dim; ++k) {
       if (centre[k] - ring - 1 >= 0) {
         unvisited = true;
-        gap = std::min(gap, query[k] - (lower_[k] + static_cast<double>(centre[k] - ring) * width_[k]) - slack_[k]);
+        gap = std::min(
+            gap, query[k] - (lower_[k] + static_cast<double>(centre[k] - ring) * width_[k]) - slack_[k]);
       }
       if (centre[k] + ring + 1 < counts_[k]) {
         unvisited = true;
-        gap = std::min(gap, lower_[k] + static_cast<double>(centre[k] + ring + 1) * width_[k] - query[k] - slack_[k]);
+        gap = std::min(
+            gap, lower_[k] + static_cast<double>(centre[k] + ring + 1) * width_[k] - query[k] - slack_[k]);
       }
     }
     if (!unvisited) break;
@@ -159,7 +158,8 @@ void BucketGrid::scan_ring(const double* query, const long* centre, long ring, d
       scan_row(row + static_cast<std::size_t>(lo[last]), static_cast<std::size_t>(hi[last] - lo[last] + 1));
     } else {
       if (centre[last] - ring >= 0) scan_row(row + static_cast<std::size_t>(centre[last] - ring), 1);
-      if (centre[last] + ring < counts_[last]) scan_row(row + static_cast<std::size_t>(centre[last] + ring), 1);
+      if (centre[last] + ring < counts_[last])
+        scan_row(row + static_cast<std::size_t>(centre[last] + ring), 1);
     }
     std::size_t k = last;
     while (k-- > 0) {

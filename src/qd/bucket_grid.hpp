@@ -27,15 +27,16 @@ class BucketGrid {
   std::size_t nearest_in(const double* query) const;
   // Visits the buckets at Chebyshev distance exactly `ring` from `centre`.
   template <int D>
-  void scan_ring(const double* query, const long* centre, long ring, double& best_d2, std::size_t& best) const;
+  void scan_ring(const double* query, const long* centre, long ring, double& best_d2,
+                 std::size_t& best) const;
 
   std::size_t dim_;
   std::vector<double> lower_, width_, inverse_width_, slack_;  // per dimension
   std::vector<long> counts_;                                   // buckets per dimension
   std::vector<std::size_t> strides_;                           // row-major bucket strides
-  std::vector<std::size_t> start_;   // bucket b's points: [start_[b], start_[b + 1]) of the arrays below
-  std::vector<double> coords_;       // the points in bucket order
-  std::vector<std::size_t> index_;   // their indices in the caller's array
+  std::vector<std::size_t> start_;  // bucket b's points: [start_[b], start_[b + 1]) of the arrays below
+  std::vector<double> coords_;      // the points in bucket order
+  std::vector<std::size_t> index_;  // their indices in the caller's array
 };
 
 }  // namespace safeite::qd

@@ -33,7 +33,8 @@ struct PointCloud {
 // per query), so dimensions 1-8 get their own tree and the others the generic one.
 template <int DIM>
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
-    nanoflann::L2_Simple_Adaptor<double, PointCloud<DIM>, double, std::size_t>, PointCloud<DIM>, DIM, std::size_t>;
+    nanoflann::L2_Simple_Adaptor<double, PointCloud<DIM>, double, std::size_t>, PointCloud<DIM>, DIM,
+    std::size_t>;
 
 // A result set of one point for nanoflann's search: what KNNResultSet(1) does, without its
 // insertion loop, and with brute force's tie rule. nanoflann offers only candidates closer than
@@ -86,7 +87,8 @@ struct TreeOf final : CentroidIndex::Tree {
 
 struct GridOf final : CentroidIndex::Tree {
   BucketGrid grid;
-  GridOf(const std::vector<double>* points, std::size_t dim) : grid(points->data(), points->size() / dim, dim) {}
+  GridOf(const std::vector<double>* points, std::size_t dim)
+      : grid(points->data(), points->size() / dim, dim) {}
   std::size_t nearest(const double* query) const override { return grid.nearest(query); }
 };
 

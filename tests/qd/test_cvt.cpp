@@ -80,8 +80,8 @@ namespace {
 
 // Both searches against brute force (lowest index on a tie) on `points`, for queries in and
 // around their box.
-void expect_both_searches_exact(const std::vector<double>& points, std::size_t d, const std::vector<double>& q,
-                                const std::string& what) {
+void expect_both_searches_exact(const std::vector<double>& points, std::size_t d,
+                                const std::vector<double>& q, const std::string& what) {
   for (NearestSearch search : {NearestSearch::kKdTree, NearestSearch::kBucketGrid}) {
     const CentroidIndex index(points, d, search);
     ASSERT_EQ(index.search(), search);
@@ -124,13 +124,15 @@ TEST(CentroidIndex, BothSearchesHandleTiesFlatDimensionsAndFarQueries) {
   std::vector<double> far = random_points(600, 3, 8, 1e6, 1e6 + 1e-3);
   expect_both_searches_exact(far, 3, random_points(600, 3, 9, 1e6 - 1e-4, 1e6 + 1.1e-3), "far");
   // Queries far outside the box (the archive clips nothing before the lookup).
-  expect_both_searches_exact(random_points(300, 2, 11), 2, random_points(300, 2, 12, -1e9, 1e9), "far queries");
+  expect_both_searches_exact(random_points(300, 2, 11), 2, random_points(300, 2, 12, -1e9, 1e9),
+                             "far queries");
 }
 
 TEST(CentroidIndex, AutoTakesTheBucketGridUpToThreeDimensions) {
   for (std::size_t d = 1; d <= 6; ++d) {
     const CentroidIndex index(random_points(20, d, d), d);
-    EXPECT_EQ(index.search(), d <= kBucketGridMaxDim ? NearestSearch::kBucketGrid : NearestSearch::kKdTree) << d;
+    EXPECT_EQ(index.search(), d <= kBucketGridMaxDim ? NearestSearch::kBucketGrid : NearestSearch::kKdTree)
+        << d;
   }
   EXPECT_STREQ(to_string(NearestSearch::kBucketGrid), "bucket grid");
 }
