@@ -28,4 +28,5 @@ adapt:
   kappa: 0.05           # [ite] UCB's kappa
   allow_repeats: true   # [ite] the acquisition is maximised over every filled cell
   stopping: {ratio_rule: true, alpha: 0.9}   # [ite] stop once the best trial reaches 0.9 x the highest predicted speed
+                        # [ours] safe algorithms: best safe trial vs the cells predicted safe (max_over: predicted_safe, the default)
   budget: 2.0           # site-budget: 2 unsafe trials expected over the run

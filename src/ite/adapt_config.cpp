@@ -165,10 +165,11 @@ AdaptConfig parse_adapt_config(const config::Node& node) {
     c.allow_repeats = node.get<bool>("allow_repeats", c.allow_repeats);
     if (node.has("stopping")) {
       const auto s = node.at("stopping");
-      s.expect_keys({"max_trials", "ratio_rule", "alpha"});
+      s.expect_keys({"max_trials", "ratio_rule", "alpha", "max_over"});
       c.stopping.max_trials = s.get<int>("max_trials", c.stopping.max_trials);
       c.stopping.ratio_rule = s.get<bool>("ratio_rule", c.stopping.ratio_rule);
       c.stopping.alpha = s.get<double>("alpha", c.stopping.alpha);
+      if (s.has("max_over")) c.stopping.max_over = parse_max_over(s.get<std::string>("max_over"));
     }
     c.validate();
   } catch (const InvalidArgument& e) {
@@ -197,13 +198,19 @@ nlohmann::json to_json(const AdaptConfig& c) {
         {"ratio_rule", c.stopping.ratio_rule},
         {"alpha", c.stopping.alpha}}},
   };
+  // Only where it changes the run (the rule on, an algorithm with constraint models), so that the
+  // headers of the other runs, and of runs logged before the choice existed, stay as they were.
+  if (c.stopping.ratio_rule && c.algorithm != Algorithm::kIte) {
+    j["stopping"]["max_over"] = to_string(c.stopping.max_over);
+  }
   j["reference"]["safety"] =
       c.reference_safety ? nlohmann::json(*c.reference_safety) : nlohmann::json(nullptr);
   const AdaptConfig defaults;
   if (c.algorithm == Algorithm::kSiteBudget || c.budget != defaults.budget ||
       c.budget_spending != defaults.budget_spending || c.budget_accounting != defaults.budget_accounting ||
       c.budget_acquisition != defaults.budget_acquisition || c.budget_floor != defaults.budget_floor ||
-      c.budget_tolerance != defaults.budget_tolerance || c.budget_calibration != defaults.budget_calibration) {
+      c.budget_tolerance != defaults.budget_tolerance ||
+      c.budget_calibration != defaults.budget_calibration) {
     j["budget"] = c.budget;
     j["budget_spending"] = c.budget_spending;
     j["budget_accounting"] = c.budget_accounting;
@@ -250,6 +257,9 @@ AdaptConfig adapt_config_from_json(const nlohmann::json& j) {
     c.stopping.max_trials = j.at("stopping").at("max_trials").get<int>();
     c.stopping.ratio_rule = j.at("stopping").at("ratio_rule").get<bool>();
     c.stopping.alpha = j.at("stopping").at("alpha").get<double>();
+    // Absent where it changes nothing (to_json), and in logs written before the choice existed,
+    // whose rule ran over every cell.
+    c.stopping.max_over = parse_max_over(j.at("stopping").value("max_over", std::string("all")));
   } catch (const nlohmann::json::exception& e) {
     throw InvalidArgument(std::string("adaptation config (JSON): ") + e.what());
   }

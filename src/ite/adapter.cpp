@@ -76,10 +76,9 @@ Adapter::Adapter(MapPrior prior, AdaptConfig config) : prior_(std::move(prior)),
   if (config_.algorithm == Algorithm::kSiteBudget) {
     const auto accounting = config_.budget_accounting == "predicted" ? bo::RiskAccounting::kPredicted
                                                                      : bo::RiskAccounting::kObserved;
-    budget_ =
-        std::make_unique<bo::RiskBudget>(config_.budget, config_.stopping.max_trials, config_.budget_spending,
-                                         accounting, config_.budget_floor, config_.budget_tolerance,
-                                         config_.budget_calibration);
+    budget_ = std::make_unique<bo::RiskBudget>(config_.budget, config_.stopping.max_trials,
+                                               config_.budget_spending, accounting, config_.budget_floor,
+                                               config_.budget_tolerance, config_.budget_calibration);
   }
 }
 
@@ -279,7 +278,21 @@ void Adapter::update_stop() {
     if (!t.ok || (safe_only && !t.safe)) continue;
     if (!in.best_observation || t.speed > *in.best_observation) in.best_observation = t.speed;
   }
-  in.max_predicted = speed_gp_->posterior().mean.maxCoeff() * speed_scale_;
+  const Eigen::VectorXd& mean = speed_gp_->posterior().mean;
+  if (safe_only && config_.stopping.max_over == MaxOver::kPredictedSafe && !constraint_gps_.empty()) {
+    std::vector<const gp::Posterior*> constraints;
+    for (const auto& g : constraint_gps_) constraints.push_back(&g->posterior());
+    const Eigen::VectorXd log_pf = bo::log_probability_of_feasibility(constraints, mean.size());
+    const double log_half = std::log(0.5);
+    std::optional<double> best;
+    for (Eigen::Index c = 0; c < mean.size(); ++c) {
+      if (log_pf(c) >= log_half && (!best || mean(c) > *best)) best = mean(c);
+    }
+    if (best) in.max_predicted = *best * speed_scale_;  // no cell predicted safe: the rule waits
+    in.max_label = "max predicted safe";
+  } else {
+    in.max_predicted = mean.maxCoeff() * speed_scale_;
+  }
   stop_ = should_stop(config_.stopping, in);
   if (!stop_.stop() && !config_.allow_repeats && trials_.size() >= static_cast<std::size_t>(prior_.size())) {
     stop_.kind = StopKind::kBudget;

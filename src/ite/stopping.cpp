@@ -7,6 +7,14 @@
 
 namespace safeite::ite {
 
+const char* to_string(MaxOver m) { return m == MaxOver::kAll ? "all" : "predicted_safe"; }
+
+MaxOver parse_max_over(const std::string& text) {
+  if (text == "all") return MaxOver::kAll;
+  if (text == "predicted_safe") return MaxOver::kPredictedSafe;
+  throw InvalidArgument("stopping: max_over must be 'all' or 'predicted_safe', got '" + text + "'");
+}
+
 void StoppingConfig::validate() const {
   if (max_trials < 1) {
     throw InvalidArgument("stopping: max_trials must be >= 1, got " + std::to_string(max_trials));
@@ -29,10 +37,10 @@ StopDecision should_stop(const StoppingConfig& config, const StopInput& input) {
   if (config.ratio_rule && have_best && have_max) {
     const double bar = config.alpha * *input.max_predicted;
     if (*input.best_observation >= bar) {
-      char text[160];
-      std::snprintf(text, sizeof text,
-                    "ratio: best observation %.6g >= %.6g x max predicted %.6g (after %d trials)",
-                    *input.best_observation, config.alpha, *input.max_predicted, input.trials_done);
+      char text[200];
+      std::snprintf(text, sizeof text, "ratio: best observation %.6g >= %.6g x %s %.6g (after %d trials)",
+                    *input.best_observation, config.alpha, input.max_label, *input.max_predicted,
+                    input.trials_done);
       d.kind = StopKind::kRatio;
       d.reason = text;
       return d;

@@ -505,3 +505,86 @@ TEST(Adapter, SiteBudgetWithEiPicksTheBestEiWithinTheCap) {
   }
   EXPECT_GT(checked, 10);
 }
+
+namespace {
+
+// Runs `algo` with IT&E's ratio rule on and checks, after every trial and independently of the
+// adapter's own computation, which maximum the rule compared with: the speed GP's highest mean
+// over every cell, or over the cells whose constraint mean is on the safe side (one Gaussian
+// constraint: probability of feasibility >= 1/2 exactly when its mean is >= 0).
+// The robot is the map's (undamaged): each trial measures the cell's map speed and safety.
+std::vector<TrialRecord> run_with_ratio_rule(const Synthetic& s, Algorithm algo, MaxOver max_over) {
+  AdaptConfig c = config_for(algo);
+  c.stopping.ratio_rule = true;
+  c.stopping.max_over = max_over;
+  Adapter a(s.prior, c);
+  while (!a.done()) {
+    const Proposal& p = a.ask();
+    Observation o;
+    o.ok = true;
+    o.speed = s.prior.speed(p.candidate);
+    o.safety = {s.prior.safety(p.candidate, 0)};
+    a.tell(o);
+    const Eigen::VectorXd& mean = a.speed_model().posterior().mean;
+    const bool safe_only = algo != Algorithm::kIte && max_over == MaxOver::kPredictedSafe;
+    double max_predicted = -1e300;
+    for (Eigen::Index i = 0; i < mean.size(); ++i) {
+      if (!safe_only || a.constraint_model(0).posterior().mean(i) >= 0.0) {
+        max_predicted = std::max(max_predicted, mean(i));
+      }
+    }
+    max_predicted *= a.speed_scale();
+    double best = -1e300;
+    for (const auto& t : a.trials()) {
+      if (t.ok && (algo == Algorithm::kIte || t.safe)) best = std::max(best, t.speed);
+    }
+    const bool fires = best >= 0.9 * max_predicted;
+    EXPECT_EQ(a.stop_decision().kind == StopKind::kRatio, fires)
+        << to_string(algo) << " " << to_string(max_over) << " trial " << a.trials().size() << ": best "
+        << best << ", max predicted " << max_predicted << ", " << a.stop_decision().reason;
+    if (fires) {
+      EXPECT_NE(a.stop_decision().reason.find(safe_only ? "max predicted safe " : "max predicted "),
+                std::string::npos)
+          << a.stop_decision().reason;
+    }
+  }
+  return a.trials();
+}
+
+}  // namespace
+
+TEST(Adapter, RatioRuleComparesWithTheBestCellPredictedSafe) {
+  // The map's fastest cells (x0 near 0.7) are unsafe (x0 > 0.5): a safe trial reaches at most 0.26
+  // m/s, never 0.9 x their 0.42, but soon 0.9 x the fastest cell predicted safe.
+  const Synthetic s = make_map(20, 1.75);
+  const auto over_safe = run_with_ratio_rule(s, Algorithm::kSite, MaxOver::kPredictedSafe);
+  const auto over_all = run_with_ratio_rule(s, Algorithm::kSite, MaxOver::kAll);
+  EXPECT_LE(over_safe.size(), 15u);  // 11 when written
+  EXPECT_EQ(over_all.size(), 30u);
+  // IT&E has no constraint model: the choice changes nothing.
+  EXPECT_EQ(run_with_ratio_rule(s, Algorithm::kIte, MaxOver::kPredictedSafe).size(),
+            run_with_ratio_rule(s, Algorithm::kIte, MaxOver::kAll).size());
+}
+
+TEST(Adapter, MaxOverIsInTheHeaderOnlyWhereItChangesTheRun) {
+  AdaptConfig c = config_for(Algorithm::kSite);
+  EXPECT_FALSE(to_json(c)["stopping"].contains("max_over"));  // the rule is off
+  c.stopping.ratio_rule = true;
+  EXPECT_EQ(to_json(c)["stopping"]["max_over"], "predicted_safe");
+  EXPECT_EQ(adapt_config_from_json(to_json(c)).stopping.max_over, MaxOver::kPredictedSafe);
+  // A log header written before the key existed: the rule ran over every cell.
+  nlohmann::json old = to_json(c);
+  old["stopping"].erase("max_over");
+  EXPECT_EQ(adapt_config_from_json(old).stopping.max_over, MaxOver::kAll);
+  c.algorithm = Algorithm::kIte;
+  EXPECT_FALSE(to_json(c)["stopping"].contains("max_over"));
+  const auto yaml = config::Node::parse("stopping: {ratio_rule: true, max_over: all}\n", "test");
+  EXPECT_EQ(parse_adapt_config(yaml).stopping.max_over, MaxOver::kAll);
+  try {
+    parse_adapt_config(config::Node::parse("stopping: {max_over: safe}\n", "test"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'all' or 'predicted_safe', got 'safe'"), std::string::npos)
+        << e.what();
+  }
+}

@@ -31,6 +31,16 @@ TEST(Stopping, RatioRuleFiresAtAlphaTimesMaxPredicted) {
   EXPECT_FALSE(should_stop(config, {3, 2.0, std::nullopt}).stop());
   config.alpha = 0.5;
   EXPECT_TRUE(should_stop(config, {1, 0.5, 1.0}).stop());
+  // The reason names what the maximum ran over.
+  StopInput in{2, 0.95, 1.0};
+  in.max_label = "max predicted safe";
+  EXPECT_NE(should_stop(config, in).reason.find("0.5 x max predicted safe 1"), std::string::npos);
+}
+
+TEST(Stopping, MaxOverNamesAreOneList) {
+  EXPECT_EQ(StoppingConfig{}.max_over, MaxOver::kPredictedSafe);
+  for (MaxOver m : {MaxOver::kAll, MaxOver::kPredictedSafe}) EXPECT_EQ(parse_max_over(to_string(m)), m);
+  EXPECT_THROW(parse_max_over("everything"), InvalidArgument);
 }
 
 TEST(Stopping, RatioRuleCanBeDisabled) {

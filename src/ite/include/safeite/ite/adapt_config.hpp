@@ -69,8 +69,8 @@ struct AdaptConfig {
   double budget_tolerance = 0.0;
   // site-budget: scale each trial's cap by min(1, predicted / observed unsafe trials so far), so a run
   // whose models proved optimistic takes smaller risks (bo::RiskBudget, docs/adaptation.md). On by default
-  // (new after 0.2.0): on the safe-ite preset's maps and on held-out maps (seeds 11-12) it lifted the damage the
-  // fixed rule did worst on (docs/results.md). Logs written without the key read back as off.
+  // (new after 0.2.0): on the safe-ite preset's maps and on held-out maps (seeds 11-12) it lifted the damage
+  // the fixed rule did worst on (docs/results.md). Logs written without the key read back as off.
   bool budget_calibration = true;
   // Per-GP signal variance from the map (off = `signal_variance` for every GP, the paper): each GP's signal
   // variance is the variance of its prior mean over the map's cells in its own units (speed / speed_scale,
@@ -99,11 +99,12 @@ struct AdaptConfig {
 //   thresholds: [..]     kappa: 0.05                   delta: 0.1
 //   reference: {speed: 0.0, safety: 2.5}               allow_repeats: false
 //   budget: 1.0          budget_spending: 1.0          budget_accounting: observed   beta: 2.0
-//   stopping: {max_trials: 30, ratio_rule: false, alpha: 0.9}
+//   stopping: {max_trials: 30, ratio_rule: false, alpha: 0.9, max_over: predicted_safe}
 AdaptConfig parse_adapt_config(const config::Node& node);
 // The resolved config, for logs and results: every field, except that the budget keys (beta) are
-// left out when the algorithm is not site-budget (safeopt) and they hold their defaults, so that the
-// logs of the older algorithms keep their headers (and stay resumable).
+// left out when the algorithm is not site-budget (safeopt) and they hold their defaults, and
+// stopping.max_over when it changes nothing (the ratio rule off, or IT&E), so that the logs of the
+// older algorithms keep their headers (and stay resumable).
 nlohmann::json to_json(const AdaptConfig& config);
 AdaptConfig adapt_config_from_json(const nlohmann::json& json);
 
