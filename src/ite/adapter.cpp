@@ -148,13 +148,18 @@ bo::Selection Adapter::choose_ehvi(const gp::Posterior& speed, const gp::Posteri
   return bo::argmax(ehvi(speed, f2), excluded);
 }
 
+std::vector<const gp::Posterior*> Adapter::constraint_posteriors() const {
+  std::vector<const gp::Posterior*> out;
+  for (const auto& g : constraint_gps_) out.push_back(&g->posterior());
+  return out;
+}
+
 void Adapter::choose() {
   const auto n = prior_.size();
   const std::vector<bool> none;
   const std::vector<bool>& excluded = config_.allow_repeats ? none : tried_;
   const gp::Posterior& speed = speed_gp_->posterior();
-  std::vector<const gp::Posterior*> constraints;
-  for (const auto& g : constraint_gps_) constraints.push_back(&g->posterior());
+  const std::vector<const gp::Posterior*> constraints = constraint_posteriors();
   const Eigen::VectorXd log_pf = bo::log_probability_of_feasibility(constraints, n);
 
   Proposal p;
@@ -280,9 +285,7 @@ void Adapter::update_stop() {
   }
   const Eigen::VectorXd& mean = speed_gp_->posterior().mean;
   if (safe_only && config_.stopping.max_over == MaxOver::kPredictedSafe && !constraint_gps_.empty()) {
-    std::vector<const gp::Posterior*> constraints;
-    for (const auto& g : constraint_gps_) constraints.push_back(&g->posterior());
-    const Eigen::VectorXd log_pf = bo::log_probability_of_feasibility(constraints, mean.size());
+    const Eigen::VectorXd log_pf = bo::log_probability_of_feasibility(constraint_posteriors(), mean.size());
     const double log_half = std::log(0.5);
     std::optional<double> best;
     for (Eigen::Index c = 0; c < mean.size(); ++c) {

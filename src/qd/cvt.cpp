@@ -139,9 +139,7 @@ CentroidIndex::CentroidIndex(std::vector<double> points, std::size_t dim, Neares
     throw InvalidArgument("CentroidIndex: expected K x " + std::to_string(dim_) +
                           " values with K >= 1, got " + std::to_string(points_.size()));
   }
-  if (search_ == NearestSearch::kAuto) {
-    search_ = dim_ <= kBucketGridMaxDim ? NearestSearch::kBucketGrid : NearestSearch::kKdTree;
-  }
+  if (search_ == NearestSearch::kAuto) search_ = auto_search(dim_);
   if (search_ == NearestSearch::kBucketGrid) {
     tree_ = std::make_unique<GridOf>(&points_, dim_);
   } else {

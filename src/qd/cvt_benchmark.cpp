@@ -35,7 +35,7 @@ CvtBenchmarkResult run_cvt_benchmark(const CvtBenchmarkConfig& config) {
   // The box is the unit cube: the centroids are in the index's units already.
   const CentroidIndex kdtree(km.centroids, d, NearestSearch::kKdTree);
   const CentroidIndex grid(std::move(km.centroids), d, NearestSearch::kBucketGrid);
-  r.chosen = CentroidIndex(std::vector<double>(d, 0.5), d).search();
+  r.chosen = auto_search(d);
   Rng qrng = Rng(config.seed).split(2);
   std::vector<double> queries(config.lookups * d);
   for (double& x : queries) x = qrng.uniform();

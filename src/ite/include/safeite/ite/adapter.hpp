@@ -95,6 +95,8 @@ class Adapter {
 
  private:
   void choose();
+  // The constraint GPs' current posteriors, in constraint order.
+  std::vector<const gp::Posterior*> constraint_posteriors() const;
   bo::Selection choose_constrained(const gp::Posterior& speed,
                                    const std::vector<const gp::Posterior*>& constraints,
                                    const Eigen::VectorXd& log_pf, const std::vector<bool>& excluded,

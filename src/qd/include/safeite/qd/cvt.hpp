@@ -26,6 +26,10 @@ enum class NearestSearch { kAuto, kKdTree, kBucketGrid };
 inline constexpr std::size_t kBucketGridMaxDim = 3;
 
 const char* to_string(NearestSearch search);
+// What kAuto resolves to for `dim` dimensions.
+inline NearestSearch auto_search(std::size_t dim) {
+  return dim <= kBucketGridMaxDim ? NearestSearch::kBucketGrid : NearestSearch::kKdTree;
+}
 
 // Nearest-centroid lookup over K points of the unit cube. Immutable once built; safe to query
 // from several threads.
