@@ -124,8 +124,10 @@ void add_algorithm_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
   cmd->add_option("--kappa", o->kappa,
                   "ite: UCB exploration weight (default " + default_text(defaults.kappa) + ")")
       ->check(safeite::app::kNonNegative);
-  cmd->add_option("--stop-alpha", o->stop_alpha,
-                  "Also stop once the best (safe) speed >= alpha x the maximum predicted speed (IT&E's rule)")
+  cmd->add_option(
+         "--stop-alpha", o->stop_alpha,
+         "Also stop once the best (safe) speed >= alpha x the maximum predicted speed (IT&E's rule; for "
+         "the safety-aware algorithms the maximum over the cells predicted safe, config stopping.max_over)")
       ->check(safeite::app::kPositive);
 }
 
