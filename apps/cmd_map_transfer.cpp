@@ -92,7 +92,8 @@ void setup(CLI::App& parent) {
   cmd->add_option("--damage", opts->request.damage,
                   "A named damage of the robot, a damage YAML file, or 'all'")
       ->required();
-  cmd->add_option("--robot", opts->request.robot, "Robot: a YAML file or a built-in name (default: the one the map was built with)")
+  cmd->add_option("--robot", opts->request.robot,
+                  "Robot: a YAML file or a built-in name (default: the one the map was built with)")
       ->transform(safeite::app::builtin_or_file("configs"));
   cmd->add_option("--threads", opts->request.threads, "Worker threads (0: every core)")
       ->check(safeite::app::kNonNegative);

@@ -8,7 +8,6 @@
 // Command-line syntax errors exit with 2.
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>
@@ -106,5 +105,6 @@ struct CommandRegistration {
 
 #define SAFEITE_CONCAT_INNER(a, b) a##b
 #define SAFEITE_CONCAT(a, b) SAFEITE_CONCAT_INNER(a, b)
-#define SAFEITE_REGISTER_COMMAND(parent, order, setup_fn) \
-  static ::safeite::app::CommandRegistration SAFEITE_CONCAT(safeite_command_, __LINE__)(parent, order, setup_fn)
+#define SAFEITE_REGISTER_COMMAND(parent, order, setup_fn)                                              \
+  static ::safeite::app::CommandRegistration SAFEITE_CONCAT(safeite_command_, __LINE__)(parent, order, \
+                                                                                        setup_fn)

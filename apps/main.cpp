@@ -54,8 +54,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "safe-ite: safety-aware damage recovery for robots (IT&E, MO-IT&E, sIT&E).\n"
       "Build a behavior-performance map in simulation, then adapt on the damaged robot."};
-  app.set_version_flag("--version", std::string("safe-ite ") + kVersion +
-                                        (*kGitCommit != '\0' ? std::string(" (git ") + kGitCommit + ")" : std::string()));
+  app.set_version_flag("--version",
+                       std::string("safe-ite ") + kVersion +
+                           (*kGitCommit != '\0' ? std::string(" (git ") + kGitCommit + ")" : std::string()));
   app.require_subcommand(1);
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "Log verbosity: trace, debug, info, warn, error, off")

@@ -14,10 +14,22 @@ void walk(const safeite::config::Node& node, int depth) {
   } else if (node.is_sequence()) {
     for (const auto& item : node.items()) walk(item, depth + 1);
   } else if (node.is_scalar()) {
-    try { node.as<double>(); } catch (const safeite::ConfigError&) {}
-    try { node.as<int>(); } catch (const safeite::ConfigError&) {}
-    try { node.as<std::uint64_t>(); } catch (const safeite::ConfigError&) {}
-    try { node.as<bool>(); } catch (const safeite::ConfigError&) {}
+    try {
+      node.as<double>();
+    } catch (const safeite::ConfigError&) {
+    }
+    try {
+      node.as<int>();
+    } catch (const safeite::ConfigError&) {
+    }
+    try {
+      node.as<std::uint64_t>();
+    } catch (const safeite::ConfigError&) {
+    }
+    try {
+      node.as<bool>();
+    } catch (const safeite::ConfigError&) {
+    }
     node.as<std::string>();
   }
 }
@@ -25,7 +37,8 @@ void walk(const safeite::config::Node& node, int depth) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const auto root = safeite::config::Node::parse(std::string(reinterpret_cast<const char*>(data), size), "fuzz");
+    const auto root =
+        safeite::config::Node::parse(std::string(reinterpret_cast<const char*>(data), size), "fuzz");
     walk(root, 0);
     root.expect_keys({"robot", "episode"});
   } catch (const safeite::ConfigError&) {

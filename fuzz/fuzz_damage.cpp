@@ -11,7 +11,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace safeite;
-  static const sim::Robot robot = sim::Robot::load(std::string(SAFEITE_SOURCE_DIR) + "/configs/icub_crawler.yaml");
+  static const sim::Robot robot =
+      sim::Robot::load(std::string(SAFEITE_SOURCE_DIR) + "/configs/icub_crawler.yaml");
   try {
     const sim::Damage damage = sim::Damage::parse(fuzz::as_string(data, size), "fuzz.yaml");
     damage.apply(robot);

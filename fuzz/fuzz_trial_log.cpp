@@ -5,10 +5,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "fuzz_util.hpp"
 #include "safeite/core/error.hpp"

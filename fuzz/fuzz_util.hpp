@@ -27,7 +27,8 @@ inline const std::filesystem::path& scratch_dir(const std::string& name) {
   return dir;
 }
 
-inline std::string write_input(const std::filesystem::path& path, const std::uint8_t* data, std::size_t size) {
+inline std::string write_input(const std::filesystem::path& path, const std::uint8_t* data,
+                               std::size_t size) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path.string();

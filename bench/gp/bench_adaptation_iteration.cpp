@@ -5,22 +5,21 @@
 //   LimboStyle/UCB    the way limbo does it: add_sample recomputes K, its Cholesky factor and alpha, then one
 //                     posterior query per cell (k vector, mean, triangular solve for sigma), UCB, argmax.
 // Each timed iteration starts from a GP with n-1 observations (the n-th is removed, untimed, afterwards),
-// with manual timing in thread CPU time (the "Time" column). Single-threaded (Eigen set to 1 thread). At the end a table gives LimboStyle / Incremental per size.
+// with manual timing in thread CPU time (the "Time" column). Single-threaded (Eigen set to 1 thread). At the
+// end a table gives LimboStyle / Incremental per size.
 //
 //   build-gp/bench/gp/bench_gp [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-
 #include <cstdio>
 #include <ctime>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "safeite/bo/argmax.hpp"
 #include "safeite/bo/constrained_ei.hpp"
@@ -37,12 +36,12 @@ namespace bo = safeite::bo;
 constexpr int kDimension = 5;
 constexpr double kLengthScale = 0.1;  // the paper's kernel (Papaspyros et al. 2016)
 constexpr double kNoise = 0.01;
-constexpr double kKappa = 0.05;       // IT&E's UCB
+constexpr double kKappa = 0.05;  // IT&E's UCB
 
 struct SyntheticMap {
-  Eigen::MatrixXd cells;   // N x 5 in [0, 1]^5
-  Eigen::VectorXd speed;   // map prior for the objective
-  Eigen::VectorXd safety;  // map prior for one constraint (c >= 0 safe)
+  Eigen::MatrixXd cells;            // N x 5 in [0, 1]^5
+  Eigen::VectorXd speed;            // map prior for the objective
+  Eigen::VectorXd safety;           // map prior for one constraint (c >= 0 safe)
   std::vector<Eigen::Index> order;  // distinct cells to observe, in order
 };
 
@@ -54,7 +53,8 @@ SyntheticMap make_map(Eigen::Index n_cells, std::uint64_t seed) {
   m.safety.resize(n_cells);
   for (Eigen::Index i = 0; i < n_cells; ++i) {
     for (int k = 0; k < kDimension; ++k) m.cells(i, k) = rng.uniform();
-    m.speed[i] = 0.5 + 0.3 * std::sin(6.0 * m.cells(i, 0)) * std::cos(4.0 * m.cells(i, 1)) + 0.2 * m.cells(i, 4);
+    m.speed[i] =
+        0.5 + 0.3 * std::sin(6.0 * m.cells(i, 0)) * std::cos(4.0 * m.cells(i, 1)) + 0.2 * m.cells(i, 4);
     m.safety[i] = 0.5 - m.cells(i, 4) + 0.1 * std::sin(5.0 * m.cells(i, 2));
   }
   std::vector<bool> used(static_cast<std::size_t>(n_cells), false);
@@ -91,7 +91,8 @@ double seconds(F&& f) {
 void BM_IncrementalUcb(benchmark::State& state) {
   const SyntheticMap& m = map_of(state.range(0));
   const auto n = static_cast<std::size_t>(state.range(1));
-  gp::CandidateGp model(gp::Kernel::squared_exponential(kLengthScale), m.cells, m.speed, gp::GpOptions{kNoise, 1e-10});
+  gp::CandidateGp model(gp::Kernel::squared_exponential(kLengthScale), m.cells, m.speed,
+                        gp::GpOptions{kNoise, 1e-10});
   model.reserve(static_cast<Eigen::Index>(n));
   std::vector<bool> tried(static_cast<std::size_t>(m.cells.rows()), false);
   for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -139,7 +140,8 @@ void BM_IncrementalEci(benchmark::State& state) {
       safety.observe(next, c[static_cast<Eigen::Index>(n - 1)]);
       tried[static_cast<std::size_t>(next)] = true;
       const bo::Incumbent inc = bo::Incumbent::best_feasible(y, c);
-      s = bo::select_constrained_expected_improvement(speed.posterior(), {&safety.posterior()}, inc, {}, tried);
+      s = bo::select_constrained_expected_improvement(speed.posterior(), {&safety.posterior()}, inc, {},
+                                                      tried);
     }));
     benchmark::DoNotOptimize(s);
     speed.remove_last_observation();
@@ -172,7 +174,8 @@ class LimboStyleGp {
   }
   void query(const Eigen::VectorXd& x, double prior, double& mu, double& sigma) const {
     Eigen::VectorXd k(static_cast<Eigen::Index>(samples_.size()));
-    for (std::size_t i = 0; i < samples_.size(); ++i) k[static_cast<Eigen::Index>(i)] = kernel(x, samples_[i]);
+    for (std::size_t i = 0; i < samples_.size(); ++i)
+      k[static_cast<Eigen::Index>(i)] = kernel(x, samples_[i]);
     mu = prior + k.dot(alpha_);
     const Eigen::VectorXd v = l_.triangularView<Eigen::Lower>().solve(k);
     sigma = std::sqrt(std::max(1.0 - v.squaredNorm(), 0.0));
@@ -193,11 +196,13 @@ void BM_LimboStyleUcb(benchmark::State& state) {
   const SyntheticMap& m = map_of(state.range(0));
   const auto n = static_cast<std::size_t>(state.range(1));
   std::vector<Eigen::VectorXd> cells(static_cast<std::size_t>(m.cells.rows()));
-  for (Eigen::Index i = 0; i < m.cells.rows(); ++i) cells[static_cast<std::size_t>(i)] = m.cells.row(i).transpose();
+  for (Eigen::Index i = 0; i < m.cells.rows(); ++i)
+    cells[static_cast<std::size_t>(i)] = m.cells.row(i).transpose();
   LimboStyleGp model;
   std::vector<bool> tried(cells.size(), false);
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    model.add_sample(cells[static_cast<std::size_t>(m.order[i])], observed(m, m.order[i]), m.speed[m.order[i]]);
+    model.add_sample(cells[static_cast<std::size_t>(m.order[i])], observed(m, m.order[i]),
+                     m.speed[m.order[i]]);
     tried[static_cast<std::size_t>(m.order[i])] = true;
   }
   const Eigen::Index next = m.order[n - 1];

@@ -52,7 +52,8 @@ struct PyAdapter {
   void finish_log() {
     if (!log || !adapter->done()) return;
     nlohmann::json summary = ite::to_json(adapter->summary());
-    summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    summary["wall_time_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     log->append_summary(summary);
     log->close();
   }

@@ -27,8 +27,8 @@ std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::Robot& robot, const
                                                   const std::vector<double>& thresholds, bool noise,
                                                   std::uint64_t seed, double duration) {
   const sim::NoiseConfig n = noise ? robot.config().noise : sim::NoiseConfig{};
-  return std::make_unique<pipeline::SimRobot>(robot, sim::Damage::named(robot, damage), safety_measures, thresholds,
-                                              n, seed, duration);
+  return std::make_unique<pipeline::SimRobot>(robot, sim::Damage::named(robot, damage), safety_measures,
+                                              thresholds, n, seed, duration);
 }
 
 nlohmann::json build_map(const BuildRequest& r) {

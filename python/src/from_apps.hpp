@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "safeite/ite/map_prior.hpp"
-#include "safeite/pipeline/map_for_adaptation.hpp"
 #include "safeite/ite/robot.hpp"
+#include "safeite/pipeline/map_for_adaptation.hpp"
 #include "safeite/qd/archive_file.hpp"
 #include "safeite/qd/run.hpp"
 #include "safeite/sim/robot.hpp"

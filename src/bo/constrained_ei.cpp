@@ -25,10 +25,9 @@ Selection select_constrained_expected_improvement(const gp::Posterior& objective
                                                   const ConstrainedSelectionOptions& options,
                                                   const std::vector<bool>& excluded) {
   const ConstrainedEiScores scores = constrained_expected_improvement(objective, constraints, incumbent);
-  Selection s = options.delta
-                    ? argmax_with_feasibility_threshold(scores.log_score, scores.log_feasibility, *options.delta,
-                                                        excluded)
-                    : argmax(scores.log_score, excluded);
+  Selection s = options.delta ? argmax_with_feasibility_threshold(scores.log_score, scores.log_feasibility,
+                                                                  *options.delta, excluded)
+                              : argmax(scores.log_score, excluded);
   s.feasibility_only = scores.feasibility_only;
   return s;
 }

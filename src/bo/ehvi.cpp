@@ -10,12 +10,15 @@
 
 namespace safeite::bo {
 
-gp::Posterior negated(const gp::Posterior& posterior) { return gp::Posterior{-posterior.mean, posterior.variance}; }
+gp::Posterior negated(const gp::Posterior& posterior) {
+  return gp::Posterior{-posterior.mean, posterior.variance};
+}
 
 ExpectedHypervolumeImprovement2d::ExpectedHypervolumeImprovement2d(const Eigen::MatrixXd& observed,
                                                                    const Eigen::Vector2d& reference)
     : reference_(reference) {
-  if (!reference.allFinite()) throw InvalidArgument("ExpectedHypervolumeImprovement2d: reference is not finite");
+  if (!reference.allFinite())
+    throw InvalidArgument("ExpectedHypervolumeImprovement2d: reference is not finite");
   if (observed.rows() > 0 && observed.cols() != 2) {
     std::ostringstream msg;
     msg << "ExpectedHypervolumeImprovement2d: observed has " << observed.cols() << " columns, expected 2";
@@ -47,7 +50,8 @@ ExpectedHypervolumeImprovement2d::ExpectedHypervolumeImprovement2d(const Eigen::
   }
 }
 
-double ExpectedHypervolumeImprovement2d::operator()(double mu1, double sigma1, double mu2, double sigma2) const {
+double ExpectedHypervolumeImprovement2d::operator()(double mu1, double sigma1, double mu2,
+                                                    double sigma2) const {
   double total = 0.0;
   for (std::size_t j = 0; j < lo_.size(); ++j) {
     const double width = expected_improvement(mu1, sigma1, lo_[j]) -
@@ -58,7 +62,8 @@ double ExpectedHypervolumeImprovement2d::operator()(double mu1, double sigma1, d
   return total;
 }
 
-Eigen::VectorXd ExpectedHypervolumeImprovement2d::operator()(const gp::Posterior& f1, const gp::Posterior& f2) const {
+Eigen::VectorXd ExpectedHypervolumeImprovement2d::operator()(const gp::Posterior& f1,
+                                                             const gp::Posterior& f2) const {
   if (f1.size() != f2.size() || f1.variance.size() != f1.size() || f2.variance.size() != f2.size()) {
     throw InvalidArgument("ExpectedHypervolumeImprovement2d: the two posteriors differ in size");
   }

@@ -32,11 +32,12 @@ Incumbent Incumbent::best_feasible(const Eigen::VectorXd& objective, const std::
 Incumbent Incumbent::best_feasible(const Eigen::VectorXd& objective, const Eigen::MatrixXd& constraints) {
   if (constraints.rows() != objective.size()) {
     std::ostringstream msg;
-    msg << "Incumbent::best_feasible: constraints has " << constraints.rows() << " rows for " << objective.size()
-        << " observations, expected one row per observation (n x m)";
+    msg << "Incumbent::best_feasible: constraints has " << constraints.rows() << " rows for "
+        << objective.size() << " observations, expected one row per observation (n x m)";
     throw InvalidArgument(msg.str());
   }
-  if (!constraints.allFinite()) throw InvalidArgument("Incumbent::best_feasible: constraints are not all finite");
+  if (!constraints.allFinite())
+    throw InvalidArgument("Incumbent::best_feasible: constraints are not all finite");
   std::vector<bool> feasible(static_cast<std::size_t>(objective.size()));
   for (Eigen::Index j = 0; j < objective.size(); ++j) {
     feasible[static_cast<std::size_t>(j)] = constraints.cols() == 0 || constraints.row(j).minCoeff() >= 0.0;

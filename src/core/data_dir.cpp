@@ -1,14 +1,14 @@
 #include "safeite/core/data_dir.hpp"
 
+#include <dirent.h>
 #include <dlfcn.h>
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdlib>
-#include <dirent.h>
 
-#include "safeite/core/error.hpp"
 #include "build_dirs.hpp"
+#include "safeite/core/error.hpp"
 
 namespace safeite::data {
 namespace {
@@ -52,7 +52,8 @@ std::string folder_of(const std::string& path) {
 std::string data_dir() {
   if (const char* env = std::getenv("SAFEITE_DATA_DIR"); env != nullptr && *env != '\0') return env;
   const std::string image = loaded_image();
-  if (starts_with(image, build_dirs::kBinaryDir) && holds_data(build_dirs::kSourceDir)) return build_dirs::kSourceDir;
+  if (starts_with(image, build_dirs::kBinaryDir) && holds_data(build_dirs::kSourceDir))
+    return build_dirs::kSourceDir;
   std::vector<std::string> tried;
   if (!image.empty()) tried.push_back(folder_of(image) + "/" + build_dirs::kBinToData);
   tried.emplace_back(build_dirs::kInstallDataDir);
@@ -62,8 +63,8 @@ std::string data_dir() {
     if (holds_data(dir)) return dir;
     list += (list.empty() ? "" : ", ") + dir;
   }
-  throw IoError("cannot find safe-ite's data folder (models, configs, experiments, scripts): looked in " + list +
-                "; set SAFEITE_DATA_DIR to it");
+  throw IoError("cannot find safe-ite's data folder (models, configs, experiments, scripts): looked in " +
+                list + "; set SAFEITE_DATA_DIR to it");
 }
 
 std::string scripts_dir() {

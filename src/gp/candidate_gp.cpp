@@ -21,7 +21,8 @@ CandidateGp::CandidateGp(Kernel kernel, const Eigen::MatrixXd& candidates, Eigen
         << " candidates, expected one per candidate";
     throw InvalidArgument(msg.str());
   }
-  if (!candidates.allFinite()) throw InvalidArgument("CandidateGp: candidates contain NaN or infinite values");
+  if (!candidates.allFinite())
+    throw InvalidArgument("CandidateGp: candidates contain NaN or infinite values");
   if (!prior_.allFinite()) throw InvalidArgument("CandidateGp: prior_mean contains NaN or infinite values");
   inv_length_scales_ = kernel_.inverse_length_scales(candidates.cols());
   scaled_candidates_ = candidates * inv_length_scales_.asDiagonal();
@@ -119,7 +120,8 @@ void CandidateGp::append(const double* scaled_x, double prior_mean, double y, Ei
     const Eigen::Index len = std::min(kBlock, big_n - s);
     Eigen::Map<Eigen::ArrayXd> row(new_row + s, len);
     row = (scaled_candidates_.col(0).segment(s, len).array() - xs[0]).square();
-    for (Eigen::Index k = 1; k < d; ++k) row += (scaled_candidates_.col(k).segment(s, len).array() - xs[k]).square();
+    for (Eigen::Index k = 1; k < d; ++k)
+      row += (scaled_candidates_.col(k).segment(s, len).array() - xs[k]).square();
     kernel_.apply_to_scaled_sqdist(row);
     Eigen::Index j = 0;
     for (; j + 4 <= n; j += 4) {

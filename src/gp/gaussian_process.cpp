@@ -2,7 +2,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-
 #include <cmath>
 #include <sstream>
 
@@ -23,7 +22,8 @@ GaussianProcess::GaussianProcess(Kernel kernel, GpOptions options)
   validate(options_);
 }
 
-void GaussianProcess::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& prior_mean) {
+void GaussianProcess::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                          const Eigen::VectorXd& prior_mean) {
   if (y.size() != x.rows() || prior_mean.size() != x.rows()) {
     std::ostringstream msg;
     msg << "GaussianProcess::fit: x has " << x.rows() << " rows, y " << y.size() << " values and prior_mean "
@@ -59,7 +59,8 @@ void GaussianProcess::add_observation(const Eigen::VectorXd& x, double y, double
     throw InvalidArgument("GaussianProcess::add_observation: x, y or prior_mean is not finite");
   }
   const Eigen::VectorXd kx = n > 0 ? Eigen::VectorXd(kernel_.matrix(x_, x.transpose())) : Eigen::VectorXd();
-  const Eigen::VectorXd l = n > 0 ? Eigen::VectorXd(l_.triangularView<Eigen::Lower>().solve(kx)) : Eigen::VectorXd();
+  const Eigen::VectorXd l =
+      n > 0 ? Eigen::VectorXd(l_.triangularView<Eigen::Lower>().solve(kx)) : Eigen::VectorXd();
   const double d = detail::extension_pivot(diagonal(), l.squaredNorm(), n);
   const double r = y - prior_mean;
 
@@ -80,8 +81,8 @@ void GaussianProcess::add_observation(const Eigen::VectorXd& x, double y, double
 Posterior GaussianProcess::predict(const Eigen::MatrixXd& xq, const Eigen::VectorXd& prior_mean) const {
   if (prior_mean.size() != xq.rows()) {
     std::ostringstream msg;
-    msg << "GaussianProcess::predict: xq has " << xq.rows() << " rows but prior_mean has " << prior_mean.size()
-        << " values";
+    msg << "GaussianProcess::predict: xq has " << xq.rows() << " rows but prior_mean has "
+        << prior_mean.size() << " values";
     throw InvalidArgument(msg.str());
   }
   kernel_.check_dimension(xq.cols(), "GaussianProcess::predict");

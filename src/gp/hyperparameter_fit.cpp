@@ -166,8 +166,9 @@ FitResult fit_hyperparameters(const Eigen::MatrixXd& x, const Eigen::VectorXd& y
     if (!ascend(problem, p, best)) ++failed;
   }
   if (best.p.size() == 0) {
-    throw NumericError("fit_hyperparameters: the marginal likelihood could not be evaluated at any start "
-                       "(covariance singular everywhere): check the inputs for duplicates or raise the noise");
+    throw NumericError(
+        "fit_hyperparameters: the marginal likelihood could not be evaluated at any start "
+        "(covariance singular everywhere): check the inputs for duplicates or raise the noise");
   }
   GaussianProcess model = problem.model(best.p);
   return FitResult{model.kernel(), model.options(), best.f, failed};

@@ -23,7 +23,8 @@ KernelType parse_kernel_type(const std::string& name) {
 
 Kernel::Kernel(KernelType type, Eigen::VectorXd length_scales, double signal_variance)
     : type_(type), length_scales_(std::move(length_scales)), signal_variance_(signal_variance) {
-  if (length_scales_.size() == 0) throw InvalidArgument("Kernel: length_scales is empty, expected 1 or d values");
+  if (length_scales_.size() == 0)
+    throw InvalidArgument("Kernel: length_scales is empty, expected 1 or d values");
   for (Eigen::Index i = 0; i < length_scales_.size(); ++i) {
     if (!(length_scales_[i] > 0.0) || !std::isfinite(length_scales_[i])) {
       std::ostringstream msg;
@@ -144,8 +145,8 @@ Kernel Kernel::with_log_params(const Eigen::Ref<const Eigen::VectorXd>& log_para
     throw InvalidArgument(msg.str());
   }
   const Eigen::Index nl = length_scales_.size();
-  return Kernel(type_, log_params.head(nl).array().exp().matrix(), std::exp(log_params[nl])).with_offset_variance(
-      offset_variance_);
+  return Kernel(type_, log_params.head(nl).array().exp().matrix(), std::exp(log_params[nl]))
+      .with_offset_variance(offset_variance_);
 }
 
 std::vector<Eigen::MatrixXd> Kernel::log_param_gradients(const Eigen::Ref<const Eigen::MatrixXd>& x) const {
@@ -156,7 +157,8 @@ std::vector<Eigen::MatrixXd> Kernel::log_param_gradients(const Eigen::Ref<const 
   std::vector<Eigen::MatrixXd> grads(num_params(), Eigen::MatrixXd::Zero(n, n));
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j <= i; ++j) {
-      const Eigen::VectorXd diff2 = (x.row(i) - x.row(j)).transpose().cwiseProduct(inv).array().square().matrix();
+      const Eigen::VectorXd diff2 =
+          (x.row(i) - x.row(j)).transpose().cwiseProduct(inv).array().square().matrix();
       const double r2 = diff2.sum();
       const double k = from_scaled_sqdist(r2) - offset_variance_;  // the stationary part; the offset is fixed
       // dk/d log l_k = f(r) * (a_k - b_k)^2 / l_k^2, with f = k for SE and

@@ -76,7 +76,8 @@ MapPrior map_prior_from_archive(const qd::Archive& archive, const std::vector<st
     for (std::size_t j = 0; j < columns.size(); ++j) {
       prior.safety(row, static_cast<Eigen::Index>(j)) = measures[columns[j]];
     }
-    prior.solutions.emplace_back(archive.solution_data(cell), archive.solution_data(cell) + archive.solution_dim());
+    prior.solutions.emplace_back(archive.solution_data(cell),
+                                 archive.solution_data(cell) + archive.solution_dim());
     prior.descriptors.emplace_back(desc, desc + d);
     prior.cells.push_back(static_cast<std::int64_t>(cell));
     ++row;

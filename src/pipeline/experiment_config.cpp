@@ -26,7 +26,6 @@ std::string resolve_relative(const std::string& file, const std::string& p) {
 
 std::string absolute(const std::string& p) { return fs::absolute(fs::path(p)).lexically_normal().string(); }
 
-
 void parse_map_seeds(const config::Node& maps, ExperimentConfig& c) {
   if (maps.has("seeds")) {
     for (const auto& item : maps.at("seeds").items()) c.map_seeds.push_back(item.as<std::uint64_t>());

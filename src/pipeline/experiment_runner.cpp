@@ -13,10 +13,10 @@
 #include <thread>
 
 #include "safeite/core/error.hpp"
-#include "safeite/core/stats.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/core/progress.hpp"
+#include "safeite/core/stats.hpp"
 #include "safeite/core/task_farm.hpp"
 #include "safeite/core/version.hpp"
 #include "safeite/pipeline/adaptation_session.hpp"
@@ -78,7 +78,8 @@ std::unique_ptr<RunContext> load_context(const ExperimentConfig& c, const std::s
   }
   if (c.threshold_rule == "pooled") {
     std::vector<double> pooled;
-    for (const auto& p : ctx->priors) pooled.insert(pooled.end(), p.safety.data(), p.safety.data() + p.safety.rows());
+    for (const auto& p : ctx->priors)
+      pooled.insert(pooled.end(), p.safety.data(), p.safety.data() + p.safety.rows());
     const double shared = stats::percentile(pooled, c.map_build.threshold.percentile);
     for (auto& p : ctx->priors) p.thresholds = {shared};
   }

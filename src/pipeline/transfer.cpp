@@ -6,8 +6,8 @@
 #include <numeric>
 
 #include "safeite/core/error.hpp"
-#include "safeite/core/stats.hpp"
 #include "safeite/core/progress.hpp"
+#include "safeite/core/stats.hpp"
 #include "safeite/pipeline/map_for_adaptation.hpp"
 #include "safeite/pipeline/measures.hpp"
 #include "safeite/pipeline/sim_map_evaluator.hpp"
@@ -20,7 +20,6 @@ namespace safeite::pipeline {
 using nlohmann::json;
 
 namespace {
-
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -59,7 +58,6 @@ std::vector<bool> top_cells(const std::vector<CellOutcome>& rows, int top) {
 }
 
 }  // namespace
-
 
 json analyse_transfer(const std::vector<CellOutcome>& rows, double threshold, int top) {
   std::size_t valid = 0, map_safe = 0, map_safe_stay = 0, map_unsafe = 0, map_unsafe_become = 0;

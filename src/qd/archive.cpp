@@ -38,7 +38,8 @@ Archive::Archive(ArchiveConfig config, std::size_t solution_dim, std::vector<dou
   num_cells_ = config_.num_cells();
   // Dense storage: refuse grids whose slots would not fit in memory rather than dying in bad_alloc.
   const double bytes = static_cast<double>(num_cells_) *
-                       static_cast<double>(solution_dim_ + descriptor_dim_ + measure_dim_ + 3) * sizeof(double);
+                       static_cast<double>(solution_dim_ + descriptor_dim_ + measure_dim_ + 3) *
+                       sizeof(double);
   if (bytes > kMaxArchiveBytes) {
     throw InvalidArgument("Archive: " + std::to_string(num_cells_) + " cells x " +
                           std::to_string(solution_dim_) + " solution values need " +
@@ -209,17 +210,17 @@ void Archive::store(std::size_t cell, const double* solution, double objective, 
   eval_indices_[cell] = eval_index;
 }
 
-AddResult Archive::add(const double* solution, double objective, const double* descriptor, const double* measures,
-                       std::uint64_t eval_index) {
+AddResult Archive::add(const double* solution, double objective, const double* descriptor,
+                       const double* measures, std::uint64_t eval_index) {
   if (!std::isfinite(objective)) {
     throw InvalidArgument("Archive::add: objective is " + number_text(objective) + " (eval " +
                           std::to_string(eval_index) + "), expected a finite number");
   }
   for (std::size_t i = 0; i < descriptor_dim_; ++i) {
     if (!std::isfinite(descriptor[i])) {
-      throw InvalidArgument("Archive::add: descriptor[" + std::to_string(i) + "] ('" + config_.dimensions[i].name +
-                            "') is " + number_text(descriptor[i]) + " (eval " + std::to_string(eval_index) +
-                            "), expected a finite number");
+      throw InvalidArgument("Archive::add: descriptor[" + std::to_string(i) + "] ('" +
+                            config_.dimensions[i].name + "') is " + number_text(descriptor[i]) + " (eval " +
+                            std::to_string(eval_index) + "), expected a finite number");
     }
   }
   for (std::size_t i = 0; i < measure_dim_; ++i) {
@@ -231,8 +232,9 @@ AddResult Archive::add(const double* solution, double objective, const double* d
   }
   for (std::size_t i = 0; i < solution_dim_; ++i) {
     if (!(solution[i] >= 0.0 && solution[i] <= 1.0)) {
-      throw InvalidArgument("Archive::add: solution[" + std::to_string(i) + "] is " + number_text(solution[i]) +
-                            " (eval " + std::to_string(eval_index) + "), expected a value in [0, 1]");
+      throw InvalidArgument("Archive::add: solution[" + std::to_string(i) + "] is " +
+                            number_text(solution[i]) + " (eval " + std::to_string(eval_index) +
+                            "), expected a value in [0, 1]");
     }
   }
   AddResult result;
@@ -254,8 +256,9 @@ AddResult Archive::add(const double* solution, double objective, const double* d
   return result;
 }
 
-AddResult Archive::add(const std::vector<double>& solution, double objective, const std::vector<double>& descriptor,
-                       const std::vector<double>& measures, std::uint64_t eval_index) {
+AddResult Archive::add(const std::vector<double>& solution, double objective,
+                       const std::vector<double>& descriptor, const std::vector<double>& measures,
+                       std::uint64_t eval_index) {
   auto check = [](const char* what, std::size_t got, std::size_t expected) {
     if (got != expected) {
       throw InvalidArgument(std::string("Archive::add: ") + what + " has " + std::to_string(got) +
@@ -269,7 +272,8 @@ AddResult Archive::add(const std::vector<double>& solution, double objective, co
 }
 
 Elite Archive::elite(std::size_t cell) const {
-  if (cell >= num_cells_) throw InvalidArgument("Archive::elite: cell " + std::to_string(cell) + " out of range");
+  if (cell >= num_cells_)
+    throw InvalidArgument("Archive::elite: cell " + std::to_string(cell) + " out of range");
   if (!occupied_[cell]) throw InvalidArgument("Archive::elite: cell " + std::to_string(cell) + " is empty");
   Elite e;
   e.cell = cell;
@@ -309,7 +313,8 @@ void Archive::insert_elite(const Elite& e) {
     throw InvalidArgument("Archive::insert_elite: cell " + std::to_string(e.cell) + " out of range [0, " +
                           std::to_string(num_cells_) + ")");
   }
-  if (occupied_[e.cell]) throw InvalidArgument("Archive::insert_elite: cell " + std::to_string(e.cell) + " twice");
+  if (occupied_[e.cell])
+    throw InvalidArgument("Archive::insert_elite: cell " + std::to_string(e.cell) + " twice");
   if (e.solution.size() != solution_dim_ || e.descriptor.size() != descriptor_dim_ ||
       e.measures.size() != measure_dim_) {
     throw InvalidArgument("Archive::insert_elite: wrong solution, descriptor or measure size");
@@ -318,7 +323,8 @@ void Archive::insert_elite(const Elite& e) {
     return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
   };
   if (!std::isfinite(e.objective) || !finite(e.solution) || !finite(e.descriptor) || !finite(e.measures)) {
-    throw InvalidArgument("Archive::insert_elite: cell " + std::to_string(e.cell) + " has a non-finite value");
+    throw InvalidArgument("Archive::insert_elite: cell " + std::to_string(e.cell) +
+                          " has a non-finite value");
   }
   store(e.cell, e.solution.data(), e.objective, e.descriptor.data(), e.measures.data(), e.eval_index);
   occupied_[e.cell] = 1;
@@ -339,7 +345,8 @@ bool Archive::operator==(const Archive& o) const {
         std::memcmp(solution_data(c), o.solution_data(c), solution_dim_ * sizeof(double)) != 0 ||
         (descriptor_dim_ > 0 &&
          std::memcmp(descriptor_data(c), o.descriptor_data(c), descriptor_dim_ * sizeof(double)) != 0) ||
-        (measure_dim_ > 0 && std::memcmp(measures_data(c), o.measures_data(c), measure_dim_ * sizeof(double)) != 0)) {
+        (measure_dim_ > 0 &&
+         std::memcmp(measures_data(c), o.measures_data(c), measure_dim_ * sizeof(double)) != 0)) {
       return false;
     }
   }

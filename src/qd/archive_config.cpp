@@ -84,7 +84,8 @@ void validate(const ArchiveConfig& config) {
     if (d.bins < 1) throw InvalidArgument(where + ": bins must be >= 1, got " + std::to_string(d.bins));
     if (!std::isfinite(d.lower) || !std::isfinite(d.upper) || !(d.lower < d.upper)) {
       std::ostringstream msg;
-      msg << where << ": expected finite bounds with lower < upper, got [" << d.lower << ", " << d.upper << "]";
+      msg << where << ": expected finite bounds with lower < upper, got [" << d.lower << ", " << d.upper
+          << "]";
       throw InvalidArgument(msg.str());
     }
     cells *= static_cast<std::size_t>(d.bins);
@@ -97,7 +98,8 @@ void validate(const ArchiveConfig& config) {
   std::set<std::string> measures;
   for (const auto& m : config.measure_names) {
     if (m.empty()) throw InvalidArgument("archive config: measures: expected non-empty names");
-    if (!measures.insert(m).second) throw InvalidArgument("archive config: measures: duplicate name '" + m + "'");
+    if (!measures.insert(m).second)
+      throw InvalidArgument("archive config: measures: duplicate name '" + m + "'");
   }
   if (!std::isfinite(config.epsilon) || config.epsilon < 0.0) {
     throw InvalidArgument("archive config: replacement.epsilon must be finite and >= 0, got " +

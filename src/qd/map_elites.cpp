@@ -56,9 +56,8 @@ const std::vector<std::vector<double>>& MapElites::ask() {
       continue;
     }
     const double* parent = archive_.solution_data(filled[rng_.below(filled.size())]);
-    const double* other = variation_.needs_second_parent()
-                              ? archive_.solution_data(filled[rng_.below(filled.size())])
-                              : parent;
+    const double* other =
+        variation_.needs_second_parent() ? archive_.solution_data(filled[rng_.below(filled.size())]) : parent;
     variation_.apply(parent, other, solution.data(), n, rng_);
   }
   pending_ = true;
@@ -81,8 +80,8 @@ void MapElites::count_invalid(const std::string& reason) {
 TellSummary MapElites::tell(const std::vector<Evaluation>& results) {
   if (!pending_) throw StateError("MapElites::tell: no pending batch; call ask() first");
   if (results.size() != batch_.size()) {
-    throw InvalidArgument("MapElites::tell: got " + std::to_string(results.size()) + " results for a batch of " +
-                          std::to_string(batch_.size()) + " solutions");
+    throw InvalidArgument("MapElites::tell: got " + std::to_string(results.size()) +
+                          " results for a batch of " + std::to_string(batch_.size()) + " solutions");
   }
   const std::size_t nd = archive_.descriptor_dim();
   const std::size_t nm = archive_.measure_dim();
@@ -90,9 +89,10 @@ TellSummary MapElites::tell(const std::vector<Evaluation>& results) {
     const Evaluation& r = results[i];
     if (r.valid && (r.descriptor.size() != nd || r.measures.size() != nm)) {
       throw InvalidArgument("MapElites::tell: result " + std::to_string(i) + " (eval " +
-                            std::to_string(state_.evaluations + i) + ") has " + std::to_string(r.descriptor.size()) +
-                            " descriptor values and " + std::to_string(r.measures.size()) + " measures, expected " +
-                            std::to_string(nd) + " and " + std::to_string(nm));
+                            std::to_string(state_.evaluations + i) + ") has " +
+                            std::to_string(r.descriptor.size()) + " descriptor values and " +
+                            std::to_string(r.measures.size()) + " measures, expected " + std::to_string(nd) +
+                            " and " + std::to_string(nm));
     }
   }
   TellSummary summary;

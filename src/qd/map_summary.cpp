@@ -21,8 +21,8 @@ std::size_t measure_index(const Archive& archive, const std::string& name) {
   if (it == names.end()) {
     std::string all;
     for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
-    throw InvalidArgument("the map has no measure '" + name + "' (its measures: " + (all.empty() ? "none" : all) +
-                          ")");
+    throw InvalidArgument("the map has no measure '" + name +
+                          "' (its measures: " + (all.empty() ? "none" : all) + ")");
   }
   return static_cast<std::size_t>(it - names.begin());
 }
@@ -56,15 +56,18 @@ Distribution distribution(std::vector<double> v) {
   return d;
 }
 
-double unsafe_share_of_top(const std::vector<double>& rank_by, const std::vector<double>& safety, double threshold,
-                           double fraction) {
+double unsafe_share_of_top(const std::vector<double>& rank_by, const std::vector<double>& safety,
+                           double threshold, double fraction) {
   if (rank_by.size() != safety.size()) throw InvalidArgument("unsafe_share_of_top: sizes differ");
-  if (!(fraction > 0.0 && fraction <= 1.0)) throw InvalidArgument("unsafe_share_of_top: fraction must be in (0, 1]");
+  if (!(fraction > 0.0 && fraction <= 1.0))
+    throw InvalidArgument("unsafe_share_of_top: fraction must be in (0, 1]");
   if (rank_by.empty()) return 0.0;
   std::vector<std::size_t> order(rank_by.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return rank_by[a] > rank_by[b]; });
-  const auto top = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(fraction * rank_by.size() - 1e-9)));
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return rank_by[a] > rank_by[b]; });
+  const auto top =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(fraction * rank_by.size() - 1e-9)));
   std::size_t unsafe = 0;
   for (std::size_t i = 0; i < top; ++i) unsafe += safety[order[i]] > threshold;
   return static_cast<double>(unsafe) / static_cast<double>(top);

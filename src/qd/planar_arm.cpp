@@ -14,7 +14,8 @@ PlanarArm::PlanarArm(const PlanarArmConfig& config) : config_(config) {
   link_length_ = 1.0 / static_cast<double>(config_.joints);
 }
 
-void PlanarArm::evaluate(const double* solution, double& objective, double* descriptor, double* measures) const {
+void PlanarArm::evaluate(const double* solution, double& objective, double* descriptor,
+                         double* measures) const {
   const std::size_t n = config_.joints;
   double sum = 0.0, sum2 = 0.0, phi = 0.0, x = 0.0, y = 0.0;
   for (std::size_t i = 0; i < n; ++i) {

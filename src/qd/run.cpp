@@ -13,10 +13,13 @@ RunSummary run_map_elites(MapElites& me, BatchEvaluator& evaluator, const RunOpt
   if (me.evaluations() == 0 && options.max_evaluations < me.next_batch_size()) {
     throw InvalidArgument("an evaluation budget of " + std::to_string(options.max_evaluations) +
                           " is smaller than the first batch (map_elites.initial_batch = " +
-                          std::to_string(me.next_batch_size()) + " random controllers): nothing would be evaluated");
+                          std::to_string(me.next_batch_size()) +
+                          " random controllers): nothing would be evaluated");
   }
   const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   RunSummary summary;
   RunProgress progress;
   progress.max_evaluations = options.max_evaluations;
@@ -45,7 +48,8 @@ RunSummary run_map_elites(MapElites& me, BatchEvaluator& evaluator, const RunOpt
       options.on_checkpoint(me);
     }
   }
-  if (options.checkpoint_at_end && options.on_checkpoint && summary.batches_this_run > 0) options.on_checkpoint(me);
+  if (options.checkpoint_at_end && options.on_checkpoint && summary.batches_this_run > 0)
+    options.on_checkpoint(me);
   summary.evaluations = me.evaluations();
   summary.invalid_evaluations = me.invalid_evaluations();
   summary.elapsed_s = elapsed();

@@ -10,8 +10,8 @@ VariationKind parse_variation_kind(const std::string& name) {
   if (name == "gaussian") return VariationKind::kGaussian;
   if (name == "polynomial") return VariationKind::kPolynomial;
   if (name == "iso_line_dd") return VariationKind::kIsoLineDD;
-  throw InvalidArgument("variation operator: expected 'gaussian', 'polynomial' or 'iso_line_dd', got '" + name +
-                        "'");
+  throw InvalidArgument("variation operator: expected 'gaussian', 'polynomial' or 'iso_line_dd', got '" +
+                        name + "'");
 }
 
 const char* variation_kind_name(VariationKind kind) {
@@ -28,14 +28,16 @@ const char* variation_kind_name(VariationKind kind) {
 void validate(const VariationConfig& c) {
   auto positive = [](const char* name, double v) {
     if (!std::isfinite(v) || v <= 0.0) {
-      throw InvalidArgument(std::string("variation: ") + name + " must be finite and > 0, got " + std::to_string(v));
+      throw InvalidArgument(std::string("variation: ") + name + " must be finite and > 0, got " +
+                            std::to_string(v));
     }
   };
   positive("sigma", c.sigma);
   positive("eta", c.eta);
   positive("iso_sigma", c.iso_sigma);
   if (!std::isfinite(c.line_sigma) || c.line_sigma < 0.0) {
-    throw InvalidArgument("variation: line_sigma must be finite and >= 0, got " + std::to_string(c.line_sigma));
+    throw InvalidArgument("variation: line_sigma must be finite and >= 0, got " +
+                          std::to_string(c.line_sigma));
   }
   if (!(c.rate > 0.0 && c.rate <= 1.0)) {
     throw InvalidArgument("variation: rate must be in (0, 1], got " + std::to_string(c.rate));
@@ -100,7 +102,8 @@ Variation::Variation(const VariationConfig& config) : config_(config) {
   inv_eta1_ = 1.0 / (config_.eta + 1.0);
 }
 
-void Variation::apply(const double* parent, const double* other, double* child, std::size_t n, Rng& rng) const {
+void Variation::apply(const double* parent, const double* other, double* child, std::size_t n,
+                      Rng& rng) const {
   switch (config_.kind) {
     case VariationKind::kGaussian: {
       const bool all = config_.rate >= 1.0;
@@ -117,8 +120,8 @@ void Variation::apply(const double* parent, const double* other, double* child, 
         double x = parent[i];
         if (all || rng.uniform() < config_.rate) {
           const double u = rng.uniform();
-          const double delta = u < 0.5 ? std::pow(2.0 * u, inv_eta1_) - 1.0
-                                       : 1.0 - std::pow(2.0 * (1.0 - u), inv_eta1_);
+          const double delta =
+              u < 0.5 ? std::pow(2.0 * u, inv_eta1_) - 1.0 : 1.0 - std::pow(2.0 * (1.0 - u), inv_eta1_);
           x += delta;
         }
         child[i] = clip01(x);

@@ -1,13 +1,13 @@
 #include "experiment_test_util.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace safeite::test {
 
@@ -38,9 +38,10 @@ CommandResult run_safe_ite(const std::string& args) {
   static int counter = 0;
   const fs::path base = fs::path(SAFEITE_BINARY_DIR) / "tests" / "apps" / "scratch";
   fs::create_directories(base);
-  const std::string stem = (base / ("cmd_" + std::to_string(::getpid()) + "_" + std::to_string(counter++))).string();
-  const std::string cmd = std::string(SAFEITE_BINARY_DIR) + "/apps/safe-ite " + args + " >" + stem + ".out 2>" +
-                          stem + ".err";
+  const std::string stem =
+      (base / ("cmd_" + std::to_string(::getpid()) + "_" + std::to_string(counter++))).string();
+  const std::string cmd =
+      std::string(SAFEITE_BINARY_DIR) + "/apps/safe-ite " + args + " >" + stem + ".out 2>" + stem + ".err";
   const int rc = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -99,7 +100,8 @@ std::vector<CsvRow> read_csv(const std::string& path) {
       header = f;
       continue;
     }
-    if (f.size() != header.size()) throw std::runtime_error(path + ": a row with " + std::to_string(f.size()) + " fields");
+    if (f.size() != header.size())
+      throw std::runtime_error(path + ": a row with " + std::to_string(f.size()) + " fields");
     CsvRow row;
     for (std::size_t i = 0; i < f.size(); ++i) row[header[i]] = f[i];
     rows.push_back(std::move(row));

@@ -47,7 +47,8 @@ std::vector<std::string> log_files(const std::string& dir) {
 TEST(Experiment, EndToEndCsvFigureAndTableAgree) {
   const std::string dir = scratch_dir("end_to_end");
   write_text(dir + "/preset.yaml", tiny_preset());
-  const CommandResult r = run_safe_ite("experiment --config " + dir + "/preset.yaml --out " + dir + "/out --threads 2");
+  const CommandResult r =
+      run_safe_ite("experiment --config " + dir + "/preset.yaml --out " + dir + "/out --threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string out = dir + "/out";
   for (const char* f : {"experiment.yaml", "runs.csv", "curves.csv", "fig_comparison.png", "fig_curves.png",
@@ -103,12 +104,13 @@ TEST(Experiment, EndToEndCsvFigureAndTableAgree) {
 
   // The "why" section: map transfer ground truth + scripts/prior_diagnostics.py through results_md.py.
   fs::create_directories(dir + "/transfer");
-  const CommandResult tr = run_safe_ite("map transfer " + out + "/maps/map1.h5 --damage all --quiet --csv " + dir +
-                                        "/transfer/map1.csv");
+  const CommandResult tr = run_safe_ite("map transfer " + out + "/maps/map1.h5 --damage all --quiet --csv " +
+                                        dir + "/transfer/map1.csv");
   ASSERT_EQ(tr.exit_code, 0) << tr.err;
   const std::string page = dir + "/results.md";
-  const std::string cmd = std::string(SAFEITE_PYTHON) + " " + SAFEITE_SOURCE_DIR + "/scripts/results_md.py " + out +
-                          " --out " + page + " --transfer " + dir + "/transfer --commit test > /dev/null";
+  const std::string cmd = std::string(SAFEITE_PYTHON) + " " + SAFEITE_SOURCE_DIR + "/scripts/results_md.py " +
+                          out + " --out " + page + " --transfer " + dir +
+                          "/transfer --commit test > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const std::string md = read_text(page);
   EXPECT_NE(md.find("## Why: what the maps predicted"), std::string::npos);
@@ -144,7 +146,8 @@ TEST(Experiment, ResumeSkipsFinishedRunsAndCompletesCutOnes) {
   // Without --resume the folder is refused.
   EXPECT_EQ(experiment(dir + "/preset.yaml", out, "--threads 2 --no-report").exit_code, 1);
 
-  const CommandResult second = experiment(dir + "/preset.yaml", out, "--resume --threads 2 --no-report --json");
+  const CommandResult second =
+      experiment(dir + "/preset.yaml", out, "--resume --threads 2 --no-report --json");
   ASSERT_EQ(second.exit_code, 0) << second.err;
   const auto result = nlohmann::json::parse(second.out);
   EXPECT_EQ(result["runs_skipped"].get<std::size_t>(), kRuns - 2);

@@ -17,12 +17,15 @@ namespace fs = std::filesystem;
 // Writes `yaml` as a preset, runs the experiment on it and expects a failure whose message holds
 // every one of `expected`. Nothing may have been written to the output folder but experiment.yaml
 // (validation happens before the folder is touched).
-void expect_rejected(const std::string& name, const std::string& yaml, const std::vector<std::string>& expected) {
+void expect_rejected(const std::string& name, const std::string& yaml,
+                     const std::vector<std::string>& expected) {
   const std::string dir = scratch_dir("config_" + name);
   write_text(dir + "/preset.yaml", yaml);
-  const CommandResult r = run_safe_ite("experiment --config " + dir + "/preset.yaml --out " + dir + "/out --quiet");
+  const CommandResult r =
+      run_safe_ite("experiment --config " + dir + "/preset.yaml --out " + dir + "/out --quiet");
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  for (const auto& e : expected) EXPECT_NE(r.err.find(e), std::string::npos) << "missing '" << e << "' in: " << r.err;
+  for (const auto& e : expected)
+    EXPECT_NE(r.err.find(e), std::string::npos) << "missing '" << e << "' in: " << r.err;
   EXPECT_FALSE(fs::exists(dir + "/out")) << "a rejected config must not create the output folder";
 }
 
@@ -43,7 +46,8 @@ TEST(ExperimentConfig, UnknownMapsKeyIsNamed) {
 }
 
 TEST(ExperimentConfig, UnknownDamageIsNamedWithTheKnownOnes) {
-  expect_rejected("damage", replace(tiny_preset(), "[locked_shoulder, combined]", "[locked_shoulder, broken_leg]"),
+  expect_rejected("damage",
+                  replace(tiny_preset(), "[locked_shoulder, combined]", "[locked_shoulder, broken_leg]"),
                   {"damages[1]", "unknown damage 'broken_leg'", "locked_hip"});
 }
 
@@ -63,7 +67,8 @@ TEST(ExperimentConfig, AlgorithmInsideAdaptIsRefused) {
 }
 
 TEST(ExperimentConfig, BadNumbersAreNamed) {
-  expect_rejected("replicates", replace(tiny_preset(), "replicates: 2", "replicates: 0"), {"replicates", "[1, 1000]"});
+  expect_rejected("replicates", replace(tiny_preset(), "replicates: 2", "replicates: 0"),
+                  {"replicates", "[1, 1000]"});
   expect_rejected("trials", replace(tiny_preset(), "trials: 5", "trials: many"), {"trials"});
 }
 
@@ -72,7 +77,8 @@ TEST(ExperimentConfig, PathsMustMatchTheMaps) {
 }
 
 TEST(ExperimentConfig, MissingMapConfigIsNamed) {
-  expect_rejected("map_config", replace(tiny_preset(), "/configs/map_icub_crawler.yaml", "/configs/nope.yaml"),
+  expect_rejected("map_config",
+                  replace(tiny_preset(), "/configs/map_icub_crawler.yaml", "/configs/nope.yaml"),
                   {"maps.config", "nope.yaml"});
 }
 
@@ -85,8 +91,9 @@ TEST(ExperimentConfig, ShippedPresetsAreValid) {
     EXPECT_NE(r.out.find("damages: [locked_"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(dir + "/out")) << "a dry run writes nothing";
   }
-  const CommandResult paper = run_safe_ite(std::string("experiment --dry-run --config ") + SAFEITE_SOURCE_DIR +
-                                           "/experiments/paper.yaml --out " + dir + "/out");
+  const CommandResult paper =
+      run_safe_ite(std::string("experiment --dry-run --config ") + SAFEITE_SOURCE_DIR +
+                   "/experiments/paper.yaml --out " + dir + "/out");
   EXPECT_NE(paper.out.find("960 runs of 30 trials"), std::string::npos) << paper.out;
   EXPECT_NE(paper.out.find("seeds: [1, 2, 3, 4]"), std::string::npos) << paper.out;
   EXPECT_NE(paper.out.find("evaluations: 30000"), std::string::npos) << paper.out;
@@ -97,7 +104,8 @@ TEST(ExperimentCommand, RefusesANonEmptyFolderWithoutResume) {
   write_text(dir + "/preset.yaml", tiny_preset());
   fs::create_directories(dir + "/out");
   write_text(dir + "/out/notes.txt", "keep me\n");
-  const CommandResult r = run_safe_ite("experiment --config " + dir + "/preset.yaml --out " + dir + "/out --quiet");
+  const CommandResult r =
+      run_safe_ite("experiment --config " + dir + "/preset.yaml --out " + dir + "/out --quiet");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("not empty"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
@@ -114,8 +122,9 @@ TEST(ReportCommand, FolderWithoutRunsCsvIsAClearError) {
 
 TEST(ReportCommand, MissingPythonIsAClearError) {
   const std::string dir = scratch_dir("report_nopython");
-  write_text(dir + "/runs.csv", "damage,algorithm,map,replicate,best_safe_speed,unsafe_trials,trials\n"
-                                "locked_hip,ite,1,1,0.1,3,5\n");
+  write_text(dir + "/runs.csv",
+             "damage,algorithm,map,replicate,best_safe_speed,unsafe_trials,trials\n"
+             "locked_hip,ite,1,1,0.1,3,5\n");
   const CommandResult bad = [&] {
     ::setenv("SAFEITE_PYTHON", "/nonexistent/python3", 1);
     CommandResult x = run_safe_ite("report " + dir);

@@ -36,7 +36,8 @@ inline std::string tiny_map_config(std::uint64_t seed = 3, std::uint64_t evals =
 }
 
 inline void require_ok(const RunResult& r, const std::string& what) {
-  if (r.exit_code != 0) throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code) + "): " + r.err);
+  if (r.exit_code != 0)
+    throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code) + "): " + r.err);
 }
 
 // Builds the fixture into <build>/tests/bad_inputs/fixture.<binary mtime>/ once (a file lock keeps
@@ -56,14 +57,17 @@ inline std::filesystem::path fixture_dir() {
   if (!fs::exists(dir / "done")) {
     // Fixtures of older binaries are stale.
     for (const auto& e : fs::directory_iterator(base)) {
-      if (e.is_directory() && e.path().filename().string().rfind("fixture.", 0) == 0) fs::remove_all(e.path());
+      if (e.is_directory() && e.path().filename().string().rfind("fixture.", 0) == 0)
+        fs::remove_all(e.path());
     }
     fs::create_directories(dir);
     spit(dir / "tiny.yaml", tiny_map_config());
-    require_ok(run_safeite(dir, {"map", "build", "--config", "tiny.yaml", "--out", "map.h5", "--quiet"}, base, 120),
-               "fixture map build");
-    require_ok(run_safeite(dir, {"adapt", "--map", "map.h5", "--algo", "site", "--damage", "locked_hip", "--trials",
-                                 "5", "--log", "full.jsonl", "--quiet"},
+    require_ok(
+        run_safeite(dir, {"map", "build", "--config", "tiny.yaml", "--out", "map.h5", "--quiet"}, base, 120),
+        "fixture map build");
+    require_ok(run_safeite(dir,
+                           {"adapt", "--map", "map.h5", "--algo", "site", "--damage", "locked_hip",
+                            "--trials", "5", "--log", "full.jsonl", "--quiet"},
                            base, 120),
                "fixture adapt");
     std::istringstream full(slurp(dir / "full.jsonl"));
@@ -75,8 +79,8 @@ inline std::filesystem::path fixture_dir() {
     qd::ArchiveMetadata meta;
     meta.config_yaml = slurp(dir / "tiny.yaml");
     meta.seed = 3;
-    qd::save_archive((dir / "empty_map.h5").string(), qd::Archive(qd::parse_archive_config(node.at("archive")), 37),
-                     meta);
+    qd::save_archive((dir / "empty_map.h5").string(),
+                     qd::Archive(qd::parse_archive_config(node.at("archive")), 37), meta);
     spit(dir / "done", "");
   }
   flock(lock, LOCK_UN);

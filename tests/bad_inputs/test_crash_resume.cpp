@@ -49,7 +49,8 @@ bool run_and_kill(const fs::path& dir, const std::vector<std::string>& args, dou
 }
 
 std::vector<std::string> build_args(const std::string& out, bool resume) {
-  std::vector<std::string> a = {"map", "build", "--config", "c.yaml", "--out", out, "--quiet", "--threads", "1"};
+  std::vector<std::string> a = {"map", "build",   "--config",  "c.yaml", "--out",
+                                out,   "--quiet", "--threads", "1"};
   if (resume) a.push_back("--resume");
   return a;
 }
@@ -82,12 +83,14 @@ TEST(CrashResume, KilledMapBuildResumesToTheUninterruptedMap) {
     if (!fs::exists(dir / "map.h5")) continue;  // killed before the first checkpoint
     // The checkpoint on disk is complete: it loads, `map show` reads it, and it never goes back.
     std::optional<safeite::qd::ArchiveFile> loaded;
-    ASSERT_NO_THROW(loaded.emplace(safeite::qd::load_archive((dir / "map.h5").string()))) << "after kill " << kills;
+    ASSERT_NO_THROW(loaded.emplace(safeite::qd::load_archive((dir / "map.h5").string())))
+        << "after kill " << kills;
     const auto& file = *loaded;
     EXPECT_TRUE(file.is_checkpoint());
     EXPECT_GE(file.metadata.evaluations, last_evaluations) << "evaluations went down after kill " << kills;
     last_evaluations = file.metadata.evaluations;
-    std::cout << "map build killed after " << delay << " s: checkpoint at " << last_evaluations << " evaluations\n";
+    std::cout << "map build killed after " << delay << " s: checkpoint at " << last_evaluations
+              << " evaluations\n";
     const auto show = run_safeite(dir, {"map", "show", "map.h5", "--json"}, dir, 60);
     EXPECT_EQ(show.exit_code, 0) << show.err;
     const auto j = nlohmann::json::parse(show.out);
@@ -114,13 +117,14 @@ TEST(CrashResume, KilledMapBuildResumesToTheUninterruptedMap) {
   const auto resumed = safeite::qd::load_archive((dir / "map.h5").string());
   EXPECT_EQ(resumed.metadata.evaluations, 600u);
   EXPECT_FALSE(slurp(dir / "ref.csv").empty());
-  EXPECT_TRUE(slurp(dir / "map.csv") == slurp(dir / "ref.csv")) << "the resumed map differs from the uninterrupted one";
+  EXPECT_TRUE(slurp(dir / "map.csv") == slurp(dir / "ref.csv"))
+      << "the resumed map differs from the uninterrupted one";
   if (!HasFailure()) fs::remove_all(dir);
 }
 
 std::vector<std::string> adapt_args(const std::string& log, bool resume) {
-  std::vector<std::string> a = {"adapt", "--map", "map.h5", "--algo", "site", "--damage", "locked_hip", "--trials",
-                                "15", "--seed", "5", "--log", log, "--quiet"};
+  std::vector<std::string> a = {"adapt",    "--map", "map.h5", "--algo", "site",  "--damage", "locked_hip",
+                                "--trials", "15",    "--seed", "5",      "--log", log,        "--quiet"};
   if (resume) a.push_back("--resume");
   return a;
 }
@@ -167,7 +171,8 @@ TEST(CrashResume, KilledAdaptationResumesToTheUninterruptedTrials) {
     ++kills;
     if (!fs::exists(dir / "log.jsonl")) continue;
     safeite::ite::TrialLogContents log;
-    ASSERT_NO_THROW(log = safeite::ite::read_trial_log((dir / "log.jsonl").string())) << "after kill " << kills;
+    ASSERT_NO_THROW(log = safeite::ite::read_trial_log((dir / "log.jsonl").string()))
+        << "after kill " << kills;
     EXPECT_GE(log.trials.size(), last_trials) << "logged trials were lost after kill " << kills;
     ASSERT_LE(log.trials.size(), ref.trials.size());
     for (std::size_t i = 0; i < log.trials.size(); ++i) expect_same_trial(log.trials[i], ref.trials[i]);

@@ -30,9 +30,7 @@ TEST(Argmax, ExcludedCandidatesAreSkipped) {
   EXPECT_THROW(argmax(Eigen::VectorXd()), InvalidArgument);
 }
 
-TEST(Argmax, NanIsAnError) {
-  EXPECT_THROW(argmax(vec({1.0, NAN})), NumericError);
-}
+TEST(Argmax, NanIsAnError) { EXPECT_THROW(argmax(vec({1.0, NAN})), NumericError); }
 
 TEST(ArgmaxWithThreshold, EligibleAndFallback) {
   const Eigen::VectorXd scores = vec({5.0, 4.0, 3.0, 2.0});
@@ -50,7 +48,8 @@ TEST(ArgmaxWithThreshold, EligibleAndFallback) {
   EXPECT_EQ(argmax_with_feasibility_threshold(scores, log_pf, 1.0).index, 0);  // delta 1: all eligible
   EXPECT_THROW(argmax_with_feasibility_threshold(scores, log_pf, 1.5), InvalidArgument);
   EXPECT_THROW(argmax_with_feasibility_threshold(scores, log_pf.head(2), 0.1), InvalidArgument);
-  EXPECT_THROW(argmax_with_feasibility_threshold(scores, log_pf, 0.1, {true, true, true, true}), InvalidArgument);
+  EXPECT_THROW(argmax_with_feasibility_threshold(scores, log_pf, 0.1, {true, true, true, true}),
+               InvalidArgument);
 }
 
 }  // namespace

@@ -23,9 +23,9 @@ TEST(Incumbent, IsTheBestFeasibleObservation) {
   Eigen::VectorXd objective(4);
   objective << 3.0, 5.0, 4.0, 4.0;
   Eigen::MatrixXd constraints(4, 2);
-  constraints << 1.0, 0.5,   // feasible
-      -1.0, 2.0,             // best objective but infeasible
-      0.0, 0.0,              // feasible (c >= 0), ties with the next one
+  constraints << 1.0, 0.5,  // feasible
+      -1.0, 2.0,            // best objective but infeasible
+      0.0, 0.0,             // feasible (c >= 0), ties with the next one
       3.0, 3.0;
   const Incumbent inc = Incumbent::best_feasible(objective, constraints);
   ASSERT_TRUE(inc.has_value());

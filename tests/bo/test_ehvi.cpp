@@ -15,12 +15,12 @@ namespace {
 
 Eigen::MatrixXd observed_points() {
   Eigen::MatrixXd p(6, 2);
-  p << 1.0, 4.0,   // front
-      2.0, 3.0,    // front
-      3.0, 1.5,    // front
-      4.0, 0.5,    // front
-      1.5, 2.0,    // dominated by (2, 3)
-      2.0, 3.0;    // duplicate of row 1
+  p << 1.0, 4.0,  // front
+      2.0, 3.0,   // front
+      3.0, 1.5,   // front
+      4.0, 0.5,   // front
+      1.5, 2.0,   // dominated by (2, 3)
+      2.0, 3.0;   // duplicate of row 1
   return p;
 }
 
@@ -35,7 +35,8 @@ TEST(Pareto, FrontAndHypervolumeByHand) {
 }
 
 // Hypervolume improvement of one point y over the sorted front, by brute force on the union.
-double improvement(const Eigen::MatrixXd& observed, const Eigen::Vector2d& ref, double y1, double y2, double base) {
+double improvement(const Eigen::MatrixXd& observed, const Eigen::Vector2d& ref, double y1, double y2,
+                   double base) {
   Eigen::MatrixXd all(observed.rows() + 1, 2);
   all << observed, y1, y2;
   return hypervolume_2d(all, ref) - base;
@@ -49,10 +50,10 @@ TEST(Ehvi, MatchesMonteCarlo) {
   EXPECT_DOUBLE_EQ(ehvi.hypervolume(), 9.0);
   ASSERT_EQ(ehvi.front().rows(), 4);
   const std::array<std::array<double, 4>, 4> cases{{
-      {2.5, 0.5, 2.5, 0.5},   // inside the dominated region, uncertain
-      {3.5, 1.0, 2.0, 1.0},   // near the front
-      {5.0, 0.3, 1.0, 0.8},   // right of the front
-      {1.0, 2.0, 1.0, 2.0},   // very uncertain
+      {2.5, 0.5, 2.5, 0.5},  // inside the dominated region, uncertain
+      {3.5, 1.0, 2.0, 1.0},  // near the front
+      {5.0, 0.3, 1.0, 0.8},  // right of the front
+      {1.0, 2.0, 1.0, 2.0},  // very uncertain
   }};
   // the sorted front, for a fast per-sample improvement (same strips as a sweep over the union)
   Rng rng(2024);
@@ -79,7 +80,8 @@ TEST(Ehvi, MatchesMonteCarlo) {
     }
     const double mc = sum / samples;
     ASSERT_GT(mc, 1e-3);
-    EXPECT_NEAR(exact, mc, 0.01 * mc) << "candidate (" << c[0] << ", " << c[1] << ", " << c[2] << ", " << c[3] << ")";
+    EXPECT_NEAR(exact, mc, 0.01 * mc)
+        << "candidate (" << c[0] << ", " << c[1] << ", " << c[2] << ", " << c[3] << ")";
   }
 }
 
@@ -97,8 +99,8 @@ TEST(Ehvi, PerSampleImprovementHelperAgreesWithHypervolume) {
 TEST(Ehvi, EmptyFrontIsAProductOfExpectedImprovements) {
   const ExpectedHypervolumeImprovement2d ehvi(Eigen::MatrixXd(0, 2), Eigen::Vector2d(0.5, -1.0));
   EXPECT_EQ(ehvi.hypervolume(), 0.0);
-  EXPECT_NEAR(ehvi(1.0, 0.4, 0.0, 2.0), expected_improvement(1.0, 0.4, 0.5) * expected_improvement(0.0, 2.0, -1.0),
-              1e-14);
+  EXPECT_NEAR(ehvi(1.0, 0.4, 0.0, 2.0),
+              expected_improvement(1.0, 0.4, 0.5) * expected_improvement(0.0, 2.0, -1.0), 1e-14);
 }
 
 TEST(Ehvi, BatchAndNegatedMinimisedObjective) {
@@ -112,7 +114,8 @@ TEST(Ehvi, BatchAndNegatedMinimisedObjective) {
   const Eigen::VectorXd v = ehvi(speed, negated(force));
   EXPECT_NEAR(v[0], ehvi(0.35, 0.1, -1.5, 0.2), 1e-15);
   EXPECT_GT(v[0], v[1]);  // faster and gentler
-  EXPECT_THROW(ehvi(speed, gp::Posterior{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)}), InvalidArgument);
+  EXPECT_THROW(ehvi(speed, gp::Posterior{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)}),
+               InvalidArgument);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the CLI tests: running the safe-ite binary, and a small map built once per suite.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -10,11 +10,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "safeite/core/io.hpp"
 #include "safeite/core/version.hpp"
@@ -72,8 +71,10 @@ class Cli : public ::testing::Test {
          << "seed: 3\nevaluations: 400\ncheckpoint_every: 200\nthreads: 2\n"
          << "episode_duration: 2.0\n"
          << "archive:\n  dimensions:\n"
-         << "    - {name: left_arm, bins: 3, lower: 0, upper: 1}\n    - {name: right_arm, bins: 3, lower: 0, upper: 1}\n"
-         << "    - {name: left_leg, bins: 3, lower: 0, upper: 1}\n    - {name: right_leg, bins: 3, lower: 0, upper: 1}\n"
+         << "    - {name: left_arm, bins: 3, lower: 0, upper: 1}\n    - {name: right_arm, bins: 3, lower: 0, "
+            "upper: 1}\n"
+         << "    - {name: left_leg, bins: 3, lower: 0, upper: 1}\n    - {name: right_leg, bins: 3, lower: 0, "
+            "upper: 1}\n"
          << "    - {name: safety, bins: 4, lower: 1.0, upper: 2.2}\n"
          << "  measures: [speed, safety, peak_force]\n"
          << "map_elites: {initial_batch: 200, batch_size: 100}\n";

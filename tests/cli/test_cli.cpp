@@ -28,9 +28,10 @@ TEST_F(Cli, MapBuildWritesMapConfigAndStats) {
 TEST_F(Cli, AdaptOnTheSimulatedRobotLogsEveryTrial) {
   const auto d = fresh("adapt_sim");
   const auto log = d / "run.jsonl";
-  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo site --damage locked_hip --trials 5 --seed 2" +
-                         " --log " + log.string() + " --json",
-                     d);
+  const auto r =
+      run(kBin + " adapt --map " + map_.string() + " --algo site --damage locked_hip --trials 5 --seed 2" +
+              " --log " + log.string() + " --json",
+          d);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["trials"], 5);
@@ -45,7 +46,8 @@ TEST_F(Cli, AdaptOnTheSimulatedRobotLogsEveryTrial) {
     EXPECT_TRUE(lines[t]["predictions"].contains("safety"));
   }
   // A second run never overwrites the log.
-  const auto again = run(kBin + " adapt --map " + map_.string() + " --damage locked_hip --log " + log.string(), d);
+  const auto again =
+      run(kBin + " adapt --map " + map_.string() + " --damage locked_hip --log " + log.string(), d);
   EXPECT_NE(again.code, 0);
   EXPECT_EQ(read_lines(log).size(), 7u);
 }
@@ -53,8 +55,8 @@ TEST_F(Cli, AdaptOnTheSimulatedRobotLogsEveryTrial) {
 TEST_F(Cli, ResumedAdaptationEqualsTheUninterruptedOne) {
   for (const std::string algo : {"ite", "moite", "site", "site-delta"}) {
     const auto d = fresh("resume_" + algo);
-    const std::string common =
-        kBin + " adapt --map " + map_.string() + " --algo " + algo + " --damage combined --trials 8 --seed 5 --quiet";
+    const std::string common = kBin + " adapt --map " + map_.string() + " --algo " + algo +
+                               " --damage combined --trials 8 --seed 5 --quiet";
     ASSERT_EQ(run(common + " --log " + (d / "full.jsonl").string(), d).code, 0);
     // A crash after trial 3: the log holds the header, 3 trials and half of the 4th line.
     const auto full = safeite::io::read_file((d / "full.jsonl").string());
@@ -77,9 +79,9 @@ TEST_F(Cli, ResumedAdaptationEqualsTheUninterruptedOne) {
 TEST_F(Cli, ExampleBridgeRunsEndToEnd) {
   const auto d = fresh("bridge");
   const std::string python = std::string(SAFEITE_PYTHON).empty() ? "python3" : SAFEITE_PYTHON;
-  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo site --trials 4 --robot-mode bridge --robot-cmd '" +
-                         python + " " + kSrc + "/scripts/example_bridge.py' --log " + (d / "b.jsonl").string() +
-                         " --json",
+  const auto r = run(kBin + " adapt --map " + map_.string() +
+                         " --algo site --trials 4 --robot-mode bridge --robot-cmd '" + python + " " + kSrc +
+                         "/scripts/example_bridge.py' --log " + (d / "b.jsonl").string() + " --json",
                      d);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["trials"], 4);
@@ -88,17 +90,18 @@ TEST_F(Cli, ExampleBridgeRunsEndToEnd) {
 
 TEST_F(Cli, ADeadBridgeIsAClearErrorAndTheLogStaysValid) {
   const auto d = fresh("dead_bridge");
-  std::ofstream(d / "dies.sh") << "read line; echo '{\"speed\": 0.1, \"safety\": [1.2], \"ok\": true}'; read line; exit 3\n";
-  const auto r = run(kBin + " adapt --map " + map_.string() + " --algo ite --trials 5 --robot-mode bridge --robot-cmd 'sh " +
+  std::ofstream(d / "dies.sh")
+      << "read line; echo '{\"speed\": 0.1, \"safety\": [1.2], \"ok\": true}'; read line; exit 3\n";
+  const auto r = run(kBin + " adapt --map " + map_.string() +
+                         " --algo ite --trials 5 --robot-mode bridge --robot-cmd 'sh " +
                          (d / "dies.sh").string() + "' --timeout 5 --log " + (d / "l.jsonl").string(),
                      d);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("trial 2"), std::string::npos) << r.err;
   const auto lines = read_lines(d / "l.jsonl");  // parses: nothing torn
-  ASSERT_EQ(lines.size(), 2u);                    // header + trial 1
+  ASSERT_EQ(lines.size(), 2u);                   // header + trial 1
   EXPECT_EQ(lines[1]["trial"], 1);
 }
-
 
 // `map transfer`: on the intact robot every elite reproduces its map values exactly (the map's
 // evaluations are deterministic); under a damage the JSON summary agrees with the per-cell CSV.
@@ -118,7 +121,8 @@ TEST_F(Cli, MapTransferReproducesTheMapIntactAndAgreesWithItsCsv) {
     }
     return rows;
   };
-  auto r = run(kBin + " map transfer " + map_.string() + " --damage intact --json --csv " + (d / "i.csv").string(), d);
+  auto r = run(
+      kBin + " map transfer " + map_.string() + " --damage intact --json --csv " + (d / "i.csv").string(), d);
   ASSERT_EQ(r.code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out)["damages"]["intact"];
   EXPECT_DOUBLE_EQ(j["speed_rank_correlation"].get<double>(), 1.0);
@@ -129,7 +133,9 @@ TEST_F(Cli, MapTransferReproducesTheMapIntactAndAgreesWithItsCsv) {
     EXPECT_EQ(row[3], row[6]) << "safety of cell " << row[1];
   }
 
-  r = run(kBin + " map transfer " + map_.string() + " --damage locked_hip --top 5 --json --csv " + (d / "h.csv").string(), d);
+  r = run(kBin + " map transfer " + map_.string() + " --damage locked_hip --top 5 --json --csv " +
+              (d / "h.csv").string(),
+          d);
   ASSERT_EQ(r.code, 0) << r.err;
   j = nlohmann::json::parse(r.out)["damages"]["locked_hip"];
   const double threshold = j["threshold"].get<double>();
@@ -160,7 +166,8 @@ TEST(CliFlags, EvalThreadsZeroIsEveryCoreAndNoiseIsAPair) {
   const std::string eval = kBin + " eval --duration 0.5 --json";
   const auto r = run(eval + " --random --count 2 --threads 0 --summary", d);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["threads"].get<unsigned>(), std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_EQ(nlohmann::json::parse(r.out)["threads"].get<unsigned>(),
+            std::max(1u, std::thread::hardware_concurrency()));
   const auto speed = [&](const std::string& flags) {
     const auto e = run(eval + " --reference --seed 4" + flags, d);
     EXPECT_EQ(e.code, 0) << flags << ": " << e.err;

@@ -6,14 +6,17 @@ using namespace cli;
 
 TEST_F(Cli, MpiBuildWithThreeRanksEqualsTheThreadedBuild) {
   const auto d = fresh("mpi");
-  const std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";
+  const std::string env =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";
   const auto r = run(std::string(SAFEITE_MPIRUN) + " --oversubscribe -np 3 " + kBin + " map build --config " +
                          map_config_.string() + " --out " + (d / "mpi.h5").string() + " --quiet",
                      d, env);
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  ASSERT_EQ(run(kBin + " map export " + (d / "mpi.h5").string() + " --csv " + (d / "mpi.csv").string(), d).code, 0);
+  ASSERT_EQ(
+      run(kBin + " map export " + (d / "mpi.h5").string() + " --csv " + (d / "mpi.csv").string(), d).code, 0);
   ASSERT_EQ(run(kBin + " map export " + map_.string() + " --csv " + (d / "threads.csv").string(), d).code, 0);
-  EXPECT_EQ(safeite::io::read_file((d / "mpi.csv").string()), safeite::io::read_file((d / "threads.csv").string()));
+  EXPECT_EQ(safeite::io::read_file((d / "mpi.csv").string()),
+            safeite::io::read_file((d / "threads.csv").string()));
 }
 
 // `mpirun -np 3 safe-ite experiment`: rank 0 hands the runs to 2 worker ranks; the outcomes
@@ -25,9 +28,12 @@ TEST_F(Cli, MpiExperimentEqualsTheThreadedOneAndResumes) {
                                    << "  seeds: [3]\n  paths: [" << map_.string() << "]\n"
                                    << "damages: [locked_hip, combined]\nalgorithms: [ite, site]\n"
                                    << "replicates: 3\nseed: 5\ntrials: 4\nnoise: true\n";
-  const std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";
-  const std::string args = " experiment --config " + (d / "preset.yaml").string() + " --no-report --quiet --out ";
-  const auto m = run(std::string(SAFEITE_MPIRUN) + " --oversubscribe -np 3 " + kBin + args + (d / "mpi").string(), d, env);
+  const std::string env =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";
+  const std::string args =
+      " experiment --config " + (d / "preset.yaml").string() + " --no-report --quiet --out ";
+  const auto m = run(
+      std::string(SAFEITE_MPIRUN) + " --oversubscribe -np 3 " + kBin + args + (d / "mpi").string(), d, env);
   ASSERT_EQ(m.code, 0) << m.out << m.err;
   const auto t = run(kBin + args + (d / "threads").string() + " --threads 2", d);
   ASSERT_EQ(t.code, 0) << t.err;

@@ -40,8 +40,10 @@ TEST(Config, ErrorsNameFileAndKeyPath) {
 
 TEST(Config, RejectsUnknownKeysMalformedYamlAndNaN) {
   const Node n = Node::parse("duraton: 5\n", "r.yaml");
-  EXPECT_NE(message_of([&] { n.expect_keys({"duration"}); }).find("unknown key 'duraton'"), std::string::npos);
-  EXPECT_NE(message_of([] { Node::parse("a: [1, 2\n", "bad.yaml"); }).find("malformed YAML"), std::string::npos);
+  EXPECT_NE(message_of([&] { n.expect_keys({"duration"}); }).find("unknown key 'duraton'"),
+            std::string::npos);
+  EXPECT_NE(message_of([] { Node::parse("a: [1, 2\n", "bad.yaml"); }).find("malformed YAML"),
+            std::string::npos);
   EXPECT_THROW(Node::parse("x: .nan\n", "n.yaml").get<double>("x"), ConfigError);
   EXPECT_THROW(Node::parse("x: -3\n", "n.yaml").get<std::uint64_t>("x"), ConfigError);
   EXPECT_THROW(Node::parse("- 1\n- 2\n", "seq.yaml"), ConfigError);
@@ -59,7 +61,7 @@ TEST(Config, DoubleQuotedScalarsReadBackUnchanged) {
   using safeite::config::yaml_double_quoted;
   EXPECT_EQ(yaml_double_quoted("speed"), "\"speed\"");
   for (const std::string& s : {std::string("a\"b"), std::string("c:\\d"), std::string("tab\there"),
-                              std::string("nl\n#x"), std::string("nul\0z", 5), std::string("")}) {
+                               std::string("nl\n#x"), std::string("nul\0z", 5), std::string("")}) {
     const Node n = Node::parse("v: " + yaml_double_quoted(s) + "\n", "quoted");
     EXPECT_EQ(n.at("v").as<std::string>(), s) << yaml_double_quoted(s);
   }

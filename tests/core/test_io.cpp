@@ -25,7 +25,8 @@ TEST(Io, AtomicWriteReplacesAndLeavesNoTemp) {
 }
 
 TEST(Io, JsonLinesAppendsOneLinePerCall) {
-  const std::string path = (fs::temp_directory_path() / ("safeite_jl_" + std::to_string(::getpid()))).string();
+  const std::string path =
+      (fs::temp_directory_path() / ("safeite_jl_" + std::to_string(::getpid()))).string();
   {
     io::JsonLinesWriter w(path, true);
     w.append({{"a", 1}});

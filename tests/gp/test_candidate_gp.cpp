@@ -152,7 +152,8 @@ TEST(CandidateGp, DuplicateCellZeroNoise) {
 TEST(CandidateGp, RejectsBadArguments) {
   Rng rng(15);
   const Map map = random_map(rng, 10, 5);
-  EXPECT_THROW(CandidateGp(Kernel::squared_exponential(0.3), map.cells, Eigen::VectorXd::Zero(9)), InvalidArgument);
+  EXPECT_THROW(CandidateGp(Kernel::squared_exponential(0.3), map.cells, Eigen::VectorXd::Zero(9)),
+               InvalidArgument);
   Eigen::VectorXd ls = Eigen::VectorXd::Constant(4, 0.2);
   EXPECT_THROW(CandidateGp(Kernel(KernelType::kMatern52, ls, 1.0), map.cells, map.prior), InvalidArgument);
   CandidateGp gp(Kernel::squared_exponential(0.3), map.cells, map.prior);

@@ -1,9 +1,8 @@
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "safeite/core/error.hpp"
 #include "safeite/gp/gaussian_process.hpp"
@@ -50,8 +49,8 @@ TEST(GaussianProcess, MatchesNumpyReference) {
   ASSERT_EQ(ref.at("gp_cases").size(), 3u);
   for (const auto& c : ref.at("gp_cases")) {
     SCOPED_TRACE(c.at("name").get<std::string>());
-    const Kernel kernel(parse_kernel_type(c.at("kernel").get<std::string>()), to_vector(c.at("length_scales")),
-                        c.at("signal_variance").get<double>());
+    const Kernel kernel(parse_kernel_type(c.at("kernel").get<std::string>()),
+                        to_vector(c.at("length_scales")), c.at("signal_variance").get<double>());
     GaussianProcess gp(kernel, GpOptions{c.at("noise_variance").get<double>(), c.at("jitter").get<double>()});
     gp.fit(to_matrix(c.at("x")), to_vector(c.at("y")), to_vector(c.at("prior_x")));
     const Posterior p = gp.predict(to_matrix(c.at("xq")), to_vector(c.at("prior_q")));
@@ -73,7 +72,8 @@ TEST(GaussianProcess, AddObservationEqualsRefit) {
   const Eigen::MatrixXd xq = test::uniform_matrix(rng, 10, 3);
   const Eigen::VectorXd prior_q = test::normal_vector(rng, 10);
   GaussianProcess incremental(Kernel::matern52(0.4), GpOptions{0.001, 1e-10});
-  for (Eigen::Index i = 0; i < x.rows(); ++i) incremental.add_observation(x.row(i).transpose(), y[i], prior[i]);
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    incremental.add_observation(x.row(i).transpose(), y[i], prior[i]);
   GaussianProcess refit(Kernel::matern52(0.4), GpOptions{0.001, 1e-10});
   refit.fit(x, y, prior);
   const Posterior a = incremental.predict(xq, prior_q);

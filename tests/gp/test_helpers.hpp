@@ -32,7 +32,8 @@ inline Posterior dense_posterior(const Kernel& kernel, double diagonal_term, con
   k.diagonal().array() += diagonal_term;
   Eigen::MatrixXd kq(x.rows(), xq.rows());
   for (Eigen::Index i = 0; i < x.rows(); ++i)
-    for (Eigen::Index j = 0; j < xq.rows(); ++j) kq(i, j) = kernel(x.row(i).transpose(), xq.row(j).transpose());
+    for (Eigen::Index j = 0; j < xq.rows(); ++j)
+      kq(i, j) = kernel(x.row(i).transpose(), xq.row(j).transpose());
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(k);
   Posterior p;
   p.mean = prior_q + kq.transpose() * lu.solve(y - prior_x);

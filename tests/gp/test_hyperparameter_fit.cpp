@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-
 #include <cmath>
 
 #include "safeite/core/error.hpp"
@@ -51,9 +50,9 @@ TEST(HyperparameterFit, ArdFindsTheIrrelevantDimension) {
   fit.restarts = 2;
   fit.fit_noise = false;
   Rng fit_rng(6);
-  const FitResult r = fit_hyperparameters(x, y, Eigen::VectorXd::Zero(120),
-                                          Kernel(KernelType::kMatern52, Eigen::VectorXd::Constant(2, 0.5), 1.0),
-                                          GpOptions{0.01, 1e-10}, fit, fit_rng);
+  const FitResult r = fit_hyperparameters(
+      x, y, Eigen::VectorXd::Zero(120), Kernel(KernelType::kMatern52, Eigen::VectorXd::Constant(2, 0.5), 1.0),
+      GpOptions{0.01, 1e-10}, fit, fit_rng);
   EXPECT_LT(r.kernel.length_scales()[0], 0.5);
   EXPECT_GT(r.kernel.length_scales()[1], 2.0);
   EXPECT_DOUBLE_EQ(r.options.noise_variance, 0.01);

@@ -95,7 +95,8 @@ TEST(Kernel, LogParamGradientsMatchFiniteDifferences) {
       Eigen::VectorXd hi = p, lo = p;
       hi[q] += h;
       lo[q] -= h;
-      const Eigen::MatrixXd fd = (k.with_log_params(hi).matrix(x, x) - k.with_log_params(lo).matrix(x, x)) / (2 * h);
+      const Eigen::MatrixXd fd =
+          (k.with_log_params(hi).matrix(x, x) - k.with_log_params(lo).matrix(x, x)) / (2 * h);
       EXPECT_LT((fd - grads[static_cast<std::size_t>(q)]).cwiseAbs().maxCoeff(), 1e-8) << "param " << q;
     }
   }

@@ -25,8 +25,8 @@ ArchiveConfig small_config(ReplacementRule rule = ReplacementRule::kBetter, doub
 
 AddResult add(Archive& a, double objective, double x, double y, double safety = 0.5, std::uint64_t eval = 0,
               double gene = 0.5) {
-  return a.add(std::vector<double>{gene, gene}, objective, std::vector<double>{x, y}, std::vector<double>{safety},
-               eval);
+  return a.add(std::vector<double>{gene, gene}, objective, std::vector<double>{x, y},
+               std::vector<double>{safety}, eval);
 }
 
 }  // namespace
@@ -116,10 +116,12 @@ TEST(Archive, RejectsNonFiniteValuesAndWrongSizesWithoutChange) {
   EXPECT_THROW(add(a, 1.0, 0.1, 0.1, nan), InvalidArgument);
   EXPECT_THROW(add(a, 1.0, 0.1, 0.1, 0.5, 0, 1.5), InvalidArgument);  // solution outside [0, 1]
   EXPECT_THROW(add(a, 1.0, 0.1, 0.1, 0.5, 0, nan), InvalidArgument);
-  EXPECT_THROW(a.add(std::vector<double>{0.5}, 1.0, std::vector<double>{0.1, 0.1}, std::vector<double>{0.0}, 0),
-               InvalidArgument);
-  EXPECT_THROW(a.add(std::vector<double>{0.5, 0.5}, 1.0, std::vector<double>{0.1}, std::vector<double>{0.0}, 0),
-               InvalidArgument);
+  EXPECT_THROW(
+      a.add(std::vector<double>{0.5}, 1.0, std::vector<double>{0.1, 0.1}, std::vector<double>{0.0}, 0),
+      InvalidArgument);
+  EXPECT_THROW(
+      a.add(std::vector<double>{0.5, 0.5}, 1.0, std::vector<double>{0.1}, std::vector<double>{0.0}, 0),
+      InvalidArgument);
   EXPECT_TRUE(a.empty());
 }
 

@@ -136,7 +136,8 @@ TEST(MapElites, PlanarArmReachesExpectedCoverage) {
   // Measured (seed 21): 20,000 evaluations on a 32x32 grid fill 793 (iso_line_dd), 743 (gaussian)
   // and 790 (polynomial) of the 856 cells that touch the reachable unit disk; assert a sound
   // margin below, and never more than the reachable cells.
-  for (const VariationKind kind : {VariationKind::kIsoLineDD, VariationKind::kGaussian, VariationKind::kPolynomial}) {
+  for (const VariationKind kind :
+       {VariationKind::kIsoLineDD, VariationKind::kGaussian, VariationKind::kPolynomial}) {
     MapElites me = arm_map_elites(21, 32, kind);
     PlanarArmEvaluator evaluator;
     RunOptions options;

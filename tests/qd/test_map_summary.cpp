@@ -23,7 +23,7 @@ TEST(MapSummary, DistributionQuartilesMatchNumpyLinear) {
 TEST(MapSummary, UnsafeShareOfTheFastestTenPercent) {
   std::vector<double> speed, safety;
   for (int i = 0; i < 20; ++i) {
-    speed.push_back(i);                 // fastest two: 19 and 18
+    speed.push_back(i);  // fastest two: 19 and 18
     safety.push_back(i == 19 ? 3.0 : 1.0);
   }
   EXPECT_DOUBLE_EQ(unsafe_share_of_top(speed, safety, 2.0), 0.5);
@@ -38,14 +38,16 @@ TEST(MapSummary, CsvHasAHeaderAndOneRowPerElite) {
   c.dimensions = {{"contact", 2, 0, 1}, {"safety", 2, 0, 2}};
   c.measure_names = {"speed", "safety"};
   Archive a(c, 2);
-  a.add(std::vector<double>{0.25, 0.75}, 1.5, std::vector<double>{0.1, 1.5}, std::vector<double>{0.3, 1.5}, 4);
+  a.add(std::vector<double>{0.25, 0.75}, 1.5, std::vector<double>{0.1, 1.5}, std::vector<double>{0.3, 1.5},
+        4);
   a.add(std::vector<double>{0.5, 0.5}, 0.5, std::vector<double>{0.9, 0.2}, std::vector<double>{0.1, 0.2}, 9);
   const std::string csv = archive_to_csv(a);
   EXPECT_EQ(csv,
             "cell,bin.contact,bin.safety,descriptor.contact,descriptor.safety,objective,measure.speed,"
             "measure.safety,eval_index,solution.0,solution.1\n"
             "1,0,1,0.10000000000000001,1.5,1.5,0.29999999999999999,1.5,4,0.25,0.75\n"
-            "2,1,0,0.90000000000000002,0.20000000000000001,0.5,0.10000000000000001,0.20000000000000001,9,0.5,0.5\n");
+            "2,1,0,0.90000000000000002,0.20000000000000001,0.5,0.10000000000000001,0.20000000000000001,9,0.5,"
+            "0.5\n");
   EXPECT_EQ(measure_values(a, "speed"), (std::vector<double>{0.3, 0.1}));
   EXPECT_THROW(measure_values(a, "force"), InvalidArgument);
 }

@@ -49,10 +49,12 @@ int main(int argc, char** argv) {
   };
   MpiEvaluator evaluator(MPI_COMM_WORLD, function, /*chunk=*/3);
   // The typed farm under the evaluator, with other types: words in, their length + index out.
-  MpiTaskFarm<std::string, std::uint64_t> words(MPI_COMM_WORLD, [](const std::string& w, std::uint64_t index) {
-    if (w == "boom") throw std::runtime_error("synthetic word failure");
-    return static_cast<std::uint64_t>(w.size()) + 100 * index;
-  });
+  MpiTaskFarm<std::string, std::uint64_t> words(MPI_COMM_WORLD,
+                                                [](const std::string& w, std::uint64_t index) {
+                                                  if (w == "boom")
+                                                    throw std::runtime_error("synthetic word failure");
+                                                  return static_cast<std::uint64_t>(w.size()) + 100 * index;
+                                                });
   if (!evaluator.is_root()) {
     evaluator.serve();
     words.serve();  // after the evaluator's shutdown
@@ -86,7 +88,8 @@ int main(int argc, char** argv) {
   try {
     evaluator.evaluate(batch, 1000, results);
   } catch (const Error& e) {
-    reported = std::string(e.what()).find("failed on evaluation 1004: synthetic failure") != std::string::npos;
+    reported =
+        std::string(e.what()).find("failed on evaluation 1004: synthetic failure") != std::string::npos;
     std::printf("error message: %s\n", e.what());
   }
   check(reported, "worker exception reported to rank 0");
@@ -98,12 +101,14 @@ int main(int argc, char** argv) {
   const std::vector<std::string> tasks = {"a", "bb", "", "dddd", "eeeee"};
   std::vector<std::uint64_t> lengths;
   words.run(tasks, 10, lengths);
-  check(lengths == std::vector<std::uint64_t>({1001, 1102, 1200, 1304, 1405}), "typed farm: results in task order");
+  check(lengths == std::vector<std::uint64_t>({1001, 1102, 1200, 1304, 1405}),
+        "typed farm: results in task order");
   bool word_reported = false;
   try {
     words.run({"x", "boom", "y"}, 0, lengths);
   } catch (const Error& e) {
-    word_reported = std::string(e.what()).find("failed on task 1: synthetic word failure") != std::string::npos;
+    word_reported =
+        std::string(e.what()).find("failed on task 1: synthetic word failure") != std::string::npos;
     std::printf("error message: %s\n", e.what());
   }
   check(word_reported, "typed farm: a task's exception is reported to rank 0");

@@ -88,12 +88,15 @@ TEST(Variation, IsoLineDDWithoutIsoNoiseStaysOnTheLine) {
 }
 
 TEST(Variation, ParsesConfigAndRejectsBadParameters) {
-  const auto c = parse_variation_config(config::Node::parse("{operator: polynomial, eta: 15, rate: 0.3}", "t"));
+  const auto c =
+      parse_variation_config(config::Node::parse("{operator: polynomial, eta: 15, rate: 0.3}", "t"));
   EXPECT_EQ(c.kind, VariationKind::kPolynomial);
   EXPECT_DOUBLE_EQ(c.eta, 15.0);
   EXPECT_DOUBLE_EQ(c.rate, 0.3);
-  EXPECT_THROW(parse_variation_config(config::Node::parse("{operator: gaussian, sigma: -1}", "t")), ConfigError);
+  EXPECT_THROW(parse_variation_config(config::Node::parse("{operator: gaussian, sigma: -1}", "t")),
+               ConfigError);
   EXPECT_THROW(parse_variation_config(config::Node::parse("{operator: gaussian, eta: 3}", "t")), ConfigError);
   EXPECT_THROW(parse_variation_config(config::Node::parse("{operator: cmaes}", "t")), ConfigError);
-  EXPECT_THROW(parse_variation_config(config::Node::parse("{operator: gaussian, rate: 1.5}", "t")), ConfigError);
+  EXPECT_THROW(parse_variation_config(config::Node::parse("{operator: gaussian, rate: 1.5}", "t")),
+               ConfigError);
 }

@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
     save_checkpoint(argv[1], me, meta);
   } else if (kind == "crawler5d" || kind == "crawler5d_cvt") {
     ArchiveConfig c;
-    for (const char* limb : {"contact_left_arm", "contact_right_arm", "contact_left_leg", "contact_right_leg"}) {
+    for (const char* limb :
+         {"contact_left_arm", "contact_right_arm", "contact_left_leg", "contact_right_leg"}) {
       c.dimensions.push_back({limb, 5, 0.0, 1.0});
     }
     c.dimensions.push_back({"safety", 10, 1.0, 2.5});

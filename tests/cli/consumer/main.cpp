@@ -1,4 +1,5 @@
 #include <iostream>
+
 #include "safeite/core/version.hpp"
 #include "safeite/gp/kernel.hpp"
 #include "safeite/ite/adapt_config.hpp"
@@ -7,6 +8,6 @@
 int main() {
   safeite::ite::AdaptConfig c;
   auto k = safeite::gp::Kernel::squared_exponential(c.length_scale);
-  std::cout << "safe-ite " << safeite::kVersion << " kernel l=" << k.length_scales()(0)
-            << " replicate seed " << safeite::pipeline::replicate_seed(1, 2, 3) << "\n";
+  std::cout << "safe-ite " << safeite::kVersion << " kernel l=" << k.length_scales()(0) << " replicate seed "
+            << safeite::pipeline::replicate_seed(1, 2, 3) << "\n";
 }

@@ -5,7 +5,6 @@
 // NaN is not and throws NumericError naming the candidate.
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace safeite::bo {

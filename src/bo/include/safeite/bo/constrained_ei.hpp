@@ -9,7 +9,6 @@
 // continuous (not binary with a fixed threshold), and ALL constraints enter the product.
 
 #include <Eigen/Core>
-
 #include <optional>
 #include <vector>
 

@@ -11,7 +11,6 @@
 // O(front size) per candidate once the front is sorted (done once in the constructor).
 
 #include <Eigen/Core>
-
 #include <vector>
 
 #include "safeite/gp/posterior.hpp"

@@ -6,7 +6,6 @@
 // sigma_i = 0 gives log 1 = 0 for mu_i >= 0 and -inf otherwise.
 
 #include <Eigen/Core>
-
 #include <vector>
 
 #include "safeite/gp/posterior.hpp"

@@ -5,7 +5,6 @@
 // feasible or not, and users got "best" results that violated the constraints (limbo issue 327).
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace safeite::bo {

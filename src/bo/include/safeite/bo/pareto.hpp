@@ -3,7 +3,6 @@
 // force, for MO-IT&E), negate it, and negate its reference coordinate too.
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace safeite::bo {

@@ -3,10 +3,9 @@
 // durable append-only JSON-lines logs, and content hashes.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 namespace safeite::io {
 

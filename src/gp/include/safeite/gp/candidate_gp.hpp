@@ -20,7 +20,6 @@
 // hyperparameters, build a new CandidateGp and replay the observations.
 
 #include <Eigen/Core>
-
 #include <vector>
 
 #include "safeite/gp/gp_options.hpp"
@@ -87,9 +86,9 @@ class CandidateGp {
   std::vector<double> values_;         // y
   std::vector<double> residuals_;      // y - m(x)
   std::vector<Eigen::Index> cells_;
-  Eigen::MatrixXd l_;                  // capacity x capacity, lower-triangular top-left n x n in use
-  Eigen::VectorXd beta_;               // capacity, first n in use
-  std::vector<double> v_;              // n rows of N: row j of V at v_[j * N]
+  Eigen::MatrixXd l_;      // capacity x capacity, lower-triangular top-left n x n in use
+  Eigen::VectorXd beta_;   // capacity, first n in use
+  std::vector<double> v_;  // n rows of N: row j of V at v_[j * N]
   Posterior posterior_;
 };
 

@@ -49,7 +49,9 @@ class GaussianProcess {
   const Eigen::MatrixXd& cholesky_factor() const { return l_; }
 
  private:
-  double diagonal() const { return kernel_.diagonal() + options_.noise_variance + options_.jitter * kernel_.signal_variance(); }
+  double diagonal() const {
+    return kernel_.diagonal() + options_.noise_variance + options_.jitter * kernel_.signal_variance();
+  }
 
   Kernel kernel_;
   GpOptions options_;
@@ -57,7 +59,7 @@ class GaussianProcess {
   Eigen::VectorXd y_;
   Eigen::VectorXd residual_;  // y - m(X)
   Eigen::MatrixXd l_;
-  Eigen::VectorXd beta_;      // L^-1 residual
+  Eigen::VectorXd beta_;  // L^-1 residual
 };
 
 }  // namespace safeite::gp

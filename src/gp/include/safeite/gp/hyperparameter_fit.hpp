@@ -14,9 +14,9 @@
 namespace safeite::gp {
 
 struct FitOptions {
-  int restarts = 5;             // random starts in addition to the initial kernel
-  int iterations = 200;         // iRprop+ steps per start
-  bool fit_noise = true;        // false: keep GpOptions::noise_variance fixed
+  int restarts = 5;       // random starts in addition to the initial kernel
+  int iterations = 200;   // iRprop+ steps per start
+  bool fit_noise = true;  // false: keep GpOptions::noise_variance fixed
   double min_length_scale = 1e-3, max_length_scale = 1e2;
   double min_signal_variance = 1e-4, max_signal_variance = 1e4;
   double min_noise_variance = 1e-8, max_noise_variance = 1e2;
@@ -31,8 +31,8 @@ struct FitResult {
 
 // x: n x d inputs, y: n observations, prior_mean: m(X). Throws InvalidArgument on bad sizes/options and
 // NumericError if no start could evaluate the likelihood.
-FitResult fit_hyperparameters(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& prior_mean,
-                              const Kernel& initial, const GpOptions& options, const FitOptions& fit,
-                              Rng& rng);
+FitResult fit_hyperparameters(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                              const Eigen::VectorXd& prior_mean, const Kernel& initial,
+                              const GpOptions& options, const FitOptions& fit, Rng& rng);
 
 }  // namespace safeite::gp

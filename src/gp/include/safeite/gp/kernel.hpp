@@ -2,9 +2,9 @@
 // Stationary covariance functions: squared exponential and Matern 5/2, isotropic or ARD
 // (Rasmussen & Williams 2006, "Gaussian Processes for Machine Learning", eqs. 4.9 and 4.17).
 //
-//   r^2 = sum_k ((a_k - b_k) / l_k)^2                (l_k: length-scale of input k; one l for all if isotropic)
-//   squared exponential: k(a, b) = s_f^2 exp(-r^2 / 2)
-//   Matern 5/2:          k(a, b) = s_f^2 (1 + sqrt(5) r + 5 r^2 / 3) exp(-sqrt(5) r)
+//   r^2 = sum_k ((a_k - b_k) / l_k)^2                (l_k: length-scale of input k; one l for all if
+//   isotropic) squared exponential: k(a, b) = s_f^2 exp(-r^2 / 2) Matern 5/2:          k(a, b) = s_f^2 (1 +
+//   sqrt(5) r + 5 r^2 / 3) exp(-sqrt(5) r)
 //
 // s_f^2 is the signal variance. IT&E (Cully et al. 2015) used Matern 5/2 with l = 0.4; the safe-ite paper
 // (Papaspyros et al. 2016) a squared exponential with l = 0.1. Observation noise is not part of the kernel:
@@ -19,7 +19,6 @@
 // Inputs are matrices with one point per row (n x d).
 
 #include <Eigen/Core>
-
 #include <string>
 #include <vector>
 
@@ -56,9 +55,11 @@ class Kernel {
   Eigen::VectorXd inverse_length_scales(Eigen::Index d) const;
 
   // k(a, b) for two points of the same dimension.
-  double operator()(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b) const;
+  double operator()(const Eigen::Ref<const Eigen::VectorXd>& a,
+                    const Eigen::Ref<const Eigen::VectorXd>& b) const;
   // Covariance matrix K(A, B), |A| x |B| (rows of A and B are points).
-  Eigen::MatrixXd matrix(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b) const;
+  Eigen::MatrixXd matrix(const Eigen::Ref<const Eigen::MatrixXd>& a,
+                         const Eigen::Ref<const Eigen::MatrixXd>& b) const;
   // k(x, x) for a stationary kernel: s_f^2 + s_0^2.
   double diagonal() const { return signal_variance_ + offset_variance_; }
 

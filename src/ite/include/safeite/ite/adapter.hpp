@@ -11,11 +11,11 @@
 //   constraint GP i  on c_i = (threshold_i - safety_i) / constraint_scale_i   (safe iff c_i >= 0).
 // Acquisitions: ite = UCB on speed; site = ECI (Gardner et al. 2014; Papaspyros et al. 2016) with
 // the best safe observation as incumbent; site-delta = ECI among candidates with P(safe) >= 1 - delta;
-// site-budget = ECI (or EI) among candidates with P(unsafe) <= the cap of a whole-run risk budget (bo::RiskBudget);
-// moite = 2-D EHVI on (speed, -safety_1) (Emmerich et al. 2006), i.e. fast and low force, both scaled
-// to span about [0, 1] over the map; safeopt = SafeOpt's expanders and maximisers in the safe set of the
-// map-prior GPs (bo::select_safeopt; Sui et al. 2015, Berkenkamp et al. 2016).
-// There is no randomness: the same map, config and observations give the same trials.
+// site-budget = ECI (or EI) among candidates with P(unsafe) <= the cap of a whole-run risk budget
+// (bo::RiskBudget); moite = 2-D EHVI on (speed, -safety_1) (Emmerich et al. 2006), i.e. fast and low force,
+// both scaled to span about [0, 1] over the map; safeopt = SafeOpt's expanders and maximisers in the safe set
+// of the map-prior GPs (bo::select_safeopt; Sui et al. 2015, Berkenkamp et al. 2016). There is no randomness:
+// the same map, config and observations give the same trials.
 
 #include <Eigen/Core>
 #include <map>
@@ -37,9 +37,9 @@
 namespace safeite::ite {
 
 struct Proposal {
-  int trial = 0;                 // number of the trial this proposal is for (1, 2, ...)
-  Eigen::Index candidate = -1;   // row in the MapPrior
-  std::int64_t cell = -1;        // archive cell index
+  int trial = 0;                // number of the trial this proposal is for (1, 2, ...)
+  Eigen::Index candidate = -1;  // row in the MapPrior
+  std::int64_t cell = -1;       // archive cell index
   std::vector<double> params;
   std::vector<double> descriptor;
   // Predictions at the candidate in physical units: "speed" in m/s, each safety name in its unit.

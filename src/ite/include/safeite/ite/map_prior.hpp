@@ -4,7 +4,6 @@
 // input), and the map's speed and safety values (the GP prior means).
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,9 +13,9 @@
 namespace safeite::ite {
 
 struct MapPrior {
-  Eigen::MatrixXd inputs;    // N x d: each elite's descriptor scaled by the grid bounds to [0,1]^d
-  Eigen::VectorXd speed;     // N: the map's speed (the archive objective), m/s
-  Eigen::MatrixXd safety;    // N x m: the map's value of each safety measure
+  Eigen::MatrixXd inputs;  // N x d: each elite's descriptor scaled by the grid bounds to [0,1]^d
+  Eigen::VectorXd speed;   // N: the map's speed (the archive objective), m/s
+  Eigen::MatrixXd safety;  // N x m: the map's value of each safety measure
   std::vector<std::string> safety_names;  // m names (archive measure names)
   std::vector<double> thresholds;         // m: a trial is unsafe when a safety value exceeds its threshold
   std::vector<std::vector<double>> solutions;    // N controller parameter vectors

@@ -27,7 +27,7 @@ struct ExperimentConfig {
   // maps.threshold: "per_map" (each map's calibrated threshold) or "pooled" (one threshold for every
   // map: the map config's percentile rule over the elites of all maps together).
   std::string threshold_rule = "per_map";
-  ite::AdaptConfig adapt;                    // shared settings; algorithm and trial budget set per run
+  ite::AdaptConfig adapt;  // shared settings; algorithm and trial budget set per run
 };
 
 // Parses and validates eagerly (unknown keys, damage and algorithm names, the map config, the robot):

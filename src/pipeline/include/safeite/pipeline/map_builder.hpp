@@ -3,15 +3,14 @@
 // into the output map, resume, statistics, a progress line, the safety-threshold calibration, and
 // MPI when launched by mpirun. Used by `safe-ite map build` and by the experiment.
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "safeite/pipeline/map_build_config.hpp"
-#include <functional>
-
 #include "safeite/qd/archive.hpp"
-#include "safeite/qd/run.hpp"
 #include "safeite/qd/archive_file.hpp"
+#include "safeite/qd/run.hpp"
 #include "safeite/sim/robot.hpp"
 
 namespace safeite::pipeline {

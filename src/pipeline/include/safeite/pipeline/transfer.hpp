@@ -20,7 +20,6 @@ struct CellOutcome {
   double speed, safety;  // NaN if !valid
 };
 
-
 // The summary of one damage's rows: counts of map-safe cells still safe and map-unsafe ones now
 // safe, speed rank correlation, median safety shift, the fastest really-safe cells overall, among
 // the map-safe, the map-unsafe and the map's `top` fastest cells.

@@ -41,8 +41,8 @@ struct Elite {
 struct ArchiveStats {
   std::size_t filled_cells = 0;
   std::size_t num_cells = 0;
-  double coverage = 0.0;  // filled / num_cells, in [0, 1]
-  double qd_score = 0.0;  // sum of (objective - qd_score_offset) over elites
+  double coverage = 0.0;        // filled / num_cells, in [0, 1]
+  double qd_score = 0.0;        // sum of (objective - qd_score_offset) over elites
   double best_objective = 0.0;  // meaningless (0) when filled_cells == 0
   std::size_t best_cell = 0;
 };

@@ -31,8 +31,8 @@ struct ArchiveMetadata {
   std::uint64_t seed = 0;
   std::uint64_t evaluations = 0;          // save_checkpoint fills it from the MAP-Elites state
   std::uint64_t invalid_evaluations = 0;  // idem
-  std::string software_version;  // written as safeite::kVersion by every save; read back on load
-  std::string created_utc;       // written by every save ("2026-12-13T01:02:03Z"); read back on load
+  std::string software_version;           // written as safeite::kVersion by every save; read back on load
+  std::string created_utc;                // written by every save ("2026-12-13T01:02:03Z"); read back on load
   // Caller-defined key -> number or string (e.g. "safety_threshold" -> 1.63). Keys: non-empty,
   // no '/' or '.'; numbers finite.
   std::map<std::string, MetadataValue> extra;

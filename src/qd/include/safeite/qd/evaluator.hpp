@@ -34,7 +34,8 @@ class BatchEvaluator {
 };
 
 // Evaluates one solution; used by SerialEvaluator and by the MPI workers.
-using EvaluationFunction = std::function<Evaluation(const std::vector<double>& solution, std::uint64_t eval_index)>;
+using EvaluationFunction =
+    std::function<Evaluation(const std::vector<double>& solution, std::uint64_t eval_index)>;
 
 // Calls an EvaluationFunction on each solution in turn, on the calling thread.
 class SerialEvaluator : public BatchEvaluator {

@@ -29,8 +29,8 @@ Distribution distribution(std::vector<double> values);
 
 // Among the ceil(fraction * n) elites with the largest `rank_by` values (ties: filled order), the
 // share whose `safety` value is > threshold. Returns 0 for an empty archive.
-double unsafe_share_of_top(const std::vector<double>& rank_by, const std::vector<double>& safety, double threshold,
-                           double fraction = 0.1);
+double unsafe_share_of_top(const std::vector<double>& rank_by, const std::vector<double>& safety,
+                           double threshold, double fraction = 0.1);
 
 // One row per elite (filled order) with a header:
 // cell, bin.<dim>..., descriptor.<dim>..., objective, measure.<name>..., eval_index, solution.<i>...

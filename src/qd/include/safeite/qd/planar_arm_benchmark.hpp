@@ -24,9 +24,9 @@ struct PlanarArmBenchmarkConfig {
 
 struct PlanarArmBenchmarkResult {
   std::uint64_t evaluations = 0;
-  double seconds = 0.0;       // wall time
-  double evals_per_s = 0.0;   // per wall-clock second
-  double cpu_seconds = 0.0;   // CPU time of the calling thread (robust to a loaded machine)
+  double seconds = 0.0;      // wall time
+  double evals_per_s = 0.0;  // per wall-clock second
+  double cpu_seconds = 0.0;  // CPU time of the calling thread (robust to a loaded machine)
   double evals_per_cpu_s = 0.0;
   std::size_t filled_cells = 0;
   double coverage = 0.0;

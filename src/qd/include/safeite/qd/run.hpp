@@ -17,9 +17,9 @@ struct RunProgress {
   std::uint64_t invalid_evaluations = 0;  // total
   std::uint64_t evaluations_this_run = 0;
   std::uint64_t max_evaluations = 0;
-  double elapsed_s = 0.0;                 // wall time of this run_map_elites call
-  double evals_per_s = 0.0;               // evaluations_this_run / elapsed_s
-  TellSummary last;                       // what the last batch did
+  double elapsed_s = 0.0;    // wall time of this run_map_elites call
+  double evals_per_s = 0.0;  // evaluations_this_run / elapsed_s
+  TellSummary last;          // what the last batch did
 };
 
 struct RunOptions {

@@ -6,9 +6,8 @@
 
 #include <chrono>
 #include <cstdint>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "safeite/core/io.hpp"
 #include "safeite/qd/map_elites.hpp"

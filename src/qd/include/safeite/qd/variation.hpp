@@ -27,11 +27,11 @@ const char* variation_kind_name(VariationKind kind);
 
 struct VariationConfig {
   VariationKind kind = VariationKind::kIsoLineDD;
-  double sigma = 0.1;        // gaussian: standard deviation per gene
-  double rate = 1.0;         // gaussian, polynomial: per-gene mutation probability in (0, 1]
-  double eta = 20.0;         // polynomial: distribution index (> 0; larger = smaller steps)
-  double iso_sigma = 0.01;   // iso_line_dd: isotropic standard deviation
-  double line_sigma = 0.2;   // iso_line_dd: standard deviation along the line between the parents
+  double sigma = 0.1;       // gaussian: standard deviation per gene
+  double rate = 1.0;        // gaussian, polynomial: per-gene mutation probability in (0, 1]
+  double eta = 20.0;        // polynomial: distribution index (> 0; larger = smaller steps)
+  double iso_sigma = 0.01;  // iso_line_dd: isotropic standard deviation
+  double line_sigma = 0.2;  // iso_line_dd: standard deviation along the line between the parents
 };
 
 // Throws InvalidArgument naming the bad parameter.
