@@ -1,4 +1,4 @@
-// `safe-ite adapt`: one adaptation (IT&E, MO-IT&E, sIT&E, site-delta, site-budget, safeopt) on the damaged
+// `safe-ite adapt`: one adaptation (any registered algorithm: IT&E, MO-IT&E, sIT&E, ...) on the damaged
 // simulated robot, a real robot behind a bridge, or a person at the terminal; every trial is appended to a
 // durable JSON-lines log before the next one starts, and --resume continues an interrupted run.
 
@@ -9,6 +9,7 @@
 #include "clip.hpp"
 #include "command.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/ite/algorithm_registry.hpp"
 #include "safeite/pipeline/adaptation.hpp"
 #include "safeite/pipeline/adaptation_report.hpp"
 
@@ -43,15 +44,23 @@ std::string default_text(double v) {
   return b;
 }
 
+// The registered algorithms, one per line, from the registry.
+std::string algorithm_help(const std::string& fallback) {
+  std::string text = "Algorithm (default: " + fallback +
+                     ", or the --config's; `safe-ite algorithms` lists each one's options):";
+  for (const auto& a : ite::describe_algorithms()) {
+    text += "\n  " + a.at("name").get<std::string>() + ": " + a.at("description").get<std::string>();
+  }
+  return text;
+}
+
 // --map, --algo, --damage, --trials, --seed.
 void add_run_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
   const ite::AdaptConfig defaults{};
   cmd->add_option("--map", o->map, "Behavior-performance map (HDF5) from `safe-ite map build`")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--algo", o->algo,
-                  "Algorithm: " + ite::algorithm_list() + " (default: " + ite::to_string(defaults.algorithm) +
-                      ", or the --config's)")
+  cmd->add_option("--algo", o->algo, algorithm_help(defaults.algorithm))
       ->check(CLI::IsMember(ite::algorithm_names()));
   cmd->add_option("--damage", o->damage,
                   "Damage of the simulated robot: 'intact', a named damage of the robot (`safe-ite eval\n"
@@ -117,18 +126,23 @@ void add_algorithm_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
                   "Force margin per constraint-GP unit (default " +
                       default_text(defaults.constraint_scale.at(0)) + ")")
       ->check(safeite::app::kPositive);
-  cmd->add_option(
-         "--delta", o->delta,
-         "site-delta: eligible iff P(safe) >= 1 - delta (default " + default_text(defaults.delta) + ")")
+  cmd->add_option("--delta", o->delta,
+                  "site-delta: eligible iff P(safe) >= 1 - delta (default " +
+                      default_text(defaults.get<double>("delta")) + ")")
       ->check(safeite::app::kUnitInterval);
   cmd->add_option("--kappa", o->kappa,
-                  "ite: UCB exploration weight (default " + default_text(defaults.kappa) + ")")
+                  "ite: UCB exploration weight (default " + default_text(defaults.get<double>("kappa")) + ")")
       ->check(safeite::app::kNonNegative);
   cmd->add_option(
          "--stop-alpha", o->stop_alpha,
          "Also stop once the best (safe) speed >= alpha x the maximum predicted speed (IT&E's rule; for "
          "the safety-aware algorithms the maximum over the cells predicted safe, config stopping.max_over)")
       ->check(safeite::app::kPositive);
+  cmd->add_option(
+         "--param", o->params,
+         "KEY=VALUE: any key of the adapt: mapping, after --config and the flags above (repeatable;\n"
+         "e.g. --param budget=2 --param stopping.alpha=0.8; `safe-ite algorithms` lists the keys)")
+      ->type_name("KEY=VALUE");
 }
 
 void setup(CLI::App& app) {
@@ -136,11 +150,12 @@ void setup(CLI::App& app) {
   pipeline::AdaptRequest* o = &f->request;
   CLI::App* cmd = app.add_subcommand(
       "adapt",
-      "Adapt to a damage in a few trials: choose behaviors from a map with IT&E (ite), MO-IT&E (moite),\n"
-      "sIT&E (site), sIT&E restricted to P(safe) >= 1 - delta (site-delta) or to a run's risk budget\n"
-      "(site-budget), or SafeOpt on the map (safeopt), run each on the robot,\n"
-      "update the Gaussian processes, and report the best SAFE trial. Defaults follow the paper\n"
-      "(docs/adaptation.md). Every trial is flushed to --log before the next starts.");
+      "Adapt to a damage in a few trials: choose behaviors from a map with one of the algorithms\n"
+      "(--algo; " +
+          ite::algorithm_list() +
+          "), run each on the robot, update the Gaussian processes,\n"
+          "and report the best SAFE trial. Defaults follow the paper (docs/adaptation.md). Every trial is\n"
+          "flushed to --log before the next starts.");
   add_run_options(cmd, o);
   add_log_options(cmd, f.get());
   add_robot_options(cmd, o);

@@ -42,7 +42,7 @@ Observation fake_observation(const MapPrior& p, Eigen::Index c) {
 
 // Runs `before` trials untimed, then times one more ask+tell (state restored by replaying from a copy).
 void BM_Trial(benchmark::State& state) {
-  const auto algo = static_cast<Algorithm>(state.range(0));
+  const std::string algo = algorithm_names().at(static_cast<std::size_t>(state.range(0)));
   const Eigen::Index cells = state.range(1);
   const int before = static_cast<int>(state.range(2));
   const MapPrior prior = synthetic_map(cells);
@@ -59,16 +59,14 @@ void BM_Trial(benchmark::State& state) {
     const Proposal& p = a.ask();
     benchmark::DoNotOptimize(a.tell(fake_observation(prior, p.candidate)));
   }
-  state.SetLabel(to_string(algo) + ", " + std::to_string(cells) + " cells, trial " +
-                 std::to_string(before + 1));
+  state.SetLabel(algo + ", " + std::to_string(cells) + " cells, trial " + std::to_string(before + 1));
 }
 
 }  // namespace
 
 BENCHMARK(BM_Trial)
-    ->ArgsProduct({{static_cast<long>(Algorithm::kIte), static_cast<long>(Algorithm::kMoIte),
-                    static_cast<long>(Algorithm::kSite), static_cast<long>(Algorithm::kSiteDelta),
-                    static_cast<long>(Algorithm::kSiteBudget), static_cast<long>(Algorithm::kSafeOpt)},
+    // Every registered algorithm, by its index in algorithm_names().
+    ->ArgsProduct({benchmark::CreateDenseRange(0, static_cast<int64_t>(algorithm_names().size()) - 1, 1),
                    {1500, 15000},
                    {0, 29}})
     ->Unit(benchmark::kMillisecond);

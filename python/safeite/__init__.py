@@ -25,6 +25,7 @@ from ._safeite import (  # noqa: F401  (re-exported)
     StateError,
     TrialRecord,
     __version__,
+    algorithms,
     build_commit,
     build_map,
     gp,
@@ -53,5 +54,6 @@ def run(adapter: Adapter, robot: Callable[[Proposal], Dict[str, Any]],
 __all__ = [
     "Adapter", "BestTrial", "ConfigError", "Error", "EvaluationResult", "InvalidArgument", "IoError",
     "Map", "NumericError", "Prediction", "Proposal", "Robot", "RobotError", "SimulatedRobot",
-    "StateError", "TrialRecord", "__version__", "build_commit", "build_map", "gp", "mix_seed", "run",
+    "StateError", "TrialRecord", "__version__", "algorithms", "build_commit", "build_map", "gp",
+    "mix_seed", "run",
 ]

@@ -150,6 +150,8 @@ class Proposal:
     def feasibility_only(self) -> bool: ...
     @property
     def threshold_fallback(self) -> bool: ...
+    @property
+    def extra(self) -> Dict[str, Any]: ...
 
 class TrialRecord:
     @property
@@ -178,6 +180,8 @@ class TrialRecord:
     def wall_time(self) -> float: ...
     @property
     def extra(self) -> Dict[str, Any]: ...
+    @property
+    def fields(self) -> Dict[str, Any]: ...
     def to_dict(self) -> Dict[str, Any]: ...
 
 class BestTrial:
@@ -241,11 +245,14 @@ def build_map(config: str, out: str, evals: Optional[int] = None, threads: Optio
               checkpoint_every: Optional[int] = None, resume: bool = False,
               overwrite: bool = False) -> Dict[str, Any]: ...
 
+def algorithms() -> List[Dict[str, Any]]: ...
+
 def run(adapter: Adapter, robot: Callable[[Proposal], Dict[str, Any]],
         max_trials: Optional[int] = None) -> Dict[str, Any]: ...
 
 __all__ = [
     "Adapter", "BestTrial", "ConfigError", "Error", "EvaluationResult", "InvalidArgument", "IoError",
     "Map", "NumericError", "Prediction", "Proposal", "Robot", "RobotError", "SimulatedRobot",
-    "StateError", "TrialRecord", "__version__", "build_commit", "build_map", "gp", "mix_seed", "run",
+    "StateError", "TrialRecord", "__version__", "algorithms", "build_commit", "build_map", "gp",
+    "mix_seed", "run",
 ]

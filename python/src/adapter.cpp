@@ -17,6 +17,7 @@
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/ite/adapt_config.hpp"
+#include "safeite/ite/algorithm_registry.hpp"
 #include "safeite/ite/summary.hpp"
 #include "safeite/ite/trial_log.hpp"
 
@@ -44,7 +45,7 @@ struct PyAdapter {
                                         {"safety_measures", safety_names},
                                         {"thresholds", thresholds},
                                         {"robot", robot_json}};
-    ite::LogHeader h = ite::make_header(map->map.hash, ite::to_string(config.algorithm), config_json, seed);
+    ite::LogHeader h = ite::make_header(map->map.hash, config.algorithm, config_json, seed);
     h.robot = robot_name;
     return h;
   }
@@ -118,6 +119,9 @@ void bind_records(py::module_& m) {
                     "site: no safe observation yet, the score was P(safe).")
       .def_readonly("threshold_fallback", &P::threshold_fallback,
                     "site-delta: no cell reached 1 - delta; the safest was chosen.")
+      .def_property_readonly(
+          "extra", [](const P& p) { return from_json(p.extra); },
+          "The algorithm's own numbers about this choice (site-budget: risk_cap; safeopt: safe_set, ...).")
       .def("__repr__", [](const P& p) {
         return "Proposal(trial=" + std::to_string(p.trial) + ", cell=" + std::to_string(p.cell) + ")";
       });
@@ -138,6 +142,9 @@ void bind_records(py::module_& m) {
       .def_property_readonly(
           "extra", [](const T& t) { return from_json(t.extra); },
           "Algorithm-specific numbers (p_feasible, ...).")
+      .def_property_readonly(
+          "fields", [](const T& t) { return from_json(t.fields); },
+          "Top-level entries the algorithm adds to the log line (site-budget: risk_budget).")
       .def(
           "to_dict", [](const T& t) { return from_json(ite::to_json(t)); },
           "The record as its trial-log line.")
@@ -209,8 +216,8 @@ void def_adapter_ask_tell(AdapterClass& cls) {
   cls.def(py::init(&make_adapter), py::arg("map"), py::arg("algorithm") = py::none(),
           py::arg("config") = py::none(), py::arg("seed") = 0, py::arg("trials") = py::none(),
           py::arg("safety_measures") = py::none(),
-          "map: a safeite.Map. algorithm: 'ite', 'moite', 'site' or 'site-delta' (default: the config's, "
-          "else 'site').\n"
+          "map: a safeite.Map. algorithm: a name of safeite.algorithms() (default: the config's, else "
+          "'site').\n"
           "config: the `adapt:` mapping of docs/adaptation.md as a dict. seed: recorded in the log (the\n"
           "simulated robot's noise seed in the CLI). trials: the budget (config stopping.max_trials).\n"
           "safety_measures: map measures used as constraints (default: the map's threshold measure).")
@@ -252,8 +259,7 @@ void def_adapter_state(AdapterClass& cls) {
           "safety_names", [](const PyAdapter& a) { return a.safety_names; },
           "Safety measures, in the order of tell()'s safety.")
       .def_property_readonly(
-          "algorithm", [](const PyAdapter& a) { return ite::to_string(a.config.algorithm); },
-          "The algorithm's name.")
+          "algorithm", [](const PyAdapter& a) { return a.config.algorithm; }, "The algorithm's name.")
       .def_property_readonly(
           "config", [](const PyAdapter& a) { return from_json(ite::to_json(a.config)); },
           "The resolved configuration.")
@@ -317,7 +323,11 @@ void def_adapter_log(AdapterClass& cls) {
 
 void bind_adapter(py::module_& m) {
   bind_records(m);
-  AdapterClass cls(m, "Adapter", R"(Adaptation as ask/tell over a map (IT&E, MO-IT&E, sIT&E, site-delta).
+  m.def(
+      "algorithms", [] { return from_json(ite::describe_algorithms()); },
+      "The adaptation algorithms Adapter accepts, from the registry `safe-ite algorithms` lists: a list of\n"
+      "{name, title, description, safety_aware, options: {key: {default, expected, doc, section}}}.");
+  AdapterClass cls(m, "Adapter", R"(Adaptation as ask/tell over a map (any of safeite.algorithms()).
 
 ask() proposes the next trial, the caller runs it on its robot, tell() gives the measured speed
 and safety and returns the trial's record. The same map, config and observations give the same

@@ -15,10 +15,22 @@ safeite_add_library(NAME ite_robot
 
 # safeite::ite, the adaptation algorithms (ask/tell over a map prior) with their configs, stopping
 # rules and summaries: GP and acquisition code on top of the robot-facing half. No MuJoCo either.
+# Each algorithm is one selection rule in rules/, registered by name (algorithm_registry.hpp).
 safeite_add_library(NAME ite
   SOURCES
     adapter.cpp
     adapt_config.cpp
+    adapt_config_io.cpp
+    algorithm_registry.cpp
+    algorithm_listing.cpp
+    rules/builtin.cpp
+    rules/constrained.cpp
+    rules/ite.cpp
+    rules/moite.cpp
+    rules/site.cpp
+    rules/site_delta.cpp
+    rules/site_budget.cpp
+    rules/safeopt.cpp
     map_prior.cpp
     stopping.cpp
     summary.cpp

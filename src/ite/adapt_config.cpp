@@ -1,54 +1,105 @@
 #include "safeite/ite/adapt_config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
+#include "safeite/ite/algorithm_registry.hpp"
+#include "settings_table.hpp"
 
 namespace safeite::ite {
 
+using config::Field;
+using nlohmann::json;
+
 namespace {
-constexpr Algorithm kAll[] = {Algorithm::kIte,       Algorithm::kMoIte,      Algorithm::kSite,
-                              Algorithm::kSiteDelta, Algorithm::kSiteBudget, Algorithm::kSafeOpt};
+
+template <auto Member>
+json get_member(const AdaptConfig& c) {
+  return c.*Member;
+}
+template <auto Member>
+void set_member(AdaptConfig& c, const json& v) {
+  c.*Member = v.get<std::decay_t<decltype(c.*Member)>>();
+}
+template <auto Member>
+json get_stopping(const AdaptConfig& c) {
+  return c.stopping.*Member;
+}
+template <auto Member>
+void set_stopping(AdaptConfig& c, const json& v) {
+  c.stopping.*Member = v.get<std::decay_t<decltype(c.stopping.*Member)>>();
+}
+
+json get_max_over(const AdaptConfig& c) { return to_string(c.stopping.max_over); }
+void set_max_over(AdaptConfig& c, const json& v) {
+  c.stopping.max_over = parse_max_over(v.get<std::string>());
+}
+// The ratio rule's maximum changes nothing with the rule off or for IT&E, so the headers of those runs,
+// and of runs logged before the choice existed, stay as they were.
+bool max_over_matters(const AdaptConfig& c) {
+  return c.stopping.ratio_rule && find_algorithm(c.algorithm).safety_aware;
+}
+bool is_on(const AdaptConfig& c) { return c.signal_variance_from_map; }  // absent when off: older headers
+
+// Far more trials than any robot runs, and few enough that the models' storage (trials x cells) fits.
+constexpr double kMaxTrials = 10000;
+
 }  // namespace
 
-const std::vector<std::string>& algorithm_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> v;
-    for (Algorithm a : kAll) v.push_back(to_string(a));
-    return v;
-  }();
-  return names;
+const std::vector<ModelSetting>& model_settings() {
+  using K = ModelSetting::InLog;
+  static const std::vector<ModelSetting> table = {
+      {Field::choice("kernel", "squared_exponential", {"squared_exponential", "matern52"},
+                     "GP kernel of every model"),
+       get_member<&AdaptConfig::kernel>, set_member<&AdaptConfig::kernel>},
+      {Field::number("length_scale", 0.1, Range::positive(),
+                     "kernel length-scale in the [0,1]-scaled descriptor space"),
+       get_member<&AdaptConfig::length_scale>, set_member<&AdaptConfig::length_scale>},
+      {Field::number("signal_variance", 1.0, Range::positive(),
+                     "kernel signal variance, normalised GP units"),
+       get_member<&AdaptConfig::signal_variance>, set_member<&AdaptConfig::signal_variance>},
+      {Field::number("noise", 0.01, Range::at_least(0), "observation noise variance, normalised GP units"),
+       get_member<&AdaptConfig::noise>, set_member<&AdaptConfig::noise>},
+      {Field::number("offset_variance", 0.0, Range::at_least(0),
+                     "variance of a constant offset shared by the whole map, per model"),
+       get_member<&AdaptConfig::offset_variance>, set_member<&AdaptConfig::offset_variance>, K::kDefault},
+      {Field::flag("signal_variance_from_map", false,
+                   "each GP's signal variance = the variance of its prior mean over the map"),
+       get_member<&AdaptConfig::signal_variance_from_map>, set_member<&AdaptConfig::signal_variance_from_map>,
+       K::kDefault, nullptr, is_on},
+      {Field::number("speed_scale", 0.0, Range::at_least(0),
+                     "speed GP units: speed / speed_scale (0: the map's best speed)"),
+       get_member<&AdaptConfig::speed_scale>, set_member<&AdaptConfig::speed_scale>},
+      {Field::numbers("constraint_scale", {0.25}, Range::positive(), 1,
+                      "safety margin per constraint-GP unit (one value, or one per safety measure)"),
+       get_member<&AdaptConfig::constraint_scale>, set_member<&AdaptConfig::constraint_scale>},
+      {Field::numbers("thresholds", {}, Range::any_finite(), 0,
+                      "safety thresholds (empty: the map's calibrated thresholds)"),
+       get_member<&AdaptConfig::thresholds>, set_member<&AdaptConfig::thresholds>},
+      {Field::flag("allow_repeats", false, "propose cells already tried"),
+       get_member<&AdaptConfig::allow_repeats>, set_member<&AdaptConfig::allow_repeats>},
+      {Field::count("stopping.max_trials", 30, Range::count(1, kMaxTrials), "trial budget"),
+       get_stopping<&StoppingConfig::max_trials>, set_stopping<&StoppingConfig::max_trials>},
+      {Field::flag("stopping.ratio_rule", false,
+                   "also stop once the best (safe) speed >= alpha x the maximum predicted (IT&E's rule)"),
+       get_stopping<&StoppingConfig::ratio_rule>, set_stopping<&StoppingConfig::ratio_rule>},
+      {Field::number("stopping.alpha", 0.9, Range::positive(), "the ratio rule's alpha"),
+       get_stopping<&StoppingConfig::alpha>, set_stopping<&StoppingConfig::alpha>},
+      {Field::choice("stopping.max_over", "predicted_safe", {"all", "predicted_safe"},
+                     "the cells the ratio rule's maximum runs over (safety-aware algorithms)"),
+       get_max_over, set_max_over, K::kLegacy, "all", max_over_matters},
+  };
+  return table;
 }
 
-std::string algorithm_list() {
-  std::string out;
-  for (const auto& n : algorithm_names()) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
-Algorithm parse_algorithm(const std::string& name) {
-  for (Algorithm a : kAll) {
-    if (name == to_string(a)) return a;
+const ModelSetting* find_model_setting(const std::string& key) {
+  for (const auto& s : model_settings()) {
+    if (s.field.key == key) return &s;
   }
-  throw InvalidArgument("unknown algorithm '" + name + "' (expected one of " + algorithm_list() + ")");
-}
-
-std::string to_string(Algorithm algorithm) {
-  switch (algorithm) {
-    case Algorithm::kIte:
-      return "ite";
-    case Algorithm::kMoIte:
-      return "moite";
-    case Algorithm::kSite:
-      return "site";
-    case Algorithm::kSiteDelta:
-      return "site-delta";
-    case Algorithm::kSiteBudget:
-      return "site-budget";
-    case Algorithm::kSafeOpt:
-      return "safeopt";
-  }
-  return "?";
+  return nullptr;
 }
 
 StoppingConfig AdaptConfig::paper_stopping() {
@@ -60,211 +111,89 @@ StoppingConfig AdaptConfig::paper_stopping() {
 }
 
 namespace {
-void require(bool ok, const std::string& message) {
-  if (!ok) throw InvalidArgument("adaptation config: " + message);
+
+const DeclaredField& declared(const std::string& key, DeclaredField& out) {
+  out = find_option(key);
+  if (!out.field) {
+    throw InvalidArgument("unknown adapt key '" + key +
+                          "' (`safe-ite algorithms` lists every algorithm's options)");
+  }
+  return out;
 }
-bool positive(double v) { return std::isfinite(v) && v > 0; }
+
+template <class T>
+T from_json_value(const json& v) {
+  if constexpr (std::is_same_v<T, std::optional<double>>) {
+    return v.is_null() ? std::nullopt : std::optional<double>(v.get<double>());
+  } else {
+    return v.get<T>();
+  }
+}
+
 }  // namespace
 
+template <class T>
+T AdaptConfig::get(const std::string& key) const {
+  DeclaredField d;
+  declared(key, d);
+  const auto it = options.find(key);
+  try {
+    return from_json_value<T>(it != options.end() ? it->second : d.field->fallback);
+  } catch (const json::exception&) {
+    throw InvalidArgument("adapt option '" + key + "' is " + d.field->expected() +
+                          ", not of the type asked for");
+  }
+}
+
+template double AdaptConfig::get<double>(const std::string&) const;
+template int AdaptConfig::get<int>(const std::string&) const;
+template bool AdaptConfig::get<bool>(const std::string&) const;
+template std::string AdaptConfig::get<std::string>(const std::string&) const;
+template std::vector<double> AdaptConfig::get<std::vector<double>>(const std::string&) const;
+template std::optional<double> AdaptConfig::get<std::optional<double>>(const std::string&) const;
+
+void AdaptConfig::set(const std::string& key, const json& value) {
+  DeclaredField d;
+  declared(key, d);
+  json checked = d.field->check(value);
+  if (checked == d.field->fallback) {
+    options.erase(key);
+  } else {
+    options[key] = std::move(checked);
+  }
+}
+
+void AdaptConfig::set_text(const std::string& key, const std::string& value) {
+  if (key == "algorithm") {
+    algorithm = parse_algorithm(value);
+  } else if (const ModelSetting* s = find_model_setting(key)) {
+    s->set(*this, s->field.parse_text(value));
+  } else {
+    DeclaredField d;
+    set(key, declared(key, d).field->parse_text(value));
+  }
+}
+
 void AdaptConfig::validate() const {
-  require(kernel == "squared_exponential" || kernel == "matern52",
-          "kernel must be squared_exponential or matern52, got '" + kernel + "'");
-  require(positive(length_scale), "length_scale must be > 0");
-  require(positive(signal_variance), "signal_variance must be > 0");
-  require(std::isfinite(noise) && noise >= 0, "noise must be >= 0");
-  require(std::isfinite(offset_variance) && offset_variance >= 0, "offset_variance must be >= 0");
-  require(std::isfinite(speed_scale) && speed_scale >= 0,
-          "speed_scale must be >= 0 (0: the map's best speed)");
-  require(!constraint_scale.empty(), "constraint_scale needs at least one value");
-  for (double s : constraint_scale) require(positive(s), "constraint_scale values must be > 0");
-  for (double t : thresholds) require(std::isfinite(t), "thresholds must be finite");
-  require(std::isfinite(kappa) && kappa >= 0, "kappa must be >= 0");
-  require(std::isfinite(delta) && delta >= 0 && delta <= 1, "delta must be in [0, 1]");
-  require(std::isfinite(reference_speed), "reference.speed must be finite");
-  require(!reference_safety || std::isfinite(*reference_safety), "reference.safety must be finite");
-  stopping.validate();  // first: the budget's bound is the trial budget
-  require(std::isfinite(budget) && budget >= 0 && budget <= stopping.max_trials,
-          "budget (expected unsafe trials over the run) must be in [0, " +
-              std::to_string(stopping.max_trials) + "] (the run's trials), got " + std::to_string(budget));
-  require(std::isfinite(budget_spending) && budget_spending >= 0 && budget_spending <= 10,
-          "budget_spending must be in [0, 10]");
-  require(budget_accounting == "observed" || budget_accounting == "predicted",
-          "budget_accounting must be observed or predicted, got '" + budget_accounting + "'");
-  require(budget_acquisition == "eci" || budget_acquisition == "ei",
-          "budget_acquisition must be eci or ei, got '" + budget_acquisition + "'");
-  require(std::isfinite(budget_floor) && budget_floor >= 0 && budget_floor <= 1,
-          "budget_floor must be a probability in [0, 1]");
-  require(std::isfinite(budget_tolerance) && budget_tolerance >= 0 && budget_tolerance <= 1,
-          "budget_tolerance must be a probability in [0, 1]");
-  require(positive(beta), "beta must be > 0");
-}
-
-AdaptConfig parse_adapt_config(const config::Node& node) {
-  AdaptConfig c;
-  node.expect_keys({"algorithm",
-                    "kernel",
-                    "length_scale",
-                    "signal_variance",
-                    "noise",
-                    "offset_variance",
-                    "speed_scale",
-                    "constraint_scale",
-                    "thresholds",
-                    "kappa",
-                    "delta",
-                    "reference",
-                    "allow_repeats",
-                    "stopping",
-                    "budget",
-                    "budget_spending",
-                    "budget_accounting",
-                    "budget_acquisition",
-                    "budget_floor",
-                    "signal_variance_from_map",
-                    "budget_tolerance",
-                    "budget_calibration",
-                    "beta"});
+  const auto fail = [](const std::string& what) { throw InvalidArgument("adaptation config: " + what); };
   try {
-    if (node.has("algorithm")) c.algorithm = parse_algorithm(node.get<std::string>("algorithm"));
-    c.kernel = node.get<std::string>("kernel", c.kernel);
-    c.length_scale = node.get<double>("length_scale", c.length_scale);
-    c.signal_variance = node.get<double>("signal_variance", c.signal_variance);
-    c.noise = node.get<double>("noise", c.noise);
-    c.offset_variance = node.get<double>("offset_variance", c.offset_variance);
-    c.speed_scale = node.get<double>("speed_scale", c.speed_scale);
-    if (node.has("constraint_scale")) {
-      const auto n = node.at("constraint_scale");
-      c.constraint_scale =
-          n.is_sequence() ? n.as<std::vector<double>>() : std::vector<double>{n.as<double>()};
+    (void)find_algorithm(algorithm);
+    for (const auto& s : model_settings()) (void)s.field.check(s.get(*this));
+    stopping.validate();
+    for (const auto& [key, value] : options) {
+      DeclaredField d;
+      (void)declared(key, d).field->check(value);
     }
-    if (node.has("thresholds")) {
-      const auto n = node.at("thresholds");
-      c.thresholds = n.is_sequence() ? n.as<std::vector<double>>() : std::vector<double>{n.as<double>()};
+    for (const OptionSection* section : option_sections()) {
+      if (section->check) section->check(*this);
     }
-    c.kappa = node.get<double>("kappa", c.kappa);
-    c.delta = node.get<double>("delta", c.delta);
-    c.budget = node.get<double>("budget", c.budget);
-    c.budget_spending = node.get<double>("budget_spending", c.budget_spending);
-    c.budget_accounting = node.get<std::string>("budget_accounting", c.budget_accounting);
-    c.budget_acquisition = node.get<std::string>("budget_acquisition", c.budget_acquisition);
-    c.budget_floor = node.get<double>("budget_floor", c.budget_floor);
-    c.signal_variance_from_map = node.get<bool>("signal_variance_from_map", c.signal_variance_from_map);
-    c.budget_tolerance = node.get<double>("budget_tolerance", c.budget_tolerance);
-    c.budget_calibration = node.get<bool>("budget_calibration", c.budget_calibration);
-    c.beta = node.get<double>("beta", c.beta);
-    if (node.has("reference")) {
-      const auto r = node.at("reference");
-      r.expect_keys({"speed", "safety"});
-      c.reference_speed = r.get<double>("speed", c.reference_speed);
-      // A number (safety units), or map_max (null): the highest safety value in the map.
-      if (r.has("safety") && !r.at("safety").yaml().IsNull() &&
-          !(r.at("safety").is_scalar() && r.at("safety").as<std::string>() == "map_max")) {
-        c.reference_safety = r.get<double>("safety");
-      }
-    }
-    c.allow_repeats = node.get<bool>("allow_repeats", c.allow_repeats);
-    if (node.has("stopping")) {
-      const auto s = node.at("stopping");
-      s.expect_keys({"max_trials", "ratio_rule", "alpha", "max_over"});
-      c.stopping.max_trials = s.get<int>("max_trials", c.stopping.max_trials);
-      c.stopping.ratio_rule = s.get<bool>("ratio_rule", c.stopping.ratio_rule);
-      c.stopping.alpha = s.get<double>("alpha", c.stopping.alpha);
-      if (s.has("max_over")) c.stopping.max_over = parse_max_over(s.get<std::string>("max_over"));
-    }
-    c.validate();
   } catch (const InvalidArgument& e) {
-    node.fail(e.what());
+    fail(e.what());
   }
-  return c;
 }
 
-nlohmann::json to_json(const AdaptConfig& c) {
-  nlohmann::json j = {
-      {"algorithm", to_string(c.algorithm)},
-      {"kernel", c.kernel},
-      {"length_scale", c.length_scale},
-      {"signal_variance", c.signal_variance},
-      {"noise", c.noise},
-      {"offset_variance", c.offset_variance},
-      {"speed_scale", c.speed_scale},
-      {"constraint_scale", c.constraint_scale},
-      {"thresholds", c.thresholds},
-      {"kappa", c.kappa},
-      {"delta", c.delta},
-      {"reference", {{"speed", c.reference_speed}}},
-      {"allow_repeats", c.allow_repeats},
-      {"stopping",
-       {{"max_trials", c.stopping.max_trials},
-        {"ratio_rule", c.stopping.ratio_rule},
-        {"alpha", c.stopping.alpha}}},
-  };
-  // Only where it changes the run (the rule on, an algorithm with constraint models), so that the
-  // headers of the other runs, and of runs logged before the choice existed, stay as they were.
-  if (c.stopping.ratio_rule && c.algorithm != Algorithm::kIte) {
-    j["stopping"]["max_over"] = to_string(c.stopping.max_over);
-  }
-  j["reference"]["safety"] =
-      c.reference_safety ? nlohmann::json(*c.reference_safety) : nlohmann::json(nullptr);
-  const AdaptConfig defaults;
-  if (c.algorithm == Algorithm::kSiteBudget || c.budget != defaults.budget ||
-      c.budget_spending != defaults.budget_spending || c.budget_accounting != defaults.budget_accounting ||
-      c.budget_acquisition != defaults.budget_acquisition || c.budget_floor != defaults.budget_floor ||
-      c.budget_tolerance != defaults.budget_tolerance ||
-      c.budget_calibration != defaults.budget_calibration) {
-    j["budget"] = c.budget;
-    j["budget_spending"] = c.budget_spending;
-    j["budget_accounting"] = c.budget_accounting;
-    j["budget_acquisition"] = c.budget_acquisition;
-    j["budget_floor"] = c.budget_floor;
-    j["budget_tolerance"] = c.budget_tolerance;
-    j["budget_calibration"] = c.budget_calibration;
-  }
-  if (c.algorithm == Algorithm::kSafeOpt || c.beta != defaults.beta) j["beta"] = c.beta;
-  if (c.signal_variance_from_map) j["signal_variance_from_map"] = true;  // absent when off: older headers
-  return j;
-}
-
-AdaptConfig adapt_config_from_json(const nlohmann::json& j) {
-  AdaptConfig c;
-  try {
-    c.algorithm = parse_algorithm(j.at("algorithm").get<std::string>());
-    c.kernel = j.at("kernel").get<std::string>();
-    c.length_scale = j.at("length_scale").get<double>();
-    c.signal_variance = j.at("signal_variance").get<double>();
-    c.noise = j.at("noise").get<double>();
-    c.offset_variance = j.value("offset_variance", 0.0);  // absent in logs of safe-ite 0.1
-    c.speed_scale = j.at("speed_scale").get<double>();
-    c.constraint_scale = j.at("constraint_scale").get<std::vector<double>>();
-    c.thresholds = j.at("thresholds").get<std::vector<double>>();
-    c.kappa = j.at("kappa").get<double>();
-    c.delta = j.at("delta").get<double>();
-    c.reference_speed = j.at("reference").at("speed").get<double>();
-    const auto& rs = j.at("reference").at("safety");
-    if (!rs.is_null()) c.reference_safety = rs.get<double>();
-    c.allow_repeats = j.at("allow_repeats").get<bool>();
-    c.budget = j.value("budget", c.budget);  // absent in older logs and for the other algorithms
-    c.budget_spending = j.value("budget_spending", c.budget_spending);
-    c.budget_accounting = j.value("budget_accounting", c.budget_accounting);
-    c.budget_acquisition = j.value("budget_acquisition", c.budget_acquisition);
-    // Absent in site-budget logs written before these keys existed: that rule had neither allowance.
-    // For the other algorithms the keys are absent when they hold their defaults (to_json).
-    const bool old_budget_log = c.algorithm == Algorithm::kSiteBudget;
-    c.budget_floor = j.value("budget_floor", old_budget_log ? 0.0 : c.budget_floor);
-    c.budget_tolerance = j.value("budget_tolerance", old_budget_log ? 0.0 : c.budget_tolerance);
-    c.beta = j.value("beta", c.beta);
-    c.signal_variance_from_map = j.value("signal_variance_from_map", false);
-    c.budget_calibration = j.value("budget_calibration", old_budget_log ? false : c.budget_calibration);
-    c.stopping.max_trials = j.at("stopping").at("max_trials").get<int>();
-    c.stopping.ratio_rule = j.at("stopping").at("ratio_rule").get<bool>();
-    c.stopping.alpha = j.at("stopping").at("alpha").get<double>();
-    // Absent where it changes nothing (to_json), and in logs written before the choice existed,
-    // whose rule ran over every cell.
-    c.stopping.max_over = parse_max_over(j.at("stopping").value("max_over", std::string("all")));
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidArgument(std::string("adaptation config (JSON): ") + e.what());
-  }
-  c.validate();
-  return c;
+std::string config_fingerprint(const AdaptConfig& config) {
+  return io::hex64(io::fnv1a64(to_json(config).dump()));
 }
 
 }  // namespace safeite::ite

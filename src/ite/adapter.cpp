@@ -3,15 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "safeite/bo/argmax.hpp"
-#include "safeite/bo/constrained_ei.hpp"
-#include "safeite/bo/ehvi.hpp"
-#include "safeite/bo/expected_improvement.hpp"
 #include "safeite/bo/feasibility.hpp"
-#include "safeite/bo/incumbent.hpp"
-#include "safeite/bo/risk_budget.hpp"
-#include "safeite/bo/safeopt.hpp"
-#include "safeite/bo/ucb.hpp"
 #include "safeite/core/error.hpp"
 
 namespace safeite::ite {
@@ -23,6 +15,7 @@ Adapter& Adapter::operator=(Adapter&&) noexcept = default;
 Adapter::Adapter(MapPrior prior, AdaptConfig config) : prior_(std::move(prior)), config_(std::move(config)) {
   prior_.validate();
   config_.validate();
+  algorithm_ = &find_algorithm(config_.algorithm);
   const auto m = static_cast<std::size_t>(prior_.num_constraints());
   thresholds_ = config_.thresholds.empty() ? prior_.thresholds : config_.thresholds;
   if (thresholds_.size() != m) {
@@ -44,9 +37,6 @@ Adapter::Adapter(MapPrior prior, AdaptConfig config) : prior_(std::move(prior)),
                      ? config_.speed_scale
                      : (best > 0 ? best : std::max(1e-6, prior_.speed.cwiseAbs().maxCoeff()));
 
-  const double spread = prior_.safety.col(0).maxCoeff() - prior_.safety.col(0).minCoeff();
-  safety_range_ = spread > 0 ? spread : 1.0;
-
   // Every GP has the same signal variance in its own units, or (signal_variance_from_map) the variance of
   // the map's values in those units: "the damaged robot may differ from the map by the map's own spread".
   auto kernel_for = [&](const Eigen::VectorXd& prior_mean) {
@@ -61,25 +51,23 @@ Adapter::Adapter(MapPrior prior, AdaptConfig config) : prior_(std::move(prior)),
   };
   gp::GpOptions options;
   options.noise_variance = config_.noise;
+  // Storage for every trial the run can have: no more than the map's cells unless cells may repeat.
+  const Eigen::Index capacity = config_.allow_repeats
+                                    ? config_.stopping.max_trials
+                                    : std::min<Eigen::Index>(config_.stopping.max_trials, prior_.size());
   const Eigen::VectorXd speed_prior = prior_.speed / speed_scale_;
   speed_gp_ = std::make_unique<gp::CandidateGp>(kernel_for(speed_prior), prior_.inputs, speed_prior, options);
-  speed_gp_->reserve(config_.stopping.max_trials);
+  speed_gp_->reserve(capacity);
   for (std::size_t i = 0; i < m; ++i) {
     const auto col = static_cast<Eigen::Index>(i);
     Eigen::VectorXd c = (thresholds_[i] - prior_.safety.col(col).array()) / constraint_scale_[i];
     const gp::Kernel kernel = kernel_for(c);
     constraint_gps_.push_back(
         std::make_unique<gp::CandidateGp>(kernel, prior_.inputs, std::move(c), options));
-    constraint_gps_.back()->reserve(config_.stopping.max_trials);
+    constraint_gps_.back()->reserve(capacity);
   }
   tried_.assign(static_cast<std::size_t>(prior_.size()), false);
-  if (config_.algorithm == Algorithm::kSiteBudget) {
-    const auto accounting = config_.budget_accounting == "predicted" ? bo::RiskAccounting::kPredicted
-                                                                     : bo::RiskAccounting::kObserved;
-    budget_ = std::make_unique<bo::RiskBudget>(config_.budget, config_.stopping.max_trials,
-                                               config_.budget_spending, accounting, config_.budget_floor,
-                                               config_.budget_tolerance, config_.budget_calibration);
-  }
+  rule_ = algorithm_->make(RuleSetup{prior_, config_, thresholds_, constraint_scale_, speed_scale_});
 }
 
 const Proposal& Adapter::ask() {
@@ -91,61 +79,10 @@ const Proposal& Adapter::ask() {
   return *pending_;
 }
 
-// sIT&E's ECI with the best safe observation as incumbent; site-delta and site-budget restrict it to
-// candidates within their P(unsafe) cap.
-bo::Selection Adapter::choose_constrained(const gp::Posterior& speed,
-                                          const std::vector<const gp::Posterior*>& constraints,
-                                          const Eigen::VectorXd& log_pf, const std::vector<bool>& excluded,
-                                          Proposal* p) const {
-  Eigen::VectorXd observed(static_cast<Eigen::Index>(trials_.size()));
-  std::vector<bool> feasible;
-  Eigen::Index k = 0;
-  for (const auto& t : trials_) {
-    if (!t.ok) continue;
-    observed(k++) = t.speed / speed_scale_;
-    feasible.push_back(t.safe);
-  }
-  observed.conservativeResize(k);
-  const bo::Incumbent incumbent = bo::Incumbent::best_feasible(observed, feasible);
-  bo::ConstrainedSelectionOptions options;
-  if (config_.algorithm == Algorithm::kSiteDelta) options.delta = config_.delta;
-  if (budget_) {
-    p->risk_cap = budget_->cap(static_cast<int>(trials_.size()) + 1);
-    options.delta = p->risk_cap;
-  }
-  if (budget_ && config_.budget_acquisition == "ei" && incumbent.has_value()) {
-    // The cap handles safety; EI alone ranks the cells within it.
-    return bo::argmax_with_feasibility_threshold(bo::log_expected_improvement(speed, incumbent.value()),
-                                                 log_pf, *options.delta, excluded);
-  }
-  return bo::select_constrained_expected_improvement(speed, constraints, incumbent, options, excluded);
-}
-
-bo::Selection Adapter::choose_ehvi(const gp::Posterior& speed, const gp::Posterior& constraint,
-                                   const std::vector<bool>& excluded) const {
-  // Two maximised objectives: f1 = speed / speed_scale and f2 = (threshold - safety) / range, where
-  // range is the spread of the map's safety values. Every GP has its own unit signal variance, so
-  // these scales, like the reference point, weigh the two objectives (docs/adaptation.md).
-  // f2 is the first constraint GP rescaled (exact: a linear map, mean and variance together).
-  const double k = constraint_scale_[0] / safety_range_;
-  Eigen::MatrixXd observed(static_cast<Eigen::Index>(trials_.size()), 2);
-  Eigen::Index row = 0;
-  for (const auto& t : trials_) {
-    if (!t.ok) continue;
-    observed(row, 0) = t.speed / speed_scale_;
-    observed(row, 1) = (thresholds_[0] - t.safety[0]) / safety_range_;
-    ++row;
-  }
-  observed.conservativeResize(row, 2);
-  const double ref_safety =
-      config_.reference_safety ? *config_.reference_safety : prior_.safety.col(0).maxCoeff();
-  const Eigen::Vector2d reference(config_.reference_speed / speed_scale_,
-                                  (thresholds_[0] - ref_safety) / safety_range_);
-  gp::Posterior f2 = constraint;
-  f2.mean *= k;
-  f2.variance *= k * k;
-  const bo::ExpectedHypervolumeImprovement2d ehvi(observed, reference);
-  return bo::argmax(ehvi(speed, f2), excluded);
+std::vector<const gp::CandidateGp*> Adapter::constraint_models() const {
+  std::vector<const gp::CandidateGp*> out;
+  for (const auto& g : constraint_gps_) out.push_back(g.get());
+  return out;
 }
 
 std::vector<const gp::Posterior*> Adapter::constraint_posteriors() const {
@@ -162,36 +99,17 @@ void Adapter::choose() {
   const std::vector<const gp::Posterior*> constraints = constraint_posteriors();
   const Eigen::VectorXd log_pf = bo::log_probability_of_feasibility(constraints, n);
 
+  const std::vector<const gp::CandidateGp*> models = constraint_models();
+  const int trial = static_cast<int>(trials_.size()) + 1;
+  const ChoiceInput input{
+      trial,   prior_,      *speed_gp_,        models,      speed, constraints, log_pf, excluded,
+      trials_, thresholds_, constraint_scale_, speed_scale_};
+  pending_choice_ = rule_->choose(input);
+  const bo::Selection& sel = pending_choice_.selection;
   Proposal p;
-  bo::Selection sel;
-  switch (config_.algorithm) {
-    case Algorithm::kIte: {
-      sel = bo::argmax(bo::upper_confidence_bound(speed, config_.kappa), excluded);
-      break;
-    }
-    case Algorithm::kSite:
-    case Algorithm::kSiteDelta:
-    case Algorithm::kSiteBudget: {
-      sel = choose_constrained(speed, constraints, log_pf, excluded, &p);
-      break;
-    }
-    case Algorithm::kMoIte: {
-      sel = choose_ehvi(speed, *constraints[0], excluded);
-      break;
-    }
-    case Algorithm::kSafeOpt: {
-      std::vector<const gp::CandidateGp*> models;
-      for (const auto& g : constraint_gps_) models.push_back(g.get());
-      const bo::SafeOptSelection s = bo::select_safeopt(*speed_gp_, models, config_.beta, excluded);
-      sel = s.selection;
-      p.safe_set_size = s.safe_set_size;
-      p.maximisers = s.num_maximisers;
-      p.expander = s.expander;
-      break;
-    }
-  }
+  p.extra = pending_choice_.extra;
   const Eigen::Index c = sel.index;
-  p.trial = static_cast<int>(trials_.size()) + 1;
+  p.trial = trial;
   p.candidate = c;
   p.cell = prior_.cells[static_cast<std::size_t>(c)];
   p.params = prior_.solutions[static_cast<std::size_t>(c)];
@@ -231,18 +149,8 @@ TrialRecord Adapter::tell(const Observation& obs) {
              {"feasibility_only", p.feasibility_only},
              {"threshold_fallback", p.threshold_fallback},
              {"candidate", p.candidate}};
-  if (config_.algorithm == Algorithm::kSafeOpt) {
-    r.extra["safe_set"] = p.safe_set_size;
-    r.extra["maximisers"] = p.maximisers;
-    r.extra["expander"] = p.expander;
-  }
-  if (budget_) {
-    const double charge = 1.0 - p.p_feasible;
-    budget_->charge(charge, r.ok && !r.safe);
-    r.risk_budget = RiskBudgetRecord{
-        budget_->total(),           p.risk_cap,          std::clamp(charge, 0.0, 1.0), budget_->expected(),
-        budget_->unsafe_observed(), budget_->remaining()};
-  }
+  r.extra.update(pending_choice_.extra);
+  rule_->observe(pending_choice_, p.p_feasible, r);
   if (obs.ok) {
     speed_gp_->observe(p.candidate, obs.speed / speed_scale_);
     for (std::size_t i = 0; i < m; ++i) {
@@ -278,7 +186,7 @@ void Adapter::replay(const TrialRecord& record) {
 void Adapter::update_stop() {
   StopInput in;
   in.trials_done = static_cast<int>(trials_.size());
-  const bool safe_only = config_.algorithm != Algorithm::kIte;
+  const bool safe_only = algorithm_->safety_aware;
   for (const auto& t : trials_) {
     if (!t.ok || (safe_only && !t.safe)) continue;
     if (!in.best_observation || t.speed > *in.best_observation) in.best_observation = t.speed;

@@ -56,6 +56,32 @@ bool boolean(const json& value, const std::string& key) {
   return value.get<bool>();
 }
 
+// Numbers anywhere inside an algorithm's entries must be finite: JSON has no NaN, and nlohmann would
+// write one as null, which reads back as something else.
+void check_finite_json(const json& value, const std::string& key) {
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
+    throw InvalidArgument("trial record: " + key + " is not finite");
+  }
+  if (value.is_object()) {
+    for (auto it = value.begin(); it != value.end(); ++it)
+      check_finite_json(it.value(), key + "." + it.key());
+  } else if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i)
+      check_finite_json(value[i], key + "[" + std::to_string(i) + "]");
+  }
+}
+
+// The keys of a trial line that the record itself owns; any other key is an algorithm's field.
+bool is_record_key(const std::string& key) {
+  static const char* const kKeys[] = {"type",        "trial",       "cell",      "params", "descriptor",
+                                      "predictions", "acquisition", "ok",        "speed",  "safety",
+                                      "safe",        "message",     "wall_time", "extra"};
+  for (const char* k : kKeys) {
+    if (key == k) return true;
+  }
+  return false;
+}
+
 std::vector<double> numbers(const json& value, const std::string& key) {
   if (!value.is_array())
     throw InvalidArgument("\"" + key + "\" must be a list of numbers, got " + value.dump());
@@ -63,22 +89,6 @@ std::vector<double> numbers(const json& value, const std::string& key) {
   for (std::size_t i = 0; i < value.size(); ++i)
     out.push_back(number(value[i], key + "[" + std::to_string(i) + "]"));
   return out;
-}
-
-RiskBudgetRecord risk_budget_from_json(const json& b) {
-  if (!b.is_object()) throw InvalidArgument("\"risk_budget\" must be an object");
-  RiskBudgetRecord r;
-  double* fields[] = {&r.total, &r.cap, &r.charged, &r.expected, &r.remaining};
-  const char* names[] = {"total", "cap", "charged", "expected", "remaining"};
-  for (int i = 0; i < 5; ++i) {
-    const std::string key = std::string("risk_budget.") + names[i];
-    *fields[i] = number(require(b, names[i]), key);
-    if (*fields[i] < 0) throw InvalidArgument("\"" + key + "\" is negative");
-  }
-  const std::int64_t unsafe = integer(require(b, "unsafe"), "risk_budget.unsafe");
-  if (unsafe < 0 || unsafe > 1'000'000'000) throw InvalidArgument("\"risk_budget.unsafe\" is out of range");
-  r.unsafe = static_cast<int>(unsafe);
-  return r;
 }
 
 void expect_type(const json& line, const char* type) {
@@ -227,6 +237,8 @@ json to_json(const TrialRecord& r) {
   check_finite(r.wall_time, "wall_time");
   if (r.wall_time < 0.0) throw InvalidArgument("trial record: wall_time is negative");
   if (!r.extra.is_object()) throw InvalidArgument("trial record: extra must be a JSON object");
+  check_finite_json(r.extra, "extra");
+  if (!r.fields.is_object()) throw InvalidArgument("trial record: fields must be a JSON object");
   json line = {{"type", "trial"},
                {"trial", r.trial},
                {"cell", r.cell},
@@ -253,19 +265,12 @@ json to_json(const TrialRecord& r) {
   line["message"] = r.message;
   line["wall_time"] = r.wall_time;
   if (!r.extra.empty()) line["extra"] = r.extra;
-  if (r.risk_budget) {
-    const RiskBudgetRecord& b = *r.risk_budget;
-    for (const auto& [name, v] : {std::pair<const char*, double>{"total", b.total},
-                                  {"cap", b.cap},
-                                  {"charged", b.charged},
-                                  {"expected", b.expected},
-                                  {"remaining", b.remaining}}) {
-      check_finite(v, std::string("risk_budget.") + name);
-      if (v < 0) throw InvalidArgument(std::string("trial record: risk_budget.") + name + " is negative");
+  for (auto it = r.fields.begin(); it != r.fields.end(); ++it) {
+    if (is_record_key(it.key())) {
+      throw InvalidArgument("trial record: field '" + it.key() + "' is one of the record's own keys");
     }
-    if (b.unsafe < 0) throw InvalidArgument("trial record: risk_budget.unsafe is negative");
-    line["risk_budget"] = {{"total", b.total},       {"cap", b.cap},       {"charged", b.charged},
-                           {"expected", b.expected}, {"unsafe", b.unsafe}, {"remaining", b.remaining}};
+    check_finite_json(it.value(), it.key());
+    line[it.key()] = it.value();
   }
   return line;
 }
@@ -308,7 +313,9 @@ TrialRecord trial_from_json(const json& line) {
     if (!line["extra"].is_object()) throw InvalidArgument("\"extra\" must be an object");
     r.extra = line["extra"];
   }
-  if (line.contains("risk_budget")) r.risk_budget = risk_budget_from_json(line["risk_budget"]);
+  for (auto it = line.begin(); it != line.end(); ++it) {
+    if (!is_record_key(it.key())) r.fields[it.key()] = it.value();
+  }
   return r;
 }
 

@@ -24,11 +24,22 @@ ite::AdaptConfig resolve_adapt_config(const AdaptRequest& o, std::vector<std::st
   if (o.trials) cfg.stopping.max_trials = *o.trials;
   if (!o.thresholds.empty()) cfg.thresholds = o.thresholds;
   if (o.constraint_scale) cfg.constraint_scale = {*o.constraint_scale};
-  if (o.delta) cfg.delta = *o.delta;
-  if (o.kappa) cfg.kappa = *o.kappa;
+  if (o.delta) cfg.set("delta", *o.delta);
+  if (o.kappa) cfg.set("kappa", *o.kappa);
   if (o.stop_alpha) {
     cfg.stopping.ratio_rule = true;
     cfg.stopping.alpha = *o.stop_alpha;
+  }
+  for (const std::string& param : o.params) {
+    const auto eq = param.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InvalidArgument("--param: expected KEY=VALUE (a key of the adapt: mapping), got '" + param + "'");
+    }
+    try {
+      cfg.set_text(param.substr(0, eq), param.substr(eq + 1));
+    } catch (const Error& e) {
+      throw InvalidArgument("--param " + param + ": " + e.what());
+    }
   }
   cfg.validate();
   return cfg;

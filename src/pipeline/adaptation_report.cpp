@@ -22,7 +22,7 @@ std::string adaptation_header_text(const ite::Adapter& adapter, const std::strin
   const std::vector<double>& thresholds = adapter.thresholds();
   std::vector<char> buf(robot_name.size() + 256);
   std::snprintf(buf.data(), buf.size(), "%s on %s, %zu candidate cells, threshold%s",
-                ite::to_string(adapter.config().algorithm).c_str(), robot_name.c_str(),
+                adapter.config().algorithm.c_str(), robot_name.c_str(),
                 static_cast<std::size_t>(adapter.prior().size()), thresholds.size() > 1 ? "s" : "");
   std::string s = buf.data();
   for (double t : thresholds) {
@@ -49,7 +49,7 @@ std::string trial_row_text(const ite::TrialRecord& r, const std::string& safety_
 nlohmann::json adaptation_summary_json(const ite::Summary& summary, const ite::Adapter& adapter,
                                        const std::string& log, const std::string& map) {
   nlohmann::json j = ite::to_json(summary);
-  j["algorithm"] = ite::to_string(adapter.config().algorithm);
+  j["algorithm"] = adapter.config().algorithm;
   j["log"] = log;
   j["map"] = map;
   j["thresholds"] = adapter.thresholds();

@@ -27,7 +27,7 @@ AdaptationSession::AdaptationSession(ite::Adapter adapter, ite::Robot& robot,
                                       {"safety_measures", adapter_.prior().safety_names},
                                       {"thresholds", adapter_.thresholds()},
                                       {"robot", robot_json}};
-  header_ = ite::make_header(adapter_.prior().map_hash, ite::to_string(cfg.algorithm), config_json, seed);
+  header_ = ite::make_header(adapter_.prior().map_hash, cfg.algorithm, config_json, seed);
   header_.robot = robot_.name();
   header_.extra = std::move(extra);
 }

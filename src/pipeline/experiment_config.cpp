@@ -10,6 +10,7 @@
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/ite/algorithm_registry.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/robot.hpp"
 
@@ -149,12 +150,8 @@ ExperimentConfig load_experiment_config(const std::string& path) {
       throw InvalidArgument("must be a damage name of the robot (it names a log folder), not a file");
     }
   });
-  c.algorithms = parse_names(root, "algorithms", "algorithm", "an", [](const std::string& a) {
-    const auto& known = ite::algorithm_names();
-    if (std::find(known.begin(), known.end(), a) == known.end()) {
-      throw InvalidArgument("unknown algorithm '" + a + "' (known: " + ite::algorithm_list() + ")");
-    }
-  });
+  c.algorithms = parse_names(root, "algorithms", "algorithm", "an",
+                             [](const std::string& a) { (void)ite::find_algorithm(a); });
   c.replicates = root.get<int>("replicates", 20);
   if (c.replicates < 1 || c.replicates > 1000) root.at("replicates").fail("must be in [1, 1000]");
   c.seed = root.get<std::uint64_t>("seed", 1);

@@ -157,8 +157,8 @@ TEST(AdapterReference, IteChoosesTheUcbArgmaxOfAnIndependentPosterior) {
   const MapPrior p = make_prior(12);
   for (double kappa : {0.05, 1.0}) {
     AdaptConfig c;
-    c.algorithm = Algorithm::kIte;
-    c.kappa = kappa;
+    c.algorithm = "ite";
+    c.set("kappa", kappa);
     c.stopping.max_trials = 15;
     const auto trials = logged_run(p, c);
     ASSERT_EQ(trials.size(), 15u);
@@ -187,9 +187,10 @@ TEST(AdapterReference, MoIteChoosesTheEhviArgmaxInPhysicalUnits) {
   };
   for (const Case& k : {Case{0.0, std::nullopt}, Case{0.05, 1.9}}) {
     AdaptConfig c;
-    c.algorithm = Algorithm::kMoIte;
-    c.reference_speed = k.reference_speed;
-    c.reference_safety = k.reference_safety;
+    c.algorithm = "moite";
+    c.set("reference.speed", k.reference_speed);
+    c.set("reference.safety",
+          k.reference_safety ? nlohmann::json(*k.reference_safety) : nlohmann::json(nullptr));
     c.stopping.max_trials = 15;
     const auto trials = logged_run(p, c);
     ASSERT_EQ(trials.size(), 15u);

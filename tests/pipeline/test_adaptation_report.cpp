@@ -23,7 +23,7 @@ ite::Adapter tiny_adapter() {
     p.cells.push_back(10 + i);
   }
   ite::AdaptConfig c;
-  c.algorithm = ite::Algorithm::kSite;
+  c.algorithm = "site";
   return ite::Adapter(std::move(p), c);
 }
 

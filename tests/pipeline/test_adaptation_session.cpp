@@ -53,7 +53,7 @@ class FakeRobot : public ite::Robot {
 
 ite::AdaptConfig config(int trials) {
   ite::AdaptConfig c;
-  c.algorithm = ite::Algorithm::kSite;
+  c.algorithm = "site";
   c.stopping.max_trials = trials;
   return c;
 }

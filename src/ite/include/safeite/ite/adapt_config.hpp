@@ -1,7 +1,15 @@
 #pragma once
 // Settings of one adaptation (safe-ite adapt, and each run of an experiment). Parsed once from YAML
 // into this plain struct; every default is documented in docs/adaptation.md.
+//
+// Two kinds of setting:
+//   - the models and the run, shared by every algorithm: typed members below;
+//   - each algorithm's own options (kappa, delta, budget, ...): declared by the algorithm in an
+//     option section (algorithm_registry.hpp) and held in `options`, read with get<T>(key) and
+//     written with set(key, value), which checks the value against its declaration.
+// Both are listed once, in field tables, which read YAML, read and write JSON (logs) and hash.
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -12,25 +20,8 @@
 
 namespace safeite::ite {
 
-enum class Algorithm {
-  kIte,         // IT&E: speed GP + UCB (Cully et al. 2015)
-  kMoIte,       // MO-IT&E: speed and safety GPs + EHVI
-  kSite,        // sIT&E: speed GP + one GP per constraint, ECI (Papaspyros et al. 2016)
-  kSiteDelta,   // sIT&E restricted to candidates with P(safe) >= 1 - delta (beyond the paper)
-  kSiteBudget,  // sIT&E under a whole-run risk budget of B expected unsafe trials (beyond the paper)
-  kSafeOpt,     // SafeOpt on the map (Berkenkamp et al. 2016; Sui et al. 2015), the paper's future work
-};
-
-// Every algorithm's name, in this order: the one list the CLI and experiments check against.
-const std::vector<std::string>& algorithm_names();
-// The names joined for messages: "ite, moite, site, site-delta, site-budget, safeopt".
-std::string algorithm_list();
-// Parse throws InvalidArgument listing algorithm_names().
-Algorithm parse_algorithm(const std::string& name);
-std::string to_string(Algorithm algorithm);
-
 struct AdaptConfig {
-  Algorithm algorithm = Algorithm::kSite;
+  std::string algorithm = "site";  // a registered algorithm's name (algorithm_names())
 
   // GP models (all of them share these; the paper: SE kernel, length-scale 0.1, noise 0.01).
   std::string kernel = "squared_exponential";  // or "matern52"
@@ -41,6 +32,10 @@ struct AdaptConfig {
   // 0 (the paper) keeps every cell's prior independent beyond the length-scale; > 0 lets each trial
   // shift every prediction by its estimate of how much the damage slowed or softened the robot.
   double offset_variance = 0.0;
+  // Per-GP signal variance from the map (off = `signal_variance` for every GP, the paper): each GP's signal
+  // variance is the variance of its prior mean over the map's cells in its own units (speed / speed_scale,
+  // constraint margins / constraint_scale), at least 1e-4. docs/adaptation.md.
+  bool signal_variance_from_map = false;
 
   // Normalisation. Speed GP units: speed / speed_scale (0 = the map's best speed, so the map's
   // values lie in [.., 1]). Constraint GP units: (threshold - safety) / constraint_scale, i.e.
@@ -51,40 +46,23 @@ struct AdaptConfig {
   // Safety thresholds; empty = the thresholds stored in the map's metadata.
   std::vector<double> thresholds;
 
-  double kappa = 0.05;  // ite: UCB exploration weight (IT&E's 0.05)
-  double delta = 0.1;   // site-delta: eligible iff P(all constraints) >= 1 - delta
-  // site-budget: B, the expected number of unsafe trials accepted over the run (in [0, max_trials]), and
-  // gamma, how front-loaded its spending is (bo::RiskBudget: trial t's weight is t^-gamma).
-  // budget_accounting: observed (a trial's charge settles to its outcome) or predicted (charges stay at
-  // the predicted P(unsafe)); bo::RiskAccounting.
-  double budget = 1.0;
-  double budget_spending = 1.0;
-  std::string budget_accounting = "observed";
-  std::string budget_acquisition = "eci";  // site-budget: eci (sIT&E's) or ei within the cap
-  // site-budget's allowances (docs/adaptation.md): while budget is left a trial may take P(unsafe) up to
-  // min(budget_floor, what is left) (chosen on maps of seeds 11-13); once it is spent, up to budget_tolerance
-  // (default 0: on the paper preset's maps 1-2 the cells ECI picked at P(unsafe) <= 0.05 were unsafe once
-  // or twice per run, for no speed).
-  double budget_floor = 0.4;
-  double budget_tolerance = 0.0;
-  // site-budget: scale each trial's cap by min(1, predicted / observed unsafe trials so far), so a run
-  // whose models proved optimistic takes smaller risks (bo::RiskBudget, docs/adaptation.md). On by default
-  // (new after 0.2.0): on the safe-ite preset's maps and on held-out maps (seeds 11-12) it lifted the damage
-  // the fixed rule did worst on (docs/results.md). Logs written without the key read back as off.
-  bool budget_calibration = true;
-  // Per-GP signal variance from the map (off = `signal_variance` for every GP, the paper): each GP's signal
-  // variance is the variance of its prior mean over the map's cells in its own units (speed / speed_scale,
-  // constraint margins / constraint_scale), at least 1e-4. docs/adaptation.md.
-  bool signal_variance_from_map = false;
-  double beta = 2.0;  // safeopt: confidence bounds mu +- beta sigma (the safeopt library's default)
-
-  // moite: EHVI reference point (speed in m/s, safety in the safety unit). Unset safety reference:
-  // the highest safety value in the map.
-  double reference_speed = 0.0;
-  std::optional<double> reference_safety;
-
   bool allow_repeats = false;  // propose cells already tried
   StoppingConfig stopping = paper_stopping();
+
+  // The algorithms' options that were set, by key; a key not here holds its declared default.
+  std::map<std::string, nlohmann::json> options;
+
+  // An algorithm option's value (its declared default when not set). T: double, int, bool,
+  // std::string, std::vector<double> or std::optional<double>. Throws InvalidArgument for a key no
+  // registered algorithm declares.
+  template <class T>
+  T get(const std::string& key) const;
+  // Sets an algorithm option, checked against its declaration (kind, range, choices); throws
+  // InvalidArgument naming the key. A value equal to the default is the same as unset.
+  void set(const std::string& key, const nlohmann::json& value);
+  // Sets any key (a model setting or an algorithm option) from text as typed on a command line:
+  // `budget=2`, `stopping.alpha=0.9`, `reference.safety=map_max`.
+  void set_text(const std::string& key, const std::string& value);
 
   // The paper's protocol: a fixed budget of 30 trials, IT&E's ratio rule off.
   static StoppingConfig paper_stopping();
@@ -92,20 +70,29 @@ struct AdaptConfig {
   void validate() const;
 };
 
-// Parses an `adapt:` YAML mapping (every key optional):
+// Parses an `adapt:` YAML mapping (every key optional; docs/adaptation.md lists them, and
+// `safe-ite algorithms` lists each algorithm's own):
 //   algorithm: site      kernel: squared_exponential   length_scale: 0.1   signal_variance: 1.0
 //   noise: 0.01          speed_scale: 0                constraint_scale: 0.25 (or a list)
-//   offset_variance: 0
-//   thresholds: [..]     kappa: 0.05                   delta: 0.1
-//   reference: {speed: 0.0, safety: 2.5}               allow_repeats: false
-//   budget: 1.0          budget_spending: 1.0          budget_accounting: observed   beta: 2.0
+//   offset_variance: 0   thresholds: [..]              allow_repeats: false
 //   stopping: {max_trials: 30, ratio_rule: false, alpha: 0.9, max_over: predicted_safe}
+//   kappa: 0.05 (ite)    delta: 0.1 (site-delta)       reference: {speed: 0.0, safety: 2.5} (moite)
+//   budget: 1.0, budget_spending, budget_accounting, ... (site-budget)   beta: 2.0 (safeopt)
 AdaptConfig parse_adapt_config(const config::Node& node);
-// The resolved config, for logs and results: every field, except that the budget keys (beta) are
-// left out when the algorithm is not site-budget (safeopt) and they hold their defaults, and
-// stopping.max_over when it changes nothing (the ratio rule off, or IT&E), so that the logs of the
-// older algorithms keep their headers (and stay resumable).
+// The resolved config, for logs and results: every model setting, and each option section that
+// is always written, used by the algorithm, or changed from its defaults (so that the logs of the
+// older algorithms keep their headers, and stay resumable); stopping.max_over only when it changes
+// something (the ratio rule on, a safety-aware algorithm).
 nlohmann::json to_json(const AdaptConfig& config);
+// The inverse of to_json, for a log's header; keys added after a log was written read as what
+// that log's run did (their "absent in old logs" values).
 AdaptConfig adapt_config_from_json(const nlohmann::json& json);
+// A fingerprint of the resolved config (io::hex64 of FNV-1a over to_json's text): equal configs,
+// equal fingerprints.
+std::string config_fingerprint(const AdaptConfig& config);
+
+// Every key of the `adapt:` mapping with its default, kind and help line, model settings first,
+// then each registered algorithm's options: for help texts, docs and Python.
+nlohmann::json describe_adapt_keys();
 
 }  // namespace safeite::ite

@@ -9,13 +9,10 @@
 // map's value, Cully et al. 2015):
 //   speed GP         on speed / speed_scale;
 //   constraint GP i  on c_i = (threshold_i - safety_i) / constraint_scale_i   (safe iff c_i >= 0).
-// Acquisitions: ite = UCB on speed; site = ECI (Gardner et al. 2014; Papaspyros et al. 2016) with
-// the best safe observation as incumbent; site-delta = ECI among candidates with P(safe) >= 1 - delta;
-// site-budget = ECI (or EI) among candidates with P(unsafe) <= the cap of a whole-run risk budget
-// (bo::RiskBudget); moite = 2-D EHVI on (speed, -safety_1) (Emmerich et al. 2006), i.e. fast and low force,
-// both scaled to span about [0, 1] over the map; safeopt = SafeOpt's expanders and maximisers in the safe set
-// of the map-prior GPs (bo::select_safeopt; Sui et al. 2015, Berkenkamp et al. 2016). There is no randomness:
-// the same map, config and observations give the same trials.
+// The choice of the next cell is the algorithm's selection rule (selection_rule.hpp), found by name in
+// the registry (algorithm_registry.hpp; `safe-ite algorithms` lists them): UCB for ite, ECI for site and
+// its variants, EHVI for moite, SafeOpt's rule for safeopt.
+// There is no randomness: the same map, config and observations give the same trials.
 
 #include <Eigen/Core>
 #include <map>
@@ -24,10 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "safeite/bo/argmax.hpp"
-#include "safeite/bo/risk_budget.hpp"
 #include "safeite/gp/candidate_gp.hpp"
 #include "safeite/ite/adapt_config.hpp"
+#include "safeite/ite/algorithm_registry.hpp"
 #include "safeite/ite/map_prior.hpp"
 #include "safeite/ite/robot.hpp"
 #include "safeite/ite/stopping.hpp"
@@ -49,10 +45,9 @@ struct Proposal {
   bool feasibility_only = false;    // site: no safe observation yet, so the score was P(safe) alone
   bool threshold_fallback = false;  // site-delta / site-budget: no candidate within the cap, the safest was
                                     // chosen; safeopt: the safe set was empty
-  double risk_cap = 1.0;            // site-budget: this trial's cap on P(unsafe)
-  Eigen::Index safe_set_size = 0;   // safeopt: cells in the safe set
-  Eigen::Index maximisers = 0;      // safeopt: untried maximisers
-  bool expander = false;            // safeopt: the choice is an expander
+  // The algorithm's own numbers about this choice: site-budget's "risk_cap"; safeopt's "safe_set",
+  // "maximisers" and "expander".
+  nlohmann::json extra = nlohmann::json::object();
 
   TrialRequest request() const { return {trial, cell, params, descriptor}; }
 };
@@ -90,33 +85,30 @@ class Adapter {
   const gp::CandidateGp& constraint_model(std::size_t i) const { return *constraint_gps_.at(i); }
   // Candidates excluded from the next proposal (tried cells), one flag per candidate.
   const std::vector<bool>& excluded() const { return tried_; }
-  // site-budget's budget (nullptr for the other algorithms).
-  const bo::RiskBudget* risk_budget() const { return budget_.get(); }
+  // The algorithm's declaration and its selection rule (for inspection and tests).
+  const AlgorithmInfo& algorithm() const { return *algorithm_; }
+  const SelectionRule& rule() const { return *rule_; }
 
  private:
   void choose();
-  // The constraint GPs' current posteriors, in constraint order.
+  // The constraint GPs and their current posteriors, in constraint order.
+  std::vector<const gp::CandidateGp*> constraint_models() const;
   std::vector<const gp::Posterior*> constraint_posteriors() const;
-  bo::Selection choose_constrained(const gp::Posterior& speed,
-                                   const std::vector<const gp::Posterior*>& constraints,
-                                   const Eigen::VectorXd& log_pf, const std::vector<bool>& excluded,
-                                   Proposal* proposal) const;
-  bo::Selection choose_ehvi(const gp::Posterior& speed, const gp::Posterior& constraint,
-                            const std::vector<bool>& excluded) const;
   void update_stop();
 
   MapPrior prior_;
   AdaptConfig config_;
+  const AlgorithmInfo* algorithm_ = nullptr;  // owned by the registry
   std::vector<double> thresholds_;
   std::vector<double> constraint_scale_;
   double speed_scale_ = 1.0;
-  double safety_range_ = 1.0;  // spread of the map's first safety measure (moite's objective scale)
   std::unique_ptr<gp::CandidateGp> speed_gp_;
   std::vector<std::unique_ptr<gp::CandidateGp>> constraint_gps_;
+  std::unique_ptr<SelectionRule> rule_;
   std::vector<bool> tried_;
-  std::unique_ptr<bo::RiskBudget> budget_;  // site-budget only
   std::vector<TrialRecord> trials_;
   std::optional<Proposal> pending_;
+  Choice pending_choice_;
   StopDecision stop_;
 };
 

@@ -38,16 +38,6 @@ struct ModelPrediction {
   double sigma = 0.0;  // standard deviation, >= 0
 };
 
-// site-budget's risk budget after a trial (bo::RiskBudget), logged as "risk_budget".
-struct RiskBudgetRecord {
-  double total = 0.0;      // B, expected unsafe trials accepted over the run
-  double cap = 0.0;        // this trial's cap on P(unsafe)
-  double charged = 0.0;    // this trial's predicted P(unsafe), charged against the budget
-  double expected = 0.0;   // sum of the charges so far (this trial included)
-  int unsafe = 0;          // unsafe trials observed so far (this trial included)
-  double remaining = 0.0;  // B - max(expected, unsafe), at least 0
-};
-
 struct TrialRecord {
   int trial = 0;  // 1, 2, 3, ... without gaps
   std::int64_t cell = -1;
@@ -62,7 +52,9 @@ struct TrialRecord {
   std::string message;         // from the robot, may be empty
   double wall_time = 0.0;      // time the robot took, s
   nlohmann::json extra = nlohmann::json::object();  // algorithm-specific numbers (e.g. "p_feasible")
-  std::optional<RiskBudgetRecord> risk_budget;      // site-budget only; absent in other logs
+  // Top-level entries an algorithm adds to the line, by key (site-budget's "risk_budget": the budget
+  // after the trial). Keys other than the record's own read back into here.
+  nlohmann::json fields = nlohmann::json::object();
 };
 
 // The record of a trial from what was asked and what the robot observed:

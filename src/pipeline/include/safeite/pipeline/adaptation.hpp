@@ -25,6 +25,9 @@ struct AdaptRequest {
   std::optional<int> trials;
   std::vector<double> thresholds;  // empty: the map's calibrated one
   std::optional<double> constraint_scale, delta, kappa, stop_alpha;
+  // --param KEY=VALUE, applied last, in order: any key of the `adapt:` mapping (an algorithm's option
+  // or a model setting), e.g. "budget=2", "stopping.alpha=0.8".
+  std::vector<std::string> params;
   std::string robot_mode = "sim";        // --robot-mode: sim, bridge or manual
   std::string damage;                    // sim: required; otherwise informative
   std::string robot_config;              // sim: robot YAML, --robot (empty: the map's)
