@@ -116,7 +116,8 @@ std::string Field::text(const json& value) const {
 
 json Field::check(const json& v) const {
   const auto refuse = [&]() -> json {
-    throw InvalidArgument(key + ": expected " + expected() + ", got " + v.dump());
+    // text(), not dump(): JSON has no NaN, and dump() would print one as null.
+    throw InvalidArgument(key + ": expected " + expected() + ", got " + (v.is_string() ? v.dump() : text(v)));
   };
   const auto in_range = [&](const json& x) { return is_plain_number(x) && range.contains(x.get<double>()); };
   switch (kind) {

@@ -10,6 +10,7 @@
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/ite/algorithm_registry.hpp"
 
 namespace safeite::dashboard {
 
@@ -151,5 +152,7 @@ json ExperimentScanner::summary() const {
     return {{"error", path + ": " + e.what()}};
   }
 }
+
+nlohmann::json algorithms_json() { return ite::describe_algorithms(); }
 
 }  // namespace safeite::dashboard

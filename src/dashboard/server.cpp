@@ -194,7 +194,8 @@ void DashboardServer::Impl::routes() {
                     {"log", options.log},
                     {"experiment", options.experiment},
                     {"map", options.map},
-                    {"version", kVersion}});
+                    {"version", kVersion},
+                    {"algorithms", algorithms_json()}});  // names, titles, descriptions, options
   });
   http.Get("/api/log", [this](const httplib::Request& req, httplib::Response& res) { handle_log(req, res); });
   http.Get("/api/map", [this](const httplib::Request&, httplib::Response& res) {

@@ -28,22 +28,28 @@ const OptionSection* section_named(const Registry& r, const std::string& name) {
 std::string top_of(const std::string& key) { return key.substr(0, key.find('.')); }
 bool dotted(const std::string& key) { return key.find('.') != std::string::npos; }
 
-// A key clashes with another if they are equal, or one is a plain key and the other sits under it
-// ("reference" vs "reference.speed"); two nested keys of one group ("reference.speed",
-// "reference.safety") do not.
-bool clash(const std::string& a, const std::string& b) {
-  return a == b || (top_of(a) == top_of(b) && (!dotted(a) || !dotted(b)));
-}
-
+// A key's top-level name belongs to one owner (the model settings or one section): "stopping" and
+// "reference" are groups, so no other section may add "stopping.patience" or "reference".
 bool key_taken(const Registry& r, const std::string& key) {
-  if (clash(key, "algorithm")) return true;
+  const std::string top = top_of(key);
+  if (top == "algorithm") return true;
   for (const auto& s : model_settings()) {
-    if (clash(key, s.field.key)) return true;
+    if (top_of(s.field.key) == top) return true;
   }
   for (const OptionSection* s : r.sections) {
     for (const auto& f : s->fields) {
-      if (clash(key, f.key)) return true;
+      if (top_of(f.key) == top) return true;
     }
+  }
+  return false;
+}
+
+// Within one section: no key twice, and no plain key that is also a group ("x" and "x.y").
+bool clashes_within(const OptionSection& section, std::size_t i) {
+  const std::string& key = section.fields[i].key;
+  for (std::size_t j = 0; j < i; ++j) {
+    const std::string& other = section.fields[j].key;
+    if (other == key || (top_of(other) == top_of(key) && (!dotted(other) || !dotted(key)))) return true;
   }
   return false;
 }
@@ -59,8 +65,10 @@ void check_declaration(const Registry& r, const AlgorithmInfo& info) {
   if (!info.make) refuse("no factory (make)");
   for (const auto& section : info.sections) {
     if (section_named(r, section.name)) refuse("option section '" + section.name + "' is already declared");
-    for (const auto& f : section.fields) {
-      if (key_taken(r, f.key)) refuse("option '" + f.key + "' is already declared");
+    for (std::size_t i = 0; i < section.fields.size(); ++i) {
+      const config::Field& f = section.fields[i];
+      if (key_taken(r, f.key) || clashes_within(section, i))
+        refuse("option '" + f.key + "' is already declared");
       try {
         (void)f.check(f.fallback);
       } catch (const InvalidArgument& e) {

@@ -362,8 +362,8 @@ std::vector<Case> catalogue() {
                  copy_in(fx, dir, "map.h5");
                  copy_in(fx, dir, "full.jsonl");
                }});
-  c.push_back({"adapt_threshold_nan", with(adapt, {"--threshold", "nan"}), "thresholds must be finite", 1,
-               map_and("", "")});
+  c.push_back({"adapt_threshold_nan", with(adapt, {"--threshold", "nan"}),
+               "thresholds: expected a list of numbers (a finite number), got [nan]", 1, map_and("", "")});
   c.push_back({"adapt_trials_zero", with(adapt, {"--trials", "0"}),
                "--trials: expected a number > 0, got '0'", 2, map_and("", "")});
   c.push_back({"adapt_delta_out_of_range", with(adapt, {"--algo", "site-delta", "--delta", "2"}),
@@ -388,9 +388,10 @@ std::vector<Case> catalogue() {
                1, map_and("a.yaml", "adapt: {colour: 1}\n")});
   c.push_back({"adapt_config_wrong_type", with(adapt, {"--config", "a.yaml"}),
                "length_scale: expected a number", 1, map_and("a.yaml", "adapt: {length_scale: big}\n")});
-  c.push_back({"adapt_config_negative_noise", with(adapt, {"--config", "a.yaml"}), "noise must be >= 0", 1,
-               map_and("a.yaml", "adapt: {noise: -1}\n")});
-  c.push_back({"adapt_config_zero_trials", with(adapt, {"--config", "a.yaml"}), "max_trials must be >= 1", 1,
+  c.push_back({"adapt_config_negative_noise", with(adapt, {"--config", "a.yaml"}),
+               "adapt.noise: expected a number >= 0, got -1", 1, map_and("a.yaml", "adapt: {noise: -1}\n")});
+  c.push_back({"adapt_config_zero_trials", with(adapt, {"--config", "a.yaml"}),
+               "adapt.stopping.max_trials: expected 1..10000, got 0", 1,
                map_and("a.yaml", "adapt: {stopping: {max_trials: 0}}\n")});
   c.push_back({"adapt_config_unknown_algorithm", with(adapt, {"--config", "a.yaml"}), "'ucb'", 1,
                map_and("a.yaml", "adapt: {algorithm: ucb}\n")});

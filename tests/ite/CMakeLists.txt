@@ -13,6 +13,7 @@ safeite_add_test(NAME test_ite
     test_trial_log.cpp
     test_stopping.cpp
     test_summary.cpp
+    test_algorithm_registry.cpp
   LIBS safeite::ite
   LABELS unit)
 # The example bridge must run with a plain python3; prefer the one CMake found.

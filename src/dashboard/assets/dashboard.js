@@ -8,6 +8,8 @@ const SAFE = "#1a9850", UNSAFE = "#d73027", PRED = "#8c96a3";
 const $ = (id) => document.getElementById(id);
 const fmt = (v, d = 3) => (v === null || v === undefined || Number.isNaN(v) ? "–" : Number(v).toFixed(d));
 const views = {};  // name -> vega View (window.safeiteViews for tests)
+const ALGOS = {};  // name -> {title, description, options} from the registry (/api/info)
+const algoTitle = (name) => (ALGOS[name] ? ALGOS[name].title : name);
 window.safeiteViews = views;
 
 async function getJSON(url) {
@@ -307,7 +309,11 @@ function drawCards(rows) {
   if (failed) card(cards, "not run", String(failed), "ok: false");
   const th = threshold();
   card(cards, "threshold", th === null ? "–" : fmt(th), safetyName());
-  if (h) card(cards, "algorithm", h.algorithm, h.robot || "");
+  if (h) {
+    card(cards, "algorithm", algoTitle(h.algorithm) + " (" + h.algorithm + ")", h.robot || "");
+    const a = ALGOS[h.algorithm];
+    if (a) cards.lastChild.title = a.description;
+  }
   $("budget-hint").textContent = budget ? "; risk budget (dotted)" : "";
 }
 
@@ -437,7 +443,7 @@ function initFilters() {
   const box = $("f-algos"), checked = new Set([...box.querySelectorAll("input")].filter((i) => !i.checked).map((i) => i.value));
   box.replaceChildren();
   for (const a of uniq("algorithm")) {
-    const l = el("label"), i = el("input", {type: "checkbox", value: a});
+    const l = el("label", {title: ALGOS[a] ? ALGOS[a].description : ""}), i = el("input", {type: "checkbox", value: a});
     i.checked = !checked.has(a);
     i.addEventListener("change", () => drawExperiment());
     l.append(i, document.createTextNode(" " + a));
@@ -590,6 +596,7 @@ function loop(poll, ms = POLL_MS) {
 (async () => {
   try {
     const info = await getJSON("/api/info");
+    for (const a of info.algorithms || []) ALGOS[a.name] = a;
     document.title = "safe-ite dashboard \u2014 " + (info.log || info.experiment);
     if (info.mode === "adaptation") await startAdaptation(info); else await startExperiment();
     document.body.dataset.ready = "1";

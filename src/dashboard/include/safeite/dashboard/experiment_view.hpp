@@ -42,4 +42,8 @@ class ExperimentScanner {
 // -1 if the file is missing or does not say.
 long planned_runs(const std::string& experiment_yaml);
 
+// The registered algorithms as the page shows them (ite::describe_algorithms(): name, title,
+// description, options), for /api/info.
+nlohmann::json algorithms_json();
+
 }  // namespace safeite::dashboard
