@@ -21,7 +21,8 @@ import sys
 import h5py
 import numpy as np
 
-FORMAT = "safe-ite-map"
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import map_file  # noqa: E402  (same folder: the map reader's format and version check)
 
 
 def fixed_strings(values):
@@ -74,14 +75,12 @@ def copy_group(src, dst):
 
 
 def convert(src_path, dst_path):
-    with h5py.File(src_path, "r") as src:
-        fmt = src.attrs.get("format")
-        fmt = fmt.decode() if isinstance(fmt, bytes) else fmt
-        if fmt != FORMAT:
-            sys.exit(f"convert_archive_v1: {src_path}: not a safe-ite map (format attribute {fmt!r})")
-        version = int(src.attrs.get("format_version", -1))
-        if version != 1:
-            sys.exit(f"convert_archive_v1: {src_path}: archive format version {version}, not 1: nothing to convert")
+    try:
+        source = map_file.open_map(src_path, versions=(1,))
+    except map_file.MapError as e:
+        sys.exit(f"convert_archive_v1: {e}")
+    with source:
+        src = source.h5
         tmp = f"{dst_path}.tmp.{os.getpid()}"
         try:
             with h5py.File(tmp, "w", libver=("v108", "latest")) as dst:

@@ -14,20 +14,20 @@ Usage: hexapod_md.py DIR [--out docs/results-hexapod.md] [--commit SHA]
 import argparse
 import csv
 import datetime
-import glob
 import json
 import math
 import os
 import re
 import sys
 
-import h5py
 import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
+import map_file  # noqa: E402  (same folder: the map reader)
 import report  # noqa: E402  (same folder: quartiles, fmt_q, fmt_p, fmt_a12)
+import trial_log  # noqa: E402  (same folder: the trial log reader)
 
 NAMES = {"ite": "IT&E", "site": "sIT&E", "site-delta": "sIT&E-delta", "site-budget": "sIT&E-B",
          "moite": "MO-IT&E", "safeopt": "SafeOpt"}
@@ -75,8 +75,11 @@ def read_map(path):
     """Intact speed (the best elite's), filled cells, and the build's last stats line."""
     if not os.path.exists(path):
         fail(f"map {path} not found (the intact speed is its best elite's)")
-    with h5py.File(path, "r") as f:
-        objective = f["elites"]["objective"][:]
+    try:
+        with map_file.open_map(path) as m:
+            objective = m.objectives
+    except map_file.MapError as e:
+        fail(str(e))
     info = {"path": path, "intact_speed": float(objective.max()), "cells": int(objective.size)}
     stats = os.path.splitext(path)[0] + ".stats.jsonl"
     if os.path.exists(stats):
@@ -90,14 +93,16 @@ def read_map(path):
 def read_log(path):
     """Best speed over every successful trial, and over the safe ones, from one trial log."""
     best, best_safe = math.nan, math.nan
-    with open(path) as f:
-        for line in f:
-            t = json.loads(line)
-            if t.get("type") != "trial" or not t.get("ok"):
-                continue
-            best = t["speed"] if math.isnan(best) else max(best, t["speed"])
-            if t.get("safe"):
-                best_safe = t["speed"] if math.isnan(best_safe) else max(best_safe, t["speed"])
+    try:
+        trials = trial_log.read(path).trials
+    except trial_log.TrialLogError as e:
+        fail(str(e))
+    for t in trials:
+        if not t.get("ok"):
+            continue
+        best = t["speed"] if math.isnan(best) else max(best, t["speed"])
+        if t.get("safe"):
+            best_safe = t["speed"] if math.isnan(best_safe) else max(best_safe, t["speed"])
     return best, best_safe
 
 
@@ -176,7 +181,8 @@ def tests_table(d, damages):
         return ["(no summary.json: run `safe-ite report` on the folder for the pairwise tests)"]
     with open(path) as f:
         tests = json.load(f).get("tests", [])
-    rows = ["| damage | pair | pairs | unsafe trials: Holm p | A12 | best safe speed (no safe trial: 0): Holm p | A12 |",
+    rows = ["| damage | pair | pairs | unsafe trials: Holm p | A12 | "
+            "best safe speed (no safe trial: 0): Holm p | A12 |",
             "|---|---|---|---|---|---|---|"]
     for dmg in damages:
         for a, b in (("ite", "site"), ("site", "site-budget"), ("site", "site-delta")):
@@ -208,12 +214,14 @@ def provenance(d, exp, commit):
             timing = json.load(f)
     machine = timing.get("machine", {})
     commit = commit or timing.get("software", {}).get("git_commit", "unknown")
-    return [f"- Preset: `{os.path.relpath(exp['_preset'], SOURCE) if os.path.isabs(exp['_preset']) else exp['_preset']}`; "
+    preset = os.path.relpath(exp['_preset'], SOURCE) if os.path.isabs(exp['_preset']) else exp['_preset']
+    return [f"- Preset: `{preset}`; "
             f"command: `safe-ite experiment --config experiments/hexapod.yaml --out results/hexapod --threads 2`, "
             f"then `scripts/hexapod_md.py results/hexapod`.",
             f"- Commit {commit[:12]}; generated {datetime.date.today().isoformat()}; "
             f"{machine.get('nproc', '?')} cores, {timing.get('threads', '?')} threads.",
-            f"- {timing.get('runs', '?')} runs; adaptation {fmt(timing.get('adaptation_time_s', math.nan) / 60, 1)} min wall, "
+            f"- {timing.get('runs', '?')} runs; "
+            f"adaptation {fmt(timing.get('adaptation_time_s', math.nan) / 60, 1)} min wall, "
             f"{fmt(timing.get('adaptation_cpu_s', math.nan) / 60, 1)} CPU-min; map building "
             f"{fmt(timing.get('map_time_s', math.nan) / 60, 1)} min wall in this run."]
 

@@ -23,43 +23,31 @@ black dots at the filled cells' centroids.
 """
 import argparse
 import math
+import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import map_file  # noqa: E402  (same folder: the map reader)
 
-def text(v):
-    return v.decode() if isinstance(v, bytes) else str(v)
-
-
-def is_cvt(path):
-    with h5py.File(path, "r") as f:
-        return text(f["grid"].attrs.get("archive_type", "grid")) == "cvt"
+EMPTY = "#e6e6e6"  # the colour of an empty cell
+CMAP = "viridis"   # colour = value, from the smallest value of the map to the largest
 
 
-def elite_values(f, path, measure):
-    if measure:
-        mnames = [text(n) for n in f["grid/measure_names"][:]]
-        if measure not in mnames:
-            sys.exit(f"{path}: no measure '{measure}' (measures: {', '.join(mnames) or 'none'})")
-        return f["elites/measures"][:, mnames.index(measure)]
-    return f["elites/objective"][:]
+def elite_values(m, measure):
+    return m.measure(measure) if measure else m.objectives
 
 
-def draw_cvt(a, label):
+def draw_cvt(a, m, label):
     """The Voronoi diagram of the centroids projected onto 2 dimensions (as pyribs does)."""
     from scipy.spatial import Voronoi  # noqa: E402 (only CVT maps need scipy)
-    with h5py.File(a.map, "r") as f:
-        names = [text(n) for n in f["grid/names"][:]]
-        lower, upper = f["grid/lower"][:], f["grid/upper"][:]
-        centroids = f["grid/centroids"][:]
-        cells = f["elites/cell"][:]
-        values = elite_values(f, a.map, a.measure)
+    names, lower, upper, centroids = m.names, m.lower, m.upper, m.centroids
+    cell_value = m.per_cell(elite_values(m, a.measure))
     dims = a.dims.split(",") if a.dims else names[:2]
     if len(dims) == 1:
         dims = dims * 2
@@ -76,19 +64,16 @@ def draw_cvt(a, label):
     mid = (lo + hi) / 2
     far = mid + span * np.array([[-1, -1], [-1, 1], [1, -1], [1, 1]])
     vor = Voronoi(np.vstack([pts, far]), qhull_options="Qbb Qc QJ" if ix == iy else "Qbb Qc")
-    cell_value = np.full(len(pts), np.nan)
-    if len(values):
-        cell_value[cells] = values
     finite = cell_value[np.isfinite(cell_value)]
     vmin, vmax = (finite.min(), finite.max()) if finite.size else (0.0, 1.0)
-    cmap = plt.get_cmap("viridis")
+    cmap = plt.get_cmap(CMAP)
     fig, ax = plt.subplots(figsize=(6.4, 5.6), constrained_layout=True)
     for i in range(len(pts)):
         region = vor.regions[vor.point_region[i]]
         if not region or -1 in region:
             continue
         v = cell_value[i]
-        colour = "#e6e6e6" if not np.isfinite(v) else cmap((v - vmin) / (vmax - vmin) if vmax > vmin else 0.5)
+        colour = EMPTY if not np.isfinite(v) else cmap((v - vmin) / (vmax - vmin) if vmax > vmin else 0.5)
         ax.fill(*vor.vertices[region].T, facecolor=colour, edgecolor="black", linewidth=0.3)
     filled = np.isfinite(cell_value)
     ax.plot(pts[filled, 0], pts[filled, 1], "k.", markersize=1.5)
@@ -106,19 +91,8 @@ def draw_cvt(a, label):
     print(f"wrote {a.out}")
 
 
-def load(path, measure):
-    with h5py.File(path, "r") as f:
-        if text(f.attrs.get("format", "")) != "safe-ite-map":
-            sys.exit(f"{path}: not a safe-ite map")
-        names = [text(n) for n in f["grid/names"][:]]
-        bins = [int(b) for b in f["grid/bins"][:]]
-        lower, upper = f["grid/lower"][:], f["grid/upper"][:]
-        coords = f["elites/coords"][:]
-        values = elite_values(f, path, measure)
-    grid = np.full(bins, np.nan)
-    if len(values):
-        grid[tuple(coords.T)] = values
-    return names, bins, lower, upper, grid
+def load(m, measure):
+    return m.names, [int(b) for b in m.bins], m.lower, m.upper, m.dense(elite_values(m, measure))
 
 
 def nanmax(a, axis):
@@ -142,8 +116,8 @@ def as4(grid):
 def draw_panel(ax, grid4, names, bins, lower, upper, vmin, vmax, title):
     b = list(grid4.shape)
     img = nested_image(grid4)
-    cmap = plt.get_cmap("viridis").copy()
-    cmap.set_bad("#e6e6e6")
+    cmap = plt.get_cmap(CMAP).copy()
+    cmap.set_bad(EMPTY)
     im = ax.imshow(np.ma.masked_invalid(img), origin="lower", cmap=cmap, vmin=vmin, vmax=vmax,
                    interpolation="nearest", aspect="auto",
                    extent=(0, img.shape[1], 0, img.shape[0]))
@@ -181,24 +155,15 @@ def draw_panel(ax, grid4, names, bins, lower, upper, vmin, vmax, title):
     return im
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("map")
-    p.add_argument("out")
-    p.add_argument("--title", default=None)
-    p.add_argument("--measure", default=None)
-    p.add_argument("--dims", default=None, help="CVT maps: the two dimensions to plot, X,Y (default: the first two)")
-    a = p.parse_args()
+def draw(a, m):
     label = a.measure or "objective"
-    if a.measure is None:
-        with h5py.File(a.map, "r") as f:
-            if "speed" in [n.decode() if isinstance(n, bytes) else n for n in f["grid/measure_names"][:]]:
-                label = "objective: speed (m/s)"
-    if is_cvt(a.map):
-        return draw_cvt(a, label)
+    if a.measure is None and m.has_measure("speed"):
+        label = "objective: speed (m/s)"
+    if m.is_cvt:
+        return draw_cvt(a, m, label)
     if a.dims:
         sys.exit("--dims applies to CVT maps; a grid map is drawn nested over all its dimensions")
-    names, bins, lower, upper, grid = load(a.map, a.measure)
+    names, bins, lower, upper, grid = load(m, a.measure)
     d = len(bins)
     if d > 5:
         grid = nanmax(grid, axis=tuple(range(5, d)))
@@ -230,6 +195,21 @@ def main():
     fig.colorbar(im, ax=axes.ravel().tolist(), label=label, shrink=0.8)
     fig.savefig(a.out, dpi=110)
     print(f"wrote {a.out}")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("map")
+    p.add_argument("out")
+    p.add_argument("--title", default=None)
+    p.add_argument("--measure", default=None)
+    p.add_argument("--dims", default=None, help="CVT maps: the two dimensions to plot, X,Y (default: the first two)")
+    a = p.parse_args()
+    try:
+        with map_file.open_map(a.map) as m:
+            draw(a, m)
+    except map_file.MapError as e:
+        sys.exit(f"map_heatmap.py: error: {e}")
 
 
 if __name__ == "__main__":

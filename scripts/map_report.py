@@ -1,82 +1,144 @@
 #!/usr/bin/python3
-"""Markdown report of a crawler map for docs/maps.md: coverage over evaluations (from MAP.stats.jsonl),
-the best speed per safety bin, the calibrated threshold and the share of fast elites that are unsafe.
-A CVT map (no bins) is tabulated over 12 equal safety intervals of its elites' descriptors.
-Usage: map_report.py MAP.h5 [--stats MAP.stats.jsonl]"""
+"""Markdown report of a crawler map for docs/maps.md: what `safe-ite map show --json` says, the best
+safe and unsafe elites, the best and median speed per safety bin and the coverage over evaluations.
+
+The summary (evaluations, filled cells, best speed, the safety quartiles, the threshold and the
+share of the fastest 10% of elites that are unsafe) is `safe-ite map show --json`'s, never
+recomputed here; the tables come from the map (scripts/map_file.py) and MAP.stats.jsonl. A CVT map
+(no bins) is tabulated over 12 equal safety intervals of its elites' descriptors.
+
+Usage: map_report.py MAP.h5 [--stats MAP.stats.jsonl] [--safe-ite PATH]
+"""
 import argparse
 import json
 import os
+import shutil
+import subprocess
 import sys
 
-import h5py
 import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import map_file  # noqa: E402  (same folder: the map reader)
+
+CVT_INTERVALS = 12
+MARKS = [1000, 2000, 5000, 10000, 20000, 30000, 50000, 75000, 100000, 150000, 200000]
+
+
+def fail(msg):
+    sys.exit(f"map_report: error: {msg}")
+
+
+def find_safe_ite(given):
+    """--safe-ite, else safe-ite on PATH, else the build tree's or the install prefix's binary."""
+    if given:
+        return given
+    candidates = [shutil.which("safe-ite"), os.path.join(HERE, "..", "build", "apps", "safe-ite"),
+                  os.path.join(HERE, "..", "..", "..", "bin", "safe-ite")]
+    for c in candidates:
+        if c and os.access(c, os.X_OK):
+            return c
+    fail("cannot find safe-ite (put it on PATH or give --safe-ite PATH)")
+
+
+def map_show(safe_ite, path):
+    r = subprocess.run([safe_ite, "map", "show", path, "--json"], capture_output=True, text=True)
+    if r.returncode != 0:
+        fail(f"safe-ite map show {path} --json failed: {r.stderr.strip()}")
+    return json.loads(r.stdout)
+
+
+def summary_lines(show, speed, safety):
+    """The bullets: map show's numbers, then the best safe and unsafe elites under its threshold."""
+    n, cells = show["filled_cells"], show["cells"]
+    best = show.get("best_speed", show["best_objective"])
+    q = show["safety_distribution"]
+    out = [f"- map: `{show['map']}`, {show['evaluations']} evaluations ({show['invalid_evaluations']} invalid), "
+           f"seed {show['seed']}",
+           f"- filled cells: {n} of {cells} ({100.0 * show['coverage']:.1f}%); best speed {best:.3f} m/s; "
+           f"median elite speed {np.median(speed):.3f} m/s",
+           f"- safety over elites (BW): min {q['min']:.3f}, q1 {q['q1']:.3f}, median {q['median']:.3f}, "
+           f"q3 {q['q3']:.3f}, max {q['max']:.3f}"]
+    if "safety_threshold" not in show:
+        return out + ["- no safety threshold in the map"]
+    thr = show["safety_threshold"]
+    out.append(f"- safety threshold: {thr:.3f} BW; fastest 10% of elites: "
+               f"{100.0 * show['fastest_10pct_unsafe_share']:.1f}% unsafe")
+    safe, unsafe = speed[safety <= thr], speed[safety > thr]
+    out.append("- best safe elite: {:.3f} m/s; best unsafe elite: {:.3f} m/s".format(
+        safe.max() if safe.size else float("nan"), unsafe.max() if unsafe.size else float("nan")))
+    return out
+
+
+def safety_bins(m, k):
+    """Each elite's bin along dimension k, and the number of bins (a CVT map: equal intervals)."""
+    if not m.is_cvt:
+        return m.coords[:, k], int(m.bins[k])
+    unit = (m.descriptors[:, k] - m.lower[k]) / (m.upper[k] - m.lower[k])
+    return np.clip((unit * CVT_INTERVALS).astype(int), 0, CVT_INTERVALS - 1), CVT_INTERVALS
+
+
+def bin_table(m, speed):
+    if "safety" not in m.names:
+        return ["(no safety dimension: no table per safety bin)"]
+    k = m.names.index("safety")
+    coords, bins = safety_bins(m, k)
+    w = (m.upper[k] - m.lower[k]) / bins
+    out = ["| safety bin (BW) | elites | best speed (m/s) | median speed (m/s) |", "|---|---|---|---|"]
+    for b in range(bins):
+        sel = coords == b
+        lo, hi = m.lower[k] + b * w, m.lower[k] + (b + 1) * w
+        if sel.any():
+            out.append(f"| {lo:.1f}-{hi:.1f} | {sel.sum()} | {speed[sel].max():.3f} | {np.median(speed[sel]):.3f} |")
+        else:
+            out.append(f"| {lo:.1f}-{hi:.1f} | 0 | - | - |")
+    return out
+
+
+def coverage_table(stats):
+    """The first stats line at or past each mark of MARKS, and the last line."""
+    with open(stats) as f:
+        rows = [json.loads(line) for line in f if line.strip()]
+    picked, shown = [], set()
+    for r in rows:
+        marks = {m for m in MARKS if r["evaluations"] >= m} - shown
+        if marks:
+            shown |= marks
+            picked.append(r)
+    if rows and (not picked or picked[-1] is not rows[-1]):
+        picked.append(rows[-1])
+    return ["| evaluations | filled cells | QD-score | best speed (m/s) |", "|---|---|---|---|"] + [
+        f"| {r['evaluations']} | {r['filled_cells']} | {r['qd_score']:.1f} | {r['best_objective']:.3f} |"
+        for r in picked] if picked else []
+
+
+def report(path, stats, safe_ite):
+    show = map_show(safe_ite, path)
+    try:
+        with map_file.open_map(path) as m:
+            speed = m.measure("speed") if m.has_measure("speed") else m.objectives
+            safety = m.measure("safety")
+            lines = summary_lines(show, speed, safety) + [""] + bin_table(m, speed)
+    except map_file.MapError as e:
+        fail(str(e))
+    if os.path.exists(stats):
+        table = coverage_table(stats)
+        if table:
+            lines += [""] + table
+    return "\n".join(lines) + "\n"
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("map")
     ap.add_argument("--stats", default=None, help="default: the map's <stem>.stats.jsonl")
+    ap.add_argument("--safe-ite", default=None, help="the safe-ite binary (default: on PATH, or the build tree's)")
     a = ap.parse_args()
     if not os.path.exists(a.map):
-        sys.exit(f"map_report: error: {a.map}: no such file")
-    with h5py.File(a.map, "r") as f:
-        names = [n.decode() if isinstance(n, bytes) else n for n in f["grid/names"][:]]
-        mnames = [n.decode() if isinstance(n, bytes) else n for n in f["grid/measure_names"][:]]
-        lower, upper = f["grid/lower"][:], f["grid/upper"][:]
-        cells = int(f["grid"].attrs["num_cells"])
-        speed = f["elites/objective"][:]
-        measures = f["elites/measures"][:]
-        if "coords" in f["elites"]:  # a grid
-            bins, coords = f["grid/bins"][:], f["elites/coords"][:]
-        else:  # a CVT map: equal intervals of the descriptor stand in for the bins
-            bins = np.full(len(names), 12)
-            unit = (f["elites/descriptor"][:] - lower) / (upper - lower)
-            coords = np.clip((unit * bins).astype(int), 0, bins - 1)
-        meta = dict(f["metadata"].attrs)
-        extra = dict(f["metadata/extra"].attrs) if "extra" in f["metadata"] else {}
-    safety = measures[:, mnames.index("safety")]
-    thr = float(extra.get("safety_threshold", np.median(safety)))
-    n = len(speed)
-    print(f"- map: `{a.map}`, {int(meta['evaluations'])} evaluations ({int(meta['invalid_evaluations'])} invalid), "
-          f"seed {int(meta['seed'])}")
-    print(f"- filled cells: {n} of {cells} ({100.0 * n / cells:.1f}%); best speed {speed.max():.3f} m/s; "
-          f"median elite speed {np.median(speed):.3f} m/s")
-    q = np.percentile(safety, [0, 25, 50, 75, 100])
-    print(f"- safety over elites (BW): min {q[0]:.3f}, q1 {q[1]:.3f}, median {q[2]:.3f}, q3 {q[3]:.3f}, max {q[4]:.3f}")
-    top = np.argsort(-speed, kind="stable")[: max(1, int(np.ceil(0.1 * n)))]
-    print(f"- safety threshold (median of the elites' safety): {thr:.3f} BW; fastest 10% of elites "
-          f"({len(top)}): {100.0 * np.mean(safety[top] > thr):.1f}% unsafe, mean safety {safety[top].mean():.3f} BW "
-          f"against {safety.mean():.3f} BW over all elites")
-    print("- best safe elite: {:.3f} m/s; best unsafe elite: {:.3f} m/s".format(
-        speed[safety <= thr].max() if np.any(safety <= thr) else float("nan"),
-        speed[safety > thr].max() if np.any(safety > thr) else float("nan")))
-    print()
-    k = names.index("safety")
-    w = (upper[k] - lower[k]) / bins[k]
-    print("| safety bin (BW) | elites | best speed (m/s) | median speed (m/s) |")
-    print("|---|---|---|---|")
-    for b in range(bins[k]):
-        sel = coords[:, k] == b
-        lo, hi = lower[k] + b * w, lower[k] + (b + 1) * w
-        if sel.any():
-            print(f"| {lo:.1f}-{hi:.1f} | {sel.sum()} | {speed[sel].max():.3f} | {np.median(speed[sel]):.3f} |")
-        else:
-            print(f"| {lo:.1f}-{hi:.1f} | 0 | - | - |")
+        fail(f"{a.map}: no such file")
     stats = a.stats or (a.map[:-3] if a.map.endswith(".h5") else a.map) + ".stats.jsonl"
-    if os.path.exists(stats):
-        rows = [json.loads(l) for l in open(stats) if l.strip()]
-        print()
-        print("| evaluations | filled cells | QD-score | best speed (m/s) |")
-        print("|---|---|---|---|")
-        marks = [1000, 2000, 5000, 10000, 20000, 30000, 50000, 75000, 100000, 150000, 200000]
-        shown = set()
-        for r in rows:
-            for m in marks:
-                if r["evaluations"] >= m and m not in shown:
-                    shown.add(m)
-                    print(f"| {r['evaluations']} | {r['filled_cells']} | {r['qd_score']:.1f} | {r['best_objective']:.3f} |")
-        last = rows[-1]
-        print(f"| {last['evaluations']} | {last['filled_cells']} | {last['qd_score']:.1f} | {last['best_objective']:.3f} |")
+    sys.stdout.write(report(a.map, stats, find_safe_ite(a.safe_ite)))
 
 
 if __name__ == "__main__":

@@ -18,7 +18,6 @@ each of its maps (every elite re-run once on each damaged robot, without noise).
 import argparse
 import csv
 import glob
-import json
 import math
 import os
 import re
@@ -29,6 +28,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import report  # noqa: E402  (DAMAGE_ORDER, ALGO_LABEL)
+import trial_log  # noqa: E402  (the trial log reader)
 
 
 def load_transfer(tdir):
@@ -48,18 +48,11 @@ def load_transfer(tdir):
 
 
 def read_log(path):
-    header, trials = None, []
-    with open(path) as f:
-        for line in f:
-            line = line.strip()
-            if not line:
-                continue
-            j = json.loads(line)
-            if j.get("type") == "header":
-                header = j
-            elif j.get("type") == "trial":
-                trials.append(j)
-    return header, trials
+    try:
+        log = trial_log.read(path)
+    except trial_log.TrialLogError as e:
+        sys.exit(f"prior_diagnostics: {e}")
+    return log.header, log.trials
 
 
 def median(v):

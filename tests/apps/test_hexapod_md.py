@@ -38,7 +38,8 @@ def write_folder(d):
                 "damages: [removed_left_front, combined]\nalgorithms: [ite, site]\nreplicates: 3\n")
     os.makedirs(os.path.join(d, "maps"))
     for m, intact in INTACT.items():
-        with h5py.File(os.path.join(d, "maps", f"map{m}.h5"), "w") as f:
+        with h5py.File(os.path.join(d, "maps", f"map{m}.h5"), "w") as f:  # what hexapod_md.py reads of a map
+            f.attrs["format"], f.attrs["format_version"] = np.bytes_(b"safe-ite-map"), np.int32(3)
             f.create_dataset("elites/objective", data=np.array([0.1, intact, 0.2]))
         with open(os.path.join(d, "maps", f"map{m}.stats.jsonl"), "w") as f:
             f.write(json.dumps({"evaluations": 200, "elapsed_s": 30.0}) + "\n")
@@ -59,7 +60,7 @@ def write_folder(d):
                     log = os.path.join(d, "logs", dmg, algo, f"map{m}_rep{rep}.jsonl")
                     os.makedirs(os.path.dirname(log), exist_ok=True)
                     with open(log, "w") as f:
-                        f.write(json.dumps({"type": "header"}) + "\n")
+                        f.write(json.dumps({"type": "header", "format": "safe-ite-trial-log", "version": 1}) + "\n")
                         for i in range(n):
                             f.write(json.dumps(trial(i + 1, speeds[i], safe[i])) + "\n")
                         f.write(json.dumps({"type": "summary"}) + "\n")
@@ -88,13 +89,15 @@ def q(xs, digits):
 def check_page(text, expected):
     for algo, name in (("ite", "IT&E"), ("site", "sIT&E")):
         e = [x for x in expected if x["algo"] == algo]
-        for label, key, digits in (("trials until the stop rule", "trials", 0), ("best speed / intact speed", "best", 2),
+        for label, key, digits in (("trials until the stop rule", "trials", 0),
+                                   ("best speed / intact speed", "best", 2),
                                    ("unsafe trials", "unsafe", 0), ("minutes on the robot", "minutes", 2)):
-            line = next((l for l in text.splitlines() if l.startswith(f"| {label}")), "")
+            line = next((row for row in text.splitlines() if row.startswith(f"| {label}")), "")
             column = 3 if algo == "ite" else 4
             cells = [c.strip() for c in line.split("|")]
             got = cells[column] if len(cells) > column else ""
-            check(got == q([x[key] for x in e], digits), f"{name} {label}: {got!r} != {q([x[key] for x in e], digits)!r}")
+            want = q([x[key] for x in e], digits)
+            check(got == want, f"{name} {label}: {got!r} != {want!r}")
         stopped = sum(x["ratio"] for x in e)
         check(f"{stopped} of {len(e)}" in text, f"{name}: {stopped} of {len(e)} stopped by the rule missing")
     g = [x for x in expected if x["algo"] == "ite" and x["dmg"] == "combined"]
