@@ -71,13 +71,30 @@ def count(driver, selector):
     return driver.execute_script("return document.querySelectorAll(arguments[0]).length", selector)
 
 
+LAYOUT = """return [window.innerWidth, document.documentElement.scrollHeight].concat(
+    Array.from(document.querySelectorAll(".vega-embed svg"), s => s.getAttribute("width") + "x"
+               + s.getAttribute("height"))).join(" ")"""
+
+
+def wait_for_layout(driver, seconds=10):
+    """Waits until the charts have fitted the window: the page's size and every chart's stay the same
+    from one poll to the next."""
+    last = [None]
+
+    def settled():
+        now = driver.execute_script(LAYOUT)
+        same, last[0] = now == last[0], now
+        return same
+    return wait_for(settled, seconds)
+
+
 def screenshot(driver, path):
     """The whole page at 1400 px wide, as the documentation shows it."""
     driver.set_window_size(1400, 600)
-    time.sleep(0.3)
+    wait_for_layout(driver)
     height = driver.execute_script("return document.documentElement.scrollHeight")
     driver.set_window_size(1400, min(max(height + 120, 600), 4000))
-    time.sleep(0.5)  # the charts fit their new width
+    wait_for_layout(driver)  # the charts fit their new width
     driver.save_screenshot(path)
     driver.set_window_size(1400, 1900)
     try:  # a 256-colour palette keeps the committed PNGs small
@@ -103,10 +120,15 @@ def adaptation_view(driver, args, work, shots):
         mp = args.map
         with open(log, "w") as f:
             f.writelines(first_lines(args.log, 7))
-        append = lambda: open(log, "a").writelines(first_lines(args.log, 8)[7:])
+
+        def append():
+            with open(log, "a") as f:
+                f.writelines(first_lines(args.log, 8)[7:])
     else:
         subprocess.run([args.fixture, "log", mp, log, "6"], check=True)
-        append = lambda: subprocess.run([args.fixture, "log", mp, log, "7"], check=True)
+
+        def append():
+            subprocess.run([args.fixture, "log", mp, log, "7"], check=True)
     proc, url = start_dashboard(args.safe_ite, ["--log", log, "--map", mp])
     try:
         driver.get(url)

@@ -72,6 +72,18 @@ struct Served {
   }
 };
 
+// Asks until `condition()` holds, for at most 10 s: the server reads the log on its own poll
+// interval, so a test waits for what it expects the server to see, never for a fixed time.
+template <class Condition>
+bool eventually(Condition condition) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
 Served serve_log(const std::string& name, int trials) {
   Served s;
   s.dir = temp_dir(name);
@@ -119,8 +131,8 @@ TEST(DashboardServer, TheProposalIsTheTrialTheAdaptationRunsNext) {
   const json proposal = models["proposal"];
   ASSERT_FALSE(proposal.is_null());
   EXPECT_EQ(proposal["trial"], 5);
-  fixture::write_log(s.map.string(), s.log.string(), 5);        // the adaptation runs trial 5
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // past the server's poll interval
+  fixture::write_log(s.map.string(), s.log.string(), 5);  // the adaptation runs trial 5
+  ASSERT_TRUE(eventually([&] { return s.get("/api/log")["trials"].size() == 5; }));
   const json log = s.get("/api/log");
   ASSERT_EQ(log["trials"].size(), 5u);
   EXPECT_EQ(log["trials"][4]["cell"], proposal["cell"]);
@@ -179,7 +191,7 @@ TEST(DashboardServer, ServesATruncatedOrReplacedLog) {
   const json first = s.get("/api/log");
   const std::string text = io::read_file(s.log.string());
   std::ofstream(s.log, std::ios::binary | std::ios::trunc) << text.substr(0, text.find('\n') + 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // past the server's poll interval
+  ASSERT_TRUE(eventually([&] { return s.get("/api/log")["trials"].empty(); }));
   const json truncated =
       s.get("/api/log?generation=" + std::to_string(first["generation"].get<int>()) + "&since=4");
   EXPECT_TRUE(truncated["reset"].get<bool>());
@@ -187,12 +199,10 @@ TEST(DashboardServer, ServesATruncatedOrReplacedLog) {
   EXPECT_FALSE(s.get("/api/models")["proposal"].is_null());
   fs::remove(s.log);
   fixture::write_log(s.map.string(), s.log.string(), 2);
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
-  const json replaced = s.get("/api/log");
-  EXPECT_EQ(replaced["trials"].size(), 2u);
+  EXPECT_TRUE(eventually([&] { return s.get("/api/log")["trials"].size() == 2; }));
   std::ofstream(s.log, std::ios::binary | std::ios::trunc)
       << "{\"type\": \"header\", \"format\": \"other\"}\n";
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  ASSERT_TRUE(eventually([&] { return s.get("/api/log")["header"].is_null(); }));
   const json foreign = s.get("/api/log");
   EXPECT_TRUE(foreign["header"].is_null());
   EXPECT_FALSE(foreign["problems"].empty());

@@ -58,6 +58,25 @@ std::string fault_of(const std::string& command, const BridgeOptions& options = 
 
 bool reaped(int pid) { return ::waitpid(pid, nullptr, WNOHANG) < 0 && errno == ECHILD; }
 
+// Waits (at most 10 s) until a child of this process has exited, and leaves it unreaped
+// (WNOWAIT): the robot that started it still collects its exit status.
+bool a_child_exited() {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  for (;;) {
+    siginfo_t info{};
+    if (::waitid(P_ALL, 0, &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid != 0) return true;
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+// Reads from `fd` until the peer closes the connection.
+void read_until_closed(int fd) {
+  char buf[256];
+  while (::read(fd, buf, sizeof buf) > 0) {
+  }
+}
+
 // A loopback TCP server on a free port running `handler(client_fd)` for one client.
 class OneShotServer {
  public:
@@ -116,9 +135,12 @@ class TcpBridgeProcess {
       ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    for (int i = 0; i < 500 && !fs::exists(port_file); ++i)
+    // The bridge writes the file atomically once it listens: wait for it, not for a fixed time.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!fs::exists(port_file) && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::ifstream(port_file) >> port_;
+    if (port_ == 0) ADD_FAILURE() << "the TCP bridge wrote no port into " << port_file << " within 30 s";
   }
   ~TcpBridgeProcess() {
     ::kill(pid_, SIGTERM);
@@ -249,7 +271,7 @@ TEST(BridgeRobot, DeadProcessDoesNotRaiseSigpipe) {
   // The bridge is gone before the request is written: the write gets EPIPE, which
   // must become a RobotError, not a SIGPIPE that kills the test binary.
   auto robot = BridgeRobot::spawn("exit 5", fast());
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(a_child_exited());
   try {
     robot->execute(request(2, 200000));  // bigger than a pipe buffer
     FAIL() << "expected an error";
@@ -291,7 +313,7 @@ TEST(BridgeRobot, ClosedSocketIsReported) {
 TEST(BridgeRobot, SilentSocketIsATimeout) {
   OneShotServer server([](int fd) {
     read_request_line(fd);
-    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    read_until_closed(fd);  // silent until the robot gives up and closes
   });
   auto robot = BridgeRobot::connect(server.endpoint(), fast());
   try {
