@@ -86,8 +86,8 @@ def answer_line(line, args):
     if message:
         answer["message"] = message
     if not args.quiet:
-        log("trial %d cell %s: speed %.4f m/s, safety %s" % (trial, request["cell"], speed,
-                                                              ", ".join("%.3f" % s for s in safety)))
+        log("trial %d cell %s: speed %.4f m/s, safety %s"
+            % (trial, request["cell"], speed, ", ".join("%.3f" % s for s in safety)))
     return json.dumps(answer, allow_nan=False)
 
 

@@ -26,7 +26,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
-
 def short(group):
     """Row label of a contact group: its initials (left_arm -> LA, right_front -> RF)."""
     return "".join(w[0] for w in group.split("_") if w).upper() or group

@@ -30,8 +30,8 @@ ALGO_ORDER = ["ite", "moite", "site", "site-delta", "site-budget", "safeopt"]
 DAMAGE_ORDER = ["locked_shoulder", "locked_hip", "locked_shoulder_angled_elbow", "combined"]  # the paper's 1-4
 ALGO_LABEL = {"ite": "IT&E", "moite": "MO-IT&E", "site": "sIT&E", "site-delta": "sIT&E-δ", "site-budget": "sIT&E-B",
               "safeopt": "SafeOpt"}
-ALGO_COLOR = {"ite": "#1f77b4", "moite": "#ff7f0e", "site": "#2ca02c", "site-delta": "#9467bd", "site-budget": "#8c564b",
-              "safeopt": "#e377c2"}
+ALGO_COLOR = {"ite": "#1f77b4", "moite": "#ff7f0e", "site": "#2ca02c", "site-delta": "#9467bd",
+              "site-budget": "#8c564b", "safeopt": "#e377c2"}
 REQUIRED = ["damage", "algorithm", "map", "replicate", "best_safe_speed", "unsafe_trials", "trials"]
 
 

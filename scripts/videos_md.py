@@ -25,7 +25,8 @@ def section(exp_dir, out_dir, stem):
          "Per damage, the best safe gait sIT&E found and the best (fastest) gait IT&E found, replayed "
          "without noise, each beside its contact forces (safety statistic dashed, threshold red) and footfall "
          "diagram (`safe-ite videos`, docs/rendering.md).", "",
-         "| damage | gait | logged speed (m/s) | safe in its trial | clip | contact forces |", "|---|---|---|---|---|---|"]
+         "| damage | gait | logged speed (m/s) | safe in its trial | clip | contact forces |",
+         "|---|---|---|---|---|---|"]
     for e in index:
         for key in ("video", "plot"):
             shutil.copyfile(os.path.join(exp_dir, "videos", e[key]), os.path.join(target, e[key]))

@@ -23,7 +23,8 @@ import safeite
 
 def synthetic_map(cells: int, folder: Path) -> safeite.Map:
     rng = np.random.default_rng(1)
-    grid = [{"name": n, "bins": 5, "lower": 0.0, "upper": 1.0} for n in ("left_arm", "right_arm", "left_leg", "right_leg")]
+    grid = [{"name": n, "bins": 5, "lower": 0.0, "upper": 1.0}
+            for n in ("left_arm", "right_arm", "left_leg", "right_leg")]
     grid.append({"name": "safety", "bins": 12, "lower": 1.0, "upper": 2.2})
     bins = np.array([d["bins"] for d in grid])
     lower = np.array([d["lower"] for d in grid])

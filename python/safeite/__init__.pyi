@@ -1,5 +1,5 @@
 # Type stub of the safeite module (checked against the module by python/tests/test_stub.py).
-from typing import Any, Callable, Dict, List, Optional, Sequence, Union
+from typing import Any, Callable, Dict, List, Optional, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -21,11 +21,11 @@ class StateError(Error, RuntimeError): ...
 
 class Map:
     @staticmethod
-    def load(path: str) -> Map: ...
+    def load(path: str) -> "Map": ...
     @staticmethod
     def from_arrays(grid: List[Dict[str, Any]], solutions: _ArrayLike, objectives: _ArrayLike, descriptors: _ArrayLike,
                     measures: _ArrayLike, measure_names: List[str], threshold: Optional[float] = None,
-                    threshold_measure: str = "safety") -> Map: ...
+                    threshold_measure: str = "safety") -> "Map": ...
     @property
     def descriptors(self) -> npt.NDArray[np.float64]: ...
     @property

@@ -1,5 +1,5 @@
 # Type stub of safeite.gp (checked against the module by python/tests/test_stub.py).
-from typing import List, Optional, Sequence, Tuple
+from typing import Optional, Sequence, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -35,7 +35,8 @@ class CandidateGP:
 
 def upper_confidence_bound(posterior: Posterior, kappa: float) -> npt.NDArray[np.float64]: ...
 def expected_improvement(posterior: Posterior, incumbent: float, log: bool = False) -> npt.NDArray[np.float64]: ...
-def log_probability_of_feasibility(constraints: Sequence[Posterior], num_candidates: int) -> npt.NDArray[np.float64]: ...
+def log_probability_of_feasibility(constraints: Sequence[Posterior],
+                                   num_candidates: int) -> npt.NDArray[np.float64]: ...
 def constrained_expected_improvement(
     objective: Posterior, constraints: Sequence[Posterior], incumbent: Optional[float] = None
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], bool]: ...

@@ -154,7 +154,8 @@ def check_pairwise_stats(scripts):
     x = rng.integers(0, 10, n + 1)
     y = x + rng.choice([-1.5, -0.5, 0.5, 1.5], n + 1, p=[0.25, 0.2, 0.3, 0.25])  # no zeros, ties
     ref = wilcoxon(x, y, zero_method="pratt", method="approx").pvalue
-    check(1e-4 < ref and math.isclose(pairwise_stats.wilcoxon_p(x, y), ref, rel_tol=1e-12), f"{n + 1} pairs: p vs scipy {ref}")
+    check(1e-4 < ref and math.isclose(pairwise_stats.wilcoxon_p(x, y), ref, rel_tol=1e-12),
+          f"{n + 1} pairs: p vs scipy {ref}")
     x, y = rng.integers(0, 10, n), rng.integers(0, 10, n) + 0.5 * (rng.random(n) < 0.3)  # ties and zeros
     got = pairwise_stats.wilcoxon_p(x, y)
     check(abs(got - wilcoxon(x, y, zero_method="pratt", method="approx").pvalue) < 0.01, f"{n} pairs: exact p {got}")
@@ -233,7 +234,8 @@ def check_pages(d, summary, scripts):
     holm_cell = f"| {t['pairs']} | "
     for needle in ("best safe speed m/s, no safe trial as 0 (measured)", "runs with a safe trial (measured)",
                    "runs without a safe trial |", "best safe speed: Holm p | A12 |",
-                   "| 2: locked_hip | IT&E | 29.0 [28.8, 30.0] | about 29 | 0.105 [0.098, 0.122] | 0.110 [0.100, 0.125] |",
+                   "| 2: locked_hip | IT&E | 29.0 [28.8, 30.0] | about 29 | 0.105 [0.098, 0.122] | "
+                   "0.110 [0.100, 0.125] |",
                    f"| locked_hip | IT&E vs sIT&E {holm_cell}", "results_fig_curves.png"):
         check(needle in text, f"results page lacks {needle!r}")
 
