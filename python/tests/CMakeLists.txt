@@ -1,6 +1,9 @@
-# pytest suites of the safeite module, run by CTest with Debian's interpreter and PYTHONPATH set to
-# the build tree's package. Label `python` (cmake/SafeIteOptions.cmake); the speed-up test of the
-# GIL release also carries `threads`.
+# pytest suites of the safeite module and of the scripts that read maps and trial logs
+# (test_map_scripts, test_trial_log), run by CTest with Debian's interpreter and PYTHONPATH set to
+# the build tree's package. Label `python` (cmake/SafeIteOptions.cmake).
+# Skips are reported as skips: a suite whose tests were all skipped exits 77 (conftest.py), declared
+# as SKIP_RETURN_CODE; a suite that collects no test exits 5, a failure. The GIL speed-up test,
+# which skips on a busy or one-core machine, is a CTest test of its own so that its skip shows.
 find_program(SAFEITE_PYTEST_CHECK NAMES pytest-3 pytest)
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy" RESULT_VARIABLE _no_pytest OUTPUT_QUIET ERROR_QUIET)
 if(_no_pytest)
@@ -10,11 +13,14 @@ endif()
 set(_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "SAFEITE_CLI=$<TARGET_FILE:safe-ite>"
          "SAFEITE_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "SAFEITE_TEST_CACHE=${PROJECT_BINARY_DIR}/tests/python"
          "PYTHONDONTWRITEBYTECODE=1")
-foreach(suite api bad_inputs cli_equal lifetimes gil interrupt)
-  add_test(NAME python_${suite}
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
-  set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT "${_env}" LABELS python TIMEOUT 300)
+set(_pytest ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider)
+# (test_stub: the stub (.pyi) against the module, every public name in both, and mypy on the examples.)
+foreach(suite api bad_inputs cli_equal lifetimes interrupt stub map_scripts trial_log)
+  add_test(NAME python_${suite} COMMAND ${_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
 endforeach()
-# The stub (.pyi) against the module: every public name in both, and mypy on the examples.
-add_test(NAME python_stub COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_stub.py)
-set_tests_properties(python_stub PROPERTIES ENVIRONMENT "${_env}" LABELS python TIMEOUT 300)
+add_test(NAME python_gil COMMAND ${_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_gil.py -k "not speed_up")
+add_test(NAME python_gil_speed_up COMMAND ${_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_gil.py -k speed_up)
+foreach(suite api bad_inputs cli_equal lifetimes interrupt stub map_scripts trial_log gil gil_speed_up)
+  set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT "${_env}" LABELS python TIMEOUT 300
+                       SKIP_RETURN_CODE 77)
+endforeach()

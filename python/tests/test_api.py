@@ -36,15 +36,10 @@ def test_map_arrays_and_attributes(small_map):
         m.objectives[0] = 1.0
 
 
-def test_cvt_map_access(small_map, tmp_path):
+def test_cvt_map_access(small_map, small_cvt_map_path):
     """A CVT map (docs/qd.md): archive type, centroids, cell centres and cells; a grid has no centroids."""
-    from conftest import map_config_text, run_cli
     assert small_map.archive_type == "grid" and small_map.centroids.shape == (0, 5)
-    text = map_config_text(100).replace("archive:\n  dimensions:\n",
-                                        "archive:\n  type: cvt\n  centroids: 30\n  samples: 600\n  dimensions:\n")
-    (tmp_path / "cvt.yaml").write_text(text.replace(", bins: 3", "").replace(", bins: 4", ""))
-    run_cli("map", "build", "--config", tmp_path / "cvt.yaml", "--out", tmp_path / "cvt.h5", "--quiet")
-    m = safeite.Map.load(str(tmp_path / "cvt.h5"))
+    m = safeite.Map.load(str(small_cvt_map_path))
     assert m.archive_type == "cvt" and m.num_cells == 30
     assert m.centroids.shape == (30, 5) and not m.centroids.flags.writeable
     assert all("bins" not in d for d in m.grid)
@@ -68,7 +63,7 @@ def test_map_save_round_trip(small_map, tmp_path):
 
 def test_map_from_arrays(tmp_path):
     rng = np.random.default_rng(0)
-    grid = [{"name": "a", "bins": 10, "lower": 0.0, "upper": 1.0}, {"name": "b", "bins": 10, "lower": 0.0, "upper": 1.0}]
+    grid = [{"name": n, "bins": 10, "lower": 0.0, "upper": 1.0} for n in ("a", "b")]
     desc = rng.random((300, 2))
     m = safeite.Map.from_arrays(grid, rng.random((300, 4)), rng.random(300), desc, rng.random((300, 1)), ["safety"],
                                 threshold=0.5)

@@ -6,7 +6,7 @@ import json
 import numpy as np
 
 import safeite
-from conftest import read_jsonl, run_cli
+from conftest import read_log, run_cli
 
 
 def test_build_map_equals_cli(small_map_config, small_map, tmp_path):
@@ -53,7 +53,7 @@ def test_adaptation_equals_cli_trial_by_trial(small_map_path, small_map, tmp_pat
     ad.log_to(str(py_log), robot=sim.info, robot_name=sim.name)
     while not ad.done:
         ad.tell(**sim(ad.ask()))
-    cli_lines, py_lines = read_jsonl(cli_log), read_jsonl(py_log)
+    cli_lines, py_lines = read_log(cli_log), read_log(py_log)
     assert len(cli_lines) == len(py_lines) == 8  # header, 6 trials, summary
     for c, p in zip(cli_lines, py_lines):
         assert strip(c) == strip(p)
@@ -77,7 +77,7 @@ def test_resume_continues_the_same_run(small_map, tmp_path):
     assert again.resume(str(log)) == 2
     safeite.run(again, fake_robot)
     assert [r.cell for r in again.trials] == [r.cell for r in full.trials]
-    lines = read_jsonl(log)
+    lines = read_log(log)
     assert [x["type"] for x in lines] == ["header"] + ["trial"] * 5 + ["summary"]
     # A finished log is refused, as by the CLI.
     with __import__("pytest").raises(safeite.StateError):

@@ -8,8 +8,6 @@ import time
 import numpy as np
 import pytest
 
-import safeite
-
 
 def batch(robot, n=24):
     rng = np.random.default_rng(0)
@@ -37,7 +35,7 @@ def test_other_threads_run_during_a_batch(robot):
 
 def test_two_python_threads_speed_up(robot):
     if (os.cpu_count() or 1) < 2:
-        return
+        pytest.skip(f"needs 2 cores to run two threads at once; this machine has {os.cpu_count() or 1}")
     params = batch(robot)
 
     def one():

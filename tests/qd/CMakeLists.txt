@@ -41,7 +41,9 @@ if(TARGET safeite::qd_mpi)
     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
 
-# scripts/map_heatmap.py on a synthetic 5-D map shaped like the crawler's (`map show --heatmap`).
+# scripts/map_heatmap.py on a synthetic 5-D map shaped like the crawler's (`map show --heatmap`):
+# it draws. Its colours and layout are checked from the pixels on maps with known values by the
+# ctest python_map_scripts (python/tests/test_map_scripts.py).
 add_test(NAME qd_heatmap_script
   COMMAND sh -c "\"$<TARGET_FILE:qd_write_example_map>\" \"$1\" crawler5d && \"${SAFEITE_PYTHON}\" \"${PROJECT_SOURCE_DIR}/scripts/map_heatmap.py\" \"$1\" \"$2\" && test -s \"$2\""
           sh ${CMAKE_CURRENT_BINARY_DIR}/crawler5d.h5 ${CMAKE_CURRENT_BINARY_DIR}/crawler5d.png)
