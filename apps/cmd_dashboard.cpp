@@ -2,18 +2,15 @@
 // a live, read-only local web page of one adaptation or one experiment (docs/dashboard.md).
 
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "command.hpp"
+#include "safeite/core/child_process.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/dashboard/server.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -25,15 +22,13 @@ struct Options {
 };
 
 // Best effort: a desktop's browser through xdg-open; the URL is printed either way.
+// The browser is the user's, not ours: detached, so that stopping the dashboard leaves it open.
 void open_browser(const std::string& url) {
-  std::vector<std::string> args = {"xdg-open", url};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, "xdg-open", nullptr, nullptr, argv.data(), environ) != 0) {
+  ChildProcess xdg_open = ChildProcess::spawn({"xdg-open", url});
+  if (xdg_open.status()) {
     std::fprintf(stderr, "safe-ite dashboard: cannot run xdg-open; open %s in a browser\n", url.c_str());
   }
+  xdg_open.detach();
 }
 
 void run_dashboard(const Options& o) {

@@ -1,12 +1,11 @@
 # safeite::ite_robot, the robot-facing half of the adaptation: the robot interface and its bridge
-# (child process, line channel, protocol) and manual implementations, trial records and trial logs.
+# (a core::ChildProcess or a socket, the line channel, the protocol) and manual implementations, trial records and trial logs.
 # Independent of the GP code and of MuJoCo on purpose (a real robot needs neither).
 safeite_add_library(NAME ite_robot
   SOURCES
     robot.cpp
     protocol.cpp
     line_channel.cpp
-    child_process.cpp
     bridge_robot.cpp
     manual_robot.cpp
     trial_record.cpp

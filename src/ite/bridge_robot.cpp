@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "child_process.hpp"
 #include "line_channel.hpp"
+#include "safeite/core/child_process.hpp"
 #include "safeite/core/error.hpp"
 
 namespace safeite::ite {
@@ -39,7 +39,7 @@ void BridgeOptions::validate() const {
 struct BridgeRobot::Impl {
   BridgeOptions options;
   std::string target;  // the command or the endpoint, for messages
-  std::unique_ptr<detail::ChildProcess> child;
+  std::unique_ptr<ChildProcess> child;
   std::unique_ptr<LineChannel> channel;
   std::optional<BridgeHello> hello;
   bool answered = false;
@@ -54,10 +54,10 @@ struct BridgeRobot::Impl {
   // Why the stream ended: the child's fate, or the peer closing the socket.
   std::string closed_reason(const char* when) {
     if (!child) return std::string("the robot closed the connection ") + when;
-    const auto status = child->wait_exit(0.5);
+    const auto status = child->wait_for(0.5);
     if (!status)
       return std::string("the bridge process closed its stdout ") + when + " (it is still running)";
-    return std::string("the bridge process ") + child->describe_exit() + " " + when;
+    return std::string("the bridge process ") + status->text() + " " + when;
   }
 
   Observation exchange(const TrialRequest& request) {
@@ -122,7 +122,19 @@ std::unique_ptr<BridgeRobot> BridgeRobot::spawn(const std::string& command, cons
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   impl->target = command;
-  impl->child = std::make_unique<detail::ChildProcess>(command);
+  if (command.empty()) throw RobotError("bridge command is empty");
+  // The user's command line, so through the shell; in its own process group, so that stopping it
+  // reaches whatever the shell started. stderr stays ours: the bridge's logs.
+  ChildOptions streams;
+  streams.in = ChildStream::pipe();
+  streams.out = ChildStream::pipe();
+  try {
+    impl->child = std::make_unique<ChildProcess>(ChildProcess::shell(command, streams));
+  } catch (const IoError& e) {
+    throw RobotError("cannot start bridge '" + command + "': " + e.what());
+  }
+  if (const auto& status = impl->child->status())
+    throw RobotError("cannot start bridge '" + command + "': /bin/sh " + status->text());
   const int out = impl->child->release_stdin();
   const int in = impl->child->release_stdout();
   impl->channel = std::make_unique<LineChannel>(in, out, false);

@@ -1,9 +1,6 @@
 #include "safeite/render/frame_writer.hpp"
 
 #include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -16,8 +13,6 @@
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/render/gl_context.hpp"
-
-extern char** environ;
 
 namespace safeite::render {
 
@@ -129,76 +124,48 @@ FrameWriter::FrameWriter(const std::string& path, int width, int height, double 
   }
   args.push_back(partial_);
 
-  int fds[2];
-  if (pipe(fds) != 0) throw IoError(std::string("pipe: ") + std::strerror(errno));
-  // A dead ffmpeg must give EPIPE from write(), not kill safe-ite.
-  signal(SIGPIPE, SIG_IGN);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
-  posix_spawn_file_actions_addclose(&actions, fds[1]);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const int rc = posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[0]);
-  if (rc != 0) {
-    ::close(fds[1]);
-    pid_ = -1;
-    throw RenderError(ffmpeg + ": cannot start (" + std::strerror(rc) + ")");
+  // stdout is unused; stderr goes to a log read back for the message when ffmpeg fails. In our
+  // process group: a Ctrl-C at the terminal stops it with us.
+  ChildOptions streams;
+  streams.in = ChildStream::pipe();
+  streams.out = ChildStream::null();
+  streams.err = ChildStream::file(log_);
+  streams.own_process_group = false;
+  ffmpeg_ = ChildProcess::spawn(args, streams);
+  if (const auto& status = ffmpeg_.status()) {
+    ::unlink(log_.c_str());
+    throw RenderError(ffmpeg + ": cannot start: it " + status->text());
   }
-  pipe_ = fds[1];
 }
 
 FrameWriter::~FrameWriter() { abort(); }
 
 void FrameWriter::abort() {
-  if (pipe_ >= 0) ::close(pipe_);
-  pipe_ = -1;
-  if (pid_ > 0) {
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-    ::unlink(partial_.c_str());
-    ::unlink(log_.c_str());
-  }
+  if (ffmpeg_.pid() < 0 || ffmpeg_.status()) return;
+  ffmpeg_.terminate(0.0);
+  ::unlink(partial_.c_str());
+  ::unlink(log_.c_str());
 }
 
 void FrameWriter::write(const Image& frame) {
-  if (pipe_ < 0) throw StateError("FrameWriter::write after finish");
+  if (ffmpeg_.stdin_fd() < 0) throw StateError("FrameWriter::write after finish");
   if (frame.width != width_ || frame.height != height_)
     throw InvalidArgument("FrameWriter: frame of the wrong size");
-  const std::uint8_t* p = frame.rgb.data();
-  std::size_t left = frame.rgb.size();
-  while (left > 0) {
-    const ssize_t n = ::write(pipe_, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string message = read_log(log_);
-      abort();
-      throw RenderError("ffmpeg stopped taking frames for " + path_ +
-                        (message.empty() ? "" : ": " + message));
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
+  // A dead ffmpeg gives EPIPE here, never a SIGPIPE that would kill safe-ite.
+  if (write_all_no_sigpipe(ffmpeg_.stdin_fd(), frame.rgb.data(), frame.rgb.size()) != 0) {
+    const std::string message = read_log(log_);
+    abort();
+    throw RenderError("ffmpeg stopped taking frames for " + path_ + (message.empty() ? "" : ": " + message));
   }
 }
 
 void FrameWriter::finish() {
-  if (pipe_ < 0) return;
-  ::close(pipe_);
-  pipe_ = -1;
-  int status = 0;
-  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-  }
-  pid_ = -1;
+  if (ffmpeg_.stdin_fd() < 0) return;
+  ffmpeg_.close_stdin();
+  const ExitStatus status = ffmpeg_.wait();
   const std::string message = read_log(log_);
   ::unlink(log_.c_str());
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (!status.success()) {
     ::unlink(partial_.c_str());
     throw RenderError("ffmpeg failed to encode " + path_ + (message.empty() ? "" : ": " + message));
   }

@@ -5,10 +5,9 @@
 // failure removes the partial file. Missing ffmpeg or an unwritable path is a RenderError/IoError
 // raised by the constructor, before any frame is rendered.
 
-#include <sys/types.h>
-
 #include <string>
 
+#include "safeite/core/child_process.hpp"
 #include "safeite/render/image.hpp"
 
 namespace safeite::render {
@@ -37,8 +36,7 @@ class FrameWriter {
   void abort();
   std::string path_, partial_, log_;
   int width_, height_;
-  pid_t pid_ = -1;
-  int pipe_ = -1;
+  ChildProcess ffmpeg_;
 };
 
 }  // namespace safeite::render
