@@ -1,7 +1,7 @@
 # The `safe-ite` CLI: main.cpp plus one cmd_*.cpp per area of subcommands, each parsing its flags
 # and calling the libraries (the pipeline's code lives in src/pipeline).
 file(GLOB SAFEITE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(safe-ite main.cpp gait_source.cpp clip.cpp ${SAFEITE_COMMAND_SOURCES})
+add_executable(safe-ite main.cpp gait_source.cpp clip.cpp python_scripts.cpp ${SAFEITE_COMMAND_SOURCES})
 
 set(_app_libs safeite::core)
 foreach(lib gp bo qd sim render ite pipeline dashboard)

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "python_scripts.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/ite/trial_log.hpp"
 #include "safeite/pipeline/experiment_videos.hpp"
@@ -32,6 +33,7 @@ nlohmann::json write_clip(const pipeline::Gait& gait, const ClipOptions& options
   r.record = {options.seconds > 0 ? options.seconds : gait.seconds, options.fps};
   r.label = gait.label;
   r.threshold = gait.threshold;
+  r.scripts = &python_scripts();
   const render::Recording rec = render::write_gait_clip(
       gait.robot, sim::Damage::named(gait.robot, gait.damage), gait.params, r, video, plot);
   return nlohmann::json{{"speed", rec.result.speed}, {"safety", rec.result.safety}};

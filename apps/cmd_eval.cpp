@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "python_scripts.hpp"
 #include "safeite/pipeline/eval.hpp"
 #include "safeite/render/gait_plot.hpp"
 #include "safeite/sim/controller.hpp"
@@ -36,7 +37,8 @@ void plot(const EvalOptions& f) {
       o.reference ? robot.config().reference : sim::parse_solution(o.params, "--params");
   render::PlotOptions options;
   options.threshold = f.threshold;
-  render::plot_gait(robot, sim::Damage::named(robot, o.damage), x, o.duration, f.plot, options);
+  render::plot_gait(robot, sim::Damage::named(robot, o.damage), x, o.duration, f.plot, options,
+                    app::python_scripts());
   if (!o.json) std::cout << "plot:        " << f.plot << "\n";
 }
 

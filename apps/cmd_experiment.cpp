@@ -8,6 +8,7 @@
 
 #include "clip.hpp"
 #include "command.hpp"
+#include "python_scripts.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/core/progress.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
@@ -75,7 +76,7 @@ void run(const ExperimentOptions& o) {
     std::printf("results: %s/runs.csv, %s/curves.csv\n", o.out.c_str(), o.out.c_str());
     std::fflush(stdout);
   }
-  if (!o.no_report) pipeline::run_report(o.out, o.quiet || o.json);
+  if (!o.no_report) pipeline::run_report(app::python_scripts(), o.out, o.quiet || o.json);
   if (o.videos) app::write_experiment_clips(o.out, "gif", o.clip);
 }
 
@@ -131,7 +132,7 @@ void setup_report(CLI::App& app) {
                 "Also render per damage sIT&E's best safe and IT&E's best gait (as `safe-ite videos DIR`)");
   app::add_clip_options(*cmd, o->clip, "video-");
   cmd->callback([o] {
-    pipeline::run_report(o->dir, o->quiet);
+    pipeline::run_report(app::python_scripts(), o->dir, o->quiet);
     if (o->videos) app::write_experiment_clips(o->dir, "gif", o->clip);
   });
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "python_scripts.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/pipeline/map_description.hpp"
 #include "safeite/qd/archive_file.hpp"
@@ -30,11 +31,11 @@ struct ExportOptions {
 };
 
 void run_show(const ShowOptions& o) {
-  if (!o.heatmap.empty()) pipeline::heatmap_script();  // fail before printing anything
+  if (!o.heatmap.empty()) pipeline::heatmap_script(app::python_scripts());  // fail before printing anything
   const pipeline::MapDescription d = pipeline::describe_map(o.map, qd::load_archive(o.map), o.measures);
   std::cout << (o.json ? d.json.dump() + "\n" : d.text);
   if (!o.heatmap.empty()) {
-    pipeline::draw_map_heatmap(o.map, o.heatmap, o.heatmap_dims);
+    pipeline::draw_map_heatmap(app::python_scripts(), o.map, o.heatmap, o.heatmap_dims);
     if (!o.json) std::cout << "heatmap:          " << o.heatmap << "\n";
   }
 }

@@ -11,6 +11,7 @@
 
 #include "command.hpp"
 #include "gait_source.hpp"
+#include "python_scripts.hpp"
 #include "safeite/pipeline/gait_source.hpp"
 #include "safeite/render/gait_clip.hpp"
 #include "safeite/sim/damage.hpp"
@@ -39,6 +40,7 @@ void run_render(const RenderOptions& o) {
   request.strip = o.strip;
   request.label = gait.label;
   request.threshold = gait.threshold;
+  request.scripts = &app::python_scripts();
   const render::GaitVideo video = render::render_gait_video(
       gait.robot, sim::Damage::named(gait.robot, gait.damage), gait.params, request, o.out);
   if (!o.quiet) std::cout << render::gait_video_text(video, o.out);

@@ -1,10 +1,8 @@
 #include "safeite/pipeline/experiment_results.hpp"
 
 #include <cstdio>
-#include <cstdlib>
 #include <optional>
 
-#include "safeite/core/data_dir.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/ite/summary.hpp"
@@ -58,47 +56,16 @@ void write_results(const std::vector<RunSpec>& runs, const std::string& out) {
   io::atomic_write_file(out + "/curves.csv", curves);
 }
 
-namespace {
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
-}
-
-std::string env_or(const char* name, const std::string& fallback) {
-  const char* v = std::getenv(name);
-  return v && *v ? std::string(v) : fallback;
-}
-
-}  // namespace
-
-void run_report(const std::string& dir, bool quiet) {
+void run_report(const ScriptRunner& scripts, const std::string& dir, bool quiet) {
   if (!io::file_exists(dir + "/runs.csv")) {
     throw IoError(dir + ": no runs.csv here (is it the --out folder of `safe-ite experiment`?)");
   }
-  const std::string scripts = data::scripts_dir();
-  const std::string script = scripts + "/report.py";
-  if (!io::file_exists(script))
-    throw IoError(script + ": no such file (set SAFEITE_SCRIPTS_DIR to the scripts folder)");
-  const std::string python = env_or("SAFEITE_PYTHON", "/usr/bin/python3");
-  if (!io::file_exists(python)) {
-    throw IoError(python +
-                  ": no such interpreter (install python3, or set SAFEITE_PYTHON to one with numpy, scipy "
-                  "and matplotlib)");
-  }
-  const std::string probe =
-      shell_quote(python) + " -c 'import numpy, scipy.stats, matplotlib' >/dev/null 2>&1";
-  if (std::system(probe.c_str()) != 0) {
-    throw IoError(python +
-                  " lacks numpy, scipy or matplotlib (Debian: apt-get install python3-numpy python3-scipy "
-                  "python3-matplotlib; or set SAFEITE_PYTHON)");
-  }
-  std::fflush(stdout);
-  const std::string cmd =
-      shell_quote(python) + " " + shell_quote(script) + " " + shell_quote(dir) + (quiet ? " --quiet" : "");
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) throw IoError("the report failed: " + cmd + " (exit status " + std::to_string(rc) + ")");
+  ScriptCall call{"report.py",
+                  {dir},
+                  {"numpy", "scipy.stats", "matplotlib"},
+                  {"python3-numpy", "python3-scipy", "python3-matplotlib"}};
+  if (quiet) call.args.push_back("--quiet");
+  scripts.run(call);
 }
 
 }  // namespace safeite::pipeline

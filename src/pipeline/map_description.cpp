@@ -1,21 +1,13 @@
 #include "safeite/pipeline/map_description.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cstdarg>
 #include <cstdio>
-#include <cstdlib>
-#include <iostream>
 #include <vector>
 
-#include "safeite/core/data_dir.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/qd/map_summary.hpp"
-
-extern char** environ;
 
 namespace safeite::pipeline {
 
@@ -188,35 +180,13 @@ MapDescription describe_map(const std::string& path, const qd::ArchiveFile& file
   return d;
 }
 
-std::string heatmap_script() {
-  const std::string script = data::scripts_dir() + "/map_heatmap.py";
-  if (!io::file_exists(script)) {
-    throw IoError(script + ": heatmap script not found (set SAFEITE_SCRIPTS_DIR to the folder holding it)");
-  }
-  return script;
-}
+std::string heatmap_script(const ScriptRunner& scripts) { return scripts.find("map_heatmap.py"); }
 
-void draw_map_heatmap(const std::string& map, const std::string& png, const std::string& dims) {
-  const std::string script = heatmap_script();
-  const char* env_python = std::getenv("SAFEITE_PYTHON");
-  const std::string python = env_python != nullptr && *env_python != '\0' ? env_python : "/usr/bin/python3";
-  std::vector<std::string> args = {python, script, map, png};
-  if (!dims.empty()) args.insert(args.end(), {"--dims", dims});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::cout.flush();
-  std::fflush(stdout);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-    throw IoError(python + ": cannot run the Python interpreter for the heatmap");
-  }
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw IoError("heatmap: " + script + " failed (exit status " +
-                  std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                  "); it needs python3-h5py and python3-matplotlib");
-  }
+void draw_map_heatmap(const ScriptRunner& scripts, const std::string& map, const std::string& png,
+                      const std::string& dims) {
+  ScriptCall call{"map_heatmap.py", {map, png}, {}, {"python3-h5py", "python3-matplotlib"}};
+  if (!dims.empty()) call.args.insert(call.args.end(), {"--dims", dims});
+  scripts.run(call);
 }
 
 }  // namespace safeite::pipeline

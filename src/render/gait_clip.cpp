@@ -22,6 +22,7 @@ GaitVideo render_gait_video(const sim::Robot& robot, const sim::Damage& damage,
   request.footer = r.label;
   request.threshold = r.threshold;
   request.strip = r.strip;
+  request.scripts = r.scripts;
   video.stats = write_video(robot, request, out);
   return video;
 }
@@ -45,6 +46,7 @@ std::string gait_video_text(const GaitVideo& video, const std::string& out) {
 Recording write_gait_clip(const sim::Robot& robot, const sim::Damage& damage,
                           const std::vector<double>& params, const GaitVideoRequest& r,
                           const std::string& video, const std::string& plot) {
+  if (r.scripts == nullptr) throw InvalidArgument("write_gait_clip: the force plot needs a script runner");
   Recording rec = record_gait(robot, damage, params, r.record);
   VideoRequest request;
   request.views = {&rec};
@@ -59,7 +61,7 @@ Recording write_gait_clip(const sim::Robot& robot, const sim::Damage& damage,
   options.height = 360;
   options.seconds = rec.seconds;
   options.title = r.label;
-  write_gait_plot(rec.trace, plot, options);
+  write_gait_plot(rec.trace, plot, options, *r.scripts);
   return rec;
 }
 

@@ -1,7 +1,5 @@
 #include "safeite/render/gait_plot.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,12 +7,9 @@
 #include <filesystem>
 #include <vector>
 
-#include "safeite/core/data_dir.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/render/recording.hpp"
-
-extern char** environ;
 
 namespace safeite::render {
 
@@ -22,29 +17,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string script_path() {
-  const std::string script = data::scripts_dir() + "/gait_plot.py";
-  if (!io::file_exists(script))
-    throw IoError(script + ": plot script not found (set SAFEITE_SCRIPTS_DIR to the folder holding it)");
-  return script;
-}
+constexpr const char* kScript = "gait_plot.py";
 
-void run_script(std::vector<std::string> args) {
-  const char* env = std::getenv("SAFEITE_PYTHON");
-  const std::string python = env != nullptr && *env != '\0' ? env : "/usr/bin/python3";
-  args.insert(args.begin(), {python, script_path()});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-    throw IoError(python + ": cannot run the Python interpreter for the gait plot");
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw IoError("gait plot: " + args[1] + " failed (exit status " +
-                  std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                  "; its message is above); it needs python3-matplotlib");
-  }
+void run_script(const ScriptRunner& scripts, std::vector<std::string> args) {
+  scripts.run({kScript, std::move(args), {}, {"python3-matplotlib"}});
 }
 
 // A private temporary folder, removed with everything in it.
@@ -76,18 +52,19 @@ std::string trace_file(const TempDir& dir, const sim::StepTrace& trace, const Pl
 
 }  // namespace
 
-void write_gait_plot(const sim::StepTrace& trace, const std::string& png, const PlotOptions& options) {
-  script_path();  // fail before anything else
+void write_gait_plot(const sim::StepTrace& trace, const std::string& png, const PlotOptions& options,
+                     const ScriptRunner& scripts) {
+  scripts.find(kScript);  // fail before anything else
   TempDir dir;
   const std::string tmp = dir.path + "/plot.png";
-  run_script({trace_file(dir, trace, options), tmp});
+  run_script(scripts, {trace_file(dir, trace, options), tmp});
   io::atomic_write_file(png, io::read_file(tmp));
 }
 
 sim::EvaluationResult plot_gait(const sim::Robot& robot, const sim::Damage& damage,
                                 const std::vector<double>& params, double seconds, const std::string& png,
-                                PlotOptions options) {
-  script_path();
+                                PlotOptions options, const ScriptRunner& scripts) {
+  scripts.find(kScript);
   const Recording rec = record_gait(robot, damage, params, {seconds, 1.0});
   if (options.title.empty()) {
     char buf[160];
@@ -96,14 +73,15 @@ sim::EvaluationResult plot_gait(const sim::Robot& robot, const sim::Damage& dama
     options.title = buf;
   }
   if (options.seconds <= 0) options.seconds = rec.seconds;
-  write_gait_plot(rec.trace, png, options);
+  write_gait_plot(rec.trace, png, options, scripts);
   return rec.result;
 }
 
-PlotStrip gait_plot_strip(const sim::StepTrace& trace, const PlotOptions& options) {
+PlotStrip gait_plot_strip(const sim::StepTrace& trace, const PlotOptions& options,
+                          const ScriptRunner& scripts) {
   TempDir dir;
   const std::string raw = dir.path + "/plot.rgb";
-  run_script({trace_file(dir, trace, options), "--raw", raw});
+  run_script(scripts, {trace_file(dir, trace, options), "--raw", raw});
   const auto layout = nlohmann::json::parse(io::read_file(raw + ".json"));
   PlotStrip strip;
   strip.image = Image(layout.at("width").get<int>(), layout.at("height").get<int>());

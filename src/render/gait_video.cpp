@@ -33,6 +33,7 @@ void check_request(const VideoRequest& r) {
     throw InvalidArgument("--size: each side must be 16..4096 pixels");
   if (r.strip && r.width < 200)
     throw InvalidArgument("--strip: the plot needs views at least 200 pixels wide");
+  if (r.strip && r.scripts == nullptr) throw InvalidArgument("VideoRequest: a strip needs its script runner");
   for (const Recording* v : r.views) {
     if (v->frames() != r.views[0]->frames())
       throw InvalidArgument("the gaits of a video must have the same length");
@@ -80,8 +81,8 @@ VideoStats write_video(const sim::Robot& robot, const VideoRequest& request, con
   std::vector<PlotStrip> strips;
   for (int i = 0; i < n && request.strip; ++i) {
     const Recording& rec = *request.views[i];
-    strips.push_back(
-        gait_plot_strip(rec.trace, {request.threshold, title(i), rec.seconds, request.width, strip_h}));
+    strips.push_back(gait_plot_strip(
+        rec.trace, {request.threshold, title(i), rec.seconds, request.width, strip_h}, *request.scripts));
   }
 
   HeadlessContext context;

@@ -20,3 +20,9 @@ add_test(NAME hexapod_results_page
   COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_hexapod_md.py ${PROJECT_SOURCE_DIR}/scripts/hexapod_md.py
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 set_tests_properties(hexapod_results_page PROPERTIES LABELS unit TIMEOUT 60)
+
+# The CLI's one Python script runner (apps/python_scripts.cpp) on scripts the test writes: unit.
+safeite_add_test(NAME test_python_scripts SOURCES test_python_scripts.cpp ${PROJECT_SOURCE_DIR}/apps/python_scripts.cpp
+  LIBS safeite::core LABELS unit)
+target_include_directories(test_python_scripts PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_compile_definitions(test_python_scripts PRIVATE SAFEITE_PYTHON="${SAFEITE_PYTHON}")

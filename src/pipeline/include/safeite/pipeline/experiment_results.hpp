@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "safeite/core/script_runner.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
 
 namespace safeite::pipeline {
@@ -13,9 +14,9 @@ namespace safeite::pipeline {
 // not finished).
 void write_results(const std::vector<RunSpec>& runs, const std::string& out);
 
-// Runs scripts/report.py on `dir` (script folder: $SAFEITE_SCRIPTS_DIR, else the source tree's;
-// python: $SAFEITE_PYTHON, else /usr/bin/python3). Throws IoError if `dir` has no runs.csv,
-// python or its numpy/scipy/matplotlib are missing, or the script fails.
-void run_report(const std::string& dir, bool quiet);
+// Runs scripts/report.py on `dir` with `scripts` (the CLI's: apps/python_scripts.hpp). Throws
+// IoError if `dir` has no runs.csv, python or its numpy/scipy/matplotlib are missing, or the
+// script fails.
+void run_report(const ScriptRunner& scripts, const std::string& dir, bool quiet);
 
 }  // namespace safeite::pipeline

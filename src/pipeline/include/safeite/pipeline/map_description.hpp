@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "safeite/core/script_runner.hpp"
 #include "safeite/qd/archive_file.hpp"
 
 namespace safeite::pipeline {
@@ -26,12 +27,13 @@ struct MapDescription {
 MapDescription describe_map(const std::string& path, const qd::ArchiveFile& file,
                             const MapDescriptionOptions& options);
 
-// scripts/map_heatmap.py (SAFEITE_SCRIPTS_DIR); IoError if it is not found.
-std::string heatmap_script();
+// The path of scripts/map_heatmap.py; IoError if `scripts` cannot find it.
+std::string heatmap_script(const ScriptRunner& scripts);
 
-// Runs /usr/bin/python3 (or $SAFEITE_PYTHON) on the heatmap script without a shell; IoError if it
-// cannot start or fails. `dims`: for a CVT map, "X,Y", the two dimensions of its Voronoi
-// projection by name ("" = the first two).
-void draw_map_heatmap(const std::string& map, const std::string& png, const std::string& dims = "");
+// Draws the map's heatmap into `png` with scripts/map_heatmap.py, run by `scripts` (the CLI's:
+// apps/python_scripts.hpp); IoError if it cannot start or fails. `dims`: for a CVT map, "X,Y", the
+// two dimensions of its Voronoi projection by name ("" = the first two).
+void draw_map_heatmap(const ScriptRunner& scripts, const std::string& map, const std::string& png,
+                      const std::string& dims = "");
 
 }  // namespace safeite::pipeline

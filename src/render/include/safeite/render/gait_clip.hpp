@@ -14,12 +14,13 @@
 namespace safeite::render {
 
 struct GaitVideoRequest {
-  RecordOptions record;             // episode length and frames per second
-  int width = 640, height = 480;    // per view
-  bool compare = false;             // the intact robot beside the damaged one, same controller
-  bool strip = false;               // the force and footfall plot under each view
-  std::string label;                // where the gait comes from (footer)
-  std::optional<double> threshold;  // BW
+  RecordOptions record;                   // episode length and frames per second
+  int width = 640, height = 480;          // per view
+  bool compare = false;                   // the intact robot beside the damaged one, same controller
+  bool strip = false;                     // the force and footfall plot under each view
+  std::string label;                      // where the gait comes from (footer)
+  std::optional<double> threshold;        // BW
+  const ScriptRunner* scripts = nullptr;  // draws the force plots: needed with `strip` and by clips
 };
 
 struct GaitVideo {
@@ -36,6 +37,7 @@ GaitVideo render_gait_video(const sim::Robot& robot, const sim::Damage& damage,
 std::string gait_video_text(const GaitVideo& video, const std::string& out);
 
 // One recording written as `video` and its force plot (640x360) as `plot`; returns the recording.
+// InvalidArgument if `request.scripts` is null.
 Recording write_gait_clip(const sim::Robot& robot, const sim::Damage& damage,
                           const std::vector<double>& params, const GaitVideoRequest& request,
                           const std::string& video, const std::string& plot);

@@ -1,12 +1,13 @@
 #pragma once
 // The contact-force picture of a gait: total ground normal force over time with the safety
 // statistic and the threshold marked, and the per-limb footfall diagram. Drawn by matplotlib
-// (scripts/gait_plot.py, run with /usr/bin/python3 or $SAFEITE_PYTHON; the scripts folder is
-// $SAFEITE_SCRIPTS_DIR or the source tree's scripts/).
+// (scripts/gait_plot.py), run by the ScriptRunner the caller gives (the CLI's:
+// apps/python_scripts.hpp); this library starts no interpreter itself.
 
 #include <optional>
 #include <string>
 
+#include "safeite/core/script_runner.hpp"
 #include "safeite/render/image.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/evaluation_result.hpp"
@@ -24,13 +25,14 @@ struct PlotOptions {
 };
 
 // Writes the picture to `png`. Throws IoError (script missing or failing, path unwritable).
-void write_gait_plot(const sim::StepTrace& trace, const std::string& png, const PlotOptions& options);
+void write_gait_plot(const sim::StepTrace& trace, const std::string& png, const PlotOptions& options,
+                     const ScriptRunner& scripts);
 
 // Runs `params` once on `robot` with `damage` (no noise; `seconds` <= 0: the robot file's episode)
 // and writes its picture to `png`: what `safe-ite eval --plot` does. Returns the episode's result.
 sim::EvaluationResult plot_gait(const sim::Robot& robot, const sim::Damage& damage,
                                 const std::vector<double>& params, double seconds, const std::string& png,
-                                PlotOptions options);
+                                PlotOptions options, const ScriptRunner& scripts);
 
 // The picture as pixels, for a strip under a video, with the pixel columns of t = 0 and of the
 // end of the time axis (for a moving cursor).
@@ -40,6 +42,7 @@ struct PlotStrip {
   double x_end = 0.0;
   double seconds = 0.0;
 };
-PlotStrip gait_plot_strip(const sim::StepTrace& trace, const PlotOptions& options);
+PlotStrip gait_plot_strip(const sim::StepTrace& trace, const PlotOptions& options,
+                          const ScriptRunner& scripts);
 
 }  // namespace safeite::render

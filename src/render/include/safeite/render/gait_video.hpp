@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "safeite/core/script_runner.hpp"
 #include "safeite/render/recording.hpp"
 #include "safeite/sim/robot.hpp"
 
@@ -21,7 +22,8 @@ struct VideoRequest {
   std::optional<double> threshold;      // BW, the map's safety threshold
   int width = 640;                      // pixels per view
   int height = 480;
-  bool strip = false;  // add the force/footfall plot under each view
+  bool strip = false;                     // add the force/footfall plot under each view
+  const ScriptRunner* scripts = nullptr;  // draws the strips (gait_plot.hpp); needed with `strip`
 };
 
 struct VideoStats {
