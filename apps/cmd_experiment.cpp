@@ -10,6 +10,7 @@
 #include "command.hpp"
 #include "python_scripts.hpp"
 #include "safeite/core/log.hpp"
+#include "safeite/core/mpi_launch.hpp"
 #include "safeite/core/progress.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
 #include "safeite/pipeline/experiment_results.hpp"
@@ -33,20 +34,11 @@ struct ExperimentOptions {
   app::ClipOptions clip;
 };
 
-// Under mpirun, the rank from the launcher's environment (before MPI is initialised): only rank 0
-// talks to the user.
-int launcher_rank() {
-  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
-    if (const char* v = std::getenv(var); v != nullptr && *v != '\0') return std::atoi(v);
-  }
-  return 0;
-}
-
 void run(const ExperimentOptions& o) {
   if (o.videos) render::find_ffmpeg();  // refused now, not after hours of runs
   const pipeline::ExperimentConfig config = pipeline::load_experiment_config(o.config);
   const auto runs = pipeline::plan_runs(config, o.out);
-  const bool root = launcher_rank() == 0;
+  const bool root = mpi_launch().rank == 0;  // under mpirun only rank 0 talks to the user
   if (!o.quiet && !o.json && root) {
     std::printf(
         "experiment %s: %zu damages x %zu algorithms x %zu maps x %d replicates = %zu runs of %d trials\n",

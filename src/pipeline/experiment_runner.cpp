@@ -15,6 +15,7 @@
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/core/log.hpp"
+#include "safeite/core/mpi_launch.hpp"
 #include "safeite/core/progress.hpp"
 #include "safeite/core/stats.hpp"
 #include "safeite/core/task_farm.hpp"
@@ -266,7 +267,7 @@ nlohmann::json run_experiment_mpi(const ExperimentConfig& c, const ExperimentReq
 
 nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest& request) {
 #ifdef SAFEITE_HAVE_MPI
-  if (qd::launched_by_mpi_launcher()) return run_experiment_mpi(c, request);
+  if (mpi_launch().launched) return run_experiment_mpi(c, request);
 #endif
   const int threads = resolve_threads(request.threads);
   nlohmann::json result = prepare_experiment(c, request, threads);

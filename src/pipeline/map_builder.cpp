@@ -14,6 +14,7 @@
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/core/log.hpp"
+#include "safeite/core/mpi_launch.hpp"
 #include "safeite/core/progress.hpp"
 #include "safeite/core/stats.hpp"
 #include "safeite/pipeline/map_robot.hpp"
@@ -69,7 +70,7 @@ class RankEvaluation {
  public:
   RankEvaluation(const MapBuildConfig& config, const MapBuildRequest& request, const sim::Robot& robot) {
 #ifdef SAFEITE_HAVE_MPI
-    if (!request.use_mpi || !qd::launched_by_mpi_launcher()) return;
+    if (!request.use_mpi || !mpi_launch().launched) return;
     int argc = 0;
     char** argv = nullptr;
     session_ = std::make_unique<qd::MpiSession>(argc, argv);

@@ -23,7 +23,4 @@ class MpiSession {
   int size_ = 1;
 };
 
-// True if the process was started by mpirun/mpiexec/srun (OpenMPI, PMI or PMIx variables).
-bool launched_by_mpi_launcher();
-
 }  // namespace safeite::qd
