@@ -1,13 +1,8 @@
 #include "safeite/sim/batch_evaluator.hpp"
 
-#include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
-
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
+#include "safeite/core/thread_pool.hpp"
 #include "safeite/sim/controller.hpp"
 
 namespace safeite::sim {
@@ -38,25 +33,11 @@ std::vector<EvaluationResult> BatchEvaluator::evaluate(const std::vector<std::ve
     }
   }
   std::vector<EvaluationResult> results(params.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&](Evaluator& ev) {
-    for (std::size_t i = next++; i < params.size(); i = next++) {
-      try {
-        results[i] = ev.evaluate(params[i], noise, mix_seed(seed, first_eval_index + i));
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  const std::size_t n_threads = std::min(workers_.size(), std::max<std::size_t>(params.size(), 1));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < n_threads; ++t) pool.emplace_back(work, std::ref(*workers_[t]));
-  work(*workers_[0]);
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+  // Result i depends on i alone (its seed is the global index), not on the worker that ran it.
+  ThreadPool(threads()).run(params.size(), [&](std::size_t i, int worker) {
+    results[i] = workers_[static_cast<std::size_t>(worker)]->evaluate(params[i], noise,
+                                                                      mix_seed(seed, first_eval_index + i));
+  });
   return results;
 }
 

@@ -1,26 +1,22 @@
 #pragma once
-// A typed task farm on threads: every task is handed to the next free worker thread (dynamic
-// scheduling, as slow and fast tasks mix), and the results come back in task order. Its MPI
-// counterpart over ranks is qd::MpiTaskFarm (safeite/qd/mpi_task_farm.hpp); both take a function
+// A typed task farm on threads: a list of tasks in, their results out in task order, over the
+// one thread pool (safeite/core/thread_pool.hpp: dynamic scheduling and its error rule, the first
+// exception rethrown once every worker has stopped, later tasks not started). Its MPI counterpart
+// over ranks is qd::MpiTaskFarm (safeite/qd/mpi_task_farm.hpp); both take a function
 // Result(const Task&, index) so that one task function serves either.
 //
 //   ThreadTaskFarm<RunSpec, RunOutcome> farm(threads, [&](const RunSpec& s, std::uint64_t) { ... });
 //   const std::vector<RunOutcome> outcomes = farm.run(specs, [&](std::size_t done) { progress(done); });
 
-#include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <functional>
-#include <mutex>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/thread_pool.hpp"
 
 namespace safeite {
 
@@ -32,17 +28,14 @@ class ThreadTaskFarm {
  public:
   // `index`: the task's position in the list given to run() (e.g. an evaluation number).
   using Function = std::function<Result(const Task& task, std::uint64_t index)>;
-  // Called on the calling thread with the number of finished tasks.
-  using Progress = std::function<void(std::size_t done)>;
+  using Progress = ThreadPool::Progress;
 
   // `threads` >= 1 (InvalidArgument otherwise).
-  ThreadTaskFarm(int threads, Function function) : threads_(threads), function_(std::move(function)) {
-    if (threads_ < 1)
-      throw InvalidArgument("ThreadTaskFarm: threads must be >= 1, got " + std::to_string(threads_));
+  ThreadTaskFarm(int threads, Function function) : pool_(checked(threads)), function_(std::move(function)) {
     if (!function_) throw InvalidArgument("ThreadTaskFarm: empty task function");
   }
 
-  int threads() const { return threads_; }
+  int threads() const { return pool_.threads(); }
 
   // Runs every task and returns the results in task order. `progress` (optional) is called about
   // every `poll` while tasks run, and once at the end. The first task that throws stops the
@@ -50,59 +43,21 @@ class ThreadTaskFarm {
   std::vector<Result> run(const std::vector<Task>& tasks, const Progress& progress = {},
                           std::chrono::milliseconds poll = std::chrono::milliseconds(200)) const {
     std::vector<Result> results(tasks.size());
-    State state;
-    const int n_workers =
-        static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads_), tasks.size()));
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(n_workers));
-    for (int t = 0; t < n_workers; ++t) pool.emplace_back([&] { work(tasks, results, state); });
-    {
-      std::unique_lock<std::mutex> lock(state.mutex);
-      while (state.finished < n_workers) {
-        state.changed.wait_for(lock, poll);
-        if (progress) {
-          lock.unlock();
-          progress(state.done.load());
-          lock.lock();
-        }
-      }
-    }
-    for (auto& t : pool) t.join();
-    if (state.error) std::rethrow_exception(state.error);
-    if (progress) progress(state.done.load());
+    pool_.run(
+        tasks.size(),
+        [&](std::size_t i, int) { results[i] = function_(tasks[i], static_cast<std::uint64_t>(i)); },
+        progress, poll);
     return results;
   }
 
  private:
-  struct State {
-    std::atomic<std::size_t> next{0};
-    std::atomic<std::size_t> done{0};
-    std::atomic<bool> stop{false};
-    std::mutex mutex;  // guards error, finished
-    std::condition_variable changed;
-    std::exception_ptr error;
-    int finished = 0;  // worker threads that have returned
-  };
-
-  void work(const std::vector<Task>& tasks, std::vector<Result>& results, State& state) const {
-    while (!state.stop) {
-      const std::size_t i = state.next++;
-      if (i >= tasks.size()) break;
-      try {
-        results[i] = function_(tasks[i], static_cast<std::uint64_t>(i));
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(state.mutex);
-        if (!state.error) state.error = std::current_exception();
-        state.stop = true;
-      }
-      ++state.done;
-    }
-    std::lock_guard<std::mutex> lock(state.mutex);
-    ++state.finished;
-    state.changed.notify_all();
+  static int checked(int threads) {
+    if (threads < 1)
+      throw InvalidArgument("ThreadTaskFarm: threads must be >= 1, got " + std::to_string(threads));
+    return threads;
   }
 
-  int threads_;
+  ThreadPool pool_;
   Function function_;
 };
 

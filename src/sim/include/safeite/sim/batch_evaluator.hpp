@@ -2,7 +2,8 @@
 // Evaluates many solutions on several threads: one Evaluator (mjData) per worker, the (damaged)
 // mjModel shared read-only. Results are independent of the thread count and of scheduling:
 // solution i is evaluated with noise seed mix_seed(seed, first_eval_index + i), so an evaluation
-// is identified by its global index, never by the thread that ran it.
+// is identified by its global index, never by the thread that ran it. The threads are those of
+// safeite::ThreadPool (core/thread_pool.hpp), with its error rule.
 
 #include <cstdint>
 #include <memory>
@@ -25,7 +26,9 @@ class BatchEvaluator {
   BatchEvaluator(const BatchEvaluator&) = delete;
   BatchEvaluator& operator=(const BatchEvaluator&) = delete;
 
-  // Evaluates every solution (each validated first: InvalidArgument naming the index).
+  // Evaluates every solution (each validated first: InvalidArgument naming the index). If an
+  // evaluation throws, no further one is started and its exception is rethrown once every worker
+  // has stopped (ThreadPool's rule).
   std::vector<EvaluationResult> evaluate(const std::vector<std::vector<double>>& params,
                                          std::uint64_t first_eval_index = 0, const NoiseConfig& noise = {},
                                          std::uint64_t seed = 0);
