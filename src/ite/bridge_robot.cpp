@@ -119,10 +119,10 @@ std::unique_ptr<BridgeRobot> BridgeRobot::open(const std::string& target, const 
 
 std::unique_ptr<BridgeRobot> BridgeRobot::spawn(const std::string& command, const BridgeOptions& options) {
   options.validate();
+  if (command.empty()) throw RobotError("bridge command is empty");
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   impl->target = command;
-  if (command.empty()) throw RobotError("bridge command is empty");
   // The user's command line, so through the shell; in its own process group, so that stopping it
   // reaches whatever the shell started. stderr stays ours: the bridge's logs.
   ChildOptions streams;
