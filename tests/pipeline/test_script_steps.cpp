@@ -23,6 +23,7 @@ class FakeRunner : public ScriptRunner {
 
 TEST(ScriptSteps, TheReportRunsReportPyOnTheFolder) {
   const std::string dir = ::testing::TempDir() + "/safeite_report_step";
+  std::filesystem::remove_all(dir);  // a fresh folder: no runs.csv from an earlier run
   std::filesystem::create_directories(dir);
   FakeRunner runner;
   EXPECT_THROW(run_report(runner, dir, false), IoError) << "no runs.csv yet";
