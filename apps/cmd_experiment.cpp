@@ -8,7 +8,9 @@
 
 #include "clip.hpp"
 #include "command.hpp"
+#include "python_scripts.hpp"
 #include "safeite/core/log.hpp"
+#include "safeite/core/mpi_launch.hpp"
 #include "safeite/core/progress.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
 #include "safeite/pipeline/experiment_results.hpp"
@@ -32,20 +34,11 @@ struct ExperimentOptions {
   app::ClipOptions clip;
 };
 
-// Under mpirun, the rank from the launcher's environment (before MPI is initialised): only rank 0
-// talks to the user.
-int launcher_rank() {
-  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
-    if (const char* v = std::getenv(var); v != nullptr && *v != '\0') return std::atoi(v);
-  }
-  return 0;
-}
-
 void run(const ExperimentOptions& o) {
   if (o.videos) render::find_ffmpeg();  // refused now, not after hours of runs
   const pipeline::ExperimentConfig config = pipeline::load_experiment_config(o.config);
   const auto runs = pipeline::plan_runs(config, o.out);
-  const bool root = launcher_rank() == 0;
+  const bool root = mpi_launch().rank == 0;  // under mpirun only rank 0 talks to the user
   if (!o.quiet && !o.json && root) {
     std::printf(
         "experiment %s: %zu damages x %zu algorithms x %zu maps x %d replicates = %zu runs of %d trials\n",
@@ -75,7 +68,7 @@ void run(const ExperimentOptions& o) {
     std::printf("results: %s/runs.csv, %s/curves.csv\n", o.out.c_str(), o.out.c_str());
     std::fflush(stdout);
   }
-  if (!o.no_report) pipeline::run_report(o.out, o.quiet || o.json);
+  if (!o.no_report) pipeline::run_report(app::python_scripts(), o.out, o.quiet || o.json);
   if (o.videos) app::write_experiment_clips(o.out, "gif", o.clip);
 }
 
@@ -131,7 +124,7 @@ void setup_report(CLI::App& app) {
                 "Also render per damage sIT&E's best safe and IT&E's best gait (as `safe-ite videos DIR`)");
   app::add_clip_options(*cmd, o->clip, "video-");
   cmd->callback([o] {
-    pipeline::run_report(o->dir, o->quiet);
+    pipeline::run_report(app::python_scripts(), o->dir, o->quiet);
     if (o->videos) app::write_experiment_clips(o->dir, "gif", o->clip);
   });
 }
