@@ -3,7 +3,7 @@ set(SAFEITE_INSTALL_FULL_DATADIR ${CMAKE_INSTALL_FULL_DATADIR}/safe-ite)
 file(RELATIVE_PATH SAFEITE_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${SAFEITE_INSTALL_FULL_DATADIR})
 configure_file(build_dirs.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/private/build_dirs.hpp @ONLY)
 safeite_add_library(NAME core
-  SOURCES rng.cpp config.cpp io.cpp log.cpp progress.cpp data_dir.cpp stats.cpp range.cpp
+  SOURCES rng.cpp config.cpp io.cpp log.cpp progress.cpp data_dir.cpp stats.cpp range.cpp format.cpp
   DEPS yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(safeite_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 target_include_directories(safeite_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/private)

@@ -4,19 +4,10 @@
 #include <ostream>
 #include <vector>
 
+#include "safeite/core/format.hpp"
 #include "safeite/core/log.hpp"
 
 namespace safeite::pipeline {
-
-namespace {
-
-std::string fmt(double v, int digits = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
-}  // namespace
 
 std::string adaptation_header_text(const ite::Adapter& adapter, const std::string& robot_name) {
   const std::vector<double>& thresholds = adapter.thresholds();
@@ -25,11 +16,7 @@ std::string adaptation_header_text(const ite::Adapter& adapter, const std::strin
                 ite::to_string(adapter.config().algorithm).c_str(), robot_name.c_str(),
                 static_cast<std::size_t>(adapter.prior().size()), thresholds.size() > 1 ? "s" : "");
   std::string s = buf.data();
-  for (double t : thresholds) {
-    char b[64];
-    std::snprintf(b, sizeof b, " %.3f", t);
-    s += b;
-  }
+  for (double t : thresholds) s += " " + format_fixed(t, 3);
   char table[128];
   std::snprintf(table, sizeof table, "\n%5s %8s %10s %10s %10s %10s %6s\n", "trial", "cell", "pred_m/s",
                 "speed_m/s", "pred_safe", "safety", "safe");
@@ -40,9 +27,10 @@ std::string trial_row_text(const ite::TrialRecord& r, const std::string& safety_
   const std::string message = r.message.empty() ? "" : "  " + r.message;
   std::vector<char> buf(message.size() + 128);
   std::snprintf(buf.data(), buf.size(), "%5d %8lld %10s %10s %10s %10s %6s%s\n", r.trial,
-                static_cast<long long>(r.cell), fmt(r.predictions.at("speed").mean).c_str(),
-                r.ok ? fmt(r.speed).c_str() : "-", fmt(r.predictions.at(safety_name).mean).c_str(),
-                r.ok ? fmt(r.safety[0]).c_str() : "-", r.safe ? "yes" : "NO", message.c_str());
+                static_cast<long long>(r.cell), format_fixed(r.predictions.at("speed").mean, 3).c_str(),
+                r.ok ? format_fixed(r.speed, 3).c_str() : "-",
+                format_fixed(r.predictions.at(safety_name).mean, 3).c_str(),
+                r.ok ? format_fixed(r.safety[0], 3).c_str() : "-", r.safe ? "yes" : "NO", message.c_str());
   return buf.data();
 }
 

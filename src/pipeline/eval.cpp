@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/core/rng.hpp"
 #include "safeite/core/stats.hpp"
 #include "safeite/pipeline/sim_map_evaluator.hpp"
@@ -20,16 +21,9 @@ namespace safeite::pipeline {
 
 namespace {
 
-std::string fmt(double v, int precision = 3) {
-  if (!std::isfinite(v)) return "nan";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", precision, v);
-  return buf;
-}
-
 std::string contacts_text(const std::vector<double>& c) {
   std::string s;
-  for (double x : c) s += (s.empty() ? "" : " ") + fmt(x, 2);
+  for (double x : c) s += (s.empty() ? "" : " ") + format_fixed(x, 2);
   return s;
 }
 
@@ -169,36 +163,38 @@ std::string eval_summary_text(const nlohmann::json& j) {
   const auto& top = j["fastest_10pct"];
   std::ostringstream out;
   out << "controllers:            " << j["count"].get<std::size_t>() << " (" << j["threads"].get<int>()
-      << " threads, " << fmt(num(j["wall_time"]), 1) << " s, " << fmt(num(j["evaluations_per_s"]), 1)
-      << " evaluations/s)\n";
-  out << "valid:                  " << fmt(100 * num(j["valid_share"]), 1) << " %\n";
-  out << "speed (m/s):            min " << fmt(num(speed["min"])) << "  median " << fmt(num(speed["median"]))
-      << "  max " << fmt(num(speed["max"])) << "\n";
-  out << "safety (BW):            min " << fmt(num(safety["min"])) << "  median "
-      << fmt(num(safety["median"])) << "  max " << fmt(num(safety["max"])) << "\n";
+      << " threads, " << format_fixed(num(j["wall_time"]), 1) << " s, "
+      << format_fixed(num(j["evaluations_per_s"]), 1) << " evaluations/s)\n";
+  out << "valid:                  " << format_fixed(100 * num(j["valid_share"]), 1) << " %\n";
+  out << "speed (m/s):            min " << format_fixed(num(speed["min"]), 3) << "  median "
+      << format_fixed(num(speed["median"]), 3) << "  max " << format_fixed(num(speed["max"]), 3) << "\n";
+  out << "safety (BW):            min " << format_fixed(num(safety["min"]), 3) << "  median "
+      << format_fixed(num(safety["median"]), 3) << "  max " << format_fixed(num(safety["max"]), 3) << "\n";
   out << "fastest 10% (" << top["count"].get<std::size_t>() << "):       speed median "
-      << fmt(num(top["speed_median"])) << "  safety median " << fmt(num(top["safety_median"]))
-      << "  corr(speed, safety) " << fmt(num(top["corr_speed_safety"])) << "\n";
-  out << "corr(speed, safety), all valid: " << fmt(num(j["corr_speed_safety_all_valid"])) << "\n";
+      << format_fixed(num(top["speed_median"]), 3) << "  safety median "
+      << format_fixed(num(top["safety_median"]), 3) << "  corr(speed, safety) "
+      << format_fixed(num(top["corr_speed_safety"]), 3) << "\n";
+  out << "corr(speed, safety), all valid: " << format_fixed(num(j["corr_speed_safety_all_valid"]), 3) << "\n";
   return out.str();
 }
 
 std::string eval_result_text(const sim::Robot& robot, const sim::EvaluationResult& r) {
   std::ostringstream out;
-  out << "speed:       " << fmt(r.speed) << " m/s\n";
+  out << "speed:       " << format_fixed(r.speed, 3) << " m/s\n";
   out << "contacts:    ";
   for (std::size_t g = 0; g < r.contacts.size(); ++g) {
-    out << (g ? "  " : "") << robot.config().contact_groups[g].name << " " << fmt(r.contacts[g], 2);
+    out << (g ? "  " : "") << robot.config().contact_groups[g].name << " " << format_fixed(r.contacts[g], 2);
   }
   out << "\n";
-  out << "safety:      " << fmt(r.safety) << " BW (" << fmt(100 * robot.config().episode.safety_percentile, 0)
+  out << "safety:      " << format_fixed(r.safety, 3) << " BW ("
+      << format_fixed(100 * robot.config().episode.safety_percentile, 0)
       << "th percentile of the summed ground normal force)\n";
-  out << "peak force:  " << fmt(r.peak_force) << " BW,  mean force " << fmt(r.mean_force)
-      << " BW,  mean torque " << fmt(r.mean_torque, 2) << " N m\n";
+  out << "peak force:  " << format_fixed(r.peak_force, 3) << " BW,  mean force "
+      << format_fixed(r.mean_force, 3) << " BW,  mean torque " << format_fixed(r.mean_torque, 2) << " N m\n";
   out << "valid:       " << (r.valid ? "yes" : "no (" + r.reason + ")") << "\n";
   out << "steps:       " << r.steps << "\n";
-  out << "sim time:    " << fmt(r.sim_time, 3) << " s\n";
-  out << "wall time:   " << fmt(r.wall_time, 4) << " s\n";
+  out << "sim time:    " << format_fixed(r.sim_time, 3) << " s\n";
+  out << "wall time:   " << format_fixed(r.wall_time, 4) << " s\n";
   return out.str();
 }
 
@@ -217,8 +213,8 @@ std::string damage_table_header(const std::vector<std::string>& groups) {
 }
 
 std::string damage_table_row(const std::string& damage, const sim::EvaluationResult& r) {
-  return table_line(damage, fmt(r.speed), fmt(r.safety), contacts_text(r.contacts),
-                    contacts_width(r.contacts.size()), r.valid ? "yes" : "no", fmt(r.wall_time, 3));
+  return table_line(damage, format_fixed(r.speed, 3), format_fixed(r.safety, 3), contacts_text(r.contacts),
+                    contacts_width(r.contacts.size()), r.valid ? "yes" : "no", format_fixed(r.wall_time, 3));
 }
 
 void run_eval(const EvalRequest& o, std::ostream& out) {

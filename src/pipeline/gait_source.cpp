@@ -1,10 +1,10 @@
 #include "safeite/pipeline/gait_source.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/ite/summary.hpp"
 #include "safeite/ite/trial_log.hpp"
@@ -18,12 +18,6 @@ namespace safeite::pipeline {
 namespace {
 
 std::string base_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
-
-std::string number(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 Gait from_map(const GaitSourceOptions& o) {
   const MapForAdaptation map = load_map_for_adaptation(o.map);
@@ -53,11 +47,12 @@ Gait from_map(const GaitSourceOptions& o) {
   g.params.assign(archive.solution_data(cell), archive.solution_data(cell) + archive.solution_dim());
   g.label = base_name(o.map) + " cell " + std::to_string(cell);
   if (qd::has_measure(archive, "speed"))
-    g.label +=
-        ", speed " + number(archive.measures_data(cell)[qd::measure_index(archive, "speed")], 3) + " m/s";
+    g.label += ", speed " +
+               format_fixed(archive.measures_data(cell)[qd::measure_index(archive, "speed")], 3) + " m/s";
   if (qd::has_measure(archive, map.threshold_measure))
-    g.label += ", " + map.threshold_measure + " " +
-               number(archive.measures_data(cell)[qd::measure_index(archive, map.threshold_measure)], 2);
+    g.label +=
+        ", " + map.threshold_measure + " " +
+        format_fixed(archive.measures_data(cell)[qd::measure_index(archive, map.threshold_measure)], 2);
   return g;
 }
 

@@ -2,20 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/render/gl_context.hpp"
 
 namespace safeite::render {
 
 namespace {
-
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -30,9 +24,9 @@ Overlay frame_overlay(const Recording& rec, std::size_t frame, std::optional<dou
       rec.trace.steps() > 0 ? rec.trace.safety_until(std::min(k, rec.trace.steps() - 1)) : 0.0;
   const double shown_time = rec.ended(frame) ? static_cast<double>(frame) / rec.fps : rec.time(frame);
   o.labels = "time\nspeed\nsafety";
-  std::string s = fixed(safety, 2) + " BW";
-  if (threshold) s += (safety > *threshold ? " > " : " <= ") + fixed(*threshold, 2) + " threshold";
-  o.values = fixed(shown_time, 2) + " s\n" + fixed(speed, 3) + " m/s\n" + s;
+  std::string s = format_fixed(safety, 2) + " BW";
+  if (threshold) s += (safety > *threshold ? " > " : " <= ") + format_fixed(*threshold, 2) + " threshold";
+  o.values = format_fixed(shown_time, 2) + " s\n" + format_fixed(speed, 3) + " m/s\n" + s;
   if (rec.ended(frame)) {
     o.labels += "\nstopped";
     o.values += "\n" + rec.result.reason;
