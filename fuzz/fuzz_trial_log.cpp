@@ -1,13 +1,16 @@
 // Fuzzes the trial-log reader (ite::read_trial_log, trial_from_json, header_from_json) and the
 // resume path: any file must either read or throw safeite::Error (IoError for corruption); a log
 // that reads must also resume (or be refused as finished), and after the resume cut the file
-// must read back to the same trials with no partial line.
+// must read back to the same trials with no partial line. The follower's mode of the same reader
+// (TrialLogReader kSkip, fed in two pieces) must never throw, and must agree with a strict read
+// that succeeds.
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 #include "fuzz_util.hpp"
 #include "safeite/core/error.hpp"
@@ -32,12 +35,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const Error&) {
     }
   }
+  const std::string text = fuzz::as_string(data, size);
+  ite::TrialLogReader tolerant(path, ite::TrialLogReader::OnBadLine::kSkip);
+  const std::size_t cut = size > 0 ? data[0] % (size + 1) : 0;
+  tolerant.feed(std::string_view(text).substr(0, cut));
+  tolerant.feed(std::string_view(text).substr(cut));
+  tolerant.finish();
   ite::TrialLogContents contents;
   try {
     contents = ite::read_trial_log(path);
   } catch (const Error&) {
     return 0;
   }
+  if (!tolerant.problems().empty() || tolerant.contents().trials.size() != contents.trials.size() ||
+      tolerant.contents().valid_bytes != contents.valid_bytes ||
+      !tolerant.contents().summary != !contents.summary)
+    std::abort();
   for (std::size_t i = 0; i < contents.trials.size(); ++i) {
     if (contents.trials[i].trial != static_cast<int>(i) + 1) std::abort();
   }

@@ -73,16 +73,15 @@ json proposal_json(const ite::Proposal& p) {
 }
 
 // The Adapter of the logged run with every logged trial replayed into it.
-ite::Adapter replayed_adapter(const MapData& map, const LogState& log) {
-  const ite::LogHeader header = ite::header_from_json(log.header);
-  const json& config = header.config;
+ite::Adapter replayed_adapter(const MapData& map, const LogState& state) {
+  const json& config = state.log.contents().header.config;
   if (!config.is_object() || !config.contains("adapt"))
     throw InvalidArgument("the log header's config has no resolved \"adapt\" settings");
   const ite::AdaptConfig cfg = ite::adapt_config_from_json(config.at("adapt"));
   const auto measures = config.at("safety_measures").get<std::vector<std::string>>();
   const auto thresholds = config.at("thresholds").get<std::vector<double>>();
   ite::Adapter adapter(ite::map_prior_from_archive(map.file->archive, measures, thresholds, map.hash), cfg);
-  for (const json& line : log.trials) adapter.replay(ite::trial_from_json(line));
+  for (const ite::TrialRecord& trial : state.log.contents().trials) adapter.replay(trial);
   return adapter;
 }
 
@@ -98,13 +97,14 @@ MapData load_map(const std::string& path) {
   return m;
 }
 
-json models_after(const MapData& map, const LogState& log) {
-  if (log.header.is_null()) return unavailable("the log has no header yet");
-  if (log.header.value("map_hash", "") != map.hash)
-    return unavailable("the log was written for another map (hash " + log.header.value("map_hash", "?") +
-                       ", this map's is " + map.hash + ")");
+json models_after(const MapData& map, const LogState& state) {
+  if (!state.log.has_header()) return unavailable("the log has no header yet");
+  const std::string& map_hash = state.log.contents().header.map_hash;
+  if (map_hash != map.hash)
+    return unavailable("the log was written for another map (hash " + map_hash + ", this map's is " +
+                       map.hash + ")");
   try {
-    ite::Adapter adapter = replayed_adapter(map, log);
+    ite::Adapter adapter = replayed_adapter(map, state);
     const auto& speed = adapter.speed_model().posterior();
     std::vector<const gp::Posterior*> constraints;
     for (std::size_t i = 0; i < adapter.thresholds().size(); ++i)
@@ -114,7 +114,7 @@ json models_after(const MapData& map, const LogState& log) {
     const double threshold = adapter.thresholds()[0];
     const double cscale =
         adapter.config().constraint_scale.size() > 0 ? adapter.config().constraint_scale[0] : 1.0;
-    json j = {{"available", true}, {"trials", log.trials.size()}};
+    json j = {{"available", true}, {"trials", state.log.contents().trials.size()}};
     json cell = json::array(), mean = json::array(), sigma = json::array(), p_safe = json::array(),
          safety = json::array();
     for (Eigen::Index i = 0; i < speed.size(); ++i) {
@@ -130,7 +130,7 @@ json models_after(const MapData& map, const LogState& log) {
     j["p_safe"] = std::move(p_safe);
     j["safety_mean"] = std::move(safety);
     j["proposal"] = nullptr;
-    if (log.summary.is_null() && !adapter.done()) j["proposal"] = proposal_json(adapter.ask());
+    if (!state.log.contents().summary && !adapter.done()) j["proposal"] = proposal_json(adapter.ask());
     return j;
   } catch (const std::exception& e) {
     return unavailable(std::string("cannot replay the log into the models: ") + e.what());

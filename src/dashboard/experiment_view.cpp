@@ -41,14 +41,13 @@ json run_json(const std::string& damage, const std::string& algorithm, int map, 
               const LogState& s) {
   int unsafe = 0, failed = 0;
   json best = nullptr, first_safe = nullptr, curve = json::array();
-  for (const json& t : s.trials) {
-    const bool ok = t.value("ok", false), safe = t.value("safe", false);
-    if (!ok) ++failed;
-    if (ok && !safe) ++unsafe;
-    if (safe) {
-      const double v = t.value("speed", 0.0);
-      if (best.is_null() || v > best.get<double>()) best = v;
-      if (first_safe.is_null()) first_safe = t.value("trial", 0);
+  const std::vector<ite::TrialRecord>& trials = s.log.contents().trials;
+  for (const ite::TrialRecord& t : trials) {
+    if (!t.ok) ++failed;
+    if (t.ok && !t.safe) ++unsafe;
+    if (t.safe) {
+      if (best.is_null() || t.speed > best.get<double>()) best = t.speed;
+      if (first_safe.is_null()) first_safe = t.trial;
     }
     curve.push_back(best);
   }
@@ -56,12 +55,12 @@ json run_json(const std::string& damage, const std::string& algorithm, int map, 
           {"algorithm", algorithm},
           {"map", map},
           {"replicate", replicate},
-          {"trials", s.trials.size()},
+          {"trials", trials.size()},
           {"unsafe_trials", unsafe},
           {"failed_trials", failed},
           {"best_safe_speed", best},
           {"first_safe_trial", first_safe},
-          {"finished", !s.summary.is_null()},
+          {"finished", s.log.contents().summary.has_value()},
           {"curve", std::move(curve)}};
 }
 
@@ -124,14 +123,14 @@ json ExperimentScanner::scan() {
     const LogState& s = run.log.state();
     if (!s.exists) continue;
     ++started;
-    if (!s.summary.is_null()) {
+    if (s.log.contents().summary) {
       ++finished;
       if (run.finished_at == 0) run.finished_at = mtime_of(path);
       finished_at.push_back(run.finished_at);
     } else {
       run.finished_at = 0;
     }
-    for (const auto& p : s.problems) problems.push_back(path + ": " + p);
+    for (const auto& p : s.log.problems()) problems.push_back(path + ": " + p);
     rows.push_back(run_json(run.damage, run.algorithm, run.map, run.replicate, s));
   }
   const long total = planned_runs(dir_ + "/experiment.yaml");

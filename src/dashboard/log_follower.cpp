@@ -9,18 +9,13 @@
 #include <cstring>
 #include <utility>
 
-#include "safeite/ite/trial_record.hpp"
-
 namespace safeite::dashboard {
-
-using nlohmann::json;
 
 namespace {
 
 constexpr std::size_t kPrefixBytes = 256;
 constexpr std::uint64_t kMaxReadPerPoll = 64ull << 20;  // a huge log is read over several polls
 constexpr std::size_t kMaxLine = 16u << 20;             // a longer "line" is not a trial log
-constexpr std::size_t kMaxProblems = 20;
 
 // Reads [offset, offset + n) of an open file; short only at end of file.
 std::string read_at(int fd, std::uint64_t offset, std::uint64_t n) {
@@ -45,53 +40,16 @@ struct Fd {
 
 }  // namespace
 
-LogFollower::LogFollower(std::string path) : path_(std::move(path)) {}
+LogFollower::LogFollower(std::string path) : path_(std::move(path)), state_(path_) {}
 
 void LogFollower::reset(bool exists) {
   const std::uint64_t generation = state_.generation + 1;
-  state_ = LogState{};
+  state_ = LogState(path_);
   state_.generation = generation;
   state_.exists = exists;
   offset_ = 0;
   inode_ = device_ = 0;
   prefix_.clear();
-  pending_.clear();
-  line_number_ = 0;
-}
-
-void LogFollower::take_line(const std::string& text) {
-  ++line_number_;
-  auto problem = [&](const std::string& what) {
-    if (state_.problems.size() < kMaxProblems)
-      state_.problems.push_back("line " + std::to_string(line_number_) + ": " + what);
-  };
-  json line;
-  try {
-    line = json::parse(text);
-  } catch (const json::exception&) {
-    return problem("not JSON");
-  }
-  if (!line.is_object() || !line.contains("type") || !line["type"].is_string())
-    return problem("not a log line (no \"type\")");
-  const std::string type = line["type"].get<std::string>();
-  try {
-    if (type == "header") {
-      if (!state_.header.is_null()) return problem("a second header");
-      ite::header_from_json(line);  // validates
-      state_.header = std::move(line);
-    } else if (type == "trial") {
-      const ite::TrialRecord r = ite::trial_from_json(line);
-      if (r.trial != static_cast<int>(state_.trials.size()) + 1)
-        return problem("trial " + std::to_string(r.trial) + " out of order");
-      state_.trials.push_back(std::move(line));
-    } else if (type == "summary") {
-      line.erase("type");
-      state_.summary = std::move(line);
-    }
-    // Other types: a newer writer's additions, ignored.
-  } catch (const std::exception& e) {
-    problem(e.what());
-  }
 }
 
 bool LogFollower::poll() {
@@ -120,18 +78,9 @@ bool LogFollower::poll() {
     prefix_ += chunk.substr(0, kPrefixBytes - prefix_.size());
   }
   offset_ += chunk.size();
-  pending_ += chunk;
-  std::size_t start = 0;
-  for (std::size_t eol; (eol = pending_.find('\n', start)) != std::string::npos; start = eol + 1) {
-    std::string line = pending_.substr(start, eol - start);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!line.empty()) take_line(line);
-  }
-  pending_.erase(0, start);
-  if (pending_.size() > kMaxLine) {
-    if (state_.problems.size() < kMaxProblems)
-      state_.problems.push_back("a line longer than 16 MiB: the rest of the file is ignored");
-    pending_.clear();
+  state_.log.feed(chunk);
+  if (state_.log.partial_bytes() > kMaxLine) {
+    state_.log.drop_partial_line("a line longer than 16 MiB: the rest of the file is ignored");
     offset_ = size;
   }
   return changed || !chunk.empty();

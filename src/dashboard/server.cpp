@@ -134,20 +134,21 @@ void DashboardServer::Impl::handle_log(const httplib::Request& req, httplib::Res
   if (!log) return send_error(res, 404, "no log is served (this dashboard shows an experiment)");
   poll_log();
   const LogState& s = log->state();
+  const std::vector<json>& lines = s.log.trial_lines();
   const bool reset = *generation != s.generation;
-  if (reset || *since > s.trials.size()) since = 0;
+  if (reset || *since > lines.size()) since = 0;
   json trials = json::array();
-  for (std::size_t i = *since; i < s.trials.size(); ++i) trials.push_back(s.trials[i]);
+  for (std::size_t i = *since; i < lines.size(); ++i) trials.push_back(lines[i]);
   send_json(res, {{"path", log->path()},
                   {"generation", s.generation},
                   {"reset", reset || *since == 0},
                   {"exists", s.exists},
-                  {"header", s.header},
+                  {"header", s.log.header_line()},
                   {"since", *since},
                   {"trials", std::move(trials)},
-                  {"total_trials", s.trials.size()},
-                  {"summary", s.summary},
-                  {"problems", s.problems},
+                  {"total_trials", lines.size()},
+                  {"summary", s.summary()},
+                  {"problems", s.log.problems()},
                   {"videos", videos()}});
 }
 
@@ -157,7 +158,7 @@ void DashboardServer::Impl::handle_models(httplib::Response& res) {
   if (!log) return send_json(res, {{"available", false}, {"reason", "no trial log is served"}});
   poll_log();
   const LogState& s = log->state();
-  const auto key = std::make_tuple(s.generation, s.trials.size(), s.summary.is_null());
+  const auto key = std::make_tuple(s.generation, s.log.contents().trials.size(), !s.log.contents().summary);
   if (key != models_key || models.is_null()) {
     models = models_after(*map, s);
     models_key = key;

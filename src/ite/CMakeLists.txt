@@ -11,6 +11,7 @@ safeite_add_library(NAME ite_robot
     manual_robot.cpp
     trial_record.cpp
     trial_log.cpp
+    trial_log_reader.cpp
   DEPS safeite::core)
 
 # safeite::ite, the adaptation algorithms (ask/tell over a map prior) with their configs, stopping

@@ -33,65 +33,10 @@ int lock_log(const std::string& path) {
 }  // namespace
 
 TrialLogContents read_trial_log(const std::string& path) {
-  const std::string text = io::read_file(path);
-  TrialLogContents out;
-  bool have_header = false;
-  std::size_t pos = 0;
-  int line_number = 0;
-  while (pos < text.size()) {
-    ++line_number;
-    const std::size_t eol = text.find('\n', pos);
-    if (eol == std::string::npos) {
-      // Only the last line can lack its newline, and only after a crash mid-write.
-      out.truncated_last_line = true;
-      out.warning = path + ": line " + std::to_string(line_number) + " is incomplete (" +
-                    std::to_string(text.size() - pos) +
-                    " bytes without a newline, a crash mid-write?); ignored";
-      break;
-    }
-    const std::string where = path + ": line " + std::to_string(line_number) + ": ";
-    json line;
-    try {
-      line = json::parse(text.begin() + static_cast<std::ptrdiff_t>(pos),
-                         text.begin() + static_cast<std::ptrdiff_t>(eol));
-    } catch (const json::exception& e) {
-      throw IoError(where + "corrupt line (not JSON): " + e.what());
-    }
-    try {
-      if (!line.is_object() || !line.contains("type") || !line["type"].is_string()) {
-        throw InvalidArgument("a log line must be a JSON object with a string \"type\"");
-      }
-      const std::string type = line["type"].get<std::string>();
-      if (!have_header) {
-        if (type != "header")
-          throw InvalidArgument("the first line must be the header, got a \"" + type + "\" line");
-        out.header = header_from_json(line);
-        have_header = true;
-      } else if (out.summary) {
-        throw InvalidArgument("a \"" + type + "\" line after the summary (the summary must be last)");
-      } else if (type == "trial") {
-        TrialRecord record = trial_from_json(line);
-        const int expected = static_cast<int>(out.trials.size()) + 1;
-        if (record.trial != expected) {
-          throw InvalidArgument("trial " + std::to_string(record.trial) + " where trial " +
-                                std::to_string(expected) +
-                                " was expected (trial numbers are consecutive from 1)");
-        }
-        out.trials.push_back(std::move(record));
-      } else if (type == "summary") {
-        line.erase("type");
-        out.summary = std::move(line);
-      } else {
-        throw InvalidArgument("unknown line type \"" + type + "\" (expected header, trial or summary)");
-      }
-    } catch (const InvalidArgument& e) {
-      throw IoError(where + e.what());
-    }
-    pos = eol + 1;
-    out.valid_bytes = pos;
-  }
-  if (!have_header) throw IoError(path + ": not a trial log: it has no complete header line");
-  return out;
+  TrialLogReader reader(path, TrialLogReader::OnBadLine::kThrow);
+  reader.feed(io::read_file(path));
+  reader.finish();
+  return std::move(reader).take_contents();
 }
 
 TrialLogWriter::TrialLogWriter(io::JsonLinesWriter writer, int lock_fd, int next_trial)

@@ -49,8 +49,8 @@ TEST(LogFollower, ReadsTheLogWhileTheWriterHoldsItsLock) {
   LogFollower f(log.string());
   EXPECT_TRUE(f.poll());
   EXPECT_TRUE(f.state().exists);
-  EXPECT_FALSE(f.state().header.is_null());
-  EXPECT_EQ(f.state().trials.size(), 3u);
+  EXPECT_FALSE(f.state().log.header_line().is_null());
+  EXPECT_EQ(f.state().log.trial_lines().size(), 3u);
   EXPECT_FALSE(f.poll());  // nothing new
 }
 
@@ -63,13 +63,13 @@ TEST(LogFollower, TakesOnlyCompleteLinesAndContinuesWhereItStopped) {
   std::ofstream(log, std::ios::binary | std::ios::trunc) << text.substr(0, cut);
   LogFollower f(log.string());
   f.poll();
-  EXPECT_EQ(f.state().trials.size(), 3u);
+  EXPECT_EQ(f.state().log.trial_lines().size(), 3u);
   const auto generation = f.state().generation;
   append(log, text.substr(cut));
   EXPECT_TRUE(f.poll());
-  EXPECT_EQ(f.state().trials.size(), 4u);
+  EXPECT_EQ(f.state().log.trial_lines().size(), 4u);
   EXPECT_EQ(f.state().generation, generation);
-  EXPECT_TRUE(f.state().problems.empty());
+  EXPECT_TRUE(f.state().log.problems().empty());
 }
 
 TEST(LogFollower, StartsAgainWhenTheLogIsTruncatedReplacedOrRewritten) {
@@ -78,14 +78,14 @@ TEST(LogFollower, StartsAgainWhenTheLogIsTruncatedReplacedOrRewritten) {
   fixture::write_log(map_file().string(), log.string(), 5);
   LogFollower f(log.string());
   f.poll();
-  ASSERT_EQ(f.state().trials.size(), 5u);
+  ASSERT_EQ(f.state().log.trial_lines().size(), 5u);
   auto g = f.state().generation;
 
   const std::string text = read(log);
   std::ofstream(log, std::ios::binary | std::ios::trunc) << text.substr(0, text.find('\n') + 1);  // truncated
   EXPECT_TRUE(f.poll());
   EXPECT_GT(f.state().generation, g);
-  EXPECT_EQ(f.state().trials.size(), 0u);
+  EXPECT_EQ(f.state().log.trial_lines().size(), 0u);
   g = f.state().generation;
 
   const fs::path other = dir / "other.jsonl";  // replaced by rename: another inode
@@ -93,7 +93,7 @@ TEST(LogFollower, StartsAgainWhenTheLogIsTruncatedReplacedOrRewritten) {
   fs::rename(other, log);
   EXPECT_TRUE(f.poll());
   EXPECT_GT(f.state().generation, g);
-  EXPECT_EQ(f.state().trials.size(), 2u);
+  EXPECT_EQ(f.state().log.trial_lines().size(), 2u);
   g = f.state().generation;
 
   std::string rewritten = read(log);  // rewritten in place, same size, another first line
@@ -106,7 +106,7 @@ TEST(LogFollower, StartsAgainWhenTheLogIsTruncatedReplacedOrRewritten) {
   }
   EXPECT_TRUE(f.poll());
   EXPECT_GT(f.state().generation, g);
-  EXPECT_EQ(f.state().header.value("algorithm", ""), "SITE");
+  EXPECT_EQ(f.state().log.header_line().value("algorithm", ""), "SITE");
 
   fs::remove(log);  // vanished
   EXPECT_TRUE(f.poll());
@@ -121,10 +121,10 @@ TEST(LogFollower, SkipsBadLinesAndSaysWhich) {
          "not json\n{\"type\": \"trial\", \"trial\": 3}\n[1, 2]\n{\"type\": \"proposal\", \"cell\": 1}\n");
   LogFollower f(log.string());
   f.poll();
-  EXPECT_EQ(f.state().trials.size(), 2u);
-  ASSERT_EQ(f.state().problems.size(), 3u);
-  EXPECT_NE(f.state().problems[0].find("line 4: not JSON"), std::string::npos);
-  EXPECT_NE(f.state().problems[1].find("line 5"), std::string::npos);
+  EXPECT_EQ(f.state().log.trial_lines().size(), 2u);
+  ASSERT_EQ(f.state().log.problems().size(), 3u);
+  EXPECT_NE(f.state().log.problems()[0].find("line 4: corrupt line (not JSON)"), std::string::npos);
+  EXPECT_NE(f.state().log.problems()[1].find("line 5"), std::string::npos);
 }
 
 TEST(LogFollower, WaitsForALogThatDoesNotExistYet) {
@@ -135,7 +135,7 @@ TEST(LogFollower, WaitsForALogThatDoesNotExistYet) {
   fixture::write_log(map_file().string(), log.string(), 1);
   EXPECT_TRUE(f.poll());
   EXPECT_TRUE(f.state().exists);
-  EXPECT_EQ(f.state().trials.size(), 1u);
+  EXPECT_EQ(f.state().log.trial_lines().size(), 1u);
 }
 
 TEST(ExperimentScanner, CountsRunsAgainstThePlanAndReadsTheirLogs) {

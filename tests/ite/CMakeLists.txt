@@ -5,6 +5,7 @@ safeite_add_test(NAME test_ite_robot
     test_bridge_robot.cpp
     test_manual_robot.cpp
     test_robustness.cpp
+    test_trial_log_reader.cpp
   LIBS safeite::ite_robot
   LABELS unit)
 # Stopping rules, summaries and the trial log with its summary line.

@@ -29,6 +29,6 @@ MapData load_map(const std::string& path);
 // "speed_mean": [...], "speed_sigma": [...], "p_safe": [...], "safety_mean": [...],
 // "proposal": {...} | null} with one value per elite in the map's order, or
 // {"available": false, "reason": "..."} (no header yet, another map, a log this build cannot replay).
-nlohmann::json models_after(const MapData& map, const LogState& log);
+nlohmann::json models_after(const MapData& map, const LogState& state);
 
 }  // namespace safeite::dashboard

@@ -3,24 +3,30 @@
 //
 // The adaptation holds an exclusive flock on its log; the follower never takes any lock: it opens
 // the file read-only, reads the bytes appended since its last call from a remembered offset, and
-// keeps a partial last line for the next call. A log truncated (shorter than the offset), replaced
-// (another inode) or rewritten in place (its first bytes changed) is read again from the start,
-// and the generation number goes up so that clients know to drop what they had.
+// hands them to the project's one trial-log reader (ite::TrialLogReader, which keeps a partial last
+// line for the next call, skips bad lines and says which). A log truncated (shorter than the offset),
+// replaced (another inode) or rewritten in place (its first bytes changed) is read again from the start, and
+// the generation number goes up so that clients know to drop what they had.
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "safeite/ite/trial_log_reader.hpp"
+
 namespace safeite::dashboard {
 
 struct LogState {
-  std::uint64_t generation = 0;        // +1 whenever the file was truncated, replaced or vanished
-  bool exists = false;                 // the file could be opened
-  nlohmann::json header;               // the header line, or null before it arrived
-  std::vector<nlohmann::json> trials;  // valid trial lines in order (numbers 1, 2, ...)
-  nlohmann::json summary;              // the summary line (without "type"), or null
-  std::vector<std::string> problems;   // bad lines, skipped ("line 7: ..."); at most 20 kept
+  explicit LogState(const std::string& path) : log(path, ite::TrialLogReader::OnBadLine::kSkip) {}
+
+  std::uint64_t generation = 0;  // +1 whenever the file was truncated, replaced or vanished
+  bool exists = false;           // the file could be opened
+  // What the file holds so far: the header, the valid trials in order (as records and as logged),
+  // the summary, and the bad lines skipped ("line 7: ..."; at most 20 kept).
+  ite::TrialLogReader log;
+  // The summary line (without "type"), or null.
+  nlohmann::json summary() const { return log.contents().summary.value_or(nullptr); }
 };
 
 class LogFollower {
@@ -35,16 +41,13 @@ class LogFollower {
 
  private:
   void reset(bool exists);
-  void take_line(const std::string& line);
 
   std::string path_;
   LogState state_;
   std::uint64_t offset_ = 0;  // bytes consumed (complete lines + pending)
   std::uint64_t inode_ = 0;
   std::uint64_t device_ = 0;
-  std::string prefix_;   // the first bytes read, to notice an in-place rewrite
-  std::string pending_;  // a partial last line
-  int line_number_ = 0;
+  std::string prefix_;  // the first bytes read, to notice an in-place rewrite
 };
 
 }  // namespace safeite::dashboard

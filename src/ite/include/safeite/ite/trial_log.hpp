@@ -20,22 +20,14 @@
 #include <vector>
 
 #include "safeite/core/io.hpp"
+#include "safeite/ite/trial_log_reader.hpp"
 #include "safeite/ite/trial_record.hpp"
 
 namespace safeite::ite {
 
-struct TrialLogContents {
-  LogHeader header;
-  std::vector<TrialRecord> trials;        // trial numbers 1, 2, ... in order
-  std::optional<nlohmann::json> summary;  // the summary line (without "type"), if the run finished
-  bool truncated_last_line = false;       // a partial last line (no newline) was ignored
-  std::string warning;                    // says what was ignored, empty otherwise
-  std::uint64_t valid_bytes = 0;          // length of the complete lines (where a resume continues)
-};
-
-// Reads and validates a whole log: header first, trial numbers consecutive
-// from 1, types and finite numbers, nothing after a summary. Throws IoError
-// "<path>: line N: <problem>" for anything but a partial last line.
+// Reads and validates a whole log (TrialLogReader, kThrow): header first, trial
+// numbers consecutive from 1, types and finite numbers, nothing after a summary.
+// Throws IoError "<path>: line N: <problem>" for anything but a partial last line.
 TrialLogContents read_trial_log(const std::string& path);
 
 class TrialLogWriter {
