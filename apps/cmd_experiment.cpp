@@ -10,6 +10,7 @@
 #include "command.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/core/progress.hpp"
+#include "safeite/pipeline/experiment_layout.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
 #include "safeite/pipeline/experiment_results.hpp"
 #include "safeite/pipeline/experiment_runner.hpp"
@@ -72,7 +73,8 @@ void run(const ExperimentOptions& o) {
       std::printf("MPI: %d ranks (rank 0 built the maps on %d threads and handed out the runs)\n",
                   result["mpi_ranks"].get<int>(), result["threads"].get<int>());
     }
-    std::printf("results: %s/runs.csv, %s/curves.csv\n", o.out.c_str(), o.out.c_str());
+    const pipeline::ExperimentLayout layout(o.out);
+    std::printf("results: %s, %s\n", layout.runs_csv().c_str(), layout.curves_csv().c_str());
     std::fflush(stdout);
   }
   if (!o.no_report) pipeline::run_report(o.out, o.quiet || o.json);

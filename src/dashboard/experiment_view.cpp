@@ -3,13 +3,13 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <vector>
 
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/pipeline/experiment_layout.hpp"
 
 namespace safeite::dashboard {
 
@@ -98,20 +98,17 @@ ExperimentScanner::ExperimentScanner(std::string dir) : dir_(std::move(dir)) {
 
 json ExperimentScanner::scan() {
   json problems = json::array();
-  for (const auto& damage : entries(fs::path(dir_) / "logs", true)) {
+  const pipeline::ExperimentLayout layout(dir_);
+  for (const auto& damage : entries(layout.logs_dir(), true)) {
+    const std::string d = damage.path().filename().string();
     for (const auto& algo : entries(damage.path(), true)) {
+      const std::string a = algo.path().filename().string();
       for (const auto& file : entries(algo.path(), false)) {
-        const std::string name = file.path().filename().string();
-        int map = 0, rep = 0;
-        char tail[8] = {};
-        if (std::sscanf(name.c_str(), "map%d_rep%d.jsonl%7s", &map, &rep, tail) != 2 ||
-            name != "map" + std::to_string(map) + "_rep" + std::to_string(rep) + ".jsonl")
-          continue;
-        const std::string path = file.path().string();
-        if (runs_.count(path) == 0) {
-          runs_.emplace(path, Run{damage.path().filename().string(), algo.path().filename().string(), map,
-                                  rep, LogFollower(path), 0});
-        }
+        const auto run = pipeline::ExperimentLayout::parse_run_log_name(file.path().filename().string());
+        if (!run) continue;
+        const std::string path = layout.run_log(d, a, run->map, run->replicate);
+        if (runs_.count(path) == 0)
+          runs_.emplace(path, Run{d, a, run->map, run->replicate, LogFollower(path), 0});
       }
     }
   }
@@ -133,7 +130,7 @@ json ExperimentScanner::scan() {
     for (const auto& p : s.log.problems()) problems.push_back(path + ": " + p);
     rows.push_back(run_json(run.damage, run.algorithm, run.map, run.replicate, s));
   }
-  const long total = planned_runs(dir_ + "/experiment.yaml");
+  const long total = planned_runs(layout.resolved_config());
   json progress = {
       {"finished", finished}, {"started", started}, {"total", total < 0 ? json(nullptr) : json(total)}};
   progress["eta_s"] = total < 0 ? json(nullptr) : eta_seconds(finished_at, total - finished);
@@ -141,7 +138,7 @@ json ExperimentScanner::scan() {
 }
 
 json ExperimentScanner::summary() const {
-  const std::string path = dir_ + "/summary.json";
+  const std::string path = pipeline::ExperimentLayout(dir_).summary_json();
   std::error_code ec;
   if (!fs::is_regular_file(fs::symlink_status(path, ec))) return nullptr;
   try {

@@ -4,7 +4,7 @@
 # and map transfer analysis. MPI (under mpirun) only through safeite::qd_mpi.
 safeite_add_library(NAME pipeline
   SOURCES map_build_config.cpp measures.cpp sim_map_evaluator.cpp map_robot.cpp map_builder.cpp
-          map_for_adaptation.cpp sim_robot.cpp adaptation_session.cpp adaptation.cpp experiment_config.cpp
+          map_for_adaptation.cpp sim_robot.cpp adaptation_session.cpp adaptation.cpp experiment_config.cpp experiment_layout.cpp
           experiment_plan.cpp experiment_maps.cpp experiment_runner.cpp experiment_results.cpp transfer.cpp
           eval.cpp map_description.cpp adaptation_report.cpp gp_benchmark.cpp gait_source.cpp
           experiment_videos.cpp

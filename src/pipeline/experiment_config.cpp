@@ -10,6 +10,7 @@
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/pipeline/experiment_layout.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/robot.hpp"
 
@@ -169,7 +170,7 @@ ExperimentConfig load_experiment_config(const std::string& path) {
 
 std::string map_path(const ExperimentConfig& c, const std::string& out, int map) {
   if (!c.map_paths.empty()) return c.map_paths.at(static_cast<std::size_t>(map - 1));
-  return absolute(out + "/maps/map" + std::to_string(map) + ".h5");
+  return absolute(ExperimentLayout(out).map(map));
 }
 
 MapBuildConfig map_build_config(const ExperimentConfig& c, int map, int threads) {

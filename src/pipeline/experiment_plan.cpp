@@ -1,5 +1,7 @@
 #include "safeite/pipeline/experiment_plan.hpp"
 
+#include "safeite/pipeline/experiment_layout.hpp"
+
 namespace safeite::pipeline {
 
 std::uint64_t replicate_seed(std::uint64_t base, int map, int replicate) {
@@ -7,15 +9,13 @@ std::uint64_t replicate_seed(std::uint64_t base, int map, int replicate) {
 }
 
 std::vector<RunSpec> plan_runs(const ExperimentConfig& c, const std::string& out) {
+  const ExperimentLayout layout(out);
   std::vector<RunSpec> runs;
   for (const auto& d : c.damages) {
     for (const auto& a : c.algorithms) {
       for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
         for (int r = 1; r <= c.replicates; ++r) {
-          RunSpec s{d, a, k, r, replicate_seed(c.seed, k, r), ""};
-          s.log = out + "/logs/" + d + "/" + a + "/map" + std::to_string(k) + "_rep" + std::to_string(r) +
-                  ".jsonl";
-          runs.push_back(std::move(s));
+          runs.push_back(RunSpec{d, a, k, r, replicate_seed(c.seed, k, r), layout.run_log(d, a, k, r)});
         }
       }
     }

@@ -9,6 +9,7 @@
 #include "safeite/core/io.hpp"
 #include "safeite/ite/summary.hpp"
 #include "safeite/ite/trial_log.hpp"
+#include "safeite/pipeline/experiment_layout.hpp"
 
 namespace safeite::pipeline {
 
@@ -54,8 +55,9 @@ void write_results(const std::vector<RunSpec>& runs, const std::string& out) {
       curves += key + "," + std::to_string(t.trial) + "," + (best ? num(*best) : "") + "\n";
     }
   }
-  io::atomic_write_file(out + "/runs.csv", csv);
-  io::atomic_write_file(out + "/curves.csv", curves);
+  const ExperimentLayout layout(out);
+  io::atomic_write_file(layout.runs_csv(), csv);
+  io::atomic_write_file(layout.curves_csv(), curves);
 }
 
 namespace {
@@ -74,7 +76,7 @@ std::string env_or(const char* name, const std::string& fallback) {
 }  // namespace
 
 void run_report(const std::string& dir, bool quiet) {
-  if (!io::file_exists(dir + "/runs.csv")) {
+  if (!io::file_exists(ExperimentLayout(dir).runs_csv())) {
     throw IoError(dir + ": no runs.csv here (is it the --out folder of `safe-ite experiment`?)");
   }
   const std::string scripts = data::scripts_dir();

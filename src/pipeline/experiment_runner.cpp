@@ -20,6 +20,7 @@
 #include "safeite/core/task_farm.hpp"
 #include "safeite/core/version.hpp"
 #include "safeite/pipeline/adaptation_session.hpp"
+#include "safeite/pipeline/experiment_layout.hpp"
 #include "safeite/pipeline/experiment_maps.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
 #include "safeite/pipeline/experiment_results.hpp"
@@ -143,7 +144,7 @@ void prepare_folder(const ExperimentConfig& c, const ExperimentRequest& request)
   }
   io::make_directories(out);
   const std::string resolved = to_yaml(c, out);
-  const std::string resolved_path = out + "/experiment.yaml";
+  const std::string resolved_path = ExperimentLayout(out).resolved_config();
   if (request.resume && io::file_exists(resolved_path) && io::read_file(resolved_path) != resolved) {
     throw ConfigError(resolved_path + ": this folder was started with another experiment config than " +
                       c.file + " (compare the two; a resume must use the same config)");
@@ -194,7 +195,7 @@ void finish_experiment(nlohmann::json& result, const std::vector<RunSpec>& runs,
   write_results(runs, request.out);
   // For docs/results.md (scripts/results_md.py): times of this invocation (a resumed experiment's
   // earlier sessions are not included) and the machine.
-  io::atomic_write_file(request.out + "/timing.json", result.dump(2) + "\n");
+  io::atomic_write_file(ExperimentLayout(request.out).timing_json(), result.dump(2) + "\n");
 }
 
 // Wall and CPU time of the runs, into `result`.

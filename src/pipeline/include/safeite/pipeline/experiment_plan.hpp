@@ -20,7 +20,7 @@ struct RunSpec {
   int map = 1;        // 1-based
   int replicate = 1;  // 1-based
   std::uint64_t seed = 0;
-  std::string log;  // <out>/logs/<damage>/<algorithm>/map<k>_rep<r>.jsonl
+  std::string log;  // ExperimentLayout::run_log: <out>/logs/<damage>/<algorithm>/map<k>_rep<r>.jsonl
 };
 
 // Every run, in a fixed order (damage, algorithm, map, replicate).
