@@ -2,9 +2,30 @@
 
 namespace safeite::qd {
 
+namespace {
+
+// A resumed run continues from its checkpoint: the lines a run killed after it wrote (beyond
+// `start` evaluations) are cut, and a partial last line, so that each count has one whole line.
+const std::string& cut_after_checkpoint(const std::string& path, bool append, std::uint64_t start) {
+  if (!append || !io::file_exists(path)) return path;
+  const std::string text = io::read_file(path);
+  std::size_t keep = 0;
+  for (std::size_t eol; (eol = text.find('\n', keep)) != std::string::npos; keep = eol + 1) {
+    const auto j = nlohmann::json::parse(text.begin() + static_cast<std::ptrdiff_t>(keep),
+                                         text.begin() + static_cast<std::ptrdiff_t>(eol), nullptr, false);
+    if (j.is_object() && j.contains("evaluations") && j["evaluations"].is_number_unsigned() &&
+        j["evaluations"].get<std::uint64_t>() > start)
+      break;
+  }
+  if (keep != text.size()) io::atomic_write_file(path, text.substr(0, keep));
+  return path;
+}
+
+}  // namespace
+
 StatsWriter::StatsWriter(const std::string& path, std::uint64_t every_evaluations, bool append,
                          std::uint64_t start_evaluations)
-    : writer_(path, !append, /*durable=*/true),
+    : writer_(cut_after_checkpoint(path, append, start_evaluations), !append, /*durable=*/true),
       every_(every_evaluations),
       start_(std::chrono::steady_clock::now()),
       last_time_(start_),

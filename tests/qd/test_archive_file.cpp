@@ -312,6 +312,20 @@ TEST_F(ArchiveFileTest, BadExtraMetadataIsRejectedOnSave) {
   EXPECT_THROW(save_archive(path("no/such/dir/x.h5"), a, {}), IoError);
 }
 
+TEST_F(ArchiveFileTest, AResumedStatsWriterCutsTheLinesBeyondItsCheckpoint) {
+  // A run killed after its checkpoint at 400 evaluations had written lines up to 600 and half a line.
+  std::string before;
+  for (int e : {200, 400, 600}) before += "{\"evaluations\":" + std::to_string(e) + ",\"elapsed_s\":1.0}\n";
+  io::atomic_write_file(path("stats.jsonl"), before + "{\"evaluations\":8");
+  { StatsWriter resumed(path("stats.jsonl"), 200, true, 400); }
+  EXPECT_EQ(io::read_file(path("stats.jsonl")), before.substr(0, before.find("{\"evaluations\":600")));
+  // Appending where the checkpoint was keeps every line.
+  { StatsWriter resumed(path("stats.jsonl"), 200, true, 400); }
+  EXPECT_EQ(io::read_file(path("stats.jsonl")), before.substr(0, before.find("{\"evaluations\":600")));
+  { StatsWriter fresh(path("stats.jsonl"), 200, false); }
+  EXPECT_EQ(io::read_file(path("stats.jsonl")), "");
+}
+
 TEST_F(ArchiveFileTest, StatsWriterWritesOneLinePerInterval) {
   MapElites me = make(9);
   PlanarArmEvaluator evaluator;

@@ -17,8 +17,9 @@ namespace safeite::qd {
 class StatsWriter {
  public:
   // every_evaluations: minimum evaluations between lines (0 or 1 = every batch). append: keep the
-  // lines of a run being resumed instead of truncating the file; start_evaluations: the
-  // evaluation count the run starts from (MapElites::evaluations() when resuming).
+  // lines of a run being resumed instead of truncating the file, up to start_evaluations, the
+  // evaluation count the run starts from (MapElites::evaluations() when resuming): lines beyond it
+  // (written after the checkpoint by a run that was killed) and a partial last line are cut.
   StatsWriter(const std::string& path, std::uint64_t every_evaluations, bool append,
               std::uint64_t start_evaluations = 0);
 
