@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
 #include "safeite/pipeline/adaptation_session.hpp"
 #include "safeite/pipeline/sim_robot.hpp"
 
@@ -141,6 +142,116 @@ TEST(AdaptationSession, RefusesToResumeAnotherRun) {
   AdaptationSession same(ite::Adapter(synthetic_prior(), config(4)), robot, kRobotJson, 1);
   EXPECT_THROW(same.create(dir + "/log.jsonl"), Error) << "a new log never clobbers an existing one";
   EXPECT_THROW(same.run(), StateError) << "no log opened";
+}
+
+// The summary line without its wall time.
+nlohmann::json summary_of(const std::string& path) {
+  nlohmann::json j = ite::read_trial_log(path).summary.value_or(nullptr);
+  if (j.is_object()) j.erase("wall_time_s");
+  return j;
+}
+
+TEST(AdaptationSession, AKilledRunResumesToTheUninterruptedLogWhereverItWasCut) {
+  const std::string dir = scratch("killed");
+  FakeRobot a;
+  AdaptationSession whole(ite::Adapter(synthetic_prior(), config(8)), a, kRobotJson, 1);
+  whole.create(dir + "/whole.jsonl");
+  whole.run();
+  const std::string text = io::read_file(dir + "/whole.jsonl");
+  // Killed after k trials, in the middle of writing the next line (or the summary).
+  std::size_t line_end = text.find('\n') + 1;  // after the header
+  for (int k = 0; k <= 8; ++k) {
+    const std::string cut = dir + "/cut" + std::to_string(k) + ".jsonl";
+    std::ofstream(cut, std::ios::binary) << text.substr(0, line_end + 25);
+    FakeRobot b;
+    AdaptationSession resumed(ite::Adapter(synthetic_prior(), config(8)), b, kRobotJson, 1);
+    ASSERT_EQ(resumed.open(cut), AdaptationSession::Start::kResumed) << k;
+    resumed.run();
+    EXPECT_EQ(b.calls, 8 - k) << "the " << k << " logged trials are replayed, not run again";
+    EXPECT_EQ(trials_of(cut), trials_of(dir + "/whole.jsonl")) << "cut after " << k << " trials";
+    EXPECT_EQ(summary_of(cut), summary_of(dir + "/whole.jsonl")) << k;
+    line_end = text.find('\n', line_end) + 1;
+  }
+}
+
+// Fails on one trial, as a robot link that dies or a process killed while the trial runs.
+class DyingRobot : public FakeRobot {
+ public:
+  explicit DyingRobot(int dies_on) : dies_on_(dies_on) {}
+  ite::Observation execute(const ite::TrialRequest& r) override {
+    if (r.trial == dies_on_) throw RobotError("the robot link died");
+    return FakeRobot::execute(r);
+  }
+
+ private:
+  int dies_on_;
+};
+
+TEST(AdaptationSession, ARunThatDiesMidwayLeavesALogThatResumesToTheSameRun) {
+  const std::string dir = scratch("dies");
+  FakeRobot a;
+  AdaptationSession whole(ite::Adapter(synthetic_prior(), config(7)), a, kRobotJson, 3);
+  whole.create(dir + "/whole.jsonl");
+  whole.run();
+  {
+    DyingRobot dying(4);
+    AdaptationSession first(ite::Adapter(synthetic_prior(), config(7)), dying, kRobotJson, 3);
+    EXPECT_EQ(first.open(dir + "/log.jsonl"), AdaptationSession::Start::kCreated);
+    EXPECT_THROW(first.run(), RobotError);
+  }  // its process ends: the log's lock is released
+  const auto partial = ite::read_trial_log(dir + "/log.jsonl");
+  EXPECT_EQ(partial.trials.size(), 3u) << "every finished trial was logged before the next one";
+  EXPECT_FALSE(partial.summary);
+  FakeRobot b;
+  AdaptationSession second(ite::Adapter(synthetic_prior(), config(7)), b, kRobotJson, 3);
+  EXPECT_EQ(second.open(dir + "/log.jsonl"), AdaptationSession::Start::kResumed);
+  second.run();
+  EXPECT_EQ(b.calls, 4);
+  EXPECT_EQ(trials_of(dir + "/log.jsonl"), trials_of(dir + "/whole.jsonl"));
+  EXPECT_EQ(summary_of(dir + "/log.jsonl"), summary_of(dir + "/whole.jsonl"));
+}
+
+// The message of what `f` throws, "" if it does not.
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AdaptationSession, ErrorsNameTheLogAndWhatIsWrong) {
+  const std::string dir = scratch("errors");
+  const std::string log = dir + "/log.jsonl";
+  FakeRobot robot;
+  {
+    AdaptationSession done(ite::Adapter(synthetic_prior(), config(3)), robot, kRobotJson, 1);
+    done.create(log);
+    done.run();
+  }
+  auto session = [&](std::uint64_t seed) {
+    return AdaptationSession(ite::Adapter(synthetic_prior(), config(3)), robot, kRobotJson, seed);
+  };
+  std::string e = error_of([&] { session(1).resume(log); });
+  EXPECT_EQ(e.rfind(log + ": cannot resume: the run is finished", 0), 0u) << e;
+
+  auto lines = lines_of(log);
+  lines.pop_back();  // an unfinished run
+  std::string text;
+  for (const auto& l : lines) text += l + "\n";
+  std::ofstream(log, std::ios::trunc) << text;
+  e = error_of([&] { session(2).open(log); });
+  EXPECT_EQ(e.rfind(log + ": cannot resume: the log belongs to another run", 0), 0u) << e;
+  EXPECT_NE(e.find("seed 1 in the log, 2 for this run"), std::string::npos) << e;
+
+  lines[2] = "{\"type\": \"trial\", \"trial\": ";
+  text.clear();
+  for (const auto& l : lines) text += l + "\n";
+  std::ofstream(log, std::ios::trunc) << text;
+  e = error_of([&] { session(1).open(log); });
+  EXPECT_EQ(e.rfind(log + ": line 3: corrupt line (not JSON)", 0), 0u) << e;
 }
 
 TEST(SimRobot, AFallenRobotReportsTwiceEachThreshold) {

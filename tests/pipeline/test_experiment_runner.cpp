@@ -1,0 +1,208 @@
+// pipeline::run_experiment in-process on the quadruped test robot (MuJoCo: label sim): its plan is
+// run once per (damage, algorithm, map, replicate), a rerun reuses what is finished, a killed
+// experiment resumes to the uninterrupted runs, and its refusals name their input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "pipeline_sim_fixture.hpp"
+#include "safeite/core/error.hpp"
+#include "safeite/ite/trial_log.hpp"
+#include "safeite/pipeline/experiment_layout.hpp"
+#include "safeite/pipeline/experiment_plan.hpp"
+#include "safeite/pipeline/experiment_runner.hpp"
+
+namespace safeite::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::lines_of;
+using testing::scratch;
+using testing::write_text;
+
+// 2 damages x 2 algorithms x 1 map x 2 replicates = 8 runs of 3 trials; the map (40 evaluations)
+// is built at <dir>/map.h5 on the first run.
+ExperimentConfig tiny_experiment(const std::string& dir, int trials = 3) {
+  write_text(dir + "/map.yaml", testing::map_config_yaml(40, 20));
+  write_text(dir + "/experiment.yaml",
+             "maps:\n  config: map.yaml\n  seeds: [5]\n  paths: [map.h5]\n"
+             "damages: [intact, locked_front_left]\n"
+             "algorithms: [ite, site]\n"
+             "replicates: 2\nseed: 3\ntrials: " +
+                 std::to_string(trials) + "\nnoise: true\n");
+  return load_experiment_config(dir + "/experiment.yaml");
+}
+
+nlohmann::json run(const ExperimentConfig& c, const std::string& out, bool resume, int threads = 2) {
+  return run_experiment(c, ExperimentRequest{out, threads, resume, /*quiet=*/true});
+}
+
+// Every file under `dir`, relative to it.
+std::set<std::string> files_under(const std::string& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out.insert(fs::relative(e.path(), dir).string());
+  return out;
+}
+
+// A log's trial lines and summary without their wall times (the only fields that differ).
+std::vector<nlohmann::json> outcome_of(const std::string& log) {
+  const ite::TrialLogContents c = ite::read_trial_log(log);
+  std::vector<nlohmann::json> out;
+  for (const auto& t : c.trials) {
+    nlohmann::json j = ite::to_json(t);
+    j.erase("wall_time");
+    out.push_back(j);
+  }
+  nlohmann::json summary = c.summary.value_or(nullptr);
+  if (summary.is_object()) summary.erase("wall_time_s");
+  out.push_back(summary);
+  return out;
+}
+
+// runs.csv without its last column (wall_time_s).
+std::vector<std::string> runs_without_times(const std::string& out) {
+  std::vector<std::string> rows;
+  for (const auto& line : lines_of(ExperimentLayout(out).runs_csv()))
+    rows.push_back(line.substr(0, line.rfind(',')));
+  return rows;
+}
+
+TEST(ExperimentRunner, RunsEveryPlannedRunOnceIntoItsOwnLog) {
+  const std::string dir = scratch("runner_plan");
+  const ExperimentConfig c = tiny_experiment(dir);
+  const std::string out = dir + "/out";
+  const nlohmann::json j = run(c, out, false);
+  const std::vector<RunSpec> plan = plan_runs(c, out);
+  ASSERT_EQ(plan.size(), 8u);
+  EXPECT_EQ(j["runs"], 8);
+  EXPECT_EQ(j["runs_run"], 8);
+  EXPECT_EQ(j["runs_skipped"], 0);
+  EXPECT_EQ(j["maps"][0]["action"], "built");
+
+  std::set<std::string> logs;
+  for (const RunSpec& r : plan) {
+    ASSERT_TRUE(logs.insert(fs::relative(r.log, out).string()).second) << "two runs share " << r.log;
+    const ite::TrialLogContents log = ite::read_trial_log(r.log);
+    EXPECT_EQ(log.header.algorithm, r.algorithm) << r.log;
+    EXPECT_EQ(log.header.seed, r.seed) << r.log;
+    EXPECT_EQ(log.header.config["robot"]["damage"], r.damage) << r.log;
+    EXPECT_EQ(log.header.extra["map"], r.map) << r.log;
+    EXPECT_EQ(log.header.extra["replicate"], r.replicate) << r.log;
+    EXPECT_EQ(log.trials.size(), 3u) << r.log;
+    EXPECT_TRUE(log.summary) << r.log;
+  }
+  std::set<std::string> expected = logs;
+  expected.insert({"experiment.yaml", "runs.csv", "curves.csv", "timing.json"});
+  EXPECT_EQ(files_under(out), expected) << "one log per run, nothing else under logs/";
+
+  // runs.csv: one row per run, in the plan's order.
+  const auto rows = lines_of(ExperimentLayout(out).runs_csv());
+  ASSERT_EQ(rows.size(), 1 + plan.size());
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const RunSpec& r = plan[i];
+    EXPECT_EQ(rows[i + 1].rfind(r.damage + "," + r.algorithm + "," + std::to_string(r.map) + "," +
+                                    std::to_string(r.replicate) + "," + std::to_string(r.seed) + ",",
+                                0),
+              0u)
+        << rows[i + 1];
+  }
+  EXPECT_EQ(lines_of(ExperimentLayout(out).curves_csv()).size(), 1 + 3 * plan.size());
+}
+
+TEST(ExperimentRunner, ARerunReusesEveryFinishedLogAndTheMap) {
+  const std::string dir = scratch("runner_rerun");
+  const ExperimentConfig c = tiny_experiment(dir);
+  const std::string out = dir + "/out";
+  run(c, out, false);
+  std::map<std::string, std::string> before;
+  for (const RunSpec& r : plan_runs(c, out)) before[r.log] = io::read_file(r.log);
+  const std::string runs_csv = io::read_file(ExperimentLayout(out).runs_csv());
+  const std::string map = io::read_file(dir + "/map.h5");
+
+  const nlohmann::json j = run(c, out, true);
+  EXPECT_EQ(j["runs_skipped"], 8);
+  EXPECT_EQ(j["runs_run"], 0);
+  EXPECT_EQ(j["maps"][0]["action"], "reused");
+  for (const auto& [log, text] : before) EXPECT_EQ(io::read_file(log), text) << log << " was touched";
+  EXPECT_EQ(io::read_file(ExperimentLayout(out).runs_csv()), runs_csv) << "the tables come from the logs";
+  EXPECT_EQ(io::read_file(dir + "/map.h5"), map);
+}
+
+TEST(ExperimentRunner, AKilledExperimentResumesToTheUninterruptedRuns) {
+  const std::string dir = scratch("runner_killed");
+  const ExperimentConfig c = tiny_experiment(dir);
+  const std::string out = dir + "/out";
+  run(c, out, false);
+  const std::vector<RunSpec> plan = plan_runs(c, out);
+  std::vector<std::vector<nlohmann::json>> whole;
+  for (const RunSpec& r : plan) whole.push_back(outcome_of(r.log));
+  const std::vector<std::string> rows = runs_without_times(out);
+
+  // As a kill leaves it: run 0 cut inside its second trial, run 3 killed before its header (an
+  // empty file), run 5 not started, and no tables yet.
+  const std::string text = io::read_file(plan[0].log);
+  std::size_t cut = 0;
+  for (int line = 0; line < 2; ++line) cut = text.find('\n', cut) + 1;
+  write_text(plan[0].log, text.substr(0, cut + 30));
+  write_text(plan[3].log, "");
+  fs::remove(plan[5].log);
+  fs::remove(ExperimentLayout(out).runs_csv());
+
+  const nlohmann::json j = run(c, out, true, 1);
+  EXPECT_EQ(j["runs_skipped"], 5);
+  EXPECT_EQ(j["runs_resumed"], 1);
+  EXPECT_EQ(j["runs_run"], 3);
+  for (std::size_t i = 0; i < plan.size(); ++i) EXPECT_EQ(outcome_of(plan[i].log), whole[i]) << plan[i].log;
+  EXPECT_EQ(runs_without_times(out), rows);
+}
+
+// The message of what `f` throws, "" if it does not.
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ExperimentRunner, RefusalsNameTheFolderTheConfigOrTheRun) {
+  const std::string dir = scratch("runner_refusals");
+  const ExperimentConfig c = tiny_experiment(dir);
+  const std::string out = dir + "/out";
+  run(c, out, false);
+
+  std::string e = error_of([&] { run(c, out, false); });
+  EXPECT_EQ(e.rfind(out + ": the folder exists and is not empty; pass --resume", 0), 0u) << e;
+  const ExperimentConfig longer = tiny_experiment(dir, 4);
+  e = error_of([&] { run(longer, out, true); });
+  EXPECT_EQ(e.rfind(ExperimentLayout(out).resolved_config() + ": this folder was started with another", 0),
+            0u)
+      << e;
+
+  // A log that belongs to another run (another replicate's seed) in a run's place.
+  const std::vector<RunSpec> plan = plan_runs(c, out);
+  std::vector<std::string> other = lines_of(plan[1].log);
+  other.pop_back();  // not finished: it would be resumed
+  std::string text;
+  for (const auto& line : other) text += line + "\n";
+  write_text(plan[0].log, text);
+  e = error_of([&] { run(c, out, true); });
+  EXPECT_EQ(e.rfind(plan[0].log + ": ", 0), 0u) << e;
+  EXPECT_NE(e.find("belongs to another run"), std::string::npos) << e;
+  EXPECT_NE(e.find("seed 4 in the log, 3 for this run"), std::string::npos) << e;
+
+  // Whatever a run fails on, its error names the run's log first.
+  fs::remove(plan[0].log);
+  fs::create_directories(plan[0].log);
+  e = error_of([&] { run(c, out, true); });
+  EXPECT_EQ(e.rfind(plan[0].log + ": ", 0), 0u) << e;
+}
+
+}  // namespace
+}  // namespace safeite::pipeline

@@ -1,0 +1,157 @@
+// pipeline::build_map in-process on the quadruped test robot (MuJoCo: label sim): a build that is
+// killed or stopped and resumed ends as the uninterrupted one; what it writes; what it refuses.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "pipeline_sim_fixture.hpp"
+#include "safeite/core/error.hpp"
+#include "safeite/pipeline/map_builder.hpp"
+#include "safeite/qd/archive_file.hpp"
+
+namespace safeite::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::lines_of;
+using testing::map_config_yaml;
+using testing::scratch;
+using testing::write_text;
+
+MapBuildConfig config_in(const std::string& dir, std::uint64_t evaluations, std::uint64_t checkpoint_every,
+                         std::uint64_t seed = 5) {
+  write_text(dir + "/map.yaml", map_config_yaml(evaluations, checkpoint_every, seed));
+  return load_map_build_config(dir + "/map.yaml");
+}
+
+MapBuildRequest quiet_request(const std::string& out, bool resume = false) {
+  MapBuildRequest r;
+  r.out = out;
+  r.resume = resume;
+  r.quiet = true;
+  r.use_mpi = false;
+  r.handle_signals = false;
+  return r;
+}
+
+// The statistics lines without their timings (the only fields that differ between two builds).
+std::vector<nlohmann::json> stats_of(const std::string& path) {
+  std::vector<nlohmann::json> out;
+  for (const auto& line : lines_of(path)) {
+    nlohmann::json j = nlohmann::json::parse(line);
+    j.erase("elapsed_s");
+    j.erase("evals_per_s");
+    out.push_back(j);
+  }
+  return out;
+}
+
+void expect_same_map(const std::string& a, const std::string& b) {
+  const qd::ArchiveFile fa = qd::load_archive(a), fb = qd::load_archive(b);
+  EXPECT_FALSE(fa.archive.empty());
+  EXPECT_TRUE(fa.archive == fb.archive) << a << " and " << b << " hold different archives";
+  ASSERT_TRUE(fa.map_elites_state && fb.map_elites_state);
+  EXPECT_EQ(fa.map_elites_state->evaluations, fb.map_elites_state->evaluations);
+  EXPECT_EQ(fa.metadata.number("safety_threshold"), fb.metadata.number("safety_threshold"));
+}
+
+struct Killed : std::runtime_error {
+  Killed() : std::runtime_error("killed") {}
+};
+
+TEST(MapBuilder, AKilledBuildResumesToTheUninterruptedMap) {
+  const std::string dir = scratch("map_killed");
+  const MapBuildConfig config = config_in(dir, 100, 40);
+  const nlohmann::json whole = build_map(config, quiet_request(dir + "/whole.h5"));
+  EXPECT_EQ(whole["evaluations"], 100);
+  EXPECT_FALSE(whole["interrupted"].get<bool>());
+
+  // Killed after 60 evaluations: the file holds the checkpoint at 40, the statistics go on to 60.
+  MapBuildRequest killed = quiet_request(dir + "/cut.h5");
+  killed.on_progress = [](const qd::RunProgress& p, const qd::ArchiveStats&) {
+    if (p.evaluations == 60) throw Killed();
+  };
+  EXPECT_THROW(build_map(config, killed), Killed);
+  EXPECT_EQ(qd::load_archive(dir + "/cut.h5").map_elites_state->evaluations, 40u);
+  const nlohmann::json resumed = build_map(config, quiet_request(dir + "/cut.h5", true));
+  EXPECT_EQ(resumed["evaluations"], 100);
+  EXPECT_EQ(resumed["evaluations_this_run"], 60) << "evaluations 41-60 are done again";
+  expect_same_map(dir + "/cut.h5", dir + "/whole.h5");
+  EXPECT_EQ(stats_of(dir + "/cut.stats.jsonl"), stats_of(dir + "/whole.stats.jsonl"))
+      << "the resume cuts the statistics the checkpoint does not cover";
+}
+
+TEST(MapBuilder, AStoppedBuildCheckpointsWhereItStoppedAndResumesToTheSameMap) {
+  const std::string dir = scratch("map_stopped");
+  const MapBuildConfig config = config_in(dir, 80, 1000);  // no checkpoint before the end
+  build_map(config, quiet_request(dir + "/whole.h5"));
+  MapBuildRequest stopped = quiet_request(dir + "/cut.h5");
+  int batches = 0;
+  stopped.on_progress = [&](const qd::RunProgress&, const qd::ArchiveStats&) { ++batches; };
+  stopped.should_stop = [&] { return batches == 2; };
+  const nlohmann::json first = build_map(config, stopped);
+  EXPECT_TRUE(first["interrupted"].get<bool>());
+  EXPECT_EQ(first["evaluations"], 40);
+  EXPECT_EQ(qd::load_archive(dir + "/cut.h5").map_elites_state->evaluations, 40u) << "a final checkpoint";
+  build_map(config, quiet_request(dir + "/cut.h5", true));
+  expect_same_map(dir + "/cut.h5", dir + "/whole.h5");
+}
+
+TEST(MapBuilder, WritesTheMapItsConfigAndThresholdAndStopsAtWholeBatches) {
+  const std::string dir = scratch("map_files");
+  const MapBuildConfig config = config_in(dir, 70, 20);  // the 4th batch would end at 80 > 70
+  const nlohmann::json j = build_map(config, quiet_request(dir + "/m.h5"));
+  EXPECT_EQ(j["evaluations"], 60);
+  EXPECT_EQ(j["map"], dir + "/m.h5");
+  const qd::ArchiveFile file = qd::load_archive(dir + "/m.h5");
+  EXPECT_EQ(j["filled_cells"], file.archive.size());
+  EXPECT_EQ(j["cells"], 36);
+  EXPECT_EQ(io::read_file(dir + "/m.config.yaml"), config.yaml);
+  EXPECT_EQ(file.metadata.config_yaml, config.yaml);
+  EXPECT_EQ(file.metadata.seed, 5u);
+  const double threshold = calibrate_threshold(file.archive, config.threshold);
+  EXPECT_EQ(j["safety_threshold"].get<double>(), threshold);
+  EXPECT_EQ(file.metadata.number("safety_threshold"), threshold);
+  const auto stats = stats_of(dir + "/m.stats.jsonl");
+  ASSERT_FALSE(stats.empty());
+  EXPECT_EQ(stats.back()["evaluations"], 60);
+  EXPECT_EQ(stats.back()["filled_cells"], file.archive.size());
+}
+
+// The message of what `build` throws, "" if it does not.
+template <class Build>
+std::string error_of(Build build) {
+  try {
+    build();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MapBuilder, RefusalsNameTheMapAndWhatToDo) {
+  const std::string dir = scratch("map_refusals");
+  const MapBuildConfig config = config_in(dir, 40, 20);
+  const std::string out = dir + "/m.h5";
+  build_map(config, quiet_request(out));
+  const std::string bytes = io::read_file(out);
+
+  std::string e = error_of([&] { build_map(config, quiet_request(out)); });
+  EXPECT_EQ(e.rfind(out + ": exists; pass --resume", 0), 0u) << e;
+  e = error_of([&] { build_map(config, quiet_request(out, true)); });
+  EXPECT_NE(e.find("already has 40 evaluations"), std::string::npos) << e;
+  e = error_of([&] { build_map(config_in(dir, 80, 20, 6), quiet_request(out, true)); });
+  EXPECT_EQ(e.rfind(out + ": built with seed 5, not 6", 0), 0u) << e;
+  e = error_of([&] { build_map(config, quiet_request(dir + "/missing.h5", true)); });
+  EXPECT_EQ(e.rfind(dir + "/missing.h5: --resume needs an existing map checkpoint", 0), 0u) << e;
+  MapBuildConfig other_grid = config_in(dir, 80, 20);
+  other_grid.archive.dimensions[0].bins = 4;
+  e = error_of([&] { build_map(other_grid, quiet_request(out, true)); });
+  EXPECT_EQ(e.rfind(out + ": its grid or measures differ", 0), 0u) << e;
+  EXPECT_EQ(io::read_file(out), bytes) << "a refused build leaves the map as it was";
+}
+
+}  // namespace
+}  // namespace safeite::pipeline
