@@ -9,6 +9,7 @@
 #include "clip.hpp"
 #include "command.hpp"
 #include "python_scripts.hpp"
+#include "safeite/core/experiment_layout.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/core/mpi_launch.hpp"
 #include "safeite/core/progress.hpp"
@@ -65,7 +66,8 @@ void run(const ExperimentOptions& o) {
       std::printf("MPI: %d ranks (rank 0 built the maps on %d threads and handed out the runs)\n",
                   result["mpi_ranks"].get<int>(), result["threads"].get<int>());
     }
-    std::printf("results: %s/runs.csv, %s/curves.csv\n", o.out.c_str(), o.out.c_str());
+    const ExperimentLayout layout(o.out);
+    std::printf("results: %s, %s\n", layout.runs_csv().c_str(), layout.curves_csv().c_str());
     std::fflush(stdout);
   }
   if (!o.no_report) pipeline::run_report(app::python_scripts(), o.out, o.quiet || o.json);

@@ -1,5 +1,6 @@
 # `safe-ite dashboard`: a read-only local web server (cpp-httplib, Debian's libcpp-httplib-dev) for
-# trial logs and experiment folders. Depends on ite and qd for the models and the map; no MuJoCo.
+# trial logs and experiment folders. Depends on ite and qd for the models and the map (the
+# experiment folder's layout is core's ExperimentLayout), never on pipeline or MuJoCo.
 # Debian builds it as a shared library whose header needs the library's own defines (pkg-config).
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)

@@ -3,12 +3,12 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <vector>
 
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/core/experiment_layout.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/ite/algorithm_registry.hpp"
 
@@ -42,14 +42,13 @@ json run_json(const std::string& damage, const std::string& algorithm, int map, 
               const LogState& s) {
   int unsafe = 0, failed = 0;
   json best = nullptr, first_safe = nullptr, curve = json::array();
-  for (const json& t : s.trials) {
-    const bool ok = t.value("ok", false), safe = t.value("safe", false);
-    if (!ok) ++failed;
-    if (ok && !safe) ++unsafe;
-    if (safe) {
-      const double v = t.value("speed", 0.0);
-      if (best.is_null() || v > best.get<double>()) best = v;
-      if (first_safe.is_null()) first_safe = t.value("trial", 0);
+  const std::vector<ite::TrialRecord>& trials = s.log.contents().trials;
+  for (const ite::TrialRecord& t : trials) {
+    if (!t.ok) ++failed;
+    if (t.ok && !t.safe) ++unsafe;
+    if (t.safe) {
+      if (best.is_null() || t.speed > best.get<double>()) best = t.speed;
+      if (first_safe.is_null()) first_safe = t.trial;
     }
     curve.push_back(best);
   }
@@ -57,12 +56,12 @@ json run_json(const std::string& damage, const std::string& algorithm, int map, 
           {"algorithm", algorithm},
           {"map", map},
           {"replicate", replicate},
-          {"trials", s.trials.size()},
+          {"trials", trials.size()},
           {"unsafe_trials", unsafe},
           {"failed_trials", failed},
           {"best_safe_speed", best},
           {"first_safe_trial", first_safe},
-          {"finished", !s.summary.is_null()},
+          {"finished", s.log.contents().summary.has_value()},
           {"curve", std::move(curve)}};
 }
 
@@ -100,20 +99,17 @@ ExperimentScanner::ExperimentScanner(std::string dir) : dir_(std::move(dir)) {
 
 json ExperimentScanner::scan() {
   json problems = json::array();
-  for (const auto& damage : entries(fs::path(dir_) / "logs", true)) {
+  const ExperimentLayout layout(dir_);
+  for (const auto& damage : entries(layout.logs_dir(), true)) {
+    const std::string d = damage.path().filename().string();
     for (const auto& algo : entries(damage.path(), true)) {
+      const std::string a = algo.path().filename().string();
       for (const auto& file : entries(algo.path(), false)) {
-        const std::string name = file.path().filename().string();
-        int map = 0, rep = 0;
-        char tail[8] = {};
-        if (std::sscanf(name.c_str(), "map%d_rep%d.jsonl%7s", &map, &rep, tail) != 2 ||
-            name != "map" + std::to_string(map) + "_rep" + std::to_string(rep) + ".jsonl")
-          continue;
-        const std::string path = file.path().string();
-        if (runs_.count(path) == 0) {
-          runs_.emplace(path, Run{damage.path().filename().string(), algo.path().filename().string(), map,
-                                  rep, LogFollower(path), 0});
-        }
+        const auto run = ExperimentLayout::parse_run_log_name(file.path().filename().string());
+        if (!run) continue;
+        const std::string path = layout.run_log(d, a, run->map, run->replicate);
+        if (runs_.count(path) == 0)
+          runs_.emplace(path, Run{d, a, run->map, run->replicate, LogFollower(path), 0});
       }
     }
   }
@@ -125,17 +121,17 @@ json ExperimentScanner::scan() {
     const LogState& s = run.log.state();
     if (!s.exists) continue;
     ++started;
-    if (!s.summary.is_null()) {
+    if (s.log.contents().summary) {
       ++finished;
       if (run.finished_at == 0) run.finished_at = mtime_of(path);
       finished_at.push_back(run.finished_at);
     } else {
       run.finished_at = 0;
     }
-    for (const auto& p : s.problems) problems.push_back(path + ": " + p);
+    for (const auto& p : s.log.problems()) problems.push_back(path + ": " + p);
     rows.push_back(run_json(run.damage, run.algorithm, run.map, run.replicate, s));
   }
-  const long total = planned_runs(dir_ + "/experiment.yaml");
+  const long total = planned_runs(layout.resolved_config());
   json progress = {
       {"finished", finished}, {"started", started}, {"total", total < 0 ? json(nullptr) : json(total)}};
   progress["eta_s"] = total < 0 ? json(nullptr) : eta_seconds(finished_at, total - finished);
@@ -143,7 +139,7 @@ json ExperimentScanner::scan() {
 }
 
 json ExperimentScanner::summary() const {
-  const std::string path = dir_ + "/summary.json";
+  const std::string path = ExperimentLayout(dir_).summary_json();
   std::error_code ec;
   if (!fs::is_regular_file(fs::symlink_status(path, ec))) return nullptr;
   try {

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/experiment_layout.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/ite/summary.hpp"
 #include "safeite/ite/trial_log.hpp"
@@ -52,12 +53,13 @@ void write_results(const std::vector<RunSpec>& runs, const std::string& out) {
       curves += key + "," + std::to_string(t.trial) + "," + (best ? num(*best) : "") + "\n";
     }
   }
-  io::atomic_write_file(out + "/runs.csv", csv);
-  io::atomic_write_file(out + "/curves.csv", curves);
+  const ExperimentLayout layout(out);
+  io::atomic_write_file(layout.runs_csv(), csv);
+  io::atomic_write_file(layout.curves_csv(), curves);
 }
 
 void run_report(const ScriptRunner& scripts, const std::string& dir, bool quiet) {
-  if (!io::file_exists(dir + "/runs.csv")) {
+  if (!io::file_exists(ExperimentLayout(dir).runs_csv())) {
     throw IoError(dir + ": no runs.csv here (is it the --out folder of `safe-ite experiment`?)");
   }
   ScriptCall call{"report.py",

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/experiment_layout.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/core/mpi_launch.hpp"
@@ -144,7 +145,7 @@ void prepare_folder(const ExperimentConfig& c, const ExperimentRequest& request)
   }
   io::make_directories(out);
   const std::string resolved = to_yaml(c, out);
-  const std::string resolved_path = out + "/experiment.yaml";
+  const std::string resolved_path = ExperimentLayout(out).resolved_config();
   if (request.resume && io::file_exists(resolved_path) && io::read_file(resolved_path) != resolved) {
     throw ConfigError(resolved_path + ": this folder was started with another experiment config than " +
                       c.file + " (compare the two; a resume must use the same config)");
@@ -195,7 +196,7 @@ void finish_experiment(nlohmann::json& result, const std::vector<RunSpec>& runs,
   write_results(runs, request.out);
   // For docs/results.md (scripts/results_md.py): times of this invocation (a resumed experiment's
   // earlier sessions are not included) and the machine.
-  io::atomic_write_file(request.out + "/timing.json", result.dump(2) + "\n");
+  io::atomic_write_file(ExperimentLayout(request.out).timing_json(), result.dump(2) + "\n");
 }
 
 // Wall and CPU time of the runs, into `result`.
