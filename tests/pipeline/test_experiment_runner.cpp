@@ -10,8 +10,8 @@
 
 #include "pipeline_sim_fixture.hpp"
 #include "safeite/core/error.hpp"
-#include "safeite/ite/trial_log.hpp"
 #include "safeite/core/experiment_layout.hpp"
+#include "safeite/ite/trial_log.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
 #include "safeite/pipeline/experiment_runner.hpp"
 
