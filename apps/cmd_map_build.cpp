@@ -9,6 +9,7 @@
 
 #include "command.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/pipeline/map_build_config.hpp"
 #include "safeite/pipeline/map_builder.hpp"
 
 namespace {
@@ -53,12 +54,13 @@ void print_summary(const nlohmann::json& j) {
 }
 
 void run_build(const BuildOptions& o) {
-  pipeline::MapBuildConfig config = pipeline::load_map_build_config(o.config);
-  if (o.evals > 0) config.evaluations = o.evals;
-  if (o.threads >= 0) config.threads = o.threads;
-  if (o.seed) config.seed = *o.seed;
-  if (o.checkpoint_every > 0) config.checkpoint_every = o.checkpoint_every;
-  config.yaml = pipeline::to_yaml(config);
+  pipeline::MapBuildOverrides overrides;
+  if (o.evals > 0) overrides.evaluations = o.evals;
+  if (o.threads >= 0) overrides.threads = o.threads;
+  overrides.seed = o.seed;
+  if (o.checkpoint_every > 0) overrides.checkpoint_every = o.checkpoint_every;
+  const pipeline::MapBuildConfig config =
+      pipeline::apply_overrides(pipeline::load_map_build_config(o.config), overrides);
 
   const nlohmann::json j = pipeline::build_map(config, {o.out, o.resume, o.overwrite, o.quiet});
   if (j.contains("mpi_worker")) return;

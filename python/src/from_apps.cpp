@@ -32,13 +32,8 @@ std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::Robot& robot, const
 }
 
 nlohmann::json build_map(const BuildRequest& r) {
-  // As cmd_map_build.cpp: the config file, then the overrides, then the resolved YAML.
-  pipeline::MapBuildConfig config = pipeline::load_map_build_config(r.config);
-  if (r.evals) config.evaluations = *r.evals;
-  if (r.threads) config.threads = *r.threads;
-  if (r.seed) config.seed = *r.seed;
-  if (r.checkpoint_every) config.checkpoint_every = *r.checkpoint_every;
-  config.yaml = pipeline::to_yaml(config);
+  const pipeline::MapBuildConfig config = pipeline::apply_overrides(
+      pipeline::load_map_build_config(r.config), {r.evals, r.threads, r.seed, r.checkpoint_every});
   pipeline::MapBuildRequest request;
   request.out = r.out;
   request.resume = r.resume;

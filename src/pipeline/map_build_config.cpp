@@ -90,6 +90,15 @@ std::string to_yaml(const MapBuildConfig& c) {
   return config::to_yaml(root);
 }
 
+MapBuildConfig apply_overrides(MapBuildConfig config, const MapBuildOverrides& overrides) {
+  if (overrides.evaluations) config.evaluations = *overrides.evaluations;
+  if (overrides.threads) config.threads = *overrides.threads;
+  if (overrides.seed) config.seed = *overrides.seed;
+  if (overrides.checkpoint_every) config.checkpoint_every = *overrides.checkpoint_every;
+  config.yaml = to_yaml(config);
+  return config;
+}
+
 std::string map_config_difference(const MapBuildConfig& a, const MapBuildConfig& b, bool with_budget) {
   if (a.seed != b.seed) return "seed: " + std::to_string(a.seed) + " vs " + std::to_string(b.seed);
   if (with_budget && a.evaluations != b.evaluations) {

@@ -61,6 +61,50 @@ TEST(MapBuildConfig, DifferenceNamesWhatChangesTheMap) {
   EXPECT_NE(map_config_difference(a, b, true).find("safety_threshold"), std::string::npos);
 }
 
+TEST(MapBuildConfig, NoOverrideKeepsTheFileAndItsYaml) {
+  const MapBuildConfig file = load_map_build_config(kShipped);
+  const MapBuildConfig c = apply_overrides(file, {});
+  EXPECT_EQ(c.evaluations, file.evaluations);
+  EXPECT_EQ(c.threads, file.threads);
+  EXPECT_EQ(c.seed, file.seed);
+  EXPECT_EQ(c.checkpoint_every, file.checkpoint_every);
+  EXPECT_EQ(c.yaml, to_yaml(file));
+  EXPECT_EQ(map_config_difference(file, c, true), "");
+}
+
+TEST(MapBuildConfig, OverridesReplaceTheFileValuesAndTheStoredYaml) {
+  const MapBuildConfig file = load_map_build_config(kShipped);
+  MapBuildOverrides o;
+  o.evaluations = file.evaluations + 123;
+  o.threads = 3;
+  o.seed = file.seed + 7;
+  o.checkpoint_every = 456;
+  const MapBuildConfig c = apply_overrides(file, o);
+  EXPECT_EQ(c.evaluations, file.evaluations + 123);
+  EXPECT_EQ(c.threads, 3);
+  EXPECT_EQ(c.seed, file.seed + 7);
+  EXPECT_EQ(c.checkpoint_every, 456u);
+  EXPECT_EQ(c.robot, file.robot);
+  // the map stores the config that built it: the overridden values, read back as such
+  const MapBuildConfig stored = parse_map_build_config(c.yaml, "stored");
+  EXPECT_EQ(stored.evaluations, c.evaluations);
+  EXPECT_EQ(stored.threads, 3);
+  EXPECT_EQ(stored.seed, c.seed);
+  EXPECT_EQ(stored.checkpoint_every, 456u);
+  EXPECT_EQ(map_config_difference(c, stored, true), "");
+}
+
+TEST(MapBuildConfig, OneOverrideLeavesTheOthers) {
+  MapBuildConfig file = load_map_build_config(kShipped);
+  file.threads = 4;
+  MapBuildOverrides o;
+  o.threads = 0;  // every core: a set 0 is a value, not "unset"
+  const MapBuildConfig c = apply_overrides(file, o);
+  EXPECT_EQ(c.threads, 0);
+  EXPECT_EQ(c.evaluations, file.evaluations);
+  EXPECT_EQ(c.seed, file.seed);
+}
+
 TEST(MapBuildConfig, BadStoredConfigIsAConfigError) {
   EXPECT_THROW(parse_map_build_config("robot: r.yaml\nseed: -3\n", "stored"), ConfigError);
   EXPECT_THROW(parse_map_build_config("colour: red\n", "stored"), ConfigError);

@@ -3,6 +3,7 @@
 // the robot, the budget, the grid, MAP-Elites and the safety-threshold calibration rule.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "safeite/qd/archive_config.hpp"
@@ -39,6 +40,19 @@ MapBuildConfig load_map_build_config(const std::string& path);
 MapBuildConfig parse_map_build_config(const std::string& text, const std::string& origin);
 // The resolved config as YAML (every field, defaults filled in).
 std::string to_yaml(const MapBuildConfig& config);
+
+// What `safe-ite map build`'s flags and safeite.build_map's arguments replace in the config file;
+// an unset value keeps the file's.
+struct MapBuildOverrides {
+  std::optional<std::uint64_t> evaluations;  // --evals
+  std::optional<int> threads;                // --threads (0: every core)
+  std::optional<std::uint64_t> seed;         // --seed
+  std::optional<std::uint64_t> checkpoint_every;
+};
+
+// `config` with `overrides` applied and its `yaml` rewritten to match: the resolved config that a
+// map stores, the same for the CLI and Python.
+MapBuildConfig apply_overrides(MapBuildConfig config, const MapBuildOverrides& overrides);
 
 // The first setting in which two configs would build different maps (seed, episode length, grid,
 // MAP-Elites, threshold rule; `with_budget`: also the evaluation budget), as "seed: 1 vs 2"; empty
