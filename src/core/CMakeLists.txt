@@ -1,6 +1,7 @@
 configure_file(include/safeite/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/safeite/core/version.hpp @ONLY)
 set(SAFEITE_INSTALL_FULL_DATADIR ${CMAKE_INSTALL_FULL_DATADIR}/safe-ite)
 file(RELATIVE_PATH SAFEITE_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${SAFEITE_INSTALL_FULL_DATADIR})
+file(RELATIVE_PATH SAFEITE_PREFIX_TO_DATA ${CMAKE_INSTALL_PREFIX} ${SAFEITE_INSTALL_FULL_DATADIR})
 configure_file(build_dirs.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/private/build_dirs.hpp @ONLY)
 safeite_add_library(NAME core
   SOURCES rng.cpp config.cpp io.cpp log.cpp progress.cpp data_dir.cpp stats.cpp range.cpp

@@ -2,16 +2,24 @@
 
 #include <dirent.h>
 #include <dlfcn.h>
+#include <link.h>
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "build_dirs.hpp"
 #include "safeite/core/error.hpp"
 
 namespace safeite::data {
 namespace {
+
+struct LoadedImage {
+  std::string path;  // resolved; "" when unknown
+  bool executable = false;
+};
 
 bool is_directory(const std::string& path) {
   struct stat st {};
@@ -31,15 +39,28 @@ bool starts_with(const std::string& s, const std::string& prefix) {
          (s.size() == prefix.size() || s[prefix.size()] == '/');
 }
 
-// The file this code was loaded from: the executable, or the shared module (Python bindings).
-std::string loaded_image() {
-  Dl_info info{};
-  if (::dladdr(reinterpret_cast<void*>(&loaded_image), &info) == 0 || info.dli_fname == nullptr) return "";
-  char* real = ::realpath(info.dli_fname, nullptr);
+// The absolute path with every symlink resolved, or "" when it does not exist.
+std::string real_path(const std::string& path) {
+  char* real = ::realpath(path.c_str(), nullptr);
   if (real == nullptr) return "";
-  std::string path(real);
+  std::string resolved(real);
   std::free(real);
-  return path;
+  return resolved;
+}
+
+// The file this code runs from. A shared module (the Python bindings) is named by its link map,
+// the path it was loaded from; the main program's link map has no name, and dladdr gives only its
+// argv[0] (a bare name when found on PATH), so the executable comes from /proc/self/exe, which
+// holds however it was started (by name, a relative or absolute path, a symlink).
+LoadedImage loaded_image() {
+  Dl_info info{};
+  link_map* map = nullptr;
+  if (::dladdr1(reinterpret_cast<void*>(&loaded_image), &info, reinterpret_cast<void**>(&map),
+                RTLD_DL_LINKMAP) != 0 &&
+      map != nullptr && map->l_name != nullptr && map->l_name[0] != '\0') {
+    return {real_path(map->l_name), false};
+  }
+  return {real_path("/proc/self/exe"), true};
 }
 
 std::string folder_of(const std::string& path) {
@@ -47,15 +68,35 @@ std::string folder_of(const std::string& path) {
   return slash == std::string::npos ? "." : path.substr(0, slash);
 }
 
+// Where an installed image's data folder would be: beside an executable, <bin>/../share/safe-ite;
+// for a module (<prefix>/lib/python3.X/dist-packages/safeite/_safeite.so, or any other Python
+// folder under the prefix), <ancestor>/share/safe-ite of each folder above it, nearest first.
+std::vector<std::string> installed_candidates(const LoadedImage& image) {
+  if (image.path.empty()) return {};
+  std::string folder = folder_of(image.path);
+  if (image.executable) return {folder + "/" + build_dirs::kBinToData};
+  std::vector<std::string> dirs;
+  while (folder.size() > 1) {
+    folder = folder_of(folder);  // "/a/b" -> "/a" -> "" (the root)
+    dirs.push_back(folder + "/" + build_dirs::kPrefixToData);
+  }
+  return dirs;
+}
+
+// True for a program or module that runs from this build tree (its sources hold the data).
+bool in_build_tree(const std::string& image) {
+  if (!holds_data(build_dirs::kSourceDir)) return false;
+  const std::string binary_dir = real_path(build_dirs::kBinaryDir);
+  return starts_with(image, build_dirs::kBinaryDir) || starts_with(image, binary_dir);
+}
+
 }  // namespace
 
 std::string data_dir() {
   if (const char* env = std::getenv("SAFEITE_DATA_DIR"); env != nullptr && *env != '\0') return env;
-  const std::string image = loaded_image();
-  if (starts_with(image, build_dirs::kBinaryDir) && holds_data(build_dirs::kSourceDir))
-    return build_dirs::kSourceDir;
-  std::vector<std::string> tried;
-  if (!image.empty()) tried.push_back(folder_of(image) + "/" + build_dirs::kBinToData);
+  const LoadedImage image = loaded_image();
+  if (!image.path.empty() && in_build_tree(image.path)) return build_dirs::kSourceDir;
+  std::vector<std::string> tried = installed_candidates(image);
   tried.emplace_back(build_dirs::kInstallDataDir);
   tried.emplace_back(build_dirs::kSourceDir);
   std::string list;

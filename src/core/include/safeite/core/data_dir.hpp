@@ -5,8 +5,11 @@
 // The data folder is, in this order:
 //   1. $SAFEITE_DATA_DIR, when set;
 //   2. the source tree, for a program or module that runs from the build tree;
-//   3. <folder of the running binary>/../share/safe-ite, so that an installed prefix can be moved;
-//   4. the install prefix's share/safe-ite, as configured (a Python module in dist-packages);
+//   3. installed: for the executable (/proc/self/exe, however it was started: by name from PATH,
+//      by a relative or absolute path, through a symlink) <its folder>/../share/safe-ite; for the
+//      Python module (the shared object dladdr names) <prefix>/share/safe-ite of the nearest
+//      folder above it that has one. So an installed prefix can be moved;
+//   4. the install prefix's share/safe-ite, as configured;
 //   5. the source tree, when it still exists.
 // Nothing is taken from the current directory.
 
