@@ -1,4 +1,5 @@
-# Debian packages (cpack -G DEB, or ./scripts/package which configures for /usr and runs lintian):
+# Debian packages (./scripts/package, which configures for /usr and runs lintian; cpack -G DEB in a
+# build configured with -DCMAKE_INSTALL_PREFIX=/usr):
 #   safe-ite_<version>_amd64.deb          the CLI, built-in robots and presets, report scripts, docs
 #   libsafe-ite-dev_<version>_amd64.deb   headers, static libraries and the CMake package
 # Shared-library dependencies come from dpkg-shlibdeps; the Python report scripts' modules are
@@ -11,6 +12,11 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_HOMEPAGE_URL "https://arxiv.org/abs/1611.09419")
 set(CPACK_STRIP_FILES ON)
 set(CPACK_GENERATOR DEB)
+# The packages install into /usr; cpack refuses a build configured for another prefix
+# (cmake/SafeItePackagePrefix.cmake; ./scripts/package configures for /usr).
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_SAFEITE_BUILD_PREFIX ${CMAKE_INSTALL_PREFIX})
+set(CPACK_PROJECT_CONFIG_FILE ${PROJECT_SOURCE_DIR}/cmake/SafeItePackagePrefix.cmake)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL runtime dev)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
