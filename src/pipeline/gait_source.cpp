@@ -144,4 +144,12 @@ Gait resolve_gait(const GaitSourceOptions& o) {
   return g;
 }
 
+std::optional<Gait> best_safe_gait(const std::string& log) {
+  if (!ite::summarize(ite::read_trial_log(log).trials, "").best_safe) return std::nullopt;
+  GaitSourceOptions o;
+  o.log = log;
+  o.best_safe = true;
+  return resolve_gait(o);
+}
+
 }  // namespace safeite::pipeline

@@ -17,7 +17,7 @@ if(NOT glfw3_FOUND)
 endif()
 safeite_add_library(NAME render
   SOURCES gl_context.cpp recording.cpp image.cpp scene_renderer.cpp frame_writer.cpp gait_plot.cpp
-          gait_video.cpp gait_clip.cpp map_viewer.cpp map_window.cpp
+          gait_video.cpp gait_clip.cpp clip_options.cpp map_viewer.cpp map_window.cpp
   DEPS safeite::sim safeite::qd
   PRIVATE_DEPS PNG::PNG glfw ${CMAKE_DL_LIBS})
 target_include_directories(safeite_render PRIVATE ${SAFEITE_EGL_INCLUDE_DIR})

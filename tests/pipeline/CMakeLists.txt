@@ -6,4 +6,5 @@ safeite_add_test(NAME test_pipeline
           test_experiment_videos.cpp test_gait_source.cpp
   LIBS safeite::pipeline
   LABELS unit)
-safeite_add_test(NAME test_pipeline_sim SOURCES test_sim_robot.cpp test_eval_sim.cpp LIBS safeite::pipeline LABELS sim)
+safeite_add_test(NAME test_pipeline_sim SOURCES test_sim_robot.cpp test_eval_sim.cpp test_gait_source_sim.cpp
+                 LIBS safeite::pipeline LABELS sim)

@@ -42,4 +42,9 @@ struct Gait {
 // the log, a log without a safe trial are InvalidArgument naming the file).
 Gait resolve_gait(const GaitSourceOptions& options);
 
+// The best safe trial of a trial log (the fastest that ran and was safe; the earlier on a tie), as
+// `--log LOG --best-safe` resolves it: the clip of `adapt --video`. None when the log has no safe
+// trial (a run may end without one; that is not an error).
+std::optional<Gait> best_safe_gait(const std::string& log);
+
 }  // namespace safeite::pipeline
