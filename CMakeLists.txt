@@ -102,3 +102,4 @@ endif()
 
 include(SafeIteInstall)
 include(SafeItePackage)
+include(SafeIteDependencyGraph)   # docs/dependencies.dot from the targets above (after all of them)

@@ -10,6 +10,8 @@ foreach(lib gp bo qd sim render ite pipeline dashboard)
   endif()
 endforeach()
 target_link_libraries(safe-ite PRIVATE ${_app_libs} CLI11::CLI11 safeite::options)
+# The Python scripts started at run time (report, heatmap, force plot; shown in the dependency diagram).
+set_property(TARGET safe-ite APPEND PROPERTY SAFEITE_RUNTIME_DEPENDS scripts)
 install(TARGETS safe-ite RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # The manual page, generated from `safe-ite --help` and --version plus docs/safe-ite.h2m (commands,

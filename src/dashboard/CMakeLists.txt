@@ -1,5 +1,6 @@
 # `safe-ite dashboard`: a read-only local web server (cpp-httplib, Debian's libcpp-httplib-dev) for
-# trial logs and experiment folders. Depends on ite and qd for the models and the map; no MuJoCo.
+# trial logs and experiment folders. Depends on ite and qd for the models and the map, and on bo
+# for the feasibility threshold of the next proposal; no MuJoCo.
 # Debian builds it as a shared library whose header needs the library's own defines (pkg-config).
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
@@ -28,6 +29,6 @@ set_source_files_properties(${_assets_cpp} PROPERTIES COMPILE_OPTIONS "-Wno-over
 
 safeite_add_library(NAME dashboard
   SOURCES log_follower.cpp adaptation_view.cpp experiment_view.cpp server.cpp ${_assets_cpp}
-  DEPS safeite::ite safeite::qd
+  DEPS safeite::ite safeite::bo safeite::qd
   PRIVATE_DEPS PkgConfig::SAFEITE_HTTPLIB Threads::Threads)
 target_include_directories(safeite_dashboard PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,14 +1,15 @@
-# safeite::pipeline: the code between the libraries and the CLI (and the Python bindings to come):
+# safeite::pipeline: the code between the libraries and the CLI (and the Python bindings):
 # map building on the simulated robot, the damaged simulated robot for adaptation, one
 # AdaptationSession for `adapt` and the experiment's runs, the experiment's planner and runner,
-# and map transfer analysis. MPI (under mpirun) only through safeite::qd_mpi.
+# map transfer analysis, and the GP benchmark (gp and bo directly). MPI (under mpirun) only through
+# safeite::qd_mpi.
 safeite_add_library(NAME pipeline
   SOURCES map_build_config.cpp measures.cpp sim_map_evaluator.cpp map_robot.cpp map_builder.cpp
           map_for_adaptation.cpp sim_robot.cpp adaptation_session.cpp adaptation.cpp experiment_config.cpp
           experiment_plan.cpp experiment_maps.cpp experiment_runner.cpp experiment_results.cpp transfer.cpp
           eval.cpp map_description.cpp adaptation_report.cpp gp_benchmark.cpp gait_source.cpp
           experiment_videos.cpp
-  DEPS safeite::ite safeite::sim safeite::qd safeite::core)
+  DEPS safeite::ite safeite::sim safeite::qd safeite::bo safeite::gp safeite::core)
 if(TARGET safeite::qd_mpi)
   target_link_libraries(safeite_pipeline PRIVATE safeite::qd_mpi)
   target_compile_definitions(safeite_pipeline PRIVATE SAFEITE_HAVE_MPI=1)

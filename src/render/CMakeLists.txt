@@ -21,3 +21,5 @@ safeite_add_library(NAME render
   DEPS safeite::sim safeite::qd
   PRIVATE_DEPS PNG::PNG glfw ${CMAKE_DL_LIBS})
 target_include_directories(safeite_render PRIVATE ${SAFEITE_EGL_INCLUDE_DIR})
+# Not linked, but needed at run time (the dependency diagram, cmake/SafeIteDependencyGraph.cmake).
+set_property(TARGET safeite_render APPEND PROPERTY SAFEITE_RUNTIME_DEPENDS EGL ffmpeg)

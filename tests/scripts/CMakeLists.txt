@@ -8,3 +8,15 @@ add_test(NAME check_function_length_fixture
   COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_function_length.py
           ${PROJECT_SOURCE_DIR}/scripts/check_function_length)
 set_tests_properties(function_length check_function_length_fixture PROPERTIES LABELS unit TIMEOUT 60)
+# The committed dependency diagram (docs/dependencies.dot and .svg, the table in docs/architecture.md)
+# against the build's (cmake/SafeIteDependencyGraph.cmake). Only the full configuration is the
+# committed one; any other build reports the test as skipped, with the reason.
+if(TARGET safe-ite AND TARGET safeite_python AND TARGET safeite_qd_mpi)
+  add_test(NAME dependency_graph
+    COMMAND ${CMAKE_COMMAND} -DMODE=check -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${PROJECT_SOURCE_DIR}/cmake/dependency_graph.cmake)
+else()
+  add_test(NAME dependency_graph
+    COMMAND sh -c "echo 'dependency_graph: skipped: the committed diagram is of the full build (sim, MPI, Python module)'; exit 77")
+endif()
+set_tests_properties(dependency_graph PROPERTIES LABELS unit TIMEOUT 60 SKIP_RETURN_CODE 77)
