@@ -8,11 +8,14 @@
 // Command-line syntax errors exit with 2.
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "safeite/core/data_dir.hpp"
+#include "safeite/core/range.hpp"
 
 namespace safeite::app {
 
@@ -27,37 +30,29 @@ struct CommandSpec {
 
 std::vector<CommandSpec>& command_registry();
 
-// A seed: a non-negative integer (CLI11 would silently wrap "-1" into 2^64 - 1 for unsigned options).
-inline const CLI::Validator kSeed(
-    [](std::string& value) -> std::string {
-      if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos) {
-        return "a seed must be a non-negative integer, got '" + value + "'";
-      }
-      return {};
-    },
-    "SEED", "seed");
-
-// Numbers with readable messages (CLI11's PositiveNumber prints "not in range 0.000000 to 1797693...").
-inline CLI::Validator number_check(const std::string& what, bool (*ok)(double)) {
+// A number flag with its declared range (safeite/core/range.hpp): the value is parsed as T with T's
+// limits (CLI11 alone would wrap "-1" into 2^64 - 1 for an unsigned option and print "not in range
+// 0.000000 to 1797693..."), then checked against `range`; a refusal is a command-line error (exit 2)
+// that reads "--threads: expected 0..1024, got 99999". The value reaches the option in exact form, so
+// that "--evals 1e6" sets 1000000. Works for list options too (each element is checked).
+template <class T>
+CLI::Validator in_range(const Range& range) {
   return CLI::Validator(
-      [what, ok](std::string& value) -> std::string {
-        double x = 0;
-        std::size_t used = 0;
-        try {
-          x = std::stod(value, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != value.size() || used == 0) return "expected a number, got '" + value + "'";
-        if (!ok(x)) return "expected " + what + ", got '" + value + "'";
+      [range](std::string& value) -> std::string {
+        std::string problem;
+        const std::optional<T> v = try_parse_number<T>(value, range, &problem);
+        if (!v) return problem;
+        value = exact_text(*v);
         return {};
       },
-      what, what);
+      range_text<T>(range), "in_range");
 }
-inline const CLI::Validator kPositive = number_check("a number > 0", [](double x) { return x > 0; });
-inline const CLI::Validator kNonNegative = number_check("a number >= 0", [](double x) { return x >= 0; });
-inline const CLI::Validator kUnitInterval =
-    number_check("a number in [0, 1]", [](double x) { return x >= 0 && x <= 1; });
+
+// The validators of before in_range, kept for apps/cmd_adapt.cpp until it declares its own ranges.
+inline const CLI::Validator kSeed = in_range<std::uint64_t>(limits::seed());
+inline const CLI::Validator kPositive = in_range<double>(Range::positive());
+inline const CLI::Validator kNonNegative = in_range<double>(Range::at_least(0));
+inline const CLI::Validator kUnitInterval = in_range<double>(Range::probability());
 
 // A file argument that may also be a built-in name (`--robot icub_crawler`, `--config quick`):
 // replaced by the resolved path (safeite/core/data_dir.hpp); an existing path always wins.

@@ -169,6 +169,39 @@ std::vector<std::string> Node::as<std::vector<std::string>>() const {
   return as_vector<std::string>(*this);
 }
 
+namespace {
+template <class T>
+T scalar_in(const Node& n, const Range& range) {
+  if (!n.yaml().IsScalar()) n.fail("expected " + range_text<T>(range) + ", got " + scalar_text(n.yaml()));
+  std::string problem;
+  const std::optional<T> v = try_parse_number<T>(n.yaml().Scalar(), range, &problem);
+  if (!v) n.fail(problem);
+  return *v;
+}
+
+template <class T>
+std::vector<T> vector_in(const Node& n, const Range& range) {
+  std::vector<T> out;
+  for (const auto& item : n.items()) out.push_back(scalar_in<T>(item, range));
+  return out;
+}
+}  // namespace
+
+#define SAFEITE_CONFIG_AS_IN(T)                                          \
+  template <>                                                            \
+  T Node::as_in<T>(const Range& range) const {                           \
+    return scalar_in<T>(*this, range);                                   \
+  }                                                                      \
+  template <>                                                            \
+  std::vector<T> Node::as_in<std::vector<T>>(const Range& range) const { \
+    return vector_in<T>(*this, range);                                   \
+  }
+SAFEITE_CONFIG_AS_IN(int)
+SAFEITE_CONFIG_AS_IN(long)
+SAFEITE_CONFIG_AS_IN(unsigned long)
+SAFEITE_CONFIG_AS_IN(double)
+#undef SAFEITE_CONFIG_AS_IN
+
 std::string to_yaml(const YAML::Node& node) {
   YAML::Emitter out;
   out << node;

@@ -66,3 +66,36 @@ TEST(Config, DoubleQuotedScalarsReadBackUnchanged) {
     EXPECT_EQ(n.at("v").as<std::string>(), s) << yaml_double_quoted(s);
   }
 }
+
+TEST(Config, GetInReadsANumberWithItsDeclaredRange) {
+  using safeite::Range;
+  const Node n = Node::parse(
+      "evaluations: 1e12\nseed: 99999999999999999999\nneg: -1\nbins: 2.5\nrate: 1e400\nok: 30000\n"
+      "list: [0.5, 2]\nword: four\nmap: {a: 1}\nquoted: '12'\nsigma: .nan\n",
+      "c.yaml");
+  const Range evals = safeite::limits::evaluations();
+  EXPECT_EQ(message_of([&] { n.get_in<std::uint64_t>("evaluations", evals); }),
+            "c.yaml: evaluations: expected 1..1000000000, got 1e12");
+  EXPECT_EQ(message_of([&] { n.get_in<std::uint64_t>("seed", safeite::limits::seed()); }),
+            "c.yaml: seed: expected 0..18446744073709551615, got 99999999999999999999");
+  EXPECT_EQ(message_of([&] { n.get_in<std::uint64_t>("neg", safeite::limits::seed()); }),
+            "c.yaml: neg: expected 0..18446744073709551615, got -1");
+  EXPECT_EQ(message_of([&] { n.get_in<int>("bins", Range::count(1, 100)); }),
+            "c.yaml: bins: expected 1..100, got 2.5");
+  EXPECT_EQ(message_of([&] { n.get_in<double>("rate", Range::probability()); }),
+            "c.yaml: rate: expected [0, 1], got 1e400");
+  EXPECT_EQ(message_of([&] { n.get_in<double>("sigma", Range::positive()); }),
+            "c.yaml: sigma: expected a number > 0, got .nan");
+  EXPECT_EQ(message_of([&] { n.get_in<int>("word", Range::count(1, 100)); }),
+            "c.yaml: word: expected 1..100, got 'four'");
+  EXPECT_EQ(message_of([&] { n.get_in<int>("map", Range::count(1, 100)); }),
+            "c.yaml: map: expected 1..100, got a mapping");
+  EXPECT_EQ(message_of([&] { n.get_in<std::vector<double>>("list", Range::probability()); }),
+            "c.yaml: list[1]: expected [0, 1], got 2");
+  EXPECT_EQ(message_of([&] { n.get_in<long>("missing", Range::count(1, 100)); }),
+            "c.yaml: missing required key 'missing'");
+  EXPECT_EQ(n.get_in<std::uint64_t>("ok", evals), 30000u);
+  EXPECT_EQ(n.get_in<int>("quoted", Range::count(1, 100)), 12);
+  EXPECT_EQ(n.get_in<int>("absent", Range::count(1, 100), 7), 7);
+  EXPECT_EQ(n.get_in<std::vector<double>>("absent", Range::probability(), {0.25}).size(), 1u);
+}

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/range.hpp"
 
 namespace safeite::config {
 
@@ -57,6 +58,25 @@ class Node {
   template <class T>
   T get(const std::string& key, const T& fallback) const {
     return has(key) ? at(key).as<T>() : fallback;
+  }
+
+  // A number with its declared range (safeite/core/range.hpp): this scalar as T (int, long,
+  // std::uint64_t, double, or a std::vector of them, each element checked), refusing what is not a
+  // number, does not fit in T or lies outside `range` with ConfigError
+  // "<origin>: <path>: expected <range>, got <value>" (e.g. "c.yaml: evaluations: expected
+  // 1..1000000000, got 1e12"). Declare the range where the key is read:
+  //   c.evaluations = node.get_in<std::uint64_t>("evaluations", limits::evaluations(), c.evaluations);
+  template <class T>
+  T as_in(const Range& range) const;
+  // Required key.
+  template <class T>
+  T get_in(const std::string& key, const Range& range) const {
+    return at(key).as_in<T>(range);
+  }
+  // Optional key with a default (the default is not checked).
+  template <class T>
+  T get_in(const std::string& key, const Range& range, const T& fallback) const {
+    return has(key) ? at(key).as_in<T>(range) : fallback;
   }
 
   // Throws ConfigError "<origin>: <path>: <message>".
