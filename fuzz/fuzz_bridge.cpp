@@ -1,9 +1,11 @@
 // Fuzzes the bridge wire protocol (ite::parse_hello, ite::parse_answer): a robot bridge is outside
 // code, so any line it sends must either parse or throw safeite::RobotError; a parsed answer has
-// finite numbers and the expected number of safety values.
+// finite numbers within the physical bounds and the expected number of safety values, and a
+// failed trial's message (which keeps the raw answer) is text the trial log can hold.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "fuzz_util.hpp"
@@ -32,6 +34,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (double s : obs.safety) {
         if (!std::isfinite(s)) std::abort();
       }
+      if (!safeite::ite::measurement_problem(obs).empty()) std::abort();  // absurd values fail the trial
+    } else {
+      (void)nlohmann::json(obs.message).dump();  // a failed trial's message (the raw answer) can be logged
     }
   } catch (const safeite::RobotError&) {
   }

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <iomanip>
 #include <istream>
+#include <optional>
 #include <ostream>
 
 #include "safeite/core/error.hpp"
@@ -41,7 +42,7 @@ ManualRobot::ManualRobot(std::istream& in, std::ostream& out, std::size_t safety
 }
 
 ManualRobot::Answer ManualRobot::ask_number(const TrialRequest& request, const std::string& label,
-                                            double* value) {
+                                            const Range& range, double* value) {
   for (;;) {
     out_ << "  " << label << ": " << std::flush;
     std::string line;
@@ -52,13 +53,12 @@ ManualRobot::Answer ManualRobot::ask_number(const TrialRequest& request, const s
     }
     const std::string text = trim(line);
     if (text == "abort") return Answer::kAbort;
-    char* end = nullptr;
-    const double x = text.empty() ? 0.0 : std::strtod(text.c_str(), &end);
-    if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(x)) {
-      *value = x;
+    std::string problem;
+    if (const std::optional<double> x = try_parse_number<double>(text, range, &problem)) {
+      *value = *x;
       return Answer::kValue;
     }
-    out_ << "  '" << text << "' is not a number; enter one finite number (or 'abort')\n";
+    out_ << "  " << label << ": " << problem << "; enter one measured value (or 'abort')\n";
   }
 }
 
@@ -75,10 +75,10 @@ Observation ManualRobot::execute(const TrialRequest& request) {
 
   Observation obs;
   obs.ok = true;
-  Answer answer = ask_number(request, "speed (m/s)", &obs.speed);
+  Answer answer = ask_number(request, "speed (m/s)", speed_range(), &obs.speed);
   for (std::size_t i = 0; answer == Answer::kValue && i < safety_names_.size(); ++i) {
     double x = 0.0;
-    answer = ask_number(request, safety_names_[i], &x);
+    answer = ask_number(request, safety_names_[i], safety_range(), &x);
     obs.safety.push_back(x);
   }
   if (answer == Answer::kAbort) {

@@ -1,9 +1,13 @@
 #include "safeite/ite/protocol.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/range.hpp"
 
 namespace safeite::ite {
 
@@ -43,31 +47,106 @@ const char* type_name(const json& value) {
   throw RobotError("trial " + std::to_string(request.trial) + ": " + problem);
 }
 
-double finite_number(const json& value, const std::string& what, const TrialRequest& request) {
-  if (!value.is_number()) fail(request, what + " must be a number, got " + type_name(value));
-  const double x = value.get<double>();
-  if (!std::isfinite(x)) fail(request, what + " is not finite");
-  return x;
+// A value that JSON cannot carry (NaN, Infinity, a number beyond a double) stands in the parsed
+// answer as a string holding this marker and the token as sent, so that the answer's structure
+// can still be read and the one value blamed.
+constexpr char kUnreadable = '\x01';
+
+// `line` with NaN, Infinity, -Infinity and numbers beyond a double (outside strings) replaced by
+// marked strings; `*replaced` tells whether any was.
+std::string mark_unreadable_numbers(const std::string& line, bool* replaced) {
+  std::string out;
+  out.reserve(line.size());
+  bool in_string = false;
+  for (std::size_t i = 0; i < line.size();) {
+    const char c = line[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < line.size()) out += line[++i];
+      if (c == '"') in_string = false;
+      ++i;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    const bool starts_token = c == '-' || (c >= '0' && c <= '9') || c == 'N' || c == 'I';
+    if (!starts_token) {
+      out += c;
+      ++i;
+      continue;
+    }
+    std::size_t end = i + 1;
+    while (end < line.size() && (std::isalnum(static_cast<unsigned char>(line[end])) || line[end] == '.' ||
+                                 line[end] == '+' || line[end] == '-')) {
+      ++end;
+    }
+    const std::string token = line.substr(i, end - i);
+    const bool word = token == "NaN" || token == "Infinity" || token == "-Infinity";
+    const bool huge = !word && std::isdigit(static_cast<unsigned char>(token.back())) &&
+                      std::fabs(std::strtod(token.c_str(), nullptr)) == HUGE_VAL;
+    if (word || huge) {
+      out += "\"\\u0001" + token + "\"";  // kUnreadable, escaped
+      *replaced = true;
+    } else {
+      out += token;
+    }
+    i = end;
+  }
+  return out;
 }
 
 json parse_object(const std::string& line, const TrialRequest& request) {
   json answer;
+  bool replaced = false;
   try {
-    answer = json::parse(line);
-  } catch (const json::parse_error& e) {
+    answer = json::parse(mark_unreadable_numbers(line, &replaced));
+  } catch (const json::exception&) {
     std::string hint;
-    if (line.find("NaN") != std::string::npos || line.find("Infinity") != std::string::npos) {
-      hint = " (NaN and Infinity are not JSON; a bridge must send finite numbers)";
-    } else if (line.empty() || line.front() != '{') {
+    if (line.empty() || line.front() != '{') {
       hint = " (a bridge must write only protocol lines on stdout; send its logs to stderr)";
     }
     fail(request, "answer is not JSON" + hint + ": " + excerpt(line));
-  } catch (const json::exception&) {
-    fail(request, "answer has a number out of range (not a finite double): " + excerpt(line));
   }
   if (!answer.is_object())
     fail(request, std::string("answer must be a JSON object, got ") + type_name(answer));
   return answer;
+}
+
+// What is wrong with one measured value ("" when it is a number in `range`): not a number, not
+// finite, beyond a double, or outside its physical bounds.
+std::string value_problem(const json& value, const std::string& what, const Range& range,
+                          const std::string& unit) {
+  if (value.is_string()) {
+    const std::string& s = value.get_ref<const std::string&>();
+    if (!s.empty() && s[0] == kUnreadable) {
+      const std::string token = s.substr(1);
+      const bool word = token == "NaN" || token == "Infinity" || token == "-Infinity";
+      return what + " is " + excerpt(token) +
+             (word ? ", not a finite number (JSON has no NaN or Infinity)"
+                   : ", beyond the range of a double");
+    }
+    return what + " must be a number, got the string " + excerpt(s);
+  }
+  if (!value.is_number()) return what + " must be a number, got " + type_name(value);
+  const double x = value.get<double>();
+  if (!range.contains(x)) return what + " is " + number_text(x) + ", outside " + range.text() + unit;
+  return "";
+}
+
+// The answer as a failed trial: the problem and the raw answer (at most kMaxKept bytes, cut at a
+// character boundary, control characters as '?') in its message.
+Observation refused(const std::string& line, const std::string& problem) {
+  constexpr std::size_t kMaxKept = 4096;
+  std::size_t n = std::min(line.size(), kMaxKept);
+  while (n < line.size() && n > 0 && (static_cast<unsigned char>(line[n]) & 0xC0) == 0x80) --n;
+  std::string kept = line.substr(0, n);
+  for (char& c : kept) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  }
+  if (n < line.size()) kept += "... (" + std::to_string(line.size()) + " bytes)";
+  Observation obs;
+  obs.ok = false;
+  obs.message = "answer refused (" + problem + "): " + kept;
+  return obs;
 }
 
 }  // namespace
@@ -90,7 +169,7 @@ Observation parse_answer(const std::string& line, const TrialRequest& request, s
     const json& t = answer["trial"];
     if (!t.is_number_integer() || t.get<long long>() != request.trial) {
       fail(request, "answer is for trial " + t.dump() + ", expected " + std::to_string(request.trial) +
-                        " (bridge out of step)");
+                        " (bridge out of step): " + excerpt(line));
     }
   }
 
@@ -112,24 +191,22 @@ Observation parse_answer(const std::string& line, const TrialRequest& request, s
   }
 
   if (!answer.contains("speed")) fail(request, "answer has no \"speed\" key: " + excerpt(line));
-  obs.speed = finite_number(answer["speed"], "\"speed\"", request);
-
   if (!answer.contains("safety")) fail(request, "answer has no \"safety\" key: " + excerpt(line));
   const json& safety = answer["safety"];
-  if (safety.is_number()) {
-    obs.safety.push_back(finite_number(safety, "\"safety\"", request));
-  } else if (safety.is_array()) {
-    for (std::size_t i = 0; i < safety.size(); ++i) {
-      obs.safety.push_back(finite_number(safety[i], "\"safety\"[" + std::to_string(i) + "]", request));
-    }
-  } else {
-    fail(request,
-         std::string("\"safety\" must be a list of numbers (or one number), got ") + type_name(safety));
-  }
-  if (obs.safety.size() != safety_count) {
-    fail(request, "\"safety\" has " + std::to_string(obs.safety.size()) + " values, expected " +
+  const json values = safety.is_array() ? safety : json::array({safety});
+  if (values.size() != safety_count) {
+    fail(request, "\"safety\" has " + std::to_string(values.size()) + " values, expected " +
                       std::to_string(safety_count));
   }
+  // The structure is sound: from here a bad value fails this trial, not the session.
+  std::string problem = value_problem(answer["speed"], "\"speed\"", speed_range(), " m/s");
+  for (std::size_t i = 0; problem.empty() && i < values.size(); ++i) {
+    const std::string what = safety.is_array() ? "\"safety\"[" + std::to_string(i) + "]" : "\"safety\"";
+    problem = value_problem(values[i], what, safety_range(), "");
+  }
+  if (!problem.empty()) return refused(line, problem);
+  obs.speed = answer["speed"].get<double>();
+  for (const json& v : values) obs.safety.push_back(v.get<double>());
   return obs;
 }
 

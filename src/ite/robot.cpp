@@ -28,6 +28,20 @@ void validate_request(const TrialRequest& request) {
   }
 }
 
+std::string measurement_problem(const Observation& obs) {
+  if (!obs.ok) return "";
+  if (!speed_range().contains(obs.speed)) {
+    return "\"speed\" is " + number_text(obs.speed) + ", outside " + speed_range().text() + " m/s";
+  }
+  for (std::size_t i = 0; i < obs.safety.size(); ++i) {
+    if (!safety_range().contains(obs.safety[i])) {
+      return "\"safety\"[" + std::to_string(i) + "] is " + number_text(obs.safety[i]) + ", outside " +
+             safety_range().text();
+    }
+  }
+  return "";
+}
+
 bool is_safe(const std::vector<double>& safety, const std::vector<double>& thresholds) {
   if (safety.size() != thresholds.size()) {
     throw InvalidArgument("is_safe: " + std::to_string(safety.size()) + " safety values but " +

@@ -212,12 +212,24 @@ TEST(BridgeRobot, GarbageIsReported) {
   EXPECT_NE(what.find("stderr"), std::string::npos) << what;
 }
 
-TEST(BridgeRobot, WrongTypesNanAndMissingKeysAreReported) {
-  EXPECT_NE(fault_of(R"(read l; echo '{"speed": "fast", "safety": [1], "ok": true}')")
-                .find("\"speed\" must be a number"),
-            std::string::npos);
-  EXPECT_NE(fault_of(R"(read l; echo '{"speed": NaN, "safety": [1], "ok": true}')").find("NaN"),
-            std::string::npos);
+TEST(BridgeRobot, UnusableValuesFailTheTrialAndTheSessionGoesOn) {
+  auto robot = BridgeRobot::spawn(R"(read l; echo '{"speed": NaN, "safety": [1], "ok": true}'; )"
+                                  R"(read l; echo '{"speed": "fast", "safety": [1], "ok": true}'; )"
+                                  R"(read l; echo '{"speed": 0.2, "safety": [1.5], "ok": true}'; read l)",
+                                  fast());
+  const Observation nan = robot->execute(request(1));
+  EXPECT_FALSE(nan.ok);
+  EXPECT_NE(nan.message.find(R"({"speed": NaN, "safety": [1], "ok": true})"), std::string::npos)
+      << nan.message;
+  const Observation text = robot->execute(request(2));
+  EXPECT_FALSE(text.ok);
+  EXPECT_NE(text.message.find("\"speed\" must be a number"), std::string::npos) << text.message;
+  const Observation good = robot->execute(request(3));
+  EXPECT_TRUE(good.ok);
+  EXPECT_DOUBLE_EQ(good.speed, 0.2);
+}
+
+TEST(BridgeRobot, MissingKeysAreReported) {
   EXPECT_NE(fault_of(R"(read l; echo '{"speed": 0.1, "ok": true}')").find("no \"safety\" key"),
             std::string::npos);
   EXPECT_NE(fault_of(R"(read l; echo '{"speed": 0.1, "safety": [1]}')").find("no \"ok\" key"),

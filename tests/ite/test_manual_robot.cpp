@@ -31,7 +31,7 @@ TEST(ManualRobot, AsksForSpeedAndSafetyAndShowsTheTrial) {
 }
 
 TEST(ManualRobot, ReasksOnInvalidInput) {
-  std::istringstream in("fast\n\n0.3 m/s\n nan\n 0.3 \ninf\n1e400\n1.5\n");
+  std::istringstream in("fast\n\n0.3 m/s\n nan\n1e308\n 0.3 \ninf\n1e400\n-1e308\n1.5\n");
   std::ostringstream out;
   ManualRobot robot(in, out, 1);
   const Observation obs = robot.execute(request());
@@ -39,11 +39,15 @@ TEST(ManualRobot, ReasksOnInvalidInput) {
   EXPECT_DOUBLE_EQ(obs.speed, 0.3);
   EXPECT_DOUBLE_EQ(obs.safety.at(0), 1.5);
   std::size_t complaints = 0;
-  for (std::size_t p = out.str().find("is not a number"); p != std::string::npos;
-       p = out.str().find("is not a number", p + 1)) {
+  const std::string complaint = "; enter one measured value (or 'abort')";
+  for (std::size_t p = out.str().find(complaint); p != std::string::npos;
+       p = out.str().find(complaint, p + 1)) {
     ++complaints;
   }
-  EXPECT_EQ(complaints, 6u) << out.str();
+  EXPECT_EQ(complaints, 8u) << out.str();
+  EXPECT_NE(out.str().find("speed (m/s): expected [-100, 100], got 1e308"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("safety 1: expected [-1000000000, 1000000000], got -1e308"), std::string::npos)
+      << out.str();
 }
 
 TEST(ManualRobot, SeveralNamedSafetyValues) {

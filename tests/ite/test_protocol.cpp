@@ -82,21 +82,21 @@ TEST(Protocol, MalformedAnswersNameTheProblemAndTheTrial) {
   const std::vector<Case> cases = {
       {"starting robot...", "not JSON (a bridge must write only protocol lines on stdout"},
       {"", "not JSON"},
-      {R"({"speed": NaN, "safety": [1], "ok": true})", "NaN and Infinity are not JSON"},
-      {R"({"speed": 1e999, "safety": [1], "ok": true})", "number out of range"},
       {"[1, 2]", "must be a JSON object, got a list"},
       {R"({"speed": 0.1, "safety": [1]})", "no \"ok\" key"},
       {R"({"speed": 0.1, "safety": [1], "ok": "yes"})", "\"ok\" must be true or false, got a string"},
       {R"({"safety": [1], "ok": true})", "no \"speed\" key"},
-      {R"({"speed": "fast", "safety": [1], "ok": true})", "\"speed\" must be a number, got a string"},
-      {R"({"speed": true, "safety": [1], "ok": true})", "\"speed\" must be a number, got a boolean"},
       {R"({"speed": 0.1, "ok": true})", "no \"safety\" key"},
-      {R"({"speed": 0.1, "safety": "low", "ok": true})", "\"safety\" must be a list of numbers"},
-      {R"({"speed": 0.1, "safety": [1, null], "ok": true})", "\"safety\"[1] must be a number, got null"},
       {R"({"speed": 0.1, "safety": [], "ok": true})", "\"safety\" has 0 values, expected 1"},
       {R"({"speed": 0.1, "safety": [1, 2], "ok": true})", "\"safety\" has 2 values, expected 1"},
       {R"({"speed": 0.1, "safety": [1], "ok": true, "message": 5})", "\"message\" must be a string"},
-      {R"({"trial": 2, "speed": 0.1, "safety": [1], "ok": true})", "answer is for trial 2, expected 3"},
+      {R"({"trial": 2, "speed": 0.1, "safety": [1], "ok": true})",
+       R"(answer is for trial 2, expected 3 (bridge out of step): '{"trial": 2, "speed": 0.1)"},
+      {R"({"trial": 1e999, "speed": 0.1, "safety": [1], "ok": true})", "expected 3 (bridge out of step)"},
+      {R"({"speed": 0.1, "safety": [NaN, 1], "ok": true})", "\"safety\" has 2 values, expected 1"},
+      {R"({"speed": NaN, "ok": true})", "no \"safety\" key"},
+      {R"({"speed": NaN, "safety": [1], "ok": true)", "not JSON"},
+      {R"({"speed": Nan, "safety": [1], "ok": true})", "not JSON"},
       {R"({"hello": "x", "protocol": 1})", "unexpected hello"},
   };
   for (const Case& c : cases) {
@@ -115,4 +115,65 @@ TEST(Protocol, Hello) {
   EXPECT_EQ(hello->robot, "icub");
   EXPECT_THROW(parse_hello(R"({"hello": "x", "protocol": 2})"), RobotError);
   EXPECT_THROW(parse_hello(R"({"hello": "x"})"), RobotError);
+}
+
+TEST(Protocol, UnusableValuesAreAFailedTrialThatKeepsTheRawAnswer) {
+  struct Case {
+    std::string line;
+    std::string problem;
+  };
+  const std::string digits400(400, '9');
+  const std::vector<Case> cases = {
+      {R"({"speed": NaN, "safety": [1], "ok": true})",
+       R"("speed" is 'NaN', not a finite number (JSON has no NaN or Infinity))"},
+      {R"({"speed": -Infinity, "safety": [1], "ok": true})", R"("speed" is '-Infinity', not a finite)"},
+      {R"({"speed": 0.1, "safety": [Infinity], "ok": true})", R"("safety"[0] is 'Infinity', not a finite)"},
+      {R"({"speed": 1e999, "safety": [1], "ok": true})",
+       R"("speed" is '1e999', beyond the range of a double)"},
+      {R"({"speed": )" + digits400 + R"(, "safety": [1], "ok": true})", R"(beyond the range of a double)"},
+      {R"({"speed": 1e308, "safety": [1], "ok": true})", R"("speed" is 1e+308, outside [-100, 100] m/s)"},
+      {R"({"speed": -100.5, "safety": [1], "ok": true})", R"("speed" is -100.5, outside [-100, 100] m/s)"},
+      {R"({"speed": "NaN", "safety": [1], "ok": true})", R"("speed" must be a number, got the string 'NaN')"},
+      {R"({"speed": "fast", "safety": [1], "ok": true})", R"("speed" must be a number, got the string)"},
+      {R"({"speed": true, "safety": [1], "ok": true})", R"("speed" must be a number, got a boolean)"},
+      {R"({"speed": null, "safety": [1], "ok": true})", R"("speed" must be a number, got null)"},
+      {R"({"speed": 0.1, "safety": -1e308, "ok": true})",
+       R"("safety" is -1e+308, outside [-1000000000, 1000000000])"},
+      {R"({"speed": 0.1, "safety": "low", "ok": true})",
+       R"("safety" must be a number, got the string 'low')"},
+      {R"({"speed": 0.1, "safety": [1, null], "ok": true})", R"("safety"[1] must be a number, got null)"},
+  };
+  for (const Case& c : cases) {
+    const Observation obs =
+        parse_answer(c.line, request(), c.line.find("[1, null]") == std::string::npos ? 1 : 2);
+    EXPECT_FALSE(obs.ok) << c.line;
+    EXPECT_EQ(obs.message.rfind("answer refused (", 0), 0u) << obs.message;
+    EXPECT_NE(obs.message.find(c.problem), std::string::npos) << c.line << " gave: " << obs.message;
+    EXPECT_NE(obs.message.find("): " + c.line), std::string::npos)
+        << "the raw answer is kept: " << obs.message;
+  }
+}
+
+TEST(Protocol, BoundsAreInsideAndDigitsBeyondADoubleAreRounded) {
+  Observation obs = parse_answer(R"({"speed": 100, "safety": [1e9, -1e9], "ok": true})", request(), 2);
+  EXPECT_TRUE(obs.ok) << obs.message;
+  obs = parse_answer(R"({"speed": 0.12345678901234567890123456789, "safety": 1, "ok": true})", request(), 1);
+  EXPECT_TRUE(obs.ok) << obs.message;
+  EXPECT_DOUBLE_EQ(obs.speed, 0.12345678901234568);
+  obs = parse_answer(R"({"speed": 1e-999, "safety": 1, "ok": true, "message": "NaN 1e999"})", request(), 1);
+  EXPECT_TRUE(obs.ok) << obs.message;
+  EXPECT_EQ(obs.speed, 0.0);
+  EXPECT_EQ(obs.message, "NaN 1e999");  // text in strings is left alone
+}
+
+TEST(Protocol, ALongRefusedAnswerIsKeptCutAtACharacterBoundary) {
+  // "é" is two bytes; the cut at 4096 bytes would split one
+  std::string line = R"({"speed": NaN, "safety": [1], "ok": true, "message": ")";
+  while (line.size() < 4095) line += "x";
+  while (line.size() < 5000) line += "\xc3\xa9";
+  line += "\"}";
+  const Observation obs = parse_answer(line, request(), 1);
+  ASSERT_FALSE(obs.ok);
+  EXPECT_NE(obs.message.find("... (" + std::to_string(line.size()) + " bytes)"), std::string::npos);
+  EXPECT_NO_THROW((void)nlohmann::json(obs.message).dump());  // valid UTF-8: the log can hold it
 }

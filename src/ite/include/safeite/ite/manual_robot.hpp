@@ -27,7 +27,7 @@ class ManualRobot : public Robot {
 
  private:
   enum class Answer { kValue, kAbort };
-  Answer ask_number(const TrialRequest& request, const std::string& label, double* value);
+  Answer ask_number(const TrialRequest& request, const std::string& label, const Range& range, double* value);
 
   std::istream& in_;
   std::ostream& out_;

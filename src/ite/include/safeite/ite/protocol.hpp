@@ -22,8 +22,15 @@ std::string encode_request(const TrialRequest& request);
 // Parses the answer line to `request`. `safety_count` (>= 1) is how many safety
 // values the map expects; a bare number is accepted as a one-element list.
 // Unknown keys are ignored; an optional "trial" key must equal request.trial.
-// Throws RobotError "trial N: <problem>" for anything else: not JSON, not an
-// object, missing or mistyped keys, non-finite numbers, wrong safety count.
+// A broken protocol throws RobotError "trial N: <problem>" (the session is out of
+// step): not JSON, not an object, a hello, another trial's number, a missing or
+// mistyped "ok", a missing "speed" or "safety" key, the wrong safety count.
+// An answer whose structure is sound but whose measured values are unusable is a
+// failed trial instead (ok = false, the session goes on): a speed or safety value
+// that is NaN or Infinity (as Python's json.dumps writes them), beyond a double
+// (1e999), not a number ("NaN" as a string, null) or outside speed_range() /
+// safety_range() (robot.hpp); its message is "answer refused (<problem>): <the raw
+// answer>", so the log keeps what the robot sent.
 // ok = false answers need no speed/safety; their "message" is kept.
 // Observation::wall_time is left at 0 (the caller measures it).
 Observation parse_answer(const std::string& line, const TrialRequest& request, std::size_t safety_count);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "safeite/core/range.hpp"
+
 namespace safeite::ite {
 
 // One trial to execute: the elite of `cell` with its solution `params` (each in
@@ -28,6 +30,20 @@ struct Observation {
   std::string message;
   double wall_time = 0.0;  // s
 };
+
+// What a measurement may be. Beyond these bounds a robot's value is absurd (a sensor, unit or
+// encoding fault, not a gait): the bridge makes such an answer a failed trial (ok = false) whose
+// message keeps the raw answer, and the manual robot asks again (docs/robot-bridge.md, "Absurd
+// values"). These bounds are written only here; a safety threshold compared with measurements has
+// the same range.
+inline constexpr double kMaxAbsSpeed = 100.0;  // m/s: no walking or crawling robot comes near
+inline constexpr double kMaxAbsSafety = 1e9;   // in the measure's units (BW for the contact force)
+inline Range speed_range() { return Range::closed(-kMaxAbsSpeed, kMaxAbsSpeed); }
+inline Range safety_range() { return Range::closed(-kMaxAbsSafety, kMaxAbsSafety); }
+
+// For an ok observation, the first value outside these bounds, as '"speed" is 1e+308, outside
+// [-100, 100] m/s' or '"safety"[1] is -1e+308, outside [-1000000000, 1000000000]'; otherwise "".
+std::string measurement_problem(const Observation& observation);
 
 class Robot {
  public:
