@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -26,18 +27,39 @@ std::string resolve_relative(const std::string& file, const std::string& p) {
 
 std::string absolute(const std::string& p) { return fs::absolute(fs::path(p)).lexically_normal().string(); }
 
+// Independent maps of one experiment (each is a map build of its own).
+const Range kMapCount = Range::count(1, 1000);
+constexpr double kMaxReplicates = 1000;
+
+// The base seed, whose replicate seeds (replicate_seed: seed + 1000 (map - 1) + replicate - 1) must
+// stay within 64 bits: no run's seed wraps around.
+std::uint64_t parse_base_seed(const config::Node& root, const ExperimentConfig& c) {
+  const std::uint64_t seed = root.get_in<std::uint64_t>("seed", limits::seed(), 1);
+  const std::uint64_t last_offset = 1000u * static_cast<std::uint64_t>(c.map_seeds.size() - 1) +
+                                    static_cast<std::uint64_t>(c.replicates - 1);
+  const std::uint64_t max = std::numeric_limits<std::uint64_t>::max() - last_offset;
+  if (seed > max) {
+    root.at("seed").fail("expected 0.." + std::to_string(max) + " (the last run's seed is seed + " +
+                         std::to_string(last_offset) + "), got " + std::to_string(seed));
+  }
+  return seed;
+}
+
 void parse_map_seeds(const config::Node& maps, ExperimentConfig& c) {
   if (maps.has("seeds")) {
-    for (const auto& item : maps.at("seeds").items()) c.map_seeds.push_back(item.as<std::uint64_t>());
-    if (maps.has("count") && maps.get<int>("count") != static_cast<int>(c.map_seeds.size())) {
+    c.map_seeds = maps.get_in<std::vector<std::uint64_t>>("seeds", limits::seed());
+    if (maps.has("count") && maps.get_in<int>("count", kMapCount) != static_cast<int>(c.map_seeds.size())) {
       maps.at("count").fail("differs from the number of seeds (" + std::to_string(c.map_seeds.size()) + ")");
     }
   } else {
-    const int count = maps.get<int>("count", 1);
-    if (count < 1) maps.at("count").fail("must be >= 1");
+    const int count = maps.get_in<int>("count", kMapCount, 1);
     for (int k = 1; k <= count; ++k) c.map_seeds.push_back(static_cast<std::uint64_t>(k));
   }
   if (c.map_seeds.empty()) maps.at("seeds").fail("needs at least one seed");
+  if (!kMapCount.contains(static_cast<double>(c.map_seeds.size()))) {
+    maps.at("seeds").fail("expected " + kMapCount.text() + " seeds (maps), got " +
+                          std::to_string(c.map_seeds.size()));
+  }
   if (std::set<std::uint64_t>(c.map_seeds.begin(), c.map_seeds.end()).size() != c.map_seeds.size()) {
     maps.at("seeds").fail("seeds must differ (independent maps)");
   }
@@ -46,15 +68,12 @@ void parse_map_seeds(const config::Node& maps, ExperimentConfig& c) {
 // The overrides of the map config: budget, initial batch, episode length.
 void parse_map_overrides(const config::Node& maps, MapBuildConfig& mb) {
   if (maps.has("evaluations")) {
-    const auto evals = maps.get<std::uint64_t>("evaluations");
-    if (evals < 1) maps.at("evaluations").fail("must be >= 1");
+    const auto evals = maps.get_in<std::uint64_t>("evaluations", limits::evaluations());
     mb.evaluations = evals;
     mb.checkpoint_every = std::min(mb.checkpoint_every, evals);
   }
   if (maps.has("initial_batch")) {
-    const int b = maps.get<int>("initial_batch");
-    if (b < 1) maps.at("initial_batch").fail("must be >= 1");
-    mb.map_elites.initial_batch = static_cast<std::size_t>(b);
+    mb.map_elites.initial_batch = maps.get_in<std::size_t>("initial_batch", qd::batch_range());
   }
   if (mb.evaluations < mb.map_elites.initial_batch) {
     (maps.has("evaluations") ? maps.at("evaluations") : maps)
@@ -63,9 +82,7 @@ void parse_map_overrides(const config::Node& maps, MapBuildConfig& mb) {
               "): the map would stay empty (set maps.initial_batch)");
   }
   if (maps.has("episode_duration")) {
-    const double d = maps.get<double>("episode_duration");
-    if (d < 0) maps.at("episode_duration").fail("must be >= 0 (0: the robot file's value)");
-    mb.episode_duration = d;
+    mb.episode_duration = maps.get_in<double>("episode_duration", episode_duration_range());
   }
 }
 
@@ -155,11 +172,9 @@ ExperimentConfig load_experiment_config(const std::string& path) {
       throw InvalidArgument("unknown algorithm '" + a + "' (known: " + ite::algorithm_list() + ")");
     }
   });
-  c.replicates = root.get<int>("replicates", 20);
-  if (c.replicates < 1 || c.replicates > 1000) root.at("replicates").fail("must be in [1, 1000]");
-  c.seed = root.get<std::uint64_t>("seed", 1);
-  c.trials = root.get<int>("trials", 30);
-  if (c.trials < 1) root.at("trials").fail("must be >= 1");
+  c.replicates = root.get_in<int>("replicates", Range::count(1, kMaxReplicates), 20);
+  c.seed = parse_base_seed(root, c);
+  c.trials = root.get_in<int>("trials", limits::trials(), 30);
   c.noise = root.get<bool>("noise", true);
   c.safety_measures = root.get<std::vector<std::string>>("safety_measures", {});
   parse_adapt(root, c);

@@ -12,6 +12,7 @@
 #include "safeite/bo/constrained_ei.hpp"
 #include "safeite/bo/ucb.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/core/range.hpp"
 #include "safeite/core/rng.hpp"
 #include "safeite/core/stats.hpp"
 #include "safeite/gp/candidate_gp.hpp"
@@ -70,6 +71,14 @@ void validate(const GpBenchConfig& o) {
   if (o.observations < 1 || o.observations > o.cells) {
     throw InvalidArgument("bench gp: --observations must be in [1, cells = " + std::to_string(o.cells) +
                           "], got " + std::to_string(o.observations));
+  }
+  // the GP holds a cells x observations cross-covariance (and the acquisition a few cells-long vectors)
+  const double values = static_cast<double>(o.cells) * static_cast<double>(o.observations + 8);
+  if (values > kGpBenchMaxValues) {
+    throw InvalidArgument("bench gp: --cells " + std::to_string(o.cells) + " x --observations " +
+                          std::to_string(o.observations) + " need " + number_text(values * 8 / (1 << 30)) +
+                          " GiB, more than the " + number_text(kGpBenchMaxValues * 8 / (1 << 30)) +
+                          " GiB this benchmark allocates; use fewer cells or observations");
   }
   if (o.repeats < 1)
     throw InvalidArgument("bench gp: --repeats must be >= 1, got " + std::to_string(o.repeats));

@@ -6,6 +6,8 @@
 
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/core/range.hpp"
+#include "safeite/sim/robot.hpp"
 
 namespace safeite::pipeline {
 
@@ -24,8 +26,7 @@ ThresholdRule parse_threshold_rule(const config::Node& t) {
   ThresholdRule rule;
   t.expect_keys({"measure", "percentile"});
   rule.measure = t.get<std::string>("measure", rule.measure);
-  rule.percentile = t.get<double>("percentile", rule.percentile);
-  if (rule.percentile < 0 || rule.percentile > 100) t.at("percentile").fail("must be in [0, 100]");
+  rule.percentile = t.get_in<double>("percentile", Range::closed(0, 100), rule.percentile);
   return rule;
 }
 
@@ -36,15 +37,13 @@ MapBuildConfig parse_root(const config::Node& root, const std::string& file, boo
   c.file = file;
   const std::string robot = root.get<std::string>("robot");
   c.robot = resolve_robot ? resolve_relative(file, robot) : robot;
-  c.seed = root.get<std::uint64_t>("seed", c.seed);
-  c.evaluations = root.get<std::uint64_t>("evaluations", c.evaluations);
-  c.checkpoint_every = root.get<std::uint64_t>("checkpoint_every", c.checkpoint_every);
-  c.stats_every = root.get<std::uint64_t>("stats_every", c.stats_every);
-  c.threads = root.get<int>("threads", c.threads);
-  c.episode_duration = root.get<double>("episode_duration", c.episode_duration);
-  if (c.evaluations == 0) root.at("evaluations").fail("must be > 0");
-  if (c.threads < 0) root.at("threads").fail("must be >= 0 (0: every core)");
-  if (c.episode_duration < 0) root.at("episode_duration").fail("must be >= 0 (0: the robot file's value)");
+  c.seed = root.get_in<std::uint64_t>("seed", limits::seed(), c.seed);
+  c.evaluations = root.get_in<std::uint64_t>("evaluations", limits::evaluations(), c.evaluations);
+  c.checkpoint_every =
+      root.get_in<std::uint64_t>("checkpoint_every", limits::evaluations(), c.checkpoint_every);
+  c.stats_every = root.get_in<std::uint64_t>("stats_every", limits::evaluations(), c.stats_every);
+  c.threads = root.get_in<int>("threads", limits::threads(), c.threads);  // 0: every core
+  c.episode_duration = root.get_in<double>("episode_duration", episode_duration_range(), c.episode_duration);
   c.archive = qd::parse_archive_config(root.at("archive"));
   if (root.has("map_elites")) c.map_elites = qd::parse_map_elites_config(root.at("map_elites"));
   if (root.has("safety_threshold")) c.threshold = parse_threshold_rule(root.at("safety_threshold"));
@@ -64,6 +63,8 @@ std::string number(double x) {
 }
 
 }  // namespace
+
+Range episode_duration_range() { return Range::closed(0, sim::kMaxEpisodeSeconds); }
 
 MapBuildConfig load_map_build_config(const std::string& path) {
   return parse_root(config::Node::load_file(path), path, /*resolve_robot=*/true);

@@ -126,30 +126,20 @@ void parse_type_keys(const config::Node& node, ArchiveConfig& out) {
     }
     return;
   }
-  // Read as signed so that a negative count gets its own message, not a wrapped huge number.
-  auto count = [&node](const char* key, long minimum) {
-    const long v = node.get<long>(key);
-    if (v < minimum)
-      node.at(key).fail("expected " + std::string(key) + " >= " + std::to_string(minimum) + ", got " +
-                        std::to_string(v));
-    return static_cast<std::size_t>(v);
-  };
-  out.cvt.centroids = count("centroids", 1);
-  out.cvt.samples = count("samples", 1);
+  const double max_cells = static_cast<double>(kMaxCells);
+  out.cvt.centroids = node.get_in<std::size_t>("centroids", Range::count(1, max_cells));
+  out.cvt.samples =
+      node.get_in<std::size_t>("samples", Range::count(1, static_cast<double>(kMaxCvtSampleValues)));
   if (out.cvt.samples < out.cvt.centroids) {
     node.at("samples").fail("expected samples >= centroids (" + std::to_string(out.cvt.centroids) +
                             "), got " + std::to_string(out.cvt.samples));
   }
-  if (node.has("iterations")) {
-    const long it = node.get<long>("iterations");
-    if (it < 1 || it > kMaxCvtIterations) {
-      node.at("iterations")
-          .fail("expected iterations in [1, " + std::to_string(kMaxCvtIterations) + "], got " +
-                std::to_string(it));
-    }
-    out.cvt.iterations = static_cast<int>(it);
-  }
+  out.cvt.iterations = node.get_in<int>("iterations", Range::count(1, kMaxCvtIterations), out.cvt.iterations);
 }
+
+// Descriptor bounds, epsilon and the QD-score offset: wide, but their differences and sums over
+// every cell stay finite.
+const Range kDescriptorBounds = Range::closed(-1e9, 1e9);
 
 GridDimension parse_dimension(const config::Node& d, bool cvt) {
   GridDimension g;
@@ -158,12 +148,11 @@ GridDimension parse_dimension(const config::Node& d, bool cvt) {
     g.bins = 1;
   } else {
     d.expect_keys({"name", "bins", "lower", "upper"});
-    g.bins = d.get<int>("bins");
-    if (g.bins < 1) d.at("bins").fail("expected bins >= 1, got " + std::to_string(g.bins));
+    g.bins = d.get_in<int>("bins", Range::count(1, static_cast<double>(kMaxCells)));
   }
   g.name = d.get<std::string>("name");
-  g.lower = d.get<double>("lower");
-  g.upper = d.get<double>("upper");
+  g.lower = d.get_in<double>("lower", kDescriptorBounds);
+  g.upper = d.get_in<double>("upper", kDescriptorBounds);
   if (!(g.lower < g.upper)) d.fail("expected lower < upper");
   return g;
 }
@@ -188,13 +177,12 @@ ArchiveConfig parse_archive_config(const config::Node& node) {
     } catch (const InvalidArgument&) {
       r.at("rule").fail("expected 'better' or 'epsilon_centre', got '" + rule + "'");
     }
-    out.epsilon = r.get<double>("epsilon", 0.0);
-    if (out.epsilon < 0.0) r.at("epsilon").fail("expected epsilon >= 0");
+    out.epsilon = r.get_in<double>("epsilon", Range::closed(0, kDescriptorBounds.hi), 0.0);
     if (out.rule == ReplacementRule::kBetter && r.has("epsilon")) {
       r.at("epsilon").fail("epsilon is only used by rule 'epsilon_centre'");
     }
   }
-  out.qd_score_offset = node.get<double>("qd_score_offset", 0.0);
+  out.qd_score_offset = node.get_in<double>("qd_score_offset", kDescriptorBounds, 0.0);
   try {
     validate(out);
   } catch (const InvalidArgument& e) {

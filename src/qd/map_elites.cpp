@@ -7,20 +7,16 @@
 namespace safeite::qd {
 
 void validate(const MapElitesConfig& config) {
-  if (config.initial_batch == 0) throw InvalidArgument("map_elites: initial_batch must be >= 1");
-  if (config.batch_size == 0) throw InvalidArgument("map_elites: batch_size must be >= 1");
+  check_range("map_elites: initial_batch", static_cast<double>(config.initial_batch), batch_range());
+  check_range("map_elites: batch_size", static_cast<double>(config.batch_size), batch_range());
   validate(config.variation);
 }
 
 MapElitesConfig parse_map_elites_config(const config::Node& node) {
   node.expect_keys({"initial_batch", "batch_size", "variation"});
   MapElitesConfig c;
-  const auto initial = node.get<std::uint64_t>("initial_batch", c.initial_batch);
-  const auto batch = node.get<std::uint64_t>("batch_size", c.batch_size);
-  if (initial == 0) node.at("initial_batch").fail("expected initial_batch >= 1");
-  if (batch == 0) node.at("batch_size").fail("expected batch_size >= 1");
-  c.initial_batch = static_cast<std::size_t>(initial);
-  c.batch_size = static_cast<std::size_t>(batch);
+  c.initial_batch = node.get_in<std::size_t>("initial_batch", batch_range(), c.initial_batch);
+  c.batch_size = node.get_in<std::size_t>("batch_size", batch_range(), c.batch_size);
   if (node.has("variation")) c.variation = parse_variation_config(node.at("variation"));
   return c;
 }

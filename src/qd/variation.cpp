@@ -72,21 +72,24 @@ VariationConfig parse_variation_config(const config::Node& node) {
   } catch (const InvalidArgument& e) {
     node.at("operator").fail(e.what());
   }
+  // Genes are in [0, 1]: a standard deviation beyond 100 is a uniform draw many times over.
+  const Range sigma = Range::above_up_to(0, 100);
+  const Range rate = Range::above_up_to(0, 1);
   switch (c.kind) {
     case VariationKind::kGaussian:
       node.expect_keys({"operator", "sigma", "rate"});
-      c.sigma = node.get<double>("sigma", c.sigma);
-      c.rate = node.get<double>("rate", c.rate);
+      c.sigma = node.get_in<double>("sigma", sigma, c.sigma);
+      c.rate = node.get_in<double>("rate", rate, c.rate);
       break;
     case VariationKind::kPolynomial:
       node.expect_keys({"operator", "eta", "rate"});
-      c.eta = node.get<double>("eta", c.eta);
-      c.rate = node.get<double>("rate", c.rate);
+      c.eta = node.get_in<double>("eta", Range::above_up_to(0, 1e6), c.eta);
+      c.rate = node.get_in<double>("rate", rate, c.rate);
       break;
     case VariationKind::kIsoLineDD:
       node.expect_keys({"operator", "iso_sigma", "line_sigma"});
-      c.iso_sigma = node.get<double>("iso_sigma", c.iso_sigma);
-      c.line_sigma = node.get<double>("line_sigma", c.line_sigma);
+      c.iso_sigma = node.get_in<double>("iso_sigma", sigma, c.iso_sigma);
+      c.line_sigma = node.get_in<double>("line_sigma", Range::closed(0, 100), c.line_sigma);
       break;
   }
   try {

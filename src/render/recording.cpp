@@ -16,10 +16,8 @@ bool Recording::ended(std::size_t frame) const { return frame >= live_frames; }
 
 Recording record_gait(const sim::Robot& robot, const sim::Damage& damage, const std::vector<double>& params,
                       const RecordOptions& options) {
-  if (!(options.fps > 0 && options.fps <= 240)) throw InvalidArgument("fps: expected a number in (0, 240]");
-  if (!std::isfinite(options.seconds) || options.seconds > 600 ||
-      (options.seconds > 0 && options.seconds < 0.05))
-    throw InvalidArgument("seconds: expected a duration from 0.05 to 600 s");
+  check_range("fps", options.fps, recording_fps());
+  if (!(options.seconds <= 0)) check_range("seconds", options.seconds, recording_seconds());
   Recording rec;
   rec.damage = damage.name();
   rec.model = damage.apply(robot);

@@ -123,7 +123,7 @@ Damage Damage::parse(const std::string& yaml_text, const std::string& origin) {
       cn.expect_keys({"type", "joint", "angle"});
       c.kind = Kind::kLockJoint;
       c.target = cn.get<std::string>("joint");
-      c.value = cn.get<double>("angle");
+      c.value = cn.get_in<double>("angle", Range::closed(-100, 100));  // rad (m for a slide joint)
     } else if (type == "passive_joint") {
       cn.expect_keys({"type", "joint"});
       c.kind = Kind::kPassiveJoint;
@@ -132,8 +132,7 @@ Damage Damage::parse(const std::string& yaml_text, const std::string& origin) {
       cn.expect_keys({"type", "actuator", "factor"});
       c.kind = Kind::kScaleTorque;
       c.target = cn.get<std::string>("actuator");
-      c.value = cn.get<double>("factor");
-      if (!(c.value >= 0)) cn.at("factor").fail("expected a factor >= 0");
+      c.value = cn.get_in<double>("factor", Range::closed(0, 100));
     } else if (type == "remove_segment") {
       cn.expect_keys({"type", "body"});
       c.kind = Kind::kRemoveSegment;
@@ -142,8 +141,7 @@ Damage Damage::parse(const std::string& yaml_text, const std::string& origin) {
       cn.expect_keys({"type", "body", "factor"});
       c.kind = Kind::kShortenSegment;
       c.target = cn.get<std::string>("body");
-      c.value = cn.get<double>("factor");
-      if (!(c.value > 0 && c.value <= 1)) cn.at("factor").fail("expected a factor in (0, 1]");
+      c.value = cn.get_in<double>("factor", Range::above_up_to(0, 1));
     } else {
       cn.at("type").fail(
           "unknown damage type '" + type +

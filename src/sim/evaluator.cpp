@@ -41,6 +41,10 @@ Evaluator::Evaluator(const Robot& robot, ModelPtr model)
 
 void Evaluator::set_duration(double seconds) {
   if (!std::isfinite(seconds)) throw InvalidArgument("Evaluator::set_duration: expected a finite duration");
+  if (seconds > 0) {
+    check_range("episode duration (s)", seconds, episode_seconds());
+    check_episode_steps("episode duration", seconds, model_->opt.timestep);
+  }
   duration_ = seconds > 0 ? seconds : robot_->config().episode.duration;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/range.hpp"
 
 namespace safeite::sim {
 
@@ -32,11 +33,12 @@ void NoiseConfig::validate() const {
 NoiseConfig NoiseConfig::from_config(const config::Node& node) {
   node.expect_keys({"initial_joint_std", "initial_yaw_std", "friction_range", "speed_std", "safety_std"});
   NoiseConfig n;
-  n.initial_joint_std = node.get<double>("initial_joint_std", 0.0);
-  n.initial_yaw_std = node.get<double>("initial_yaw_std", 0.0);
-  n.friction_range = node.get<double>("friction_range", 0.0);
-  n.speed_std = node.get<double>("speed_std", 0.0);
-  n.safety_std = node.get<double>("safety_std", 0.0);
+  const Range angle_std = Range::closed(0, 10);  // rad
+  n.initial_joint_std = node.get_in<double>("initial_joint_std", angle_std, 0.0);
+  n.initial_yaw_std = node.get_in<double>("initial_yaw_std", angle_std, 0.0);
+  n.friction_range = node.get_in<double>("friction_range", Range::from_below(0, 1), 0.0);
+  n.speed_std = node.get_in<double>("speed_std", Range::closed(0, 100), 0.0);  // m/s
+  n.safety_std = node.get_in<double>("safety_std", Range::closed(0, 1e9), 0.0);
   try {
     n.validate();
   } catch (const InvalidArgument& e) {

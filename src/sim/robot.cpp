@@ -19,21 +19,18 @@ std::string resolve(const std::string& base_file, const std::string& path) {
   return io::parent_directory(base_file) + "/" + path;
 }
 
+// Lengths (m) and angles (rad) of the robot file: far beyond any robot, short of overflow.
+const Range kLength = Range::closed(-1000, 1000);
+// Joint amplitudes and offsets (rad, or m for a slide joint) and frequencies (Hz).
+const Range kAmplitude = Range::closed(0, 100);
+const Range kFrequency = Range::above_up_to(0, 100);
+
 std::array<double, 3> unit_axis(const config::Node& node) {
-  const auto v = node.as<std::vector<double>>();
+  const auto v = node.as_in<std::vector<double>>(kLength);
   if (v.size() != 3) node.fail("expected 3 numbers (an axis), got " + std::to_string(v.size()));
   const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   if (n < 1e-9) node.fail("expected a non-zero axis");
   return {v[0] / n, v[1] / n, v[2] / n};
-}
-
-double positive(const config::Node& node, const std::string& key, double fallback, bool allow_zero = false) {
-  const double v = node.get<double>(key, fallback);
-  if (v < 0 || (!allow_zero && v == 0)) {
-    node.at(key).fail(std::string("expected a number ") + (allow_zero ? ">= 0" : "> 0") + ", got " +
-                      std::to_string(v));
-  }
-  return v;
 }
 
 int find_id(const mjModel& m, int type, const config::Node& node, const std::string& what) {
@@ -68,8 +65,8 @@ ControlledJoint parse_joint(const config::Node& jn, const mjModel& m, const mjtN
   j.qpos_adr = m.jnt_qposadr[j.joint_id];
   j.dof_adr = m.jnt_dofadr[j.joint_id];
   j.posture = posture[j.qpos_adr];
-  j.amplitude_max = positive(jn, "amplitude", 0.0, true);
-  j.offset_max = positive(jn, "offset", 0.0, true);
+  j.amplitude_max = jn.get_in<double>("amplitude", kAmplitude, 0.0);
+  j.offset_max = jn.get_in<double>("offset", kAmplitude, 0.0);
   if (m.actuator_ctrllimited[a]) {
     j.ctrl_min = m.actuator_ctrlrange[2 * a];
     j.ctrl_max = m.actuator_ctrlrange[2 * a + 1];
@@ -123,13 +120,11 @@ std::vector<ContactGroup> parse_contact_groups(const config::Node& groups, const
 
 void parse_episode(const config::Node& e, EpisodeConfig& episode) {
   e.expect_keys({"duration", "settle", "ramp", "safety_percentile"});
-  episode.duration = positive(e, "duration", episode.duration);
-  episode.settle = positive(e, "settle", episode.settle, true);
-  episode.ramp = positive(e, "ramp", episode.ramp, true);
-  episode.safety_percentile = e.get<double>("safety_percentile", episode.safety_percentile);
-  if (!(episode.safety_percentile > 0 && episode.safety_percentile <= 1)) {
-    e.at("safety_percentile").fail("expected a number in (0, 1]");
-  }
+  episode.duration = e.get_in<double>("duration", episode_seconds(), episode.duration);
+  episode.settle = e.get_in<double>("settle", Range::closed(0, kMaxEpisodeSeconds), episode.settle);
+  episode.ramp = e.get_in<double>("ramp", Range::closed(0, kMaxEpisodeSeconds), episode.ramp);
+  episode.safety_percentile =
+      e.get_in<double>("safety_percentile", Range::above_up_to(0, 1), episode.safety_percentile);
 }
 
 // The `validity` section over its defaults; returns the id of its body, or -1 if it names none.
@@ -138,13 +133,13 @@ int parse_validity(const config::Node& vn, const mjModel& m, ValidityConfig& v) 
       {"body", "down_axis", "min_down_cos", "min_height", "max_height", "max_speed", "max_joint_speed"});
   if (vn.has("body")) v.body = vn.get<std::string>("body");
   if (vn.has("down_axis")) v.down_axis = unit_axis(vn.at("down_axis"));
-  v.min_down_cos = vn.get<double>("min_down_cos", v.min_down_cos);
-  if (v.min_down_cos < -1 || v.min_down_cos > 1) vn.at("min_down_cos").fail("expected a number in [-1, 1]");
-  v.min_height = vn.get<double>("min_height", v.min_height);
-  v.max_height = positive(vn, "max_height", v.max_height);
+  v.min_down_cos = vn.get_in<double>("min_down_cos", Range::closed(-1, 1), v.min_down_cos);
+  v.min_height = vn.get_in<double>("min_height", kLength, v.min_height);
+  v.max_height = vn.get_in<double>("max_height", Range::above_up_to(0, kLength.hi), v.max_height);
   if (v.max_height <= v.min_height) vn.at("max_height").fail("expected max_height > min_height");
-  v.max_speed = positive(vn, "max_speed", v.max_speed);
-  v.max_joint_speed = positive(vn, "max_joint_speed", v.max_joint_speed);
+  v.max_speed = vn.get_in<double>("max_speed", Range::above_up_to(0, 1000), v.max_speed);  // m/s
+  v.max_joint_speed =
+      vn.get_in<double>("max_joint_speed", Range::above_up_to(0, 1e6), v.max_joint_speed);  // rad/s
   return vn.has("body") ? find_id(m, mjOBJ_BODY, vn.at("body"), "body") : -1;
 }
 
@@ -163,10 +158,7 @@ ControllerSignal parse_signal(const config::Node& sn, const std::vector<Controll
     if (j == joints.size()) drive.at(joint).fail("joint '" + joint + "' is not in `joints`");
     if (driven[j]) drive.at(joint).fail("joint '" + joint + "' is driven by two signals");
     driven[j] = 1;
-    const double scale = drive.get<double>(joint);
-    if (!std::isfinite(scale) || std::fabs(scale) > 10.0)
-      drive.at(joint).fail("expected a scale in [-10, 10] rad");
-    s.drives.push_back({j, scale});
+    s.drives.push_back({j, drive.get_in<double>(joint, Range::closed(-10, 10))});  // rad at amplitude 1
   }
   return s;
 }
@@ -186,11 +178,10 @@ ControllerConfig parse_controller(const config::Node& cn, const std::vector<Cont
   if (type != "square_wave")
     cn.at("type").fail("unknown controller type '" + type + "' (expected sine or square_wave)");
   c.kind = ControllerConfig::Kind::kSquareWave;
-  c.frequency = positive(cn, "frequency", c.frequency);
-  c.samples = cn.get<int>("samples", c.samples);
-  if (c.samples < 10 || c.samples > 100000) cn.at("samples").fail("expected an integer in [10, 100000]");
-  c.smoothing = positive(cn, "smoothing", c.smoothing, true);
-  if (c.smoothing >= 0.5) cn.at("smoothing").fail("expected a fraction of the period in [0, 0.5)");
+  c.frequency = cn.get_in<double>("frequency", kFrequency, c.frequency);
+  c.samples = cn.get_in<int>("samples", Range::count(10, 100000), c.samples);
+  // a fraction of the period
+  c.smoothing = cn.get_in<double>("smoothing", Range::from_below(0, 0.5), c.smoothing);
   std::vector<char> driven(joints.size(), 0);
   for (const auto& sn : cn.at("signals").items()) c.signals.push_back(parse_signal(sn, joints, driven));
   if (c.signals.empty()) cn.at("signals").fail("expected at least one signal");
@@ -201,13 +192,10 @@ ControllerConfig parse_controller(const config::Node& cn, const std::vector<Cont
 }
 
 std::vector<double> parse_reference(const config::Node& r, const RobotConfig& c, std::size_t num_params) {
-  std::vector<double> reference = r.as<std::vector<double>>();
+  std::vector<double> reference = r.as_in<std::vector<double>>(Range::probability());
   if (reference.size() != num_params) {
     r.fail("expected " + std::to_string(num_params) + " values (" + PeriodicController::layout(c) +
            "), got " + std::to_string(reference.size()));
-  }
-  for (double x : reference) {
-    if (!(x >= 0 && x <= 1)) r.fail("expected values in [0, 1], got " + std::to_string(x));
   }
   return reference;
 }
@@ -231,6 +219,16 @@ double body_weight_of(const mjModel& m) {
 }
 
 }  // namespace
+
+void check_episode_steps(const std::string& name, double seconds, double timestep) {
+  const double steps = seconds / timestep;
+  if (!(steps <= kMaxEpisodeSteps)) {
+    throw InvalidArgument(name + ": " + number_text(seconds) + " s at the model's timestep of " +
+                          number_text(timestep) + " s is " + number_text(std::ceil(steps)) +
+                          " physics steps, more than the " + number_text(kMaxEpisodeSteps) +
+                          " an episode may have");
+  }
+}
 
 std::size_t Robot::num_params() const { return PeriodicController::num_params(config_); }
 
@@ -276,9 +274,8 @@ Robot Robot::load(const std::string& yaml_path) {
   if (root.has("controller")) c.controller = parse_controller(root.at("controller"), c.joints);
   if (c.controller.kind == ControllerConfig::Kind::kSine) {
     const config::Node freq = root.at("frequency");
-    const auto f = freq.as<std::vector<double>>();
-    if (f.size() != 2 || !(f[0] > 0) || f[1] < f[0])
-      freq.fail("expected [min_hz, max_hz] with 0 < min_hz <= max_hz");
+    const auto f = freq.as_in<std::vector<double>>(kFrequency);
+    if (f.size() != 2 || f[1] < f[0]) freq.fail("expected [min_hz, max_hz] with 0 < min_hz <= max_hz");
     c.frequency_min = f[0];
     c.frequency_max = f[1];
   } else if (root.has("frequency")) {
@@ -289,6 +286,12 @@ Robot Robot::load(const std::string& yaml_path) {
   if (root.has("episode")) parse_episode(root.at("episode"), c.episode);
   if (m.opt.timestep > 0.005 + 1e-12) {
     root.fail("the model's timestep " + std::to_string(m.opt.timestep) + " s exceeds 0.005 s");
+  }
+  try {
+    check_episode_steps("episode.duration", c.episode.duration, m.opt.timestep);
+    check_episode_steps("episode.settle", c.episode.settle, m.opt.timestep);
+  } catch (const InvalidArgument& e) {
+    throw ConfigError(yaml_path + ": " + e.what());
   }
 
   c.validity.body = c.speed_body;

@@ -255,17 +255,18 @@ TEST(ArchiveConfig, MalformedCvtConfigsAreRefusedNamingTheKey) {
     }
   };
   const std::string dims = "dimensions: [{name: x, lower: 0, upper: 1}]\n";
-  expect_error("type: cvt\ncentroids: 0\nsamples: 10\n" + dims, "centroids >= 1");
+  expect_error("type: cvt\ncentroids: 0\nsamples: 10\n" + dims, "centroids: expected 1..67108864, got 0");
   expect_error("type: cvt\ncentroids: -5\nsamples: 10\n" + dims, "centroids");
   expect_error("type: cvt\ncentroids: 10\nsamples: 5\n" + dims, "samples: expected samples >= centroids");
   expect_error("type: cvt\ncentroids: 100000000000\nsamples: 100000000000\n" + dims,
-               "centroids is 100000000000");
-  expect_error("type: cvt\ncentroids: 1000\nsamples: 1000000000000\n" + dims, "samples is 1000000000000");
+               "centroids: expected 1..67108864, got 100000000000");
+  expect_error("type: cvt\ncentroids: 1000\nsamples: 1000000000000\n" + dims,
+               "samples: expected 1..134217728, got 1000000000000");
   expect_error("type: cvt\ncentroids: 10\nsamples: 100\niterations: 0\n" + dims, "iterations");
   expect_error("type: cvt\ncentroids: 10\nsamples: 100\ndimensions: [{name: x, lower: 0, upper: .inf}]\n",
-               "upper: expected a finite number");
+               "upper: expected [-1000000000, 1000000000], got .inf");
   expect_error("type: cvt\ncentroids: 10\nsamples: 100\ndimensions: [{name: x, lower: .nan, upper: 1}]\n",
-               "lower: expected a finite number");
+               "lower: expected [-1000000000, 1000000000], got .nan");
   expect_error(
       "type: cvt\ncentroids: 10\nsamples: 100\ndimensions: [{name: x, bins: 3, lower: 0, upper: 1}]\n",
       "bins");

@@ -151,7 +151,7 @@ TEST(Hexapod, BadControllerSectionsNameTheProblem) {
   expect_config_error(edited_hexapod("hx_twice.yaml", "{lm_coxa: 0.3927}", "{lf_coxa: 0.3927}"),
                       "driven by two signals");
   expect_config_error(edited_hexapod("hx_freq.yaml", "frequency: 1.0", "frequency: -1"),
-                      "expected a number > 0");
+                      "controller.frequency: expected (0, 100], got -1");
   expect_config_error(edited_hexapod("hx_top.yaml", "ground_geoms:", "frequency: [0.5, 1.5]\nground_geoms:"),
                       "controller.frequency");
   expect_config_error(edited_hexapod("hx_smooth.yaml", "smoothing: 0.1", "smoothing: 0.7"), "smoothing");

@@ -113,7 +113,8 @@ TEST(Robot, BadInputsNameFileAndProblem) {
                       "unknown geom 'l_palm'");
   expect_config_error(edited_icub("bad_body.yaml", "speed_body: torso", "speed_body: chassis"),
                       "unknown body 'chassis'");
-  expect_config_error(edited_icub("bad_type.yaml", "amplitude: 0.45", "amplitude: big"), "expected a number");
+  expect_config_error(edited_icub("bad_type.yaml", "amplitude: 0.45", "amplitude: big"),
+                      "joints[0].amplitude: expected [0, 100], got 'big'");
   expect_config_error(edited_icub("bad_range.yaml", "frequency: [0.5, 1.5]", "frequency: [1.5, 0.5]"),
                       "frequency");
   expect_config_error(edited_icub("bad_neg.yaml", "amplitude: 0.45", "amplitude: -0.45"), "amplitude");
@@ -122,6 +123,28 @@ TEST(Robot, BadInputsNameFileAndProblem) {
   expect_config_error(edited_icub("bad_model.yaml", "../models/icub_crawler.xml", "../models/nothing.xml"),
                       "not found");
   expect_config_error(edited_icub("bad_ref.yaml", "reference: [0.7,", "reference: ["), "expected 37 values");
+}
+
+TEST(Robot, EpisodeLengthsAreBoundedInSecondsAndInSteps) {
+  expect_config_error(edited_icub("long.yaml", "duration: 5.0", "duration: 1e300"),
+                      "episode.duration: expected (0, 3600], got 1e300");
+  expect_config_error(edited_icub("settle.yaml", "settle: 0.5", "settle: 1e9"),
+                      "episode.settle: expected [0, 3600], got 1e9");
+  EXPECT_NO_THROW(check_episode_steps("x", 3600, 0.002));
+  try {
+    check_episode_steps("episode.duration", 3600, 1e-5);
+    ADD_FAILURE() << "no throw";
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(),
+                 "episode.duration: 3600 s at the model's timestep of 1e-05 s is 360000000 physics steps, "
+                 "more than the 100000000 an episode may have");
+  }
+  // A model whose timestep makes the robot file's episode too many steps is refused at load.
+  std::string mjcf = io::read_file(testing::source_path("models/icub_crawler.xml"));
+  mjcf.replace(mjcf.find("timestep=\"0.005\""), 16, "timestep=\"1e-9\"");
+  const std::string model = write_temp("tiny_step.xml", mjcf);
+  expect_config_error(edited_icub("tiny_step.yaml", "../models/icub_crawler.xml", model),
+                      "episode.duration: 5 s at the model's timestep of 1e-09 s is 5000000000 physics steps");
 }
 
 }  // namespace

@@ -30,7 +30,11 @@ struct GpBenchResult {
 constexpr double kGpBenchLengthScale = 0.1;  // the paper's squared-exponential kernel
 constexpr double kGpBenchNoiseVariance = 0.01;
 
-// InvalidArgument naming the flag (--cells, --observations, --repeats, --acquisition).
+// The most doubles the benchmark's GP and acquisition may hold (8 GiB).
+constexpr double kGpBenchMaxValues = 1 << 30;
+
+// InvalidArgument naming the flag (--cells, --observations, --repeats, --acquisition), also when
+// cells x observations would not fit in kGpBenchMaxValues.
 void validate(const GpBenchConfig& config);
 
 // Validates, then runs the repeats (sets Eigen to one thread).

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "safeite/core/range.hpp"
 #include "safeite/qd/archive_config.hpp"
 #include "safeite/qd/map_elites.hpp"
 
@@ -32,7 +33,13 @@ struct MapBuildConfig {
   std::string yaml;  // the resolved config as YAML text (stored in the map)
 };
 
-// Parses and validates a map config; errors name the file and key.
+// The range of `episode_duration` (s; 0: the robot file's value), also that of the experiment's
+// maps.episode_duration: [0, sim::kMaxEpisodeSeconds].
+Range episode_duration_range();
+
+// Parses and validates a map config; errors name the file and key (every number has its range:
+// seed, evaluations, intervals, threads, episode_duration, percentile, the archive's and
+// MAP-Elites' keys).
 MapBuildConfig load_map_build_config(const std::string& path);
 // The same from YAML text (`origin` names it in errors), e.g. the config stored in a map; a
 // relative robot path is taken as it is.

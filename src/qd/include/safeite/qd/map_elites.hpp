@@ -20,6 +20,11 @@
 
 namespace safeite::qd {
 
+// The most solutions one batch may hold (a batch lives in memory, and is evaluated before any is
+// added): initial_batch and batch_size are in 1..kMaxBatch.
+inline constexpr double kMaxBatch = 1e6;
+inline Range batch_range() { return Range::count(1, kMaxBatch); }
+
 struct MapElitesConfig {
   std::size_t initial_batch = 200;  // uniformly random solutions in the first batch
   std::size_t batch_size = 128;     // solutions per later batch

@@ -7,12 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "safeite/core/range.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/evaluation_result.hpp"
 #include "safeite/sim/robot.hpp"
 #include "safeite/sim/step_trace.hpp"
 
 namespace safeite::render {
+
+// What a recording may ask for (the flags --fps and --seconds of render, videos and the clips):
+// (0, 240] frames per second, and 0.05 to 600 s, ten minutes of video.
+inline Range recording_fps() { return Range::above_up_to(0, 240); }
+inline Range recording_seconds() { return Range::closed(0.05, 600); }
 
 struct RecordOptions {
   double seconds = 0.0;  // episode length (s); <= 0: the robot file's
@@ -38,8 +44,8 @@ struct Recording {
 };
 
 // Runs `params` once, without noise, on `robot` with `damage` (names validated: ConfigError).
-// Throws InvalidArgument for a bad solution or options (fps not in (0, 240], seconds not in
-// [0.05, 600]).
+// Throws InvalidArgument for a bad solution or options (fps outside recording_fps(), seconds > 0
+// outside recording_seconds()).
 Recording record_gait(const sim::Robot& robot, const sim::Damage& damage, const std::vector<double>& params,
                       const RecordOptions& options);
 

@@ -42,7 +42,8 @@ class Evaluator {
   // stops recording (nullptr, the default). The trace must outlive its use.
   void set_trace(StepTrace* trace) { trace_ = trace; }
 
-  // Episode duration override (s); <= 0 restores the robot file's value.
+  // Episode duration override (s); <= 0 restores the robot file's value. Throws InvalidArgument
+  // beyond episode_seconds() or kMaxEpisodeSteps (robot.hpp).
   void set_duration(double seconds);
 
   const Robot& robot() const { return *robot_; }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "safeite/core/range.hpp"
 #include "safeite/sim/model_ptr.hpp"
 #include "safeite/sim/noise.hpp"
 
@@ -68,6 +69,17 @@ struct EpisodeConfig {
   double ramp = 0.5;                // s, controller amplitude and offset ramp up from 0 to 1
   double safety_percentile = 0.95;  // the safety statistic (see evaluator.hpp)
 };
+
+// How long an episode may be, wherever its length enters (robot file, map config, --duration,
+// --seconds): at most an hour of measured time, and at most kMaxEpisodeSteps physics steps at the
+// model's timestep (the step count, and the force recorded at every step, must fit in memory).
+inline constexpr double kMaxEpisodeSeconds = 3600.0;
+inline constexpr double kMaxEpisodeSteps = 1e8;
+inline Range episode_seconds() { return Range::above_up_to(0, kMaxEpisodeSeconds); }
+// Throws InvalidArgument "<name>: <seconds> s at the model's timestep of <timestep> s is <n> physics
+// steps, more than the 100000000 an episode may have" when `seconds` / `timestep` exceeds
+// kMaxEpisodeSteps.
+void check_episode_steps(const std::string& name, double seconds, double timestep);
 
 // When a rollout stops being a valid gait.
 struct ValidityConfig {
