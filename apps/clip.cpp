@@ -11,6 +11,7 @@
 #include "safeite/pipeline/experiment_videos.hpp"
 #include "safeite/render/frame_writer.hpp"
 #include "safeite/render/gait_clip.hpp"
+#include "safeite/render/recording.hpp"
 #include "safeite/sim/damage.hpp"
 
 namespace safeite::app {
@@ -19,10 +20,10 @@ void add_clip_options(CLI::App& cmd, ClipOptions& options, const std::string& pr
   options.size_flag = "--" + prefix + "size";
   cmd.add_option("--" + prefix + "size", options.size, "WIDTHxHEIGHT of each clip")->capture_default_str();
   cmd.add_option("--" + prefix + "fps", options.fps, "Frames per second")
-      ->check(kPositive)
+      ->check(in_range<double>(render::recording_fps()))
       ->capture_default_str();
   cmd.add_option("--" + prefix + "seconds", options.seconds, "Clip length in s (default: the runs' episode)")
-      ->check(kPositive);
+      ->check(in_range<double>(render::recording_seconds()));
 }
 
 nlohmann::json write_clip(const pipeline::Gait& gait, const ClipOptions& options, const std::string& video,

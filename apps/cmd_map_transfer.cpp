@@ -16,6 +16,7 @@
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/pipeline/transfer.hpp"
+#include "safeite/qd/archive_config.hpp"
 
 namespace {
 
@@ -62,8 +63,6 @@ void print_text(const std::string& damage, const json& j) {
 }
 
 void run_transfer(const TransferOptions& o) {
-  if (o.request.top < 1)
-    throw InvalidArgument("--top: expected at least 1, got " + std::to_string(o.request.top));
   if (!o.csv.empty()) {  // before minutes of simulation, not after
     const std::string dir = io::parent_directory(o.csv);
     if (!dir.empty() && !std::filesystem::is_directory(dir)) {
@@ -96,9 +95,9 @@ void setup(CLI::App& parent) {
                   "Robot: a YAML file or a built-in name (default: the one the map was built with)")
       ->transform(safeite::app::builtin_or_file("configs"));
   cmd->add_option("--threads", opts->request.threads, "Worker threads (0: every core)")
-      ->check(safeite::app::kNonNegative);
-  cmd->add_option("--top", opts->request.top,
-                  "Also report the map's N fastest cells (what IT&E tries first)");
+      ->check(app::in_range<int>(limits::threads()));
+  cmd->add_option("--top", opts->request.top, "Also report the map's N fastest cells (what IT&E tries first)")
+      ->check(app::in_range<int>(Range::count(1, static_cast<double>(qd::kMaxCells))));
   cmd->add_option("--csv", opts->csv, "Write one row per damage and cell (map and damaged speed and safety)");
   cmd->add_flag("--json", opts->json, "Print JSON instead of text");
   cmd->add_flag("--quiet", opts->quiet, "No progress line");

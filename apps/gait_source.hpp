@@ -7,6 +7,9 @@
 
 namespace safeite::app {
 
+// A cell's flat index: below the most cells a map may have (qd::kMaxCells); --cell of render and view.
+Range cell_range();
+
 // --params, --reference, --map, --cell, --best, --log, --trial, --best-safe, --robot, --damage,
 // --threshold.
 void add_gait_source_options(CLI::App& cmd, pipeline::GaitSourceOptions& options);
