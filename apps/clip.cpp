@@ -20,10 +20,10 @@ void add_clip_options(CLI::App& cmd, ClipOptions& options, const std::string& pr
   options.size_flag = "--" + prefix + "size";
   cmd.add_option("--" + prefix + "size", options.size, "WIDTHxHEIGHT of each clip")->capture_default_str();
   cmd.add_option("--" + prefix + "fps", options.fps, "Frames per second")
-      ->check(in_range<double>(render::recording_fps()))
+      ->transform(in_range<double>(render::recording_fps()))
       ->capture_default_str();
   cmd.add_option("--" + prefix + "seconds", options.seconds, "Clip length in s (default: the runs' episode)")
-      ->check(in_range<double>(render::recording_seconds()));
+      ->transform(in_range<double>(render::recording_seconds()));
 }
 
 nlohmann::json write_clip(const pipeline::Gait& gait, const ClipOptions& options, const std::string& video,

@@ -22,21 +22,21 @@ void setup_bench_cvt(CLI::App& app) {
       "cvt", "CVT centroids: k-means time; kd-tree, bucket-grid and brute-force lookup (one thread)");
   cmd->add_option("--centroids", c->centroids, "K")
       ->capture_default_str()
-      ->check(app::in_range<std::size_t>(Range::count(1, 1 << 22)));
+      ->transform(app::in_range<std::size_t>(Range::count(1, 1 << 22)));
   cmd->add_option("--dims", c->dimensions, "Descriptor dimensions")
       ->capture_default_str()
-      ->check(app::in_range<std::size_t>(Range::count(1, static_cast<double>(qd::kMaxCvtDimensions))));
+      ->transform(app::in_range<std::size_t>(Range::count(1, static_cast<double>(qd::kMaxCvtDimensions))));
   cmd->add_option("--samples-per-centroid", c->samples_per_centroid, "S / K")
       ->capture_default_str()
-      ->check(app::in_range<std::size_t>(Range::count(1, 1000)));
+      ->transform(app::in_range<std::size_t>(Range::count(1, 1000)));
   cmd->add_option("--iterations", c->iterations, "At most this many Lloyd steps")
       ->capture_default_str()
-      ->check(app::in_range<int>(Range::count(1, qd::kMaxCvtIterations)));
+      ->transform(app::in_range<int>(Range::count(1, qd::kMaxCvtIterations)));
   cmd->add_option("--lookups", c->lookups, "Random queries timed")
       ->capture_default_str()
-      ->check(app::in_range<std::size_t>(Range::count(1, 1 << 26)));
+      ->transform(app::in_range<std::size_t>(Range::count(1, 1 << 26)));
   cmd->add_option("--seed", c->seed, "Seed")
-      ->check(app::in_range<std::uint64_t>(limits::seed()))
+      ->transform(app::in_range<std::uint64_t>(limits::seed()))
       ->capture_default_str();
   cmd->add_flag("--json", *json, "Print one JSON object instead of text");
   cmd->callback([c, json] {

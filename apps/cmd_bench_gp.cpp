@@ -37,16 +37,16 @@ void setup_bench_gp(CLI::App& parent) {
       "gp",
       "Time one adaptation iteration (GP update over all cells + acquisition argmax) on a synthetic map");
   cmd->add_option("--cells", opts->config.cells, "Number of map cells (candidates), e.g. 1500, 15000, 100000")
-      ->check(in_range<long>(Range::count(1, static_cast<double>(qd::kMaxCells))))
+      ->transform(in_range<long>(Range::count(1, static_cast<double>(qd::kMaxCells))))
       ->capture_default_str();
   cmd->add_option("--observations", opts->config.observations, "Observations n, the timed one included")
-      ->check(in_range<long>(limits::trials()))
+      ->transform(in_range<long>(limits::trials()))
       ->capture_default_str();
   cmd->add_option("--repeats", opts->config.repeats, "Timed iterations; the median is reported")
-      ->check(in_range<int>(Range::count(1, 1e6)))
+      ->transform(in_range<int>(Range::count(1, 1e6)))
       ->capture_default_str();
   cmd->add_option("--seed", opts->config.seed, "Seed of the synthetic map")
-      ->check(in_range<std::uint64_t>(limits::seed()))
+      ->transform(in_range<std::uint64_t>(limits::seed()))
       ->capture_default_str();
   cmd->add_option("--acquisition", opts->config.acquisition, "ucb (IT&E) or eci (sIT&E, one constraint GP)")
       ->capture_default_str();

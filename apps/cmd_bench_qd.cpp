@@ -96,10 +96,10 @@ void setup_bench_qd(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "qd", "MAP-Elites evaluations/s on the planar-arm task, grid or CVT archive (one thread)");
   cmd->add_option("--evals", opts->evals, "Number of evaluations (>= 128, one batch)")
-      ->check(app::in_range<std::uint64_t>(Range::count(128, limits::kMaxEvaluations)))
+      ->transform(app::in_range<std::uint64_t>(Range::count(128, limits::kMaxEvaluations)))
       ->capture_default_str();
   cmd->add_option("--seed", opts->seed, "Seed")
-      ->check(app::in_range<std::uint64_t>(limits::seed()))
+      ->transform(app::in_range<std::uint64_t>(limits::seed()))
       ->capture_default_str();
   cmd->add_option("--variation", opts->variation, "Variation operator")
       ->capture_default_str()
@@ -109,11 +109,11 @@ void setup_bench_qd(CLI::App& app) {
       ->check(CLI::IsMember({"grid", "cvt", "both"}));
   cmd->add_option("--bins", opts->bins, "Bins per dimension of the grid archive")
       ->capture_default_str()
-      ->check(app::in_range<int>(Range::count(1, 4096)));
+      ->transform(app::in_range<int>(Range::count(1, 4096)));
   cmd->add_option("--centroids", opts->centroids,
                   "Centroids of the cvt archive (k-means over 20 x as many samples)")
       ->capture_default_str()
-      ->check(app::in_range<std::size_t>(Range::count(1, 1 << 22)));
+      ->transform(app::in_range<std::size_t>(Range::count(1, 1 << 22)));
   cmd->add_flag("--json", opts->json, "Print one JSON object instead of text");
   cmd->callback([opts] { run_bench_qd(*opts); });
 }

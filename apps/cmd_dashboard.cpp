@@ -86,7 +86,7 @@ void setup(CLI::App& app) {
                   "Folder of trial videos trial<N>.mp4|webm (default: LOG without .jsonl, plus .videos)");
   cmd->add_option("--host", o->server.host, "Address to listen on")->capture_default_str();
   cmd->add_option("--port", o->server.port, "Port (0: any free port; the URL is printed)")
-      ->check(app::in_range<int>(limits::port()))
+      ->transform(app::in_range<int>(limits::port()))
       ->capture_default_str();
   cmd->add_flag("--allow-remote", o->server.allow_remote,
                 "Allow a --host that is not a loopback address (no authentication: prints a warning)");

@@ -61,14 +61,14 @@ void setup_eval(CLI::App& app) {
   cmd->add_flag("--random", o->random, "Evaluate uniformly random controllers drawn from --seed");
   cmd->add_flag("--reference", o->reference, "Evaluate the robot's reference gait");
   cmd->add_option("--seed", o->seed, "Seed for random controllers and for noise")
-      ->check(app::in_range<std::uint64_t>(limits::seed()))
+      ->transform(app::in_range<std::uint64_t>(limits::seed()))
       ->capture_default_str();
   // every result is kept for the summary
   cmd->add_option("--count", o->count, "With --random: number of controllers")
-      ->check(app::in_range<int>(Range::count(1, 1e6)))
+      ->transform(app::in_range<int>(Range::count(1, 1e6)))
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (0: every core)")
-      ->check(app::in_range<int>(limits::threads()))
+      ->transform(app::in_range<int>(limits::threads()))
       ->capture_default_str();
   cmd->add_flag("--summary", o->summary,
                 "Print statistics instead of each result: share valid, min/median/max of speed and safety,\n"
@@ -77,13 +77,13 @@ void setup_eval(CLI::App& app) {
                 "With or without (default) the robot file's replicate noise (initial state, friction,\n"
                 "measurement)");
   cmd->add_option("--duration", o->duration, "Episode duration in s (default: the robot file's)")
-      ->check(app::in_range<double>(sim::episode_seconds()));
+      ->transform(app::in_range<double>(sim::episode_seconds()));
   cmd->add_flag("--json", o->json, "Print JSON (one object per line) instead of text");
   cmd->add_option("--plot", opts->plot,
                   "Also draw the gait's contact force over time (safety statistic marked) and its footfall\n"
                   "diagram into this PNG (one noise-free episode; scripts/gait_plot.py)");
   cmd->add_option("--threshold", opts->threshold, "With --plot: mark this safety threshold (body weights)")
-      ->check(app::in_range<double>(ite::safety_range()));
+      ->transform(app::in_range<double>(ite::safety_range()));
   cmd->callback([opts] {
     opts->request.plot = !opts->plot.empty();
     pipeline::run_eval(opts->request, std::cout);

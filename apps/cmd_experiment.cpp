@@ -96,7 +96,7 @@ void setup_experiment(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder (refused if it exists and is not empty, unless --resume)")
       ->required();
   cmd->add_option("--threads", o->threads, "Worker threads for map building and for the runs (0: every core)")
-      ->check(app::in_range<int>(limits::threads()))
+      ->transform(app::in_range<int>(limits::threads()))
       ->capture_default_str();
   cmd->add_flag("--resume", o->resume, "Continue DIR: finished runs are skipped, interrupted ones resumed");
   cmd->add_flag("--no-report", o->no_report, "Only the CSV files, not the report");

@@ -96,14 +96,14 @@ void setup(CLI::App& map) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", opts->out, "Output map file (HDF5), e.g. maps/map1.h5")->required();
   cmd->add_option("--evals", opts->evals, "Total evaluation budget (overrides the config's `evaluations`)")
-      ->check(app::in_range<std::uint64_t>(limits::evaluations()));
+      ->transform(app::in_range<std::uint64_t>(limits::evaluations()));
   cmd->add_option("--threads", opts->threads, "Evaluation threads (0: every core; overrides the config)")
-      ->check(app::in_range<int>(limits::threads()));
+      ->transform(app::in_range<int>(limits::threads()));
   cmd->add_option("--seed", opts->seed, "Random seed (overrides the config's `seed`)")
-      ->check(app::in_range<std::uint64_t>(limits::seed()));
+      ->transform(app::in_range<std::uint64_t>(limits::seed()));
   cmd->add_option("--checkpoint-every", opts->checkpoint_every,
                   "Evaluations between checkpoints (overrides the config)")
-      ->check(app::in_range<std::uint64_t>(limits::evaluations()));
+      ->transform(app::in_range<std::uint64_t>(limits::evaluations()));
   cmd->add_flag("--resume", opts->resume, "Continue the build stored in --out");
   cmd->add_flag("--overwrite", opts->overwrite, "Replace an existing --out instead of refusing");
   cmd->add_flag("--quiet", opts->quiet, "No live progress line");

@@ -95,9 +95,9 @@ void setup(CLI::App& parent) {
                   "Robot: a YAML file or a built-in name (default: the one the map was built with)")
       ->transform(safeite::app::builtin_or_file("configs"));
   cmd->add_option("--threads", opts->request.threads, "Worker threads (0: every core)")
-      ->check(app::in_range<int>(limits::threads()));
+      ->transform(app::in_range<int>(limits::threads()));
   cmd->add_option("--top", opts->request.top, "Also report the map's N fastest cells (what IT&E tries first)")
-      ->check(app::in_range<int>(Range::count(1, static_cast<double>(qd::kMaxCells))));
+      ->transform(app::in_range<int>(Range::count(1, static_cast<double>(qd::kMaxCells))));
   cmd->add_option("--csv", opts->csv, "Write one row per damage and cell (map and damaged speed and safety)");
   cmd->add_flag("--json", opts->json, "Print JSON instead of text");
   cmd->add_flag("--quiet", opts->quiet, "No progress line");

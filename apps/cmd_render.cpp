@@ -58,9 +58,9 @@ void setup_render(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seconds", o->seconds,
                   "Episode length in s (default: the map's or log's, else the robot file's)")
-      ->check(app::in_range<double>(render::recording_seconds()));
+      ->transform(app::in_range<double>(render::recording_seconds()));
   cmd->add_option("--fps", o->fps, "Frames per second")
-      ->check(app::in_range<double>(render::recording_fps()))
+      ->transform(app::in_range<double>(render::recording_fps()))
       ->capture_default_str();
   cmd->add_option("--size", o->size, "Size of each view, WIDTHxHEIGHT pixels")->capture_default_str();
   cmd->add_flag("--compare", o->compare, "The intact and the damaged robot side by side, same controller");

@@ -67,15 +67,15 @@ void setup_view(CLI::App& app) {
           kKeys);
   cmd->add_option("map", o->map, "Map file (HDF5) written by `safe-ite map build`")->required();
   cmd->add_option("--cell", o->cell, "First cell to play (default: the best)")
-      ->check(app::in_range<std::int64_t>(app::cell_range()));
+      ->transform(app::in_range<std::int64_t>(app::cell_range()));
   cmd->add_option("--robot", o->robot, "Robot: a YAML file or a built-in name (default: the map's)")
       ->transform(app::builtin_or_file("configs"));
   cmd->add_option("--damage", o->damage, "Damage toggled with 'd' (default: the robot's first named damage)");
   cmd->add_option("--seconds", o->seconds, "Episode length in s (default: the map's)")
-      ->check(app::in_range<double>(sim::episode_seconds()));
+      ->transform(app::in_range<double>(sim::episode_seconds()));
   cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--exit-after", o->exit_after, "Close after this many frames (for scripted checks)")
-      ->check(app::in_range<int>(Range::count(1, 1e9)));
+      ->transform(app::in_range<int>(Range::count(1, 1e9)));
   cmd->add_option("--screenshot", o->screenshot, "With --exit-after: save the last frame to this PNG");
   cmd->callback([o] { run_view(*o); });
 }

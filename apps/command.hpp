@@ -33,8 +33,11 @@ std::vector<CommandSpec>& command_registry();
 // A number flag with its declared range (safeite/core/range.hpp): the value is parsed as T with T's
 // limits (CLI11 alone would wrap "-1" into 2^64 - 1 for an unsigned option and print "not in range
 // 0.000000 to 1797693..."), then checked against `range`; a refusal is a command-line error (exit 2)
-// that reads "--threads: expected 0..1024, got 99999". The value reaches the option in exact form, so
-// that "--evals 1e6" sets 1000000. Works for list options too (each element is checked).
+// that reads "--threads: expected 0..1024, got 99999". Give it to ->transform(), not ->check(): the
+// value then reaches the option in exact form, so that "--evals 1e6" sets 1000000 (->check() keeps
+// the text as typed, and CLI11 cannot convert "1e6" to an integer). Works for list options too
+// (each element is checked):
+//   cmd->add_option("--threads", o->threads, "...")->transform(app::in_range<int>(limits::threads()));
 template <class T>
 CLI::Validator in_range(const Range& range) {
   return CLI::Validator(

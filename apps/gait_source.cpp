@@ -13,10 +13,11 @@ void add_gait_source_options(CLI::App& cmd, pipeline::GaitSourceOptions& o) {
   cmd.add_flag("--reference", o.reference, "The gait: the robot file's reference gait");
   cmd.add_option("--map", o.map, "The gait from this map (HDF5): with --cell N or --best");
   cmd.add_option("--cell", o.cell, "With --map: the elite of this cell (flat index, as in `map export`)")
-      ->check(in_range<std::int64_t>(cell_range()));
+      ->transform(in_range<std::int64_t>(cell_range()));
   cmd.add_flag("--best", o.best, "With --map: the elite with the best objective (the fastest)");
   cmd.add_option("--log", o.log, "The gait from this trial log (JSONL): with --trial K or --best-safe");
-  cmd.add_option("--trial", o.trial, "With --log: trial K (1-based)")->check(in_range<int>(limits::trials()));
+  cmd.add_option("--trial", o.trial, "With --log: trial K (1-based)")
+      ->transform(in_range<int>(limits::trials()));
   cmd.add_flag("--best-safe", o.best_safe, "With --log: the fastest safe trial");
   cmd.add_option("--robot", o.robot,
                  "Robot YAML file (default: the map's or log's, else the built-in crawler)");
@@ -24,7 +25,7 @@ void add_gait_source_options(CLI::App& cmd, pipeline::GaitSourceOptions& o) {
                  "Damage: 'intact', a named damage of the robot or a damage YAML file (default: the log's, "
                  "else intact)");
   cmd.add_option("--threshold", o.threshold, "Safety threshold in body weights (default: the map's or log's)")
-      ->check(in_range<double>(ite::safety_range()));
+      ->transform(in_range<double>(ite::safety_range()));
 }
 
 }  // namespace safeite::app

@@ -84,6 +84,156 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 }
 std::string bridge(const std::string& answer) { return "while read l; do echo '" + answer + "'; done\n"; }
 
+// Numbers at the edges of their types (issue 22): very large counts, seeds and budgets beyond 64
+// bits, values near the double limit, NaN. Each is refused where it enters, naming the flag or the
+// file and key, the declared range and the value (docs/reliability.md, "Numbers").
+std::vector<Case> number_cases() {
+  std::vector<Case> c;
+  const auto flag = [&c](const std::string& name, const std::vector<std::string>& args,
+                         const std::string& expect,
+                         std::function<void(const fs::path&, const fs::path&)> setup = nullptr) {
+    c.push_back({name, args, expect, 2, setup});
+  };
+  // ---- eval
+  flag("eval_threads_too_many", {"eval", "--reference", "--threads", "99999"},
+       "--threads: expected 0..1024, got 99999");
+  flag("eval_seed_beyond_64_bits", {"eval", "--random", "--seed", "99999999999999999999"},
+       "--seed: expected 0..18446744073709551615, got 99999999999999999999");
+  flag("eval_seed_2_to_the_64", {"eval", "--random", "--seed", "18446744073709551616"},
+       "--seed: expected 0..18446744073709551615, got 18446744073709551616");
+  flag("eval_count_huge", {"eval", "--random", "--count", "1e12"}, "--count: expected 1..1000000, got 1e12");
+  flag("eval_count_fraction", {"eval", "--random", "--count", "2.5"},
+       "--count: expected 1..1000000, got 2.5");
+  flag("eval_duration_huge", {"eval", "--reference", "--duration", "1e300"},
+       "--duration: expected (0, 3600], got 1e300");
+  flag("eval_duration_beyond_double", {"eval", "--reference", "--duration", "1e400"},
+       "--duration: expected (0, 3600], got 1e400");
+  flag("eval_threshold_near_double_limit", {"eval", "--reference", "--threshold", "1.7e308"},
+       "--threshold: expected [-1000000000, 1000000000], got 1.7e308");
+  // ---- map build, map transfer, experiment
+  const std::vector<std::string> build = {"map", "build", "--config", "c.yaml", "--out", "new.h5", "--quiet"};
+  auto build_with = [&build](const std::vector<std::string>& more) {
+    std::vector<std::string> a = build;
+    a.insert(a.end(), more.begin(), more.end());
+    return a;
+  };
+  const auto tiny = write("c.yaml", tiny_map_config());
+  flag("map_evals_huge", build_with({"--evals", "1e12"}), "--evals: expected 1..1000000000, got 1e12", tiny);
+  flag("map_evals_beyond_64_bits", build_with({"--evals", "99999999999999999999"}),
+       "--evals: expected 1..1000000000, got 99999999999999999999", tiny);
+  flag("map_seed_beyond_64_bits", build_with({"--seed", "18446744073709551616"}),
+       "--seed: expected 0..18446744073709551615, got 18446744073709551616", tiny);
+  flag("map_threads_too_many", build_with({"--threads", "99999"}), "--threads: expected 0..1024, got 99999",
+       tiny);
+  flag("map_checkpoint_every_fraction", build_with({"--checkpoint-every", "2.5"}),
+       "--checkpoint-every: expected 1..1000000000, got 2.5", tiny);
+  flag("transfer_threads_too_many",
+       {"map", "transfer", "map.h5", "--damage", "locked_hip", "--threads", "5000"},
+       "--threads: expected 0..1024, got 5000", map_and("", ""));
+  flag("transfer_top_beyond_int", {"map", "transfer", "map.h5", "--damage", "locked_hip", "--top", "1e20"},
+       "--top: expected 1..67108864, got 1e20", map_and("", ""));
+  flag("experiment_threads_too_many",
+       {"experiment", "--config", "e.yaml", "--out", "out", "--threads", "99999"},
+       "--threads: expected 0..1024, got 99999", write("e.yaml", "maps: {}\n"));
+  flag("experiment_video_seconds_beyond_double",
+       {"experiment", "--config", "e.yaml", "--out", "out", "--video-seconds", "1e400"},
+       "--video-seconds: expected [0.05, 600], got 1e400", write("e.yaml", "maps: {}\n"));
+  // ---- render, videos, view, dashboard, bench
+  flag("render_fps_huge", {"render", "--reference", "--fps", "1e9"}, "--fps: expected (0, 240], got 1e9");
+  flag("render_seconds_huge", {"render", "--reference", "--seconds", "1e6"},
+       "--seconds: expected [0.05, 600], got 1e6");
+  flag("render_cell_negative", {"render", "--map", "map.h5", "--cell", "-1"},
+       "--cell: expected 0..67108863, got -1", map_and("", ""));
+  flag("render_trial_huge", {"render", "--log", "full.jsonl", "--trial", "99999999999"},
+       "--trial: expected 1..1000, got 99999999999");
+  flag("render_threshold_nan", {"render", "--reference", "--threshold", "nan"},
+       "--threshold: expected [-1000000000, 1000000000], got nan");
+  flag("videos_fps_zero", {"videos", "results", "--fps", "0"}, "--fps: expected (0, 240], got 0");
+  flag("view_exit_after_fraction", {"view", "map.h5", "--exit-after", "2.5"},
+       "--exit-after: expected 1..1000000000, got 2.5");
+  flag("view_seconds_huge", {"view", "map.h5", "--seconds", "1e300"},
+       "--seconds: expected (0, 3600], got 1e300");
+  flag("dashboard_port_beyond_int", {"dashboard", "--log", "a.jsonl", "--port", "99999999999"},
+       "--port: expected 0..65535, got 99999999999");
+  flag("bench_gp_cells_huge", {"bench", "gp", "--cells", "1e12"}, "--cells: expected 1..67108864, got 1e12");
+  flag("bench_gp_seed_negative", {"bench", "gp", "--seed", "-1"},
+       "--seed: expected 0..18446744073709551615, got -1");
+  c.push_back({"bench_gp_beyond_memory",
+               {"bench", "gp", "--cells", "60000000", "--observations", "1000"},
+               "GiB, more than the 8 GiB this benchmark allocates"});
+  flag("bench_qd_evals_huge", {"bench", "qd", "--evals", "1e12"},
+       "--evals: expected 128..1000000000, got 1e12");
+  flag("bench_cvt_centroids_huge", {"bench", "cvt", "--centroids", "1e9"},
+       "--centroids: expected 1..4194304, got 1e9");
+  // ---- adapt (the lead's flags: only those it refuses cleanly today)
+  flag("adapt_seed_beyond_64_bits",
+       {"adapt", "--map", "map.h5", "--damage", "locked_hip", "--log", "n.jsonl", "--seed",
+        "99999999999999999999"},
+       "--seed: expected 0..18446744073709551615, got 99999999999999999999", map_and("", ""));
+  // ---- map configs
+  const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> keys = {
+      {"evaluations_huge", {"evaluations: 300", "evaluations: 1e12"}},
+      {"evaluations_beyond_64_bits", {"evaluations: 300", "evaluations: 99999999999999999999"}},
+      {"seed_beyond_64_bits", {"seed: 3", "seed: 99999999999999999999"}},
+      {"seed_negative", {"seed: 3", "seed: -1"}},
+      {"threads_too_many", {"threads: 1", "threads: 99999"}},
+      {"checkpoint_every_zero", {"checkpoint_every: 100", "checkpoint_every: 0"}},
+      {"episode_duration_huge", {"episode_duration: 1.0", "episode_duration: 1e300"}},
+      {"bins_beyond_int", {"bins: 4", "bins: 99999999999"}},
+      {"lower_near_double_limit", {"lower: 1.0", "lower: -1.7e308"}},
+      {"batch_size_huge", {"batch_size: 25", "batch_size: 1e12"}},
+      {"initial_batch_fraction", {"initial_batch: 50", "initial_batch: 50.5"}},
+      {"rate_above_one", {"rate: 1.0", "rate: 1.5"}},
+  };
+  const std::vector<std::string> expected = {
+      "c.yaml: evaluations: expected 1..1000000000, got 1e12",
+      "c.yaml: evaluations: expected 1..1000000000, got 99999999999999999999",
+      "c.yaml: seed: expected 0..18446744073709551615, got 99999999999999999999",
+      "c.yaml: seed: expected 0..18446744073709551615, got -1",
+      "c.yaml: threads: expected 0..1024, got 99999",
+      "c.yaml: checkpoint_every: expected 1..1000000000, got 0",
+      "c.yaml: episode_duration: expected [0, 3600], got 1e300",
+      "c.yaml: archive.dimensions[2].bins: expected 1..67108864, got 99999999999",
+      "c.yaml: archive.dimensions[2].lower: expected [-1000000000, 1000000000], got -1.7e308",
+      "c.yaml: map_elites.batch_size: expected 1..1000000, got 1e12",
+      "c.yaml: map_elites.initial_batch: expected 1..1000000, got 50.5",
+      "c.yaml: map_elites.variation.rate: expected (0, 1], got 1.5",
+  };
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    c.push_back({"map_config_" + keys[i].first, build, expected[i], 1,
+                 write("c.yaml", edited_config(keys[i].second.first, keys[i].second.second))});
+  }
+  c.push_back({"map_config_grid_beyond_memory", build, "the grid has more than 67108864 cells", 1,
+               write("c.yaml", replace_all(tiny_map_config(), "bins: 3", "bins: 10000"))});
+  c.push_back({"map_config_cvt_centroids_huge", build,
+               "c.yaml: archive.centroids: expected 1..67108864, got 1e9", 1,
+               write("c.yaml", replace_all(replace_all(edited_config("  dimensions:",
+                                                                     "  type: cvt\n  centroids: 1e9\n"
+                                                                     "  samples: 1e10\n  dimensions:"),
+                                                       "bins: 3, ", ""),
+                                           "bins: 4, ", ""))});
+  // ---- robot and damage files
+  const std::vector<std::string> eval_robot = {"eval", "--reference", "--robot", "r.yaml"};
+  c.push_back({"eval_robot_episode_huge", eval_robot, "r.yaml: episode.duration: expected (0, 3600], got 1e9",
+               1, write("r.yaml", robot_copy("", "duration: 5.0", "duration: 1e9"))});
+  c.push_back({"eval_robot_frequency_near_double_limit", eval_robot,
+               "r.yaml: frequency[1]: expected (0, 100], got 1.7e308", 1,
+               write("r.yaml", robot_copy("", "frequency: [0.5, 1.5]", "frequency: [0.5, 1.7e308]"))});
+  c.push_back({"eval_robot_amplitude_beyond_double", eval_robot, "amplitude: expected [0, 100], got 1e999", 1,
+               write("r.yaml", robot_copy("", "amplitude: 0.45", "amplitude: 1e999"))});
+  c.push_back({"eval_robot_noise_negative", eval_robot, "r.yaml: noise.speed_std: expected [0, 100], got -1",
+               1, write("r.yaml", robot_copy("", "speed_std: 0.05", "speed_std: -1"))});
+  const std::vector<std::string> eval_damage = {"eval", "--reference", "--damage", "dmg.yaml"};
+  c.push_back(
+      {"eval_damage_angle_near_double_limit", eval_damage,
+       "dmg.yaml: changes[0].angle: expected [-100, 100], got 1.7e308", 1,
+       write("dmg.yaml", "name: x\nchanges:\n  - {type: lock_joint, joint: l_knee, angle: 1.7e308}\n")});
+  c.push_back(
+      {"eval_damage_factor_huge", eval_damage, "dmg.yaml: changes[0].factor: expected [0, 100], got 1e300", 1,
+       write("dmg.yaml", "name: x\nchanges:\n  - {type: scale_torque, actuator: l_knee, factor: 1e300}\n")});
+  return c;
+}
+
 std::vector<Case> catalogue() {
   const std::string p37 = params(37, "0.5");
   std::vector<Case> c;
@@ -127,8 +277,12 @@ std::vector<Case> catalogue() {
                "angle",
                1,
                write("dmg.yaml", "name: x\nchanges:\n  - {type: lock_joint, joint: l_knee, angle: .nan}\n")});
-  c.push_back({"eval_duration_negative", {"eval", "--reference", "--duration", "-1"}, "--duration"});
-  c.push_back({"eval_count_zero", {"eval", "--random", "--count", "0"}, "--count: expected >= 1"});
+  c.push_back({"eval_duration_negative",
+               {"eval", "--reference", "--duration", "-1"},
+               "--duration: expected (0, 3600], got -1",
+               2});
+  c.push_back(
+      {"eval_count_zero", {"eval", "--random", "--count", "0"}, "--count: expected 1..1000000, got 0", 2});
   c.push_back({"eval_robot_unknown_key",
                {"eval", "--reference", "--robot", "r.yaml"},
                "unknown key 'colour'",
@@ -157,17 +311,18 @@ std::vector<Case> catalogue() {
   c.push_back(
       {"map_config_unknown_measure", build, "unknown measure 'happiness'", 1,
        write("c.yaml", edited_config("measures: [speed, safety]", "measures: [speed, safety, happiness]"))});
-  c.push_back({"map_config_bins_wrong_type", build, "bins: expected an integer", 1,
+  c.push_back({"map_config_bins_wrong_type", build,
+               "c.yaml: archive.dimensions[2].bins: expected 1..67108864, got 'four'", 1,
                write("c.yaml", edited_config("bins: 4", "bins: four"))});
-  c.push_back(
-      {"map_config_bins_zero", build, "bins >= 1", 1, write("c.yaml", edited_config("bins: 4", "bins: 0"))});
+  c.push_back({"map_config_bins_zero", build, "bins: expected 1..67108864, got 0", 1,
+               write("c.yaml", edited_config("bins: 4", "bins: 0"))});
   c.push_back({"map_config_bounds_reversed", build, "expected lower < upper", 1,
                write("c.yaml", edited_config("lower: 0.0, upper: 1.0", "lower: 1.0, upper: 0.0"))});
-  c.push_back({"map_config_nan_sigma", build, "sigma: expected a finite number", 1,
+  c.push_back({"map_config_nan_sigma", build, "map_elites.variation.sigma: expected (0, 100], got .nan", 1,
                write("c.yaml", edited_config("sigma: 0.1", "sigma: .nan"))});
   c.push_back({"map_config_unknown_operator", build, "'crossover'", 1,
                write("c.yaml", edited_config("operator: gaussian", "operator: crossover"))});
-  c.push_back({"map_config_percentile_out_of_range", build, "percentile: must be in [0, 100]", 1,
+  c.push_back({"map_config_percentile_out_of_range", build, "percentile: expected [0, 100], got 150", 1,
                write("c.yaml", edited_config("percentile: 50", "percentile: 150"))});
   c.push_back({"map_config_threshold_measure", build, "must be one of archive.measures", 1,
                write("c.yaml", edited_config("measure: safety,", "measure: peak_force,"))});
@@ -303,8 +458,8 @@ std::vector<Case> catalogue() {
                map_and("", "")});
   c.push_back({"transfer_top_zero",
                {"map", "transfer", "map.h5", "--damage", "locked_hip", "--top", "0"},
-               "--top",
-               1,
+               "--top: expected 1..67108864, got 0",
+               2,
                map_and("", "")});
   c.push_back({"transfer_csv_dir_missing",
                {"map", "transfer", "map.h5", "--damage", "locked_hip", "--csv", "nodir/t.csv"},
@@ -364,10 +519,10 @@ std::vector<Case> catalogue() {
                }});
   c.push_back({"adapt_threshold_nan", with(adapt, {"--threshold", "nan"}), "thresholds must be finite", 1,
                map_and("", "")});
-  c.push_back({"adapt_trials_zero", with(adapt, {"--trials", "0"}),
-               "--trials: expected a number > 0, got '0'", 2, map_and("", "")});
+  c.push_back({"adapt_trials_zero", with(adapt, {"--trials", "0"}), "--trials: expected a number > 0, got 0",
+               2, map_and("", "")});
   c.push_back({"adapt_delta_out_of_range", with(adapt, {"--algo", "site-delta", "--delta", "2"}),
-               "--delta: expected a number in [0, 1], got '2'", 2, map_and("", "")});
+               "--delta: expected [0, 1], got 2", 2, map_and("", "")});
   c.push_back({"adapt_unknown_robot_mode", with(adapt, {"--robot-mode", "drone"}), "--robot-mode", 2,
                map_and("", "")});
   c.push_back({"adapt_unknown_robot", with(adapt, {"--robot", "drone"}), "--robot", 2, map_and("", "")});
@@ -463,12 +618,12 @@ std::vector<Case> catalogue() {
   bridge_case("bridge_dies", "exit 3\n", "exited");
   bridge_case("bridge_wrong_safety_count", bridge("{\"speed\": 0.1, \"safety\": [1, 2], \"ok\": true}"),
               "\"safety\" has 2 values, expected 1");
-  bridge_case("bridge_nan", bridge("{\"speed\": NaN, \"safety\": [1], \"ok\": true}"), "NaN");
-  bridge_case("bridge_huge_number", bridge("{\"speed\": 1e999, \"safety\": [1], \"ok\": true}"),
-              "out of range");
   bridge_case("bridge_missing_speed", bridge("{\"safety\": [1], \"ok\": true}"), "speed");
   bridge_case("bridge_wrong_trial", bridge("{\"trial\": 99, \"speed\": 0.1, \"safety\": [1], \"ok\": true}"),
-              "99");
+              "answer is for trial 99, expected 1 (bridge out of step): '{\"trial\": 99, \"speed\": 0.1");
+  bridge_case("bridge_trial_beyond_64_bits",
+              bridge("{\"trial\": 99999999999999999999, \"speed\": 0.1, \"safety\": [1], \"ok\": true}"),
+              "answer is for trial 1e+20, expected 1 (bridge out of step)");
   bridge_case("bridge_bad_protocol",
               "echo '{\"hello\": \"x\", \"protocol\": 99}'\n" +
                   bridge("{\"speed\": 1, \"safety\": [1], \"ok\": true}"),
@@ -494,10 +649,13 @@ std::vector<Case> catalogue() {
                map_and("", ""),
                {"b.jsonl"}});
   c.push_back({"adapt_seed_negative", with(adapt, {"--seed", "-1"}), "--seed", 2, map_and("", "")});
-  c.push_back({"eval_seed_negative", {"eval", "--random", "--seed", "-5"}, "non-negative integer", 2});
+  c.push_back({"eval_seed_negative",
+               {"eval", "--random", "--seed", "-5"},
+               "--seed: expected 0..18446744073709551615, got -5",
+               2});
   c.push_back({"eval_threads_negative",
                {"eval", "--reference", "--threads", "-1"},
-               "--threads: expected a number >= 0",
+               "--threads: expected 0..1024, got -1",
                2});
   c.push_back({"bridge_no_command",
                {"adapt", "--map", "map.h5", "--robot-mode", "bridge", "--log", "b.jsonl"},
@@ -535,6 +693,27 @@ std::vector<Case> catalogue() {
                  // The copy keeps no damage files: the intact robot.
                  spit(dir / "exp.yaml", replace_all(slurp(dir / "exp.yaml"), "[locked_hip]", "[intact]"));
                }});
+  // numbers of an experiment config (the map config is the fixture's)
+  const auto experiment_edited = [&](const std::string& from, const std::string& to) {
+    return [=](const fs::path& dir, const fs::path& fx) {
+      experiment_on_map("", tiny_map_config())(dir, fx);
+      spit(dir / "exp.yaml", replace_all(slurp(dir / "exp.yaml"), from, to));
+    };
+  };
+  c.push_back({"experiment_seed_wraps_around", experiment,
+               "exp.yaml: seed: expected 0..18446744073709551614 (the last run's seed is seed + 1), got "
+               "18446744073709551615",
+               1, experiment_edited("replicates: 1", "replicates: 2\nseed: 18446744073709551615")});
+  c.push_back({"experiment_trials_huge", experiment, "exp.yaml: trials: expected 1..1000, got 1e9", 1,
+               experiment_edited("trials: 2", "trials: 1e9")});
+  c.push_back({"experiment_replicates_huge", experiment, "exp.yaml: replicates: expected 1..1000, got 1e6", 1,
+               experiment_edited("replicates: 1", "replicates: 1e6")});
+  c.push_back({"experiment_map_seed_beyond_64_bits", experiment,
+               "exp.yaml: maps.seeds[0]: expected 0..18446744073709551615, got 99999999999999999999", 1,
+               experiment_edited("seeds: [3]", "seeds: [99999999999999999999]")});
+  c.push_back({"experiment_maps_evaluations_huge", experiment,
+               "exp.yaml: maps.evaluations: expected 1..1000000000, got 1e12", 1,
+               experiment_on_map("  evaluations: 1e12\n", tiny_map_config())});
   // ---- dashboard (the HTTP layer's bad requests, traversal and changing logs: tests/dashboard)
   c.push_back({"dashboard_no_input", {"dashboard"}, "give --log LOG.jsonl or --experiment DIR"});
   c.push_back({"dashboard_log_and_experiment",
@@ -555,6 +734,7 @@ std::vector<Case> catalogue() {
                "bogus.h5",
                1,
                write("bogus.h5", "not an HDF5 file\n")});
+  for (Case& n : number_cases()) c.push_back(std::move(n));
   return c;
 }
 
@@ -618,3 +798,62 @@ TEST(BadInputCatalogue, HasAtLeastThirtyDistinctCases) {
 }
 
 }  // namespace
+
+// A bridge whose answers are well-formed but whose values are unusable (near or beyond the double
+// limit, NaN, a number as a string, more digits than a double holds): each such trial is a failed
+// trial whose message keeps the raw answer, the trials measured before and after are kept, and the
+// run goes on to its budget (docs/robot-bridge.md, "Unusable values").
+TEST(BridgeValues, UnusableAnswersAreFailedTrialsAndTheRunGoesOn) {
+  const std::string digits400(400, '9');
+  const std::vector<std::string> answers = {
+      R"({"speed": 0.1, "safety": [1.0], "ok": true})",
+      R"({"speed": 1e308, "safety": [1.0], "ok": true})",
+      R"({"speed": NaN, "safety": [1.0], "ok": true})",
+      R"({"speed": "NaN", "safety": [1.0], "ok": true})",
+      R"({"speed": 0.1, "safety": [-1e308], "ok": true})",
+      R"({"speed": 1e999, "safety": [1.0], "ok": true})",
+      R"({"speed": )" + digits400 + R"(, "safety": [1.0], "ok": true})",
+      R"({"speed": 0.2, "safety": [1.0], "ok": true})",
+  };
+  std::string script = "n=0\nwhile read l; do\n  n=$((n+1))\n  case $n in\n";
+  for (std::size_t i = 0; i < answers.size(); ++i)
+    script += "    " + std::to_string(i + 1) + ") echo '" + answers[i] + "' ;;\n";
+  script += "  esac\ndone\n";
+  const fs::path root = fresh_dir("bridge_values");
+  const fs::path dir = root / "cwd";
+  fs::create_directories(dir);
+  fs::copy_file(fixture_dir() / "map.h5", dir / "map.h5");
+  spit(dir / "b.sh", script);
+
+  const RunResult r =
+      run_safeite(dir,
+                  {"adapt", "--map", "map.h5", "--robot-mode", "bridge", "--robot-cmd", "sh b.sh", "--trials",
+                   std::to_string(answers.size()), "--log", "b.jsonl", "--timeout", "10", "--quiet"},
+                  root, 60.0);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  const auto log = safeite::ite::read_trial_log((dir / "b.jsonl").string());
+  ASSERT_EQ(log.trials.size(), answers.size());
+  EXPECT_TRUE(log.summary.has_value());
+  EXPECT_TRUE(log.trials.front().ok);
+  EXPECT_DOUBLE_EQ(log.trials.front().speed, 0.1);
+  EXPECT_TRUE(log.trials.back().ok);
+  EXPECT_DOUBLE_EQ(log.trials.back().speed, 0.2);
+  const std::vector<std::string> problems = {
+      R"("speed" is 1e+308, outside [-100, 100] m/s)",
+      R"("speed" is 'NaN', not a finite number)",
+      R"("speed" must be a number, got the string 'NaN')",
+      R"("safety"[0] is -1e+308, outside [-1000000000, 1000000000])",
+      R"("speed" is '1e999', beyond the range of a double)",
+      R"(beyond the range of a double)",
+  };
+  for (std::size_t i = 1; i + 1 < answers.size(); ++i) {
+    const auto& t = log.trials[i];
+    EXPECT_FALSE(t.ok) << "trial " << t.trial;
+    EXPECT_EQ(t.message.rfind("answer refused (", 0), 0u) << t.message;
+    EXPECT_NE(t.message.find(problems[i - 1]), std::string::npos) << t.message;
+    EXPECT_NE(t.message.find(answers[i]), std::string::npos) << "the raw answer is kept: " << t.message;
+  }
+  if (!HasFailure()) fs::remove_all(root);
+}
