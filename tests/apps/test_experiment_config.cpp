@@ -68,8 +68,9 @@ TEST(ExperimentConfig, AlgorithmInsideAdaptIsRefused) {
 
 TEST(ExperimentConfig, BadNumbersAreNamed) {
   expect_rejected("replicates", replace(tiny_preset(), "replicates: 2", "replicates: 0"),
-                  {"replicates", "[1, 1000]"});
-  expect_rejected("trials", replace(tiny_preset(), "trials: 5", "trials: many"), {"trials"});
+                  {"replicates: expected 1..1000, got 0"});
+  expect_rejected("trials", replace(tiny_preset(), "trials: 5", "trials: many"),
+                  {"trials: expected 1..1000, got 'many'"});
 }
 
 TEST(ExperimentConfig, PathsMustMatchTheMaps) {
