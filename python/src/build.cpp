@@ -9,6 +9,7 @@
 #include "from_apps.hpp"
 #include "safeite/core/data_dir.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/core/range.hpp"
 
 namespace safeite::python {
 
@@ -34,11 +35,11 @@ py::object build(const std::string& config, const std::string& out, std::optiona
                  std::optional<int> threads, const py::object& progress, std::optional<std::uint64_t> seed,
                  std::optional<std::uint64_t> checkpoint_every, bool resume, bool overwrite) {
   if (resume && overwrite) throw InvalidArgument("resume and overwrite exclude each other");
-  if (threads && *threads < 0)
-    throw InvalidArgument("threads: expected >= 0 (0: every core), got " + std::to_string(*threads));
-  if (evals && *evals == 0) throw InvalidArgument("evals: expected a positive number");
-  if (checkpoint_every && *checkpoint_every == 0)
-    throw InvalidArgument("checkpoint_every: expected a positive number");
+  // the ranges of `safe-ite map build`'s flags
+  if (threads) check_range("threads", *threads, limits::threads());
+  if (evals) check_range("evals", static_cast<double>(*evals), limits::evaluations());
+  if (checkpoint_every)
+    check_range("checkpoint_every", static_cast<double>(*checkpoint_every), limits::evaluations());
   if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
     throw py::type_error("progress: expected a callable or None");
   BuildRequest r;

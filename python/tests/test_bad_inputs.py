@@ -152,6 +152,10 @@ def test_build_map_bad_calls(small_map_config, tmp_path):
         safeite.build_map(str(small_map_config), str(tmp_path / "m.h5"), threads=-1)
     with pytest.raises(ValueError, match="evals"):
         safeite.build_map(str(small_map_config), str(tmp_path / "m.h5"), evals=0)
+    with pytest.raises(ValueError, match=r"evals: expected 1\.\.1000000000, got 1000000000000"):
+        safeite.build_map(str(small_map_config), str(tmp_path / "m.h5"), evals=10**12)
+    with pytest.raises(ValueError, match=r"threads: expected 0\.\.1024, got 99999"):
+        safeite.build_map(str(small_map_config), str(tmp_path / "m.h5"), threads=99999)
     with pytest.raises(TypeError, match="progress"):
         safeite.build_map(str(small_map_config), str(tmp_path / "m.h5"), progress=3)
     with pytest.raises(safeite.IoError, match="--resume needs"):
