@@ -50,11 +50,11 @@ const char* type_name(const json& value) {
 // A value that JSON cannot carry (NaN, Infinity, a number beyond a double) stands in the parsed
 // answer as a string holding this marker and the token as sent, so that the answer's structure
 // can still be read and the one value blamed.
-constexpr char kUnreadable = '\x01';
+constexpr char kUnreadable = '\x01';  // written as \u0001 below
 
 // `line` with NaN, Infinity, -Infinity and numbers beyond a double (outside strings) replaced by
-// marked strings; `*replaced` tells whether any was.
-std::string mark_unreadable_numbers(const std::string& line, bool* replaced) {
+// marked strings.
+std::string mark_unreadable_numbers(const std::string& line) {
   std::string out;
   out.reserve(line.size());
   bool in_string = false;
@@ -85,7 +85,6 @@ std::string mark_unreadable_numbers(const std::string& line, bool* replaced) {
                       std::fabs(std::strtod(token.c_str(), nullptr)) == HUGE_VAL;
     if (word || huge) {
       out += "\"\\u0001" + token + "\"";  // kUnreadable, escaped
-      *replaced = true;
     } else {
       out += token;
     }
@@ -96,9 +95,8 @@ std::string mark_unreadable_numbers(const std::string& line, bool* replaced) {
 
 json parse_object(const std::string& line, const TrialRequest& request) {
   json answer;
-  bool replaced = false;
   try {
-    answer = json::parse(mark_unreadable_numbers(line, &replaced));
+    answer = json::parse(mark_unreadable_numbers(line));
   } catch (const json::exception&) {
     std::string hint;
     if (line.empty() || line.front() != '{') {
