@@ -10,6 +10,7 @@
 #include "command.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/ite/algorithm_registry.hpp"
+#include "safeite/ite/bridge_robot.hpp"
 #include "safeite/pipeline/adaptation.hpp"
 #include "safeite/pipeline/adaptation_report.hpp"
 
@@ -68,9 +69,9 @@ void add_run_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
                   "bridge and manual modes");
   cmd->add_option("--trials", o->trials,
                   "Trial budget (default " + std::to_string(defaults.stopping.max_trials) + ", the paper's)")
-      ->check(safeite::app::kPositive);
+      ->transform(app::in_range<int>(ite::adapt_field("stopping.max_trials").range));
   cmd->add_option("--seed", o->seed, "Seed of the simulated robot's per-trial noise")
-      ->check(safeite::app::kSeed)
+      ->transform(app::in_range<std::uint64_t>(limits::seed()))
       ->capture_default_str();
 }
 
@@ -114,30 +115,31 @@ void add_robot_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
   cmd->add_flag("--noise,!--no-noise", o->noise,
                 "Simulated robot with (default) or without the robot file's per-trial noise");
   cmd->add_option("--timeout", o->timeout, "Bridge: seconds to wait for each trial's answer")
-      ->check(safeite::app::kPositive)
+      ->transform(app::in_range<double>(ite::BridgeOptions::timeout_range()))
       ->capture_default_str();
 }
 
 // The algorithms' parameters, overriding the config: --threshold .. --stop-alpha.
 void add_algorithm_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
   const ite::AdaptConfig defaults{};
-  cmd->add_option("--threshold", o->thresholds, "Safety threshold(s), overriding the map's calibrated one");
+  cmd->add_option("--threshold", o->thresholds, "Safety threshold(s), overriding the map's calibrated one")
+      ->transform(app::in_range<double>(ite::adapt_field("thresholds").range));
   cmd->add_option("--constraint-scale", o->constraint_scale,
                   "Force margin per constraint-GP unit (default " +
                       default_text(defaults.constraint_scale.at(0)) + ")")
-      ->check(safeite::app::kPositive);
+      ->transform(app::in_range<double>(ite::adapt_field("constraint_scale").range));
   cmd->add_option("--delta", o->delta,
                   "site-delta: eligible iff P(safe) >= 1 - delta (default " +
                       default_text(defaults.get<double>("delta")) + ")")
-      ->check(safeite::app::kUnitInterval);
+      ->transform(app::in_range<double>(ite::adapt_field("delta").range));
   cmd->add_option("--kappa", o->kappa,
                   "ite: UCB exploration weight (default " + default_text(defaults.get<double>("kappa")) + ")")
-      ->check(safeite::app::kNonNegative);
+      ->transform(app::in_range<double>(ite::adapt_field("kappa").range));
   cmd->add_option(
          "--stop-alpha", o->stop_alpha,
          "Also stop once the best (safe) speed >= alpha x the maximum predicted speed (IT&E's rule; for "
          "the safety-aware algorithms the maximum over the cells predicted safe, config stopping.max_over)")
-      ->check(safeite::app::kPositive);
+      ->transform(app::in_range<double>(ite::adapt_field("stopping.alpha").range));
   cmd->add_option(
          "--param", o->params,
          "KEY=VALUE: any key of the adapt: mapping, after --config and the flags above (repeatable;\n"

@@ -51,12 +51,6 @@ CLI::Validator in_range(const Range& range) {
       range_text<T>(range), "in_range");
 }
 
-// The validators of before in_range, kept for apps/cmd_adapt.cpp until it declares its own ranges.
-inline const CLI::Validator kSeed = in_range<std::uint64_t>(limits::seed());
-inline const CLI::Validator kPositive = in_range<double>(Range::positive());
-inline const CLI::Validator kNonNegative = in_range<double>(Range::at_least(0));
-inline const CLI::Validator kUnitInterval = in_range<double>(Range::probability());
-
 // A file argument that may also be a built-in name (`--robot icub_crawler`, `--config quick`):
 // replaced by the resolved path (safeite/core/data_dir.hpp); an existing path always wins.
 // `folder` is "configs" (robots, map configs) or "experiments" (presets).

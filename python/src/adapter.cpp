@@ -75,8 +75,7 @@ ite::AdaptConfig parse_config(const py::object& config, const std::optional<std:
   }
   if (algorithm) cfg.algorithm = ite::parse_algorithm(*algorithm);
   if (trials) {
-    if (*trials <= 0)
-      throw InvalidArgument("trials: expected a positive number, got " + std::to_string(*trials));
+    check_range("trials", *trials, ite::adapt_field("stopping.max_trials").range);
     cfg.stopping.max_trials = *trials;
   }
   cfg.validate();

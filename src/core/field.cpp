@@ -1,7 +1,9 @@
 #include "safeite/core/field.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 
 #include "safeite/core/error.hpp"
@@ -146,16 +148,17 @@ json Field::check(const json& v) const {
 
 namespace {
 
-// A YAML scalar as the JSON value it spells: a bool, a number or a string.
+// A YAML scalar as the JSON value it spells: a bool, a number or a string. A number beyond a double
+// stays text (so that a refusal quotes it as typed); one below the smallest normal double is kept.
 json scalar_json(const Node& node) {
   const std::string s = node.yaml().Scalar();
   if (s == "true" || s == "false") return s == "true";
-  try {
-    std::size_t used = 0;
-    const double x = std::stod(s, &used);
-    if (used == s.size()) return x;
-  } catch (const std::exception&) {
-  }
+  if (s.empty()) return s;
+  errno = 0;
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  const bool overflow = errno == ERANGE && std::isinf(x);
+  if (end == s.c_str() + s.size() && !overflow) return x;
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/ite/algorithm_registry.hpp"
+#include "safeite/ite/robot.hpp"
 #include "settings_table.hpp"
 
 namespace safeite::ite {
@@ -44,9 +45,6 @@ bool max_over_matters(const AdaptConfig& c) {
 }
 bool is_on(const AdaptConfig& c) { return c.signal_variance_from_map; }  // absent when off: older headers
 
-// Far more trials than any robot runs, and few enough that the models' storage (trials x cells) fits.
-constexpr double kMaxTrials = 10000;
-
 }  // namespace
 
 const std::vector<ModelSetting>& model_settings() {
@@ -55,38 +53,38 @@ const std::vector<ModelSetting>& model_settings() {
       {Field::choice("kernel", "squared_exponential", {"squared_exponential", "matern52"},
                      "GP kernel of every model"),
        get_member<&AdaptConfig::kernel>, set_member<&AdaptConfig::kernel>},
-      {Field::number("length_scale", 0.1, Range::positive(),
+      {Field::number("length_scale", 0.1, Range::closed(1e-4, 1e3),
                      "kernel length-scale in the [0,1]-scaled descriptor space"),
        get_member<&AdaptConfig::length_scale>, set_member<&AdaptConfig::length_scale>},
-      {Field::number("signal_variance", 1.0, Range::positive(),
+      {Field::number("signal_variance", 1.0, Range::closed(1e-8, 1e8),
                      "kernel signal variance, normalised GP units"),
        get_member<&AdaptConfig::signal_variance>, set_member<&AdaptConfig::signal_variance>},
-      {Field::number("noise", 0.01, Range::at_least(0), "observation noise variance, normalised GP units"),
+      {Field::number("noise", 0.01, Range::closed(0, 1e6), "observation noise variance, normalised GP units"),
        get_member<&AdaptConfig::noise>, set_member<&AdaptConfig::noise>},
-      {Field::number("offset_variance", 0.0, Range::at_least(0),
+      {Field::number("offset_variance", 0.0, Range::closed(0, 1e6),
                      "variance of a constant offset shared by the whole map, per model"),
        get_member<&AdaptConfig::offset_variance>, set_member<&AdaptConfig::offset_variance>, K::kDefault},
       {Field::flag("signal_variance_from_map", false,
                    "each GP's signal variance = the variance of its prior mean over the map"),
        get_member<&AdaptConfig::signal_variance_from_map>, set_member<&AdaptConfig::signal_variance_from_map>,
        K::kDefault, nullptr, is_on},
-      {Field::number("speed_scale", 0.0, Range::at_least(0),
+      {Field::number("speed_scale", 0.0, Range::closed(0, kMaxAbsSpeed),
                      "speed GP units: speed / speed_scale (0: the map's best speed)"),
        get_member<&AdaptConfig::speed_scale>, set_member<&AdaptConfig::speed_scale>},
-      {Field::numbers("constraint_scale", {0.25}, Range::positive(), 1,
+      {Field::numbers("constraint_scale", {0.25}, Range::closed(1e-6, 1e6), 1,
                       "safety margin per constraint-GP unit (one value, or one per safety measure)"),
        get_member<&AdaptConfig::constraint_scale>, set_member<&AdaptConfig::constraint_scale>},
-      {Field::numbers("thresholds", {}, Range::any_finite(), 0,
+      {Field::numbers("thresholds", {}, safety_range(), 0,
                       "safety thresholds (empty: the map's calibrated thresholds)"),
        get_member<&AdaptConfig::thresholds>, set_member<&AdaptConfig::thresholds>},
       {Field::flag("allow_repeats", false, "propose cells already tried"),
        get_member<&AdaptConfig::allow_repeats>, set_member<&AdaptConfig::allow_repeats>},
-      {Field::count("stopping.max_trials", 30, Range::count(1, kMaxTrials), "trial budget"),
+      {Field::count("stopping.max_trials", 30, limits::trials(), "trial budget"),
        get_stopping<&StoppingConfig::max_trials>, set_stopping<&StoppingConfig::max_trials>},
       {Field::flag("stopping.ratio_rule", false,
                    "also stop once the best (safe) speed >= alpha x the maximum predicted (IT&E's rule)"),
        get_stopping<&StoppingConfig::ratio_rule>, set_stopping<&StoppingConfig::ratio_rule>},
-      {Field::number("stopping.alpha", 0.9, Range::positive(), "the ratio rule's alpha"),
+      {Field::number("stopping.alpha", 0.9, Range::above_up_to(0, 10), "the ratio rule's alpha"),
        get_stopping<&StoppingConfig::alpha>, set_stopping<&StoppingConfig::alpha>},
       {Field::choice("stopping.max_over", "predicted_safe", {"all", "predicted_safe"},
                      "the cells the ratio rule's maximum runs over (safety-aware algorithms)"),
@@ -100,6 +98,12 @@ const ModelSetting* find_model_setting(const std::string& key) {
     if (s.field.key == key) return &s;
   }
   return nullptr;
+}
+
+const config::Field& adapt_field(const std::string& key) {
+  if (const ModelSetting* s = find_model_setting(key)) return s->field;
+  if (const DeclaredField d = find_option(key); d.field) return *d.field;
+  throw InvalidArgument("unknown adapt key '" + key + "' (`safe-ite algorithms` lists every key)");
 }
 
 StoppingConfig AdaptConfig::paper_stopping() {

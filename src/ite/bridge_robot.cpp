@@ -21,10 +21,7 @@ std::string seconds_text(double s) {
 }
 
 void check_seconds(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw InvalidArgument(std::string("BridgeOptions.") + field +
-                          " must be a positive number of seconds, got " + std::to_string(value));
-  }
+  check_range(std::string("BridgeOptions.") + field + " (s)", value, BridgeOptions::timeout_range());
 }
 
 }  // namespace

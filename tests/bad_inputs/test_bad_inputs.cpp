@@ -518,11 +518,33 @@ std::vector<Case> catalogue() {
                  copy_in(fx, dir, "full.jsonl");
                }});
   c.push_back({"adapt_threshold_nan", with(adapt, {"--threshold", "nan"}),
-               "thresholds: expected a list of numbers (a finite number), got [nan]", 1, map_and("", "")});
-  c.push_back({"adapt_trials_zero", with(adapt, {"--trials", "0"}), "--trials: expected a number > 0, got 0",
-               2, map_and("", "")});
+               "--threshold: expected [-1000000000, 1000000000], got nan", 2, map_and("", "")});
+  c.push_back({"adapt_trials_zero", with(adapt, {"--trials", "0"}), "--trials: expected 1..1000, got 0", 2,
+               map_and("", "")});
   c.push_back({"adapt_delta_out_of_range", with(adapt, {"--algo", "site-delta", "--delta", "2"}),
                "--delta: expected [0, 1], got 2", 2, map_and("", "")});
+  // Absurd but well-formed numbers: refused at the flag, with the range each key declares.
+  c.push_back({"adapt_threshold_huge", with(adapt, {"--threshold", "1.7e308"}),
+               "--threshold: expected [-1000000000, 1000000000], got 1.7e308", 2, map_and("", "")});
+  c.push_back({"adapt_trials_huge", with(adapt, {"--trials", "1e12"}), "--trials: expected 1..1000, got 1e12",
+               2, map_and("", "")});
+  c.push_back({"adapt_trials_fraction", with(adapt, {"--trials", "2.5"}), "--trials: expected 1..1000", 2,
+               map_and("", "")});
+  c.push_back({"adapt_kappa_huge", with(adapt, {"--kappa", "1e308"}),
+               "--kappa: expected [0, 1000], got 1e308", 2, map_and("", "")});
+  c.push_back({"adapt_timeout_huge", with(adapt, {"--timeout", "1e308"}), "--timeout: expected (0, 86400]", 2,
+               map_and("", "")});
+  c.push_back({"adapt_param_budget_beyond_double",
+               with(adapt, {"--algo", "site-budget", "--param", "budget=1e400"}), "--param budget=1e400: ", 1,
+               map_and("", "")});
+  c.push_back(
+      {"adapt_param_budget_above_trials", with(adapt, {"--algo", "site-budget", "--param", "budget=31"}),
+       "budget (expected unsafe trials over the run; at most the run's trials): expected [0, 5], got 31", 1,
+       map_and("", "")});
+  c.push_back({"adapt_param_unknown_key", with(adapt, {"--param", "colour=red"}),
+               "unknown adapt key 'colour'", 1, map_and("", "")});
+  c.push_back({"adapt_param_without_value", with(adapt, {"--param", "budget"}), "--param: expected KEY=VALUE",
+               1, map_and("", "")});
   c.push_back({"adapt_unknown_robot_mode", with(adapt, {"--robot-mode", "drone"}), "--robot-mode", 2,
                map_and("", "")});
   c.push_back({"adapt_unknown_robot", with(adapt, {"--robot", "drone"}), "--robot", 2, map_and("", "")});
@@ -541,12 +563,25 @@ std::vector<Case> catalogue() {
   // ---- adapt: --config files
   c.push_back({"adapt_config_unknown_key", with(adapt, {"--config", "a.yaml"}), "unknown key 'adapt.colour'",
                1, map_and("a.yaml", "adapt: {colour: 1}\n")});
+  c.push_back({"adapt_config_trials_huge", with(adapt, {"--config", "a.yaml"}),
+               "adapt.stopping.max_trials: expected 1..1000, got 1000000000", 1,
+               map_and("a.yaml", "adapt: {stopping: {max_trials: 1e9}}\n")});
+  c.push_back({"adapt_config_budget_huge", with(adapt, {"--config", "a.yaml"}),
+               "adapt.budget: expected [0, 1000], got 1e+308", 1,
+               map_and("a.yaml", "adapt: {algorithm: site-budget, budget: 1e308}\n")});
+  c.push_back({"adapt_config_tiny_length_scale", with(adapt, {"--config", "a.yaml"}),
+               "adapt.length_scale: expected [0.0001, 1000], got 1e-308", 1,
+               map_and("a.yaml", "adapt: {length_scale: 1e-308}\n")});
+  c.push_back({"adapt_config_threshold_huge", with(adapt, {"--config", "a.yaml"}),
+               "adapt.thresholds: expected a list of numbers ([-1000000000, 1000000000])", 1,
+               map_and("a.yaml", "adapt: {thresholds: [1.7e308]}\n")});
   c.push_back({"adapt_config_wrong_type", with(adapt, {"--config", "a.yaml"}),
-               "length_scale: expected a number", 1, map_and("a.yaml", "adapt: {length_scale: big}\n")});
+               "adapt.length_scale: expected [0.0001, 1000], got 'big'", 1,
+               map_and("a.yaml", "adapt: {length_scale: big}\n")});
   c.push_back({"adapt_config_negative_noise", with(adapt, {"--config", "a.yaml"}),
-               "adapt.noise: expected a number >= 0, got -1", 1, map_and("a.yaml", "adapt: {noise: -1}\n")});
+               "adapt.noise: expected [0, 1000000], got -1", 1, map_and("a.yaml", "adapt: {noise: -1}\n")});
   c.push_back({"adapt_config_zero_trials", with(adapt, {"--config", "a.yaml"}),
-               "adapt.stopping.max_trials: expected 1..10000, got 0", 1,
+               "adapt.stopping.max_trials: expected 1..1000, got 0", 1,
                map_and("a.yaml", "adapt: {stopping: {max_trials: 0}}\n")});
   c.push_back({"adapt_config_unknown_algorithm", with(adapt, {"--config", "a.yaml"}), "'ucb'", 1,
                map_and("a.yaml", "adapt: {algorithm: ucb}\n")});

@@ -23,7 +23,7 @@ class UpperConfidenceBound final : public SelectionRule {
 AlgorithmInfo ite_algorithm() {
   OptionSection ucb;
   ucb.name = "ucb";
-  ucb.fields = {config::Field::number("kappa", 0.05, Range::at_least(0),
+  ucb.fields = {config::Field::number("kappa", 0.05, Range::closed(0, 1e3),
                                       "ite: UCB exploration weight, mu + kappa sigma (IT&E's 0.05)")};
   ucb.always_written = true;  // in every header since safe-ite 0.1
   AlgorithmInfo a;

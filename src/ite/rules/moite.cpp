@@ -2,6 +2,7 @@
 // al. 2006) on (speed, -safety_1): fast and low force, each scaled to span about [0, 1] over the map.
 #include "safeite/bo/ehvi.hpp"
 #include "safeite/ite/algorithm_registry.hpp"
+#include "safeite/ite/robot.hpp"
 
 namespace safeite::ite {
 
@@ -55,9 +56,9 @@ AlgorithmInfo moite_algorithm() {
   OptionSection ehvi;
   ehvi.name = "ehvi";
   ehvi.fields = {
-      Field::number("reference.speed", 0.0, Range::any_finite(), "moite: EHVI reference point's speed, m/s"),
+      Field::number("reference.speed", 0.0, speed_range(), "moite: EHVI reference point's speed, m/s"),
       Field::optional_number(
-          "reference.safety", "map_max", Range::any_finite(),
+          "reference.safety", "map_max", safety_range(),
           "moite: EHVI reference point's safety, in the safety unit (map_max: the map's highest)"),
   };
   ehvi.always_written = true;  // in every header since safe-ite 0.1

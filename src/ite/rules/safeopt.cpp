@@ -29,7 +29,7 @@ AlgorithmInfo safeopt_algorithm() {
   OptionSection section;
   section.name = "safeopt";
   section.fields = {
-      config::Field::number("beta", 2.0, Range::positive(),
+      config::Field::number("beta", 2.0, Range::above_up_to(0, 100),
                             "safeopt: confidence bounds mu +- beta sigma (the safeopt library's 2)")};
   AlgorithmInfo a;
   a.name = "safeopt";

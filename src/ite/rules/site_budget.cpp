@@ -70,7 +70,7 @@ OptionSection budget_section() {
   s.name = "risk_budget";
   s.fields = {
       Field::number(
-          "budget", 1.0, Range::at_least(0),
+          "budget", 1.0, Range::closed(0, limits::trials().hi),
           "site-budget: B, the expected number of unsafe trials accepted over the run (<= the trials)"),
       Field::number("budget_spending", 1.0, Range::closed(0, 10),
                     "site-budget: gamma, how front-loaded the spending is (trial t's weight t^-gamma)"),

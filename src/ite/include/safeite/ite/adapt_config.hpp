@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "safeite/core/config.hpp"
+#include "safeite/core/field.hpp"
 #include "safeite/ite/stopping.hpp"
 
 namespace safeite::ite {
@@ -90,6 +91,11 @@ AdaptConfig adapt_config_from_json(const nlohmann::json& json);
 // A fingerprint of the resolved config (io::hex64 of FNV-1a over to_json's text): equal configs,
 // equal fingerprints.
 std::string config_fingerprint(const AdaptConfig& config);
+
+// The declaration of any `adapt:` key, a model setting or an algorithm option ("length_scale",
+// "stopping.alpha", "kappa"): its range is the range of the flag that sets it. Throws InvalidArgument
+// for an unknown key.
+const config::Field& adapt_field(const std::string& key);
 
 // Every key of the `adapt:` mapping with its default, kind and help line, model settings first,
 // then each registered algorithm's options: for help texts, docs and Python.

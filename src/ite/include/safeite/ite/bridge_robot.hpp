@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "safeite/core/range.hpp"
 #include "safeite/ite/protocol.hpp"
 #include "safeite/ite/robot.hpp"
 
@@ -26,6 +27,8 @@ struct BridgeOptions {
   // before SIGTERM (then SIGKILL 0.5 s later), s.
   double shutdown_timeout_s = 2.0;
 
+  // Every wait: more than 0 s and at most a day (a longer one overflows no clock, but is no answer).
+  static Range timeout_range() { return Range::above_up_to(0, 86400); }
   // Throws InvalidArgument naming the bad field.
   void validate() const;
 };
