@@ -18,7 +18,7 @@
 #include "safeite/render/gait_plot.hpp"
 #include "safeite/sim/controller.hpp"
 #include "safeite/sim/damage.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace {
 
@@ -33,7 +33,7 @@ struct EvalOptions {
 // `--plot`: one noise-free episode of the (single) controller, drawn by the render library.
 void plot(const EvalOptions& f) {
   const pipeline::EvalRequest& o = f.request;
-  const sim::Robot robot = sim::Robot::load(o.robot.empty() ? sim::default_robot_path() : o.robot);
+  const sim::RobotModel robot = sim::RobotModel::load(o.robot.empty() ? sim::default_robot_path() : o.robot);
   const std::vector<double> x =
       o.reference ? robot.config().reference : sim::parse_solution(o.params, "--params");
   render::PlotOptions options;

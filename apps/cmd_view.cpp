@@ -17,7 +17,7 @@
 #include "safeite/render/map_viewer.hpp"
 #include "safeite/render/map_window.hpp"
 #include "safeite/sim/damage.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace {
 
@@ -44,7 +44,7 @@ void run_view(const ViewOptions& o) {
   render::parse_size(o.size, "--size", window.width, window.height);
   const std::string display = render::desktop_display();
   const pipeline::MapForAdaptation map = pipeline::load_map_for_adaptation(o.map);
-  const sim::Robot robot = pipeline::load_robot_for(map, o.robot, nullptr);
+  const sim::RobotModel robot = pipeline::load_robot_for(map, o.robot, nullptr);
   const std::string damage_name = !o.damage.empty()              ? o.damage
                                   : robot.damage_names().empty() ? "intact"
                                                                  : robot.damage_names().front();

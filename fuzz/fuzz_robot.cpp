@@ -1,4 +1,4 @@
-// Fuzzes the robot loader (sim::Robot::load) and, for robots that load, the damage specs of its
+// Fuzzes the robot loader (sim::RobotModel::load) and, for robots that load, the damage specs of its
 // `damages:` table. The input is a robot YAML written to a scratch directory laid out like the
 // source tree (configs/robot.yaml, models/*.xml, configs/damages/*.yaml copied from it), so the
 // seed corpus can use the same relative paths as configs/icub_crawler.yaml. Any input must load
@@ -10,7 +10,7 @@
 #include "fuzz_util.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/sim/damage.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace fs = std::filesystem;
 
@@ -40,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace safeite;
   const std::string path = fuzz::write_input(tree() / "configs" / "robot.yaml", data, size);
   try {
-    const sim::Robot robot = sim::Robot::load(path);
+    const sim::RobotModel robot = sim::RobotModel::load(path);
     for (const auto& [name, file] : robot.config().damages) {
       try {
         sim::Damage::named(robot, name).apply(robot);

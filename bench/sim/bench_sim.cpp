@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "safeite/core/rng.hpp"
-#include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/controller.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 
 namespace {
 
@@ -63,7 +63,7 @@ struct Bare {
   double steps_per_s, steps_per_cpu_s;
 };
 
-Bare bare_step_loop(const sim::Robot& robot, int steps) {
+Bare bare_step_loop(const sim::RobotModel& robot, int steps) {
   const mjModel& m = *robot.model();
   sim::DataPtr d = sim::make_data(m);
   mj_resetDataKeyframe(&m, d.get(), std::max(robot.keyframe_id(), 0));
@@ -78,7 +78,7 @@ Bare bare_step_loop(const sim::Robot& robot, int steps) {
 // The same episodes as the evaluator's (reset, settle holding the posture, then the controller),
 // reduced to controller + mj_step: no validity checks, contact forces, descriptor or timers. Our
 // evaluation loop's steps/s over this one's is the cost of everything the evaluator adds per step.
-Bare plain_episodes(const sim::Robot& robot, const std::vector<std::vector<double>>& xs) {
+Bare plain_episodes(const sim::RobotModel& robot, const std::vector<std::vector<double>>& xs) {
   const mjModel& m = *robot.model();
   sim::DataPtr d = sim::make_data(m);
   const double dt = m.opt.timestep;
@@ -110,8 +110,9 @@ struct BatchFigures {
   double steps_per_cpu_s;
 };
 
-BatchFigures run_batch(const sim::Robot& robot, const std::vector<std::vector<double>>& xs, int threads) {
-  sim::BatchEvaluator batch(robot, sim::Damage(), threads);
+BatchFigures run_batch(const sim::RobotModel& robot, const std::vector<std::vector<double>>& xs,
+                       int threads) {
+  sim::ThreadedEvaluator batch(robot, sim::Damage(), threads);
   // warm-up: every worker evaluates once (and so settles once, see below)
   batch.evaluate(
       std::vector<std::vector<double>>(xs.begin(), xs.begin() + std::min<std::size_t>(xs.size(), threads)));
@@ -141,7 +142,7 @@ int main(int argc, char** argv) {
   try {
     const std::string path = argc > 1 ? argv[1] : sim::default_robot_path();
     const int n = argc > 2 ? std::atoi(argv[2]) : 200;
-    const sim::Robot robot = sim::Robot::load(path);
+    const sim::RobotModel robot = sim::RobotModel::load(path);
     std::vector<std::vector<double>> xs;
     const Rng base(1);
     for (int i = 0; i < n; ++i) {

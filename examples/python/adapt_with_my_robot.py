@@ -17,7 +17,7 @@ from typing import Dict, List
 import safeite
 
 
-def make_my_robot(robot: safeite.Robot, duration: float):
+def make_my_robot(robot: safeite.RobotModel, duration: float):
     def my_robot(params: List[float]) -> Dict[str, object]:
         result = robot.evaluate(params, damage="locked_hip", duration=duration)
         if not result.valid:  # it fell: a trial that ran and was harmful
@@ -39,7 +39,7 @@ def main() -> int:
     adapter = safeite.Adapter(the_map, algorithm=args.algorithm, trials=args.trials)
     if args.log:
         adapter.log_to(args.log, robot={"mode": "python", "script": "adapt_with_my_robot.py"})
-    my_robot = make_my_robot(safeite.Robot(the_map.robot_path or None), the_map.episode_duration or 5.0)
+    my_robot = make_my_robot(safeite.RobotModel(the_map.robot_path or None), the_map.episode_duration or 5.0)
 
     print(f"{adapter.algorithm} over {adapter.num_candidates} cells, threshold {adapter.thresholds[0]:.3f}")
     print(f"{'trial':>5} {'cell':>6} {'pred m/s':>9} {'speed':>8} {'safety':>7} safe")

@@ -19,8 +19,8 @@ from ._safeite import (  # noqa: F401  (re-exported)
     NumericError,
     Prediction,
     Proposal,
-    Robot,
     RobotError,
+    RobotModel,
     SimulatedRobot,
     StateError,
     TrialRecord,
@@ -33,6 +33,18 @@ from ._safeite import (  # noqa: F401  (re-exported)
 )
 
 _sys.modules[__name__ + ".gp"] = gp
+
+# Names of 0.2, kept for one release (CHANGELOG "Renamed").
+_RENAMED = {"Robot": "RobotModel"}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _RENAMED:
+        import warnings
+        warnings.warn("safeite.%s is renamed safeite.%s" % (name, _RENAMED[name]), DeprecationWarning,
+                      stacklevel=2)
+        return globals()[_RENAMED[name]]
+    raise AttributeError("module 'safeite' has no attribute %r" % name)
 
 
 def run(adapter: Adapter, robot: Callable[[Proposal], Dict[str, Any]],
@@ -53,7 +65,7 @@ def run(adapter: Adapter, robot: Callable[[Proposal], Dict[str, Any]],
 
 __all__ = [
     "Adapter", "BestTrial", "ConfigError", "Error", "EvaluationResult", "InvalidArgument", "IoError",
-    "Map", "NumericError", "Prediction", "Proposal", "Robot", "RobotError", "SimulatedRobot",
+    "Map", "NumericError", "Prediction", "Proposal", "RobotError", "RobotModel", "SimulatedRobot",
     "StateError", "TrialRecord", "__version__", "algorithms", "build_commit", "build_map", "gp",
     "mix_seed", "run",
 ]

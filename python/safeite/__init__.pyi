@@ -95,7 +95,7 @@ class EvaluationResult:
     def physics_time(self) -> float: ...
     def to_dict(self) -> Dict[str, Any]: ...
 
-class Robot:
+class RobotModel:
     def __init__(self, yaml_path: Optional[str] = None) -> None: ...
     def evaluate(self, params: _ArrayLike, damage: Optional[str] = None, seed: Optional[int] = None,
                  noise: bool = False, index: int = 0, duration: Optional[float] = None) -> EvaluationResult: ...
@@ -250,9 +250,11 @@ def algorithms() -> List[Dict[str, Any]]: ...
 def run(adapter: Adapter, robot: Callable[[Proposal], Dict[str, Any]],
         max_trials: Optional[int] = None) -> Dict[str, Any]: ...
 
+Robot = RobotModel  # deprecated name of 0.2 (warns at run time)
+
 __all__ = [
     "Adapter", "BestTrial", "ConfigError", "Error", "EvaluationResult", "InvalidArgument", "IoError",
-    "Map", "NumericError", "Prediction", "Proposal", "Robot", "RobotError", "SimulatedRobot",
+    "Map", "NumericError", "Prediction", "Proposal", "RobotError", "RobotModel", "SimulatedRobot",
     "StateError", "TrialRecord", "__version__", "algorithms", "build_commit", "build_map", "gp",
     "mix_seed", "run",
 ]

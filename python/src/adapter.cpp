@@ -339,7 +339,7 @@ trials as `safe-ite adapt`.)");
 // The damaged simulated robot of `safe-ite adapt --robot-mode sim`, as a Python robot callable.
 namespace {
 struct PySimulatedRobot {
-  std::unique_ptr<sim::Robot> robot;
+  std::unique_ptr<sim::RobotModel> robot;
   std::unique_ptr<ite::Robot> trials;
   nlohmann::json info;
   std::mutex mutex;  // two Python threads must not share its evaluator (it runs without the GIL)
@@ -356,7 +356,7 @@ void bind_simulated_robot(py::module_& m) {
                        const std::optional<std::vector<double>>& thresholds) {
              auto s = std::make_unique<PySimulatedRobot>();
              std::string path;
-             s->robot = std::make_unique<sim::Robot>(robot_for_map(map->map, robot.value_or(""), &path));
+             s->robot = std::make_unique<sim::RobotModel>(robot_for_map(map->map, robot.value_or(""), &path));
              const ite::MapPrior prior =
                  map_prior(map->map, safety_measures.value_or(std::vector<std::string>{}),
                            thresholds.value_or(std::vector<double>{}));

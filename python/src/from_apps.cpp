@@ -18,11 +18,12 @@ ite::MapPrior map_prior(const LoadedMap& map, const std::vector<std::string>& me
   return pipeline::make_map_prior(map, measures, thresholds);
 }
 
-sim::Robot robot_for_map(const LoadedMap& map, const std::string& robot_path, std::string* resolved_path) {
+sim::RobotModel robot_for_map(const LoadedMap& map, const std::string& robot_path,
+                              std::string* resolved_path) {
   return pipeline::load_robot_for(map, robot_path, resolved_path);
 }
 
-std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::Robot& robot, const std::string& damage,
+std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::RobotModel& robot, const std::string& damage,
                                                   const std::vector<std::string>& safety_measures,
                                                   const std::vector<double>& thresholds, bool noise,
                                                   std::uint64_t seed, double duration) {

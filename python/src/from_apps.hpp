@@ -16,7 +16,7 @@
 #include "safeite/pipeline/map_for_adaptation.hpp"
 #include "safeite/qd/archive_file.hpp"
 #include "safeite/qd/run.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::python {
 
@@ -29,10 +29,11 @@ ite::MapPrior map_prior(const LoadedMap& map, const std::vector<std::string>& me
                         const std::vector<double>& thresholds);
 // The robot for `map` (`robot_path` if not empty, else the one it was built with, else the
 // built-in), refused if the map was built for another model.
-sim::Robot robot_for_map(const LoadedMap& map, const std::string& robot_path, std::string* resolved_path);
+sim::RobotModel robot_for_map(const LoadedMap& map, const std::string& robot_path,
+                              std::string* resolved_path);
 // The damaged simulated robot of `safe-ite adapt --robot-mode sim` (fallen robot: speed 0, safety 2x
 // threshold); `robot` must outlive it.
-std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::Robot& robot, const std::string& damage,
+std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::RobotModel& robot, const std::string& damage,
                                                   const std::vector<std::string>& safety_measures,
                                                   const std::vector<double>& thresholds, bool noise,
                                                   std::uint64_t seed, double duration);

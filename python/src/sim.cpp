@@ -1,4 +1,4 @@
-// safeite.Robot (a robot YAML file and its MuJoCo model) and safeite.EvaluationResult: one episode
+// safeite.RobotModel (a robot YAML file and its MuJoCo model) and safeite.EvaluationResult: one episode
 // with .evaluate(), many on threads with .evaluate_batch(), which runs without the GIL. Seeds as
 // the CLI's: evaluation i of a batch draws its noise from mix_seed(seed, first_index + i), so
 // evaluate(p, seed=s, noise=True) is `safe-ite eval --params p --seed s --noise`.
@@ -14,18 +14,18 @@
 #include "safeite/core/data_dir.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
-#include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/evaluator.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 
 namespace safeite::python {
 
 namespace {
 
-struct PyRobot {
-  explicit PyRobot(const std::string& path) : robot(sim::Robot::load(path)) {}
-  sim::Robot robot;
+struct PyRobotModel {
+  explicit PyRobotModel(const std::string& path) : robot(sim::RobotModel::load(path)) {}
+  sim::RobotModel robot;
   // One Evaluator per damage for evaluate() (a damaged model copy is made once); the mutex keeps
   // two Python threads from sharing one mjData.
   std::mutex mutex;
@@ -36,7 +36,7 @@ struct PyRobot {
 
 std::string damage_name(const std::optional<std::string>& damage) { return damage ? *damage : "intact"; }
 
-sim::EvaluationResult evaluate(PyRobot& r, const std::vector<double>& params, const std::string& damage,
+sim::EvaluationResult evaluate(PyRobotModel& r, const std::vector<double>& params, const std::string& damage,
                                std::uint64_t seed, bool noise, std::uint64_t index, double duration) {
   std::lock_guard<std::mutex> lock(r.mutex);
   auto& ev = r.evaluators[damage];
@@ -89,7 +89,7 @@ void bind_result(py::module_& m) {
 
 }  // namespace
 
-using RobotClass = py::class_<PyRobot, std::shared_ptr<PyRobot>>;
+using RobotClass = py::class_<PyRobotModel, std::shared_ptr<PyRobotModel>>;
 
 // The constructor, evaluate and evaluate_batch.
 void def_robot_evaluation(RobotClass& cls) {
@@ -97,13 +97,13 @@ void def_robot_evaluation(RobotClass& cls) {
             const std::string p =
                 path ? data::resolve(*path, "configs", "yaml_path") : sim::default_robot_path();
             py::gil_scoped_release release;
-            return std::make_shared<PyRobot>(p);
+            return std::make_shared<PyRobotModel>(p);
           }),
           py::arg("yaml_path") = py::none(),
           "Loads a robot file, or a built-in name such as 'icub_crawler' (default).")
       .def(
           "evaluate",
-          [](PyRobot& r, py::handle params, const std::optional<std::string>& damage,
+          [](PyRobotModel& r, py::handle params, const std::optional<std::string>& damage,
              std::optional<std::uint64_t> seed, bool noise, std::uint64_t index,
              std::optional<double> duration) {
             const auto p = vector_arg(params, "params", static_cast<std::ptrdiff_t>(r.robot.num_params()));
@@ -118,7 +118,7 @@ void def_robot_evaluation(RobotClass& cls) {
           "Runs without the GIL.")
       .def(
           "evaluate_batch",
-          [](PyRobot& r, py::handle params, const std::optional<std::string>& damage,
+          [](PyRobotModel& r, py::handle params, const std::optional<std::string>& damage,
              std::optional<std::uint64_t> seed, bool noise, std::uint64_t first_index, int threads,
              std::optional<double> duration) {
             const RowMatrix p =
@@ -133,8 +133,8 @@ void def_robot_evaluation(RobotClass& cls) {
             const int n =
                 threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
             py::gil_scoped_release release;
-            sim::BatchEvaluator batch(r.robot, sim::Damage::named(r.robot, dn),
-                                      std::max(1, std::min<int>(n, static_cast<int>(rows.size()))));
+            sim::ThreadedEvaluator batch(r.robot, sim::Damage::named(r.robot, dn),
+                                         std::max(1, std::min<int>(n, static_cast<int>(rows.size()))));
             batch.set_duration(d);
             return batch.evaluate(rows, first_index, r.noise(noise), seed.value_or(0));
           },
@@ -148,43 +148,46 @@ void def_robot_evaluation(RobotClass& cls) {
 // The robot file's settings as attributes, and repr.
 void def_robot_attributes(RobotClass& cls) {
   cls.def_property_readonly(
-         "damages", [](const PyRobot& r) { return r.robot.damage_names(); }, "Names of the robot's damages.")
+         "damages", [](const PyRobotModel& r) { return r.robot.damage_names(); },
+         "Names of the robot's damages.")
       .def_property_readonly(
-          "name", [](const PyRobot& r) { return r.robot.name(); }, "The robot's name.")
+          "name", [](const PyRobotModel& r) { return r.robot.name(); }, "The robot's name.")
       .def_property_readonly(
-          "path", [](const PyRobot& r) { return r.robot.config().file; }, "The robot YAML file.")
+          "path", [](const PyRobotModel& r) { return r.robot.config().file; }, "The robot YAML file.")
       .def_property_readonly(
-          "num_params", [](const PyRobot& r) { return r.robot.num_params(); },
+          "num_params", [](const PyRobotModel& r) { return r.robot.num_params(); },
           "Controller parameters (solution dimension).")
       .def_property_readonly(
           "contact_groups",
-          [](const PyRobot& r) {
+          [](const PyRobotModel& r) {
             std::vector<std::string> names;
             for (const auto& g : r.robot.config().contact_groups) names.push_back(g.name);
             return names;
           },
           "Contact group names (descriptor dimensions), in order.")
       .def_property_readonly(
-          "reference", [](const PyRobot& r) { return to_numpy(r.robot.config().reference); },
+          "reference", [](const PyRobotModel& r) { return to_numpy(r.robot.config().reference); },
           "The reference gait (a solution).")
       .def_property_readonly(
-          "episode_duration", [](const PyRobot& r) { return r.robot.config().episode.duration; },
+          "episode_duration", [](const PyRobotModel& r) { return r.robot.config().episode.duration; },
           "Episode length of the robot file (s).")
       .def_property_readonly(
-          "body_weight", [](const PyRobot& r) { return r.robot.body_weight(); },
+          "body_weight", [](const PyRobotModel& r) { return r.robot.body_weight(); },
           "Total weight (N): the unit of the safety measure.")
       .def_property_readonly(
-          "hash", [](const PyRobot& r) { return r.robot.hash(); },
+          "hash", [](const PyRobotModel& r) { return r.robot.hash(); },
           "FNV-1a hash of the robot and model files (maps record it).")
-      .def("__repr__", [](const PyRobot& r) {
-        return "<safeite.Robot '" + r.robot.name() + "' (" + r.robot.config().file + ")>";
+      .def("__repr__", [](const PyRobotModel& r) {
+        return "<safeite.RobotModel '" + r.robot.name() + "' (" + r.robot.config().file + ")>";
       });
 }
 
 void bind_sim(py::module_& m) {
   bind_result(m);
-  RobotClass cls(m, "Robot",
-                 "A simulated robot: a robot YAML file (or a built-in name) and its MuJoCo model.");
+  RobotClass cls(
+      m, "RobotModel",
+      "A robot model: a robot YAML file (or a built-in name) and its MuJoCo model, which evaluates\n"
+      "controllers in simulation. (safeite.Robot is its deprecated name.)");
   def_robot_evaluation(cls);
   def_robot_attributes(cls);
   m.def("mix_seed", &mix_seed, py::arg("seed"), py::arg("index"),

@@ -94,7 +94,7 @@ def small_map(small_map_path):
 
 @pytest.fixture(scope="session")
 def robot():
-    return safeite.Robot()
+    return safeite.RobotModel()
 
 
 def read_log(path):

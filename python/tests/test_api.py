@@ -178,3 +178,34 @@ def test_acquisitions():
     assert gp.argmax([-math.inf, 0.0]) == 1
     ehvi = gp.expected_hypervolume_improvement(post, post, np.zeros((0, 2)), [-10.0, -10.0])
     assert ehvi.shape == (3,) and (ehvi > 0).all()
+
+
+def test_renamed_names_warn_and_still_work():
+    with pytest.warns(DeprecationWarning, match="safeite.Robot is renamed safeite.RobotModel"):
+        old = safeite.Robot
+    assert old is safeite.RobotModel
+    with pytest.raises(AttributeError):
+        safeite.NoSuchName  # noqa: B018
+
+
+def test_algorithms_come_from_the_registry():
+    algos = safeite.algorithms()
+    names = [a["name"] for a in algos]
+    assert names[:6] == ["ite", "moite", "site", "site-delta", "site-budget", "safeopt"]
+    budget = next(a for a in algos if a["name"] == "site-budget")
+    assert budget["options"]["budget"]["default"] == 1.0
+    assert budget["options"]["budget"]["section"] == "risk_budget"
+    assert all(a["description"] for a in algos)
+
+
+def test_adapter_options_are_checked_with_their_ranges(small_map):
+    with pytest.raises(safeite.ConfigError, match="budget"):
+        safeite.Adapter(small_map, algorithm="site-budget", config={"budget": -1})
+    with pytest.raises(safeite.InvalidArgument, match="trials: expected 1..1000"):
+        safeite.Adapter(small_map, trials=5000)
+    a = safeite.Adapter(small_map, algorithm="site-budget", config={"budget": 2}, trials=4)
+    p = a.ask()
+    assert 0.0 <= p.extra["risk_cap"] <= 1.0
+    record = a.tell(speed=0.1, safety=[1.0] * len(a.safety_names))
+    assert set(record.fields["risk_budget"]) == {"total", "cap", "charged", "expected", "unsafe", "remaining"}
+    assert "risk_cap" not in record.extra

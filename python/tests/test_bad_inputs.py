@@ -36,10 +36,10 @@ def test_robot_files_same_messages_as_cli(tmp_path):
     bad = tmp_path / "robot.yaml"
     bad.write_text("name: x\nmodel: nowhere.xml\n")
     with pytest.raises(safeite.Error) as e:
-        safeite.Robot(str(bad))
+        safeite.RobotModel(str(bad))
     assert str(e.value) == cli_error("eval", "--robot", bad, "--reference")
     with pytest.raises(ValueError) as e:
-        safeite.Robot("no_such_builtin")
+        safeite.RobotModel("no_such_builtin")
     assert "no_such_builtin" in str(e.value)
 
 

@@ -69,7 +69,7 @@ def test_posterior_is_a_copy():
 
 
 def test_robot_results_outlive_the_robot():
-    r = safeite.Robot()
+    r = safeite.RobotModel()
     ref = r.reference
     res = r.evaluate(ref, duration=0.5)
     del r

@@ -55,7 +55,7 @@ std::unique_ptr<ite::Robot> make_robot(const AdaptRequest& o, Adaptation& a, con
   if (o.robot_mode == "sim") {
     if (o.damage.empty()) throw InvalidArgument("--robot-mode sim needs --damage NAME|FILE (or 'intact')");
     std::string robot_path;
-    a.sim_robot = std::make_unique<sim::Robot>(load_robot_for(a.map, o.robot_config, &robot_path));
+    a.sim_robot = std::make_unique<sim::RobotModel>(load_robot_for(a.map, o.robot_config, &robot_path));
     const sim::Damage damage = sim::Damage::named(*a.sim_robot, o.damage);
     const sim::NoiseConfig noise = o.noise ? a.sim_robot->config().noise : sim::NoiseConfig{};
     // The map's episode length, so that the trials measure what the map's elites were rated on.

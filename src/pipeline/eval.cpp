@@ -13,9 +13,9 @@
 #include "safeite/core/rng.hpp"
 #include "safeite/core/stats.hpp"
 #include "safeite/pipeline/sim_map_evaluator.hpp"
-#include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/controller.hpp"
 #include "safeite/sim/damage.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 
 namespace safeite::pipeline {
 
@@ -53,7 +53,7 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
 // A number of the summary JSON (null: NaN).
 double num(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
 
-void print_results(const EvalRequest& o, const sim::Robot& robot, const std::string& damage,
+void print_results(const EvalRequest& o, const sim::RobotModel& robot, const std::string& damage,
                    std::size_t n_damages, const std::vector<sim::EvaluationResult>& results,
                    std::ostream& out) {
   if (n_damages > 1) {
@@ -90,7 +90,7 @@ void validate(const EvalRequest& o) {
     throw InvalidArgument("--duration: expected a duration > 0 s");
 }
 
-std::vector<std::vector<double>> eval_solutions(const sim::Robot& robot, const EvalRequest& o) {
+std::vector<std::vector<double>> eval_solutions(const sim::RobotModel& robot, const EvalRequest& o) {
   std::vector<std::vector<double>> solutions;
   if (o.reference) {
     if (robot.config().reference.empty()) {
@@ -113,7 +113,7 @@ std::vector<std::vector<double>> eval_solutions(const sim::Robot& robot, const E
   return solutions;
 }
 
-std::vector<std::string> eval_damages(const sim::Robot& robot, const std::string& damage) {
+std::vector<std::string> eval_damages(const sim::RobotModel& robot, const std::string& damage) {
   if (damage != "all") return {damage};
   std::vector<std::string> damages{"intact"};
   for (const auto& n : robot.damage_names()) damages.push_back(n);
@@ -178,7 +178,7 @@ std::string eval_summary_text(const nlohmann::json& j) {
   return out.str();
 }
 
-std::string eval_result_text(const sim::Robot& robot, const sim::EvaluationResult& r) {
+std::string eval_result_text(const sim::RobotModel& robot, const sim::EvaluationResult& r) {
   std::ostringstream out;
   out << "speed:       " << format_fixed(r.speed, 3) << " m/s\n";
   out << "contacts:    ";
@@ -219,7 +219,7 @@ std::string damage_table_row(const std::string& damage, const sim::EvaluationRes
 
 void run_eval(const EvalRequest& o, std::ostream& out) {
   validate(o);
-  const sim::Robot robot = sim::Robot::load(o.robot.empty() ? sim::default_robot_path() : o.robot);
+  const sim::RobotModel robot = sim::RobotModel::load(o.robot.empty() ? sim::default_robot_path() : o.robot);
   const std::vector<std::vector<double>> solutions = eval_solutions(robot, o);
   const sim::NoiseConfig noise = o.noise ? robot.config().noise : sim::NoiseConfig{};
   const int threads = resolve_threads(o.threads);
@@ -236,7 +236,7 @@ void run_eval(const EvalRequest& o, std::ostream& out) {
     out << damage_table_header(groups);
   }
   for (const auto& name : damages) {
-    sim::BatchEvaluator batch(robot, sim::Damage::named(robot, name), threads);
+    sim::ThreadedEvaluator batch(robot, sim::Damage::named(robot, name), threads);
     if (o.duration > 0) batch.set_duration(o.duration);
     const auto t0 = std::chrono::steady_clock::now();
     const auto results = batch.evaluate(solutions, 0, noise, o.seed);

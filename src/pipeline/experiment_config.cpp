@@ -14,7 +14,7 @@
 #include "safeite/core/io.hpp"
 #include "safeite/ite/algorithm_registry.hpp"
 #include "safeite/sim/damage.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::pipeline {
 
@@ -161,7 +161,7 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   c.file = path;
   parse_maps(root.at("maps"), path, c);
   // Names are checked against the robot now, not after an hour of map building.
-  const sim::Robot robot = sim::Robot::load(c.map_build.robot);
+  const sim::RobotModel robot = sim::RobotModel::load(c.map_build.robot);
   c.damages = parse_names(root, "damages", "damage", "a", [&](const std::string& d) {
     (void)sim::Damage::named(robot, d);
     if (d.find('/') != std::string::npos) {

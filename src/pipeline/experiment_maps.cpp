@@ -7,7 +7,7 @@
 #include "safeite/core/log.hpp"
 #include "safeite/pipeline/map_builder.hpp"
 #include "safeite/pipeline/map_robot.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::pipeline {
 
@@ -51,13 +51,13 @@ bool continues(const qd::ArchiveFile& file, const MapBuildConfig& mc) {
 }  // namespace
 
 void check_existing_maps(const ExperimentConfig& c, const std::string& out) {
-  std::optional<sim::Robot> robot;
+  std::optional<sim::RobotModel> robot;
   for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
     const std::string path = map_path(c, out, k);
     if (!io::file_exists(path)) continue;
     const qd::ArchiveFile file = qd::load_archive(path);
     check_experiment_map(c, k, path, file, continues(file, map_build_config(c, k, 0)));
-    if (!robot) robot.emplace(sim::Robot::load(c.map_build.robot));
+    if (!robot) robot.emplace(sim::RobotModel::load(c.map_build.robot));
     check_map_robot(path, file.metadata, *robot, c.map_build.robot);
   }
 }

@@ -30,7 +30,7 @@
 #include "safeite/pipeline/sim_map_evaluator.hpp"
 #include "safeite/pipeline/sim_robot.hpp"
 #include "safeite/sim/damage.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 #ifdef SAFEITE_HAVE_MPI
 #include "safeite/qd/mpi_task_farm.hpp"
 #endif
@@ -47,7 +47,7 @@ enum class RunAction : std::uint8_t { kSkipped, kResumed, kRun };
 // What every run needs, loaded once per process: the robot, the damages, the maps and their priors.
 struct RunContext {
   const ExperimentConfig* config = nullptr;
-  std::unique_ptr<sim::Robot> robot;
+  std::unique_ptr<sim::RobotModel> robot;
   std::map<std::string, sim::Damage> damages;
   std::vector<MapForAdaptation> maps;
   std::vector<ite::MapPrior> priors;  // one per map, copied by each run's Adapter
@@ -67,8 +67,8 @@ void check_episode_length(const ExperimentConfig& c, const MapForAdaptation& m) 
 std::unique_ptr<RunContext> load_context(const ExperimentConfig& c, const std::string& out) {
   auto ctx = std::make_unique<RunContext>();
   ctx->config = &c;
-  ctx->robot = std::make_unique<sim::Robot>(sim::Robot::load(c.map_build.robot));
-  const sim::Robot& robot = *ctx->robot;
+  ctx->robot = std::make_unique<sim::RobotModel>(sim::RobotModel::load(c.map_build.robot));
+  const sim::RobotModel& robot = *ctx->robot;
   for (const auto& d : c.damages) ctx->damages.emplace(d, sim::Damage::named(robot, d));
   ctx->noise = c.noise ? robot.config().noise : sim::NoiseConfig{};
   for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {

@@ -94,7 +94,7 @@ Gait from_log(const GaitSourceOptions& o) {
     if (t.is_array() && !t.empty() && t[0].is_number()) threshold = t[0].get<double>();
   }
   const auto seconds = recorded(log.header, "robot", "episode_duration");
-  Gait g{sim::Robot::load(robot_path),
+  Gait g{sim::RobotModel::load(robot_path),
          rec.params,
          damage,
          threshold,
@@ -105,7 +105,7 @@ Gait from_log(const GaitSourceOptions& o) {
 }
 
 Gait from_params(const GaitSourceOptions& o) {
-  Gait g{sim::Robot::load(o.robot.empty() ? sim::default_robot_path() : o.robot),
+  Gait g{sim::RobotModel::load(o.robot.empty() ? sim::default_robot_path() : o.robot),
          {},
          o.damage.empty() ? "intact" : o.damage,
          o.threshold,

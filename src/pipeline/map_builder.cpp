@@ -68,7 +68,7 @@ nlohmann::json summary_json(const qd::MapElites& me, const qd::RunSummary& run,
 // otherwise nothing, and the build runs on threads. The one place of build_map that knows MPI.
 class RankEvaluation {
  public:
-  RankEvaluation(const MapBuildConfig& config, const MapBuildRequest& request, const sim::Robot& robot) {
+  RankEvaluation(const MapBuildConfig& config, const MapBuildRequest& request, const sim::RobotModel& robot) {
 #ifdef SAFEITE_HAVE_MPI
     if (!request.use_mpi || !mpi_launch().launched) return;
     int argc = 0;
@@ -126,7 +126,7 @@ class RankEvaluation {
 
 // Never clobber a map by accident, never resume from something that is not our checkpoint.
 qd::MapElites open_map_elites(const MapBuildConfig& config, const MapBuildRequest& o,
-                              const sim::Robot& robot) {
+                              const sim::RobotModel& robot) {
   if (!o.resume) {
     if (io::file_exists(o.out) && !o.overwrite) {
       throw IoError(o.out + ": exists; pass --resume to continue it or --overwrite to replace it");
@@ -195,7 +195,7 @@ qd::RunSummary run_interruptible(qd::MapElites& me, qd::BatchEvaluator& evaluato
 }  // namespace
 
 nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o) {
-  const sim::Robot robot = sim::Robot::load(config.robot);
+  const sim::RobotModel robot = sim::RobotModel::load(config.robot);
   check_names(config, robot);
   RankEvaluation ranks(config, o, robot);
   if (ranks.active() && ranks.rank() != 0) {
@@ -255,7 +255,7 @@ double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule
   return stats::percentile(std::move(values), rule.percentile);
 }
 
-qd::ArchiveMetadata map_metadata(const MapBuildConfig& c, const sim::Robot& robot) {
+qd::ArchiveMetadata map_metadata(const MapBuildConfig& c, const sim::RobotModel& robot) {
   qd::ArchiveMetadata m;
   m.config_yaml = c.yaml;
   m.robot_model_hash = robot.hash();

@@ -33,10 +33,10 @@ MapForAdaptation load_map_for_adaptation(const std::string& path) {
   return m;
 }
 
-sim::Robot load_robot_for(const MapForAdaptation& map, const std::string& override_path,
-                          std::string* used_path) {
+sim::RobotModel load_robot_for(const MapForAdaptation& map, const std::string& override_path,
+                               std::string* used_path) {
   const std::string robot_path = robot_path_for(map.robot_path, override_path);
-  sim::Robot robot = sim::Robot::load(robot_path);
+  sim::RobotModel robot = sim::RobotModel::load(robot_path);
   check_map_robot(map.path, map.file->metadata, robot, robot_path);
   if (used_path != nullptr) *used_path = robot_path;
   return robot;

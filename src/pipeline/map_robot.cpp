@@ -11,7 +11,7 @@ std::string robot_path_for(const std::string& map_robot_path, const std::string&
 }
 
 void check_map_robot(const std::string& map_path, const qd::ArchiveMetadata& metadata,
-                     const sim::Robot& robot, const std::string& robot_path) {
+                     const sim::RobotModel& robot, const std::string& robot_path) {
   const std::string& hash = metadata.robot_model_hash;
   if (hash.empty() || hash == robot.hash()) return;
   throw InvalidArgument(map_path + ": the map was built for another robot model (hash " + hash + ") than " +

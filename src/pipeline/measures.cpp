@@ -5,7 +5,7 @@
 
 namespace safeite::pipeline {
 
-double measure_of(const sim::EvaluationResult& r, const sim::Robot& robot, const std::string& name) {
+double measure_of(const sim::EvaluationResult& r, const sim::RobotModel& robot, const std::string& name) {
   if (name == "speed") return r.speed;
   if (name == "safety") return r.safety;
   if (name == "peak_force") return r.peak_force;
@@ -22,7 +22,7 @@ double measure_of(const sim::EvaluationResult& r, const sim::Robot& robot, const
                         ")");
 }
 
-void check_names(const MapBuildConfig& c, const sim::Robot& robot) {
+void check_names(const MapBuildConfig& c, const sim::RobotModel& robot) {
   auto check = [&](const std::string& name, const std::string& where) {
     sim::EvaluationResult r{};
     r.contacts.assign(robot.num_contact_groups(), 0.0);
@@ -40,7 +40,7 @@ void check_names(const MapBuildConfig& c, const sim::Robot& robot) {
   }
 }
 
-qd::Evaluation to_evaluation(const sim::EvaluationResult& r, const sim::Robot& robot,
+qd::Evaluation to_evaluation(const sim::EvaluationResult& r, const sim::RobotModel& robot,
                              const qd::ArchiveConfig& archive) {
   qd::Evaluation e;
   e.valid = r.valid;

@@ -12,7 +12,7 @@ std::vector<double> fallen_robot_safety(const std::vector<double>& thresholds) {
   return fallen;
 }
 
-SimRobot::SimRobot(const sim::Robot& robot, const sim::Damage& damage,
+SimRobot::SimRobot(const sim::RobotModel& robot, const sim::Damage& damage,
                    std::vector<std::string> safety_measures, const std::vector<double>& thresholds,
                    sim::NoiseConfig noise, std::uint64_t seed, double duration)
     : robot_(robot),

@@ -12,8 +12,8 @@
 #include "safeite/pipeline/measures.hpp"
 #include "safeite/pipeline/sim_map_evaluator.hpp"
 #include "safeite/qd/map_summary.hpp"
-#include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/damage.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 
 namespace safeite::pipeline {
 
@@ -121,7 +121,7 @@ std::string TransferResult::csv() const {
 namespace {
 
 // Every elite of `map` once on the damaged robot, in chunks (so that the progress line moves).
-std::vector<CellOutcome> rerun_elites(const MapForAdaptation& map, const sim::Robot& robot,
+std::vector<CellOutcome> rerun_elites(const MapForAdaptation& map, const sim::RobotModel& robot,
                                       const sim::Damage& damage, int threads, ProgressLine& progress,
                                       const std::string& name) {
   const qd::Archive& archive = map.file->archive;
@@ -130,7 +130,7 @@ std::vector<CellOutcome> rerun_elites(const MapForAdaptation& map, const sim::Ro
   std::vector<std::vector<double>> params;
   for (auto c : cells)
     params.emplace_back(archive.solution_data(c), archive.solution_data(c) + archive.solution_dim());
-  sim::BatchEvaluator batch(robot, damage, threads);
+  sim::ThreadedEvaluator batch(robot, damage, threads);
   // The map's episode length, so that speeds and forces compare.
   if (map.episode_duration > 0) batch.set_duration(map.episode_duration);
   std::vector<CellOutcome> rows;
@@ -161,7 +161,7 @@ TransferResult run_transfer(const TransferRequest& o,
   if (!map.threshold)
     throw InvalidArgument(o.map + ": the map stores no safety threshold ('safety_threshold')");
   std::string robot_path;
-  const sim::Robot robot = load_robot_for(map, o.robot, &robot_path);
+  const sim::RobotModel robot = load_robot_for(map, o.robot, &robot_path);
   TransferResult result;
   result.damages = o.damage == "all" ? robot.damage_names() : std::vector<std::string>{o.damage};
   std::vector<sim::Damage> parsed;

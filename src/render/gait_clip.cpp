@@ -7,7 +7,7 @@
 
 namespace safeite::render {
 
-GaitVideo render_gait_video(const sim::Robot& robot, const sim::Damage& damage,
+GaitVideo render_gait_video(const sim::RobotModel& robot, const sim::Damage& damage,
                             const std::vector<double>& params, const GaitVideoRequest& r,
                             const std::string& out) {
   if (r.compare && damage.empty())
@@ -43,7 +43,7 @@ std::string gait_video_text(const GaitVideo& video, const std::string& out) {
   return s + buf.data();
 }
 
-Recording write_gait_clip(const sim::Robot& robot, const sim::Damage& damage,
+Recording write_gait_clip(const sim::RobotModel& robot, const sim::Damage& damage,
                           const std::vector<double>& params, const GaitVideoRequest& r,
                           const std::string& video, const std::string& plot) {
   if (r.scripts == nullptr) throw InvalidArgument("write_gait_clip: the force plot needs a script runner");

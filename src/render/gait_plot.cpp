@@ -61,7 +61,7 @@ void write_gait_plot(const sim::StepTrace& trace, const std::string& png, const 
   io::atomic_write_file(png, io::read_file(tmp));
 }
 
-sim::EvaluationResult plot_gait(const sim::Robot& robot, const sim::Damage& damage,
+sim::EvaluationResult plot_gait(const sim::RobotModel& robot, const sim::Damage& damage,
                                 const std::vector<double>& params, double seconds, const std::string& png,
                                 PlotOptions options, const ScriptRunner& scripts) {
   scripts.find(kScript);

@@ -60,7 +60,7 @@ void parse_size(const std::string& text, const std::string& what, int& width, in
   height = h;
 }
 
-VideoStats write_video(const sim::Robot& robot, const VideoRequest& request, const std::string& out) {
+VideoStats write_video(const sim::RobotModel& robot, const VideoRequest& request, const std::string& out) {
   check_request(request);
   const auto t0 = std::chrono::steady_clock::now();
   const OutputKind kind = output_kind(out);

@@ -11,7 +11,7 @@
 
 namespace safeite::render {
 
-MapViewer::MapViewer(ViewedMap map, const sim::Robot& robot, sim::Damage damage, std::int64_t first_cell,
+MapViewer::MapViewer(ViewedMap map, const sim::RobotModel& robot, sim::Damage damage, std::int64_t first_cell,
                      double seconds)
     : map_(std::move(map)), robot_(robot), damage_(std::move(damage)), seconds_(seconds) {
   const qd::Archive& a = *map_.archive;

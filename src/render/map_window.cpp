@@ -65,7 +65,7 @@ std::string desktop_display() {
   return display ? display : "";
 }
 
-void run_map_window(MapViewer& viewer, const sim::Robot& robot, const std::string& display,
+void run_map_window(MapViewer& viewer, const sim::RobotModel& robot, const std::string& display,
                     const MapWindowOptions& o) {
   if (glfwInit() != GLFW_TRUE) throw RenderError("view: GLFW cannot open the display '" + display + "'");
   struct Terminate {

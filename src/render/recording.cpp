@@ -14,8 +14,8 @@ double Recording::time(std::size_t frame) const {
 
 bool Recording::ended(std::size_t frame) const { return frame >= live_frames; }
 
-Recording record_gait(const sim::Robot& robot, const sim::Damage& damage, const std::vector<double>& params,
-                      const RecordOptions& options) {
+Recording record_gait(const sim::RobotModel& robot, const sim::Damage& damage,
+                      const std::vector<double>& params, const RecordOptions& options) {
   check_range("fps", options.fps, recording_fps());
   if (!(options.seconds <= 0)) check_range("seconds", options.seconds, recording_seconds());
   Recording rec;

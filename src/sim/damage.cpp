@@ -158,7 +158,7 @@ Damage Damage::load_file(const std::string& path) {
   return parse(io::read_file(path), path);
 }
 
-Damage Damage::named(const Robot& robot, const std::string& name_or_file) {
+Damage Damage::named(const RobotModel& robot, const std::string& name_or_file) {
   if (name_or_file == "none" || name_or_file == "intact") return Damage();
   const auto& table = robot.config().damages;
   const auto it = table.find(name_or_file);
@@ -170,7 +170,7 @@ Damage Damage::named(const Robot& robot, const std::string& name_or_file) {
                     "' (known: intact, " + known + ") and not an existing YAML file");
 }
 
-ModelPtr Damage::apply(const Robot& robot) const {
+ModelPtr Damage::apply(const RobotModel& robot) const {
   if (changes_.empty()) return robot.model();
   std::shared_ptr<mjModel> copy = copy_model(*robot.model());
   mjModel& m = *copy;

@@ -28,7 +28,7 @@ std::string at_time(const char* what, double t) {
 
 }  // namespace
 
-Evaluator::Evaluator(const Robot& robot, ModelPtr model)
+Evaluator::Evaluator(const RobotModel& robot, ModelPtr model)
     : robot_(&robot),
       model_(model ? std::move(model) : robot.model()),
       duration_(robot.config().episode.duration) {

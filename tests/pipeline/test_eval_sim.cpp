@@ -25,7 +25,7 @@ TEST(EvalSim, TheReferenceGaitPrintsItsResultAsTextAndJson) {
   EXPECT_TRUE(j["valid"].get<bool>());
   EXPECT_NE(text.str().find("steps:       " + std::to_string(j["steps"].get<int>()) + "\n"),
             std::string::npos);
-  const sim::Robot robot = sim::Robot::load(sim::default_robot_path());
+  const sim::RobotModel robot = sim::RobotModel::load(sim::default_robot_path());
   EXPECT_EQ(eval_damages(robot, "all").size(), 1 + robot.damage_names().size());
   EXPECT_EQ(eval_damages(robot, "locked_hip"), std::vector<std::string>{"locked_hip"});
 }
@@ -37,7 +37,7 @@ TEST(EvalSim, DamageAllIsOneRowPerDamageAndRefusesManyControllers) {
   r.damage = "all";
   std::ostringstream out;
   run_eval(r, out);
-  const sim::Robot robot = sim::Robot::load(sim::default_robot_path());
+  const sim::RobotModel robot = sim::RobotModel::load(sim::default_robot_path());
   std::size_t lines = 0;
   for (char c : out.str()) lines += c == '\n';
   EXPECT_EQ(lines, 2 + robot.damage_names().size());  // header, intact, the damages

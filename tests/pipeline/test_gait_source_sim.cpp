@@ -3,14 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "safeite/pipeline/gait_source.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 #include "trial_log_fixture.hpp"
 
 namespace safeite::pipeline {
 namespace {
 
 TEST(BestSafeGait, TheFastestSafeTrialWithTheLogsRobotAndDamage) {
-  const sim::Robot robot = sim::Robot::load(sim::default_robot_path());
+  const sim::RobotModel robot = sim::RobotModel::load(sim::default_robot_path());
   const nlohmann::json config = {{"robot", {{"robot", sim::default_robot_path()}, {"damage", "locked_hip"}}},
                                  {"thresholds", {1.5}}};
   // trial 2 is faster but unsafe, trial 4 did not run; trials 3 and 5 tie: the earlier stays

@@ -9,7 +9,7 @@ namespace safeite::pipeline {
 namespace {
 
 TEST(SimRobotOnTheCrawler, ATrialIsOneEpisodeOfTheDamagedModelWithTheTrialsNoise) {
-  const sim::Robot robot = sim::Robot::load(sim::default_robot_path());
+  const sim::RobotModel robot = sim::RobotModel::load(sim::default_robot_path());
   const sim::Damage damage = sim::Damage::named(robot, "locked_hip");
   const std::vector<double> params(robot.num_params(), 0.5);
   SimRobot sim_robot(robot, damage, {"safety", "peak_force"}, {1.5, 3.0}, robot.config().noise, 11, 1.0);
@@ -17,7 +17,7 @@ TEST(SimRobotOnTheCrawler, ATrialIsOneEpisodeOfTheDamagedModelWithTheTrialsNoise
   const ite::Observation o = sim_robot.execute({2, 7, params, {}});
 
   // The same episode straight from the simulator: trial 2's noise, 1 s.
-  sim::BatchEvaluator batch(robot, damage, 1);
+  sim::ThreadedEvaluator batch(robot, damage, 1);
   batch.set_duration(1.0);
   const sim::EvaluationResult r = batch.evaluate({params}, 2, robot.config().noise, 11).front();
   ASSERT_TRUE(o.ok);

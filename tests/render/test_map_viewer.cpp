@@ -7,9 +7,9 @@
 namespace safeite::render {
 namespace {
 
-const sim::Robot& crawler() {
-  static const sim::Robot robot =
-      sim::Robot::load(std::string(SAFEITE_SOURCE_DIR) + "/configs/icub_crawler.yaml");
+const sim::RobotModel& crawler() {
+  static const sim::RobotModel robot =
+      sim::RobotModel::load(std::string(SAFEITE_SOURCE_DIR) + "/configs/icub_crawler.yaml");
   return robot;
 }
 

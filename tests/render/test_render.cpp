@@ -17,9 +17,9 @@
 namespace safeite::render {
 namespace {
 
-const sim::Robot& icub() {
-  static const sim::Robot robot =
-      sim::Robot::load(std::string(SAFEITE_SOURCE_DIR) + "/configs/icub_crawler.yaml");
+const sim::RobotModel& icub() {
+  static const sim::RobotModel robot =
+      sim::RobotModel::load(std::string(SAFEITE_SOURCE_DIR) + "/configs/icub_crawler.yaml");
   return robot;
 }
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "safeite/core/io.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::sim::testing {
 
@@ -18,13 +18,13 @@ inline std::string test_robot_path(const std::string& file) {
 }
 
 // Loaded once: compiling the MJCF is the slow part.
-inline const Robot& icub() {
-  static const Robot robot = Robot::load(icub_path());
+inline const RobotModel& icub() {
+  static const RobotModel robot = RobotModel::load(icub_path());
   return robot;
 }
 
 // Zero amplitude, centred offsets: the robot holds its posture.
-inline std::vector<double> still_controller(const Robot& robot) {
+inline std::vector<double> still_controller(const RobotModel& robot) {
   std::vector<double> x(robot.num_params(), 0.5);
   for (std::size_t j = 0; j < robot.config().joints.size(); ++j) x[3 * j] = 0.0;
   return x;

@@ -13,7 +13,7 @@ namespace {
 
 using testing::icub;
 
-std::vector<double> random_solution(const Robot& robot, std::uint64_t seed) {
+std::vector<double> random_solution(const RobotModel& robot, std::uint64_t seed) {
   Rng rng(seed);
   std::vector<double> x(robot.num_params());
   for (double& v : x) v = rng.uniform();
@@ -141,7 +141,7 @@ TEST(Evaluator, SafetySeparatesGentleFromViolentGaits) {
 }
 
 TEST(Evaluator, DivergingPhysicsIsInvalidAndNeverLooksGood) {
-  const Robot unstable = Robot::load(testing::test_robot_path("quadruped_unstable.yaml"));
+  const RobotModel unstable = RobotModel::load(testing::test_robot_path("quadruped_unstable.yaml"));
   Evaluator ev(unstable);
   std::vector<double> x(unstable.num_params(), 0.8);
   const EvaluationResult r = ev.evaluate(x);

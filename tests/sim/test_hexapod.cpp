@@ -9,15 +9,15 @@
 #include <regex>
 
 #include "safeite/core/error.hpp"
-#include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/controller.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 #include "sim_test_util.hpp"
 
 namespace safeite::sim {
 namespace {
 
-const Robot& hexapod() {
-  static const Robot robot = Robot::load(testing::source_path("configs/hexapod.yaml"));
+const RobotModel& hexapod() {
+  static const RobotModel robot = RobotModel::load(testing::source_path("configs/hexapod.yaml"));
   return robot;
 }
 
@@ -25,7 +25,7 @@ const Robot& hexapod() {
 constexpr double kReferenceMinSpeed = 0.15;  // m/s
 
 TEST(Hexapod, LoadsWithTheNatureLayout) {
-  const Robot& r = hexapod();
+  const RobotModel& r = hexapod();
   const RobotConfig& c = r.config();
   EXPECT_EQ(c.joints.size(), 18u);
   EXPECT_EQ(c.controller.kind, ControllerConfig::Kind::kSquareWave);
@@ -100,11 +100,11 @@ TEST(Hexapod, ReferenceTripodWalksForward) {
 }
 
 TEST(Hexapod, EveryDamageChangesTheReferenceGait) {
-  const Robot& robot = hexapod();
-  BatchEvaluator intact_batch(robot, Damage(), 1);
+  const RobotModel& robot = hexapod();
+  ThreadedEvaluator intact_batch(robot, Damage(), 1);
   const EvaluationResult intact = intact_batch.evaluate({robot.config().reference})[0];
   for (const auto& name : robot.damage_names()) {
-    BatchEvaluator batch(robot, Damage::named(robot, name), 2);
+    ThreadedEvaluator batch(robot, Damage::named(robot, name), 2);
     const EvaluationResult r = batch.evaluate({robot.config().reference})[0];
     const bool differs = !r.valid || r.speed != intact.speed || r.contacts != intact.contacts;
     EXPECT_TRUE(differs) << name;
@@ -133,7 +133,7 @@ std::string edited_hexapod(const std::string& name, const std::string& from, con
 
 void expect_config_error(const std::string& path, const std::string& fragment) {
   try {
-    Robot::load(path);
+    RobotModel::load(path);
     ADD_FAILURE() << "expected ConfigError mentioning '" << fragment << "'";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();

@@ -2,14 +2,14 @@
 // specific to the iCub.
 #include <gtest/gtest.h>
 
-#include "safeite/sim/batch_evaluator.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 #include "sim_test_util.hpp"
 
 namespace safeite::sim {
 namespace {
 
 TEST(SecondRobot, QuadrupedFromFilesOnly) {
-  const Robot robot = Robot::load(testing::test_robot_path("quadruped.yaml"));
+  const RobotModel robot = RobotModel::load(testing::test_robot_path("quadruped.yaml"));
   EXPECT_EQ(robot.name(), "quadruped");
   EXPECT_EQ(robot.config().joints.size(), 8u);
   EXPECT_EQ(robot.num_params(), 25u);
@@ -20,7 +20,7 @@ TEST(SecondRobot, QuadrupedFromFilesOnly) {
   for (std::size_t j = 0; j < 8; ++j) still[3 * j] = 0.0;
   std::vector<double> trot(robot.num_params(), 0.5);
   for (std::size_t j = 0; j < 8; ++j) trot[3 * j] = 0.8;
-  BatchEvaluator batch(robot, Damage(), 2);
+  ThreadedEvaluator batch(robot, Damage(), 2);
   const auto rs = batch.evaluate({still, trot});
   ASSERT_TRUE(rs[0].valid) << rs[0].reason;
   EXPECT_LT(std::fabs(rs[0].speed), 0.01);
@@ -31,7 +31,7 @@ TEST(SecondRobot, QuadrupedFromFilesOnly) {
 
   // its own named damage, from its own YAML
   ASSERT_EQ(robot.damage_names(), std::vector<std::string>({"locked_front_left"}));
-  BatchEvaluator damaged(robot, Damage::named(robot, "locked_front_left"), 1);
+  ThreadedEvaluator damaged(robot, Damage::named(robot, "locked_front_left"), 1);
   const auto rd = damaged.evaluate({trot});
   EXPECT_NE(rd[0].speed, rs[1].speed);
 }

@@ -12,7 +12,7 @@ namespace safeite::sim {
 namespace {
 
 TEST(StepTrace, AgreesWithTheMeasuresAndChangesNothing) {
-  const Robot& robot = testing::icub();
+  const RobotModel& robot = testing::icub();
   Evaluator plain(robot);
   const EvaluationResult without = plain.evaluate(robot.config().reference);
 

@@ -4,7 +4,7 @@
 #include "safeite/gp/kernel.hpp"
 #include "safeite/ite/adapt_config.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 int main() {
   safeite::ite::AdaptConfig c;
   auto k = safeite::gp::Kernel::squared_exponential(c.length_scale);

@@ -2,7 +2,7 @@
 // The one thread pool of safe-ite: run(n, task) calls task(index, worker) for every index in
 // [0, n) on up to `threads` worker threads, each index handed to the next free worker (dynamic
 // scheduling, as slow and fast tasks mix). `worker` in [0, threads) names the thread, so that a
-// task can use per-worker state (sim::BatchEvaluator's one mjData per worker); results that
+// task can use per-worker state (sim::ThreadedEvaluator's one mjData per worker); results that
 // depend only on the index are therefore independent of the thread count and of scheduling.
 //
 // The error rule: the first task that throws stops the hand-out (tasks not yet started are never

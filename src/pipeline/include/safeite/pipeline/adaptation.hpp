@@ -14,7 +14,7 @@
 #include "safeite/ite/robot.hpp"
 #include "safeite/pipeline/adaptation_session.hpp"
 #include "safeite/pipeline/map_for_adaptation.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::pipeline {
 
@@ -48,7 +48,7 @@ ite::AdaptConfig resolve_adapt_config(const AdaptRequest& request, std::vector<s
 // An adaptation ready to run: the map, the robot and the session on its log.
 struct Adaptation {
   MapForAdaptation map;
-  std::unique_ptr<sim::Robot> sim_robot;  // the simulated robot's model (sim mode)
+  std::unique_ptr<sim::RobotModel> sim_robot;  // the simulated robot's model (sim mode)
   std::unique_ptr<ite::Robot> robot;
   std::unique_ptr<AdaptationSession> session;
   std::size_t replayed = 0;  // trials replayed from a resumed log

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "safeite/sim/evaluation_result.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::pipeline {
 
@@ -34,10 +34,10 @@ struct EvalRequest {
 void validate(const EvalRequest& request);
 
 // The controllers of the request (one, or `count` random ones from `seed`); validated.
-std::vector<std::vector<double>> eval_solutions(const sim::Robot& robot, const EvalRequest& request);
+std::vector<std::vector<double>> eval_solutions(const sim::RobotModel& robot, const EvalRequest& request);
 
 // ["intact", every named damage] for "all", else [damage].
-std::vector<std::string> eval_damages(const sim::Robot& robot, const std::string& damage);
+std::vector<std::string> eval_damages(const sim::RobotModel& robot, const std::string& damage);
 
 // Statistics of many controllers: count, valid_share, speed and safety {min, median, max},
 // fastest_10pct {count, speed_median, safety_median, corr_speed_safety}, corr_speed_safety_all_valid,
@@ -46,7 +46,7 @@ nlohmann::json eval_summary_json(const std::vector<sim::EvaluationResult>& resul
 std::string eval_summary_text(const nlohmann::json& summary);
 
 // One result for a person (speed, contacts per group, safety, forces, validity, steps, times).
-std::string eval_result_text(const sim::Robot& robot, const sim::EvaluationResult& r);
+std::string eval_result_text(const sim::RobotModel& robot, const sim::EvaluationResult& r);
 
 // The `--damage all` table: its header (the contacts column headed by the contact groups' initials)
 // and one row per damage.

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::pipeline {
 
@@ -30,7 +30,7 @@ struct GaitSourceOptions {
 };
 
 struct Gait {
-  sim::Robot robot;
+  sim::RobotModel robot;
   std::vector<double> params;
   std::string damage = "intact";    // a damage name or file
   std::optional<double> threshold;  // BW

@@ -11,7 +11,7 @@
 #include "safeite/qd/archive.hpp"
 #include "safeite/qd/archive_file.hpp"
 #include "safeite/qd/run.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::pipeline {
 
@@ -38,7 +38,7 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& re
 // The calibrated threshold (ThresholdRule) of an archive; throws InvalidArgument if it is empty.
 double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule);
 // Metadata of a map built from `config` (config YAML, robot hash, seed, threshold keys).
-qd::ArchiveMetadata map_metadata(const MapBuildConfig& config, const sim::Robot& robot);
+qd::ArchiveMetadata map_metadata(const MapBuildConfig& config, const sim::RobotModel& robot);
 // Adds safety_threshold, safety_threshold_measure and safety_threshold_percentile to `metadata`.
 void store_threshold(qd::ArchiveMetadata& metadata, const qd::Archive& archive, const ThresholdRule& rule);
 

@@ -9,7 +9,7 @@
 
 #include "safeite/ite/map_prior.hpp"
 #include "safeite/qd/archive_file.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::pipeline {
 
@@ -29,8 +29,8 @@ MapForAdaptation load_map_for_adaptation(const std::string& path);
 
 // The robot for `map`: `override_path` if given, else the one the map was built with if it exists,
 // else the built-in robot; InvalidArgument if it is another robot model than the map's.
-sim::Robot load_robot_for(const MapForAdaptation& map, const std::string& override_path,
-                          std::string* used_path);
+sim::RobotModel load_robot_for(const MapForAdaptation& map, const std::string& override_path,
+                               std::string* used_path);
 
 // The adaptation's view of the map: `measures` (empty: the metadata's threshold measure) with
 // `thresholds` (empty: the metadata's threshold; InvalidArgument if the map has none).

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "safeite/qd/archive_file.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::pipeline {
 
@@ -16,6 +16,6 @@ std::string robot_path_for(const std::string& map_robot_path, const std::string&
 // InvalidArgument "<map_path>: the map was built for another robot model (hash H) than
 // <robot_path> (hash R)" unless the map's robot model hash is empty or `robot`'s.
 void check_map_robot(const std::string& map_path, const qd::ArchiveMetadata& metadata,
-                     const sim::Robot& robot, const std::string& robot_path);
+                     const sim::RobotModel& robot, const std::string& robot_path);
 
 }  // namespace safeite::pipeline

@@ -7,8 +7,8 @@
 
 #include "safeite/qd/archive_config.hpp"
 #include "safeite/qd/evaluator.hpp"
-#include "safeite/sim/batch_evaluator.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 
 namespace safeite::pipeline {
 
@@ -18,14 +18,15 @@ int resolve_threads(int threads);
 class SimMapEvaluator : public qd::BatchEvaluator {
  public:
   // `duration`: the episode length in s (0: the robot file's).
-  SimMapEvaluator(const sim::Robot& robot, const qd::ArchiveConfig& archive, int threads, double duration);
+  SimMapEvaluator(const sim::RobotModel& robot, const qd::ArchiveConfig& archive, int threads,
+                  double duration);
   void evaluate(const std::vector<std::vector<double>>& solutions, std::uint64_t first_eval_index,
                 std::vector<qd::Evaluation>& results) override;
 
  private:
-  const sim::Robot& robot_;
+  const sim::RobotModel& robot_;
   const qd::ArchiveConfig& archive_;
-  sim::BatchEvaluator batch_;
+  sim::ThreadedEvaluator batch_;
 };
 
 }  // namespace safeite::pipeline

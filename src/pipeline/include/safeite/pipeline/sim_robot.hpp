@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "safeite/ite/robot.hpp"
-#include "safeite/sim/batch_evaluator.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/noise.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 
 namespace safeite::pipeline {
 
@@ -24,7 +24,7 @@ class SimRobot : public ite::Robot {
   // `safety_measures`: the measures reported as Observation::safety, in order (see measure_of),
   // with their `thresholds` (for the fallen-robot values). `duration`: episode length in s (0: the
   // robot file's).
-  SimRobot(const sim::Robot& robot, const sim::Damage& damage, std::vector<std::string> safety_measures,
+  SimRobot(const sim::RobotModel& robot, const sim::Damage& damage, std::vector<std::string> safety_measures,
            const std::vector<double>& thresholds, sim::NoiseConfig noise, std::uint64_t seed,
            double duration = 0);
 
@@ -32,13 +32,13 @@ class SimRobot : public ite::Robot {
   std::string name() const override;
 
  private:
-  const sim::Robot& robot_;
+  const sim::RobotModel& robot_;
   std::string damage_name_;
   std::vector<std::string> safety_measures_;
   std::vector<double> fallen_safety_;
   sim::NoiseConfig noise_;
   std::uint64_t seed_;
-  sim::BatchEvaluator evaluator_;
+  sim::ThreadedEvaluator evaluator_;
 };
 
 }  // namespace safeite::pipeline

@@ -9,7 +9,7 @@
 #include "safeite/render/gait_video.hpp"
 #include "safeite/render/recording.hpp"
 #include "safeite/sim/damage.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::render {
 
@@ -29,7 +29,7 @@ struct GaitVideo {
 };
 
 // InvalidArgument if `compare` is asked without a damage.
-GaitVideo render_gait_video(const sim::Robot& robot, const sim::Damage& damage,
+GaitVideo render_gait_video(const sim::RobotModel& robot, const sim::Damage& damage,
                             const std::vector<double>& params, const GaitVideoRequest& request,
                             const std::string& out);
 
@@ -38,7 +38,7 @@ std::string gait_video_text(const GaitVideo& video, const std::string& out);
 
 // One recording written as `video` and its force plot (640x360) as `plot`; returns the recording.
 // InvalidArgument if `request.scripts` is null.
-Recording write_gait_clip(const sim::Robot& robot, const sim::Damage& damage,
+Recording write_gait_clip(const sim::RobotModel& robot, const sim::Damage& damage,
                           const std::vector<double>& params, const GaitVideoRequest& request,
                           const std::string& video, const std::string& plot);
 

@@ -11,7 +11,7 @@
 #include "safeite/render/image.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/evaluation_result.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 #include "safeite/sim/step_trace.hpp"
 
 namespace safeite::render {
@@ -30,7 +30,7 @@ void write_gait_plot(const sim::StepTrace& trace, const std::string& png, const 
 
 // Runs `params` once on `robot` with `damage` (no noise; `seconds` <= 0: the robot file's episode)
 // and writes its picture to `png`: what `safe-ite eval --plot` does. Returns the episode's result.
-sim::EvaluationResult plot_gait(const sim::Robot& robot, const sim::Damage& damage,
+sim::EvaluationResult plot_gait(const sim::RobotModel& robot, const sim::Damage& damage,
                                 const std::vector<double>& params, double seconds, const std::string& png,
                                 PlotOptions options, const ScriptRunner& scripts);
 

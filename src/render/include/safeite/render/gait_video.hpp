@@ -11,7 +11,7 @@
 
 #include "safeite/core/script_runner.hpp"
 #include "safeite/render/recording.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::render {
 
@@ -35,7 +35,7 @@ struct VideoStats {
 // Renders `request` into `out` (.mp4, .gif or .png by its extension). Checks the output (extension,
 // writable, ffmpeg present for videos) before rendering; RenderError if no OpenGL context can be
 // made (naming the packages), InvalidArgument for bad sizes.
-VideoStats write_video(const sim::Robot& robot, const VideoRequest& request, const std::string& out);
+VideoStats write_video(const sim::RobotModel& robot, const VideoRequest& request, const std::string& out);
 
 // Parses "WxH" (16..4096 each); InvalidArgument naming `what` otherwise.
 void parse_size(const std::string& text, const std::string& what, int& width, int& height);

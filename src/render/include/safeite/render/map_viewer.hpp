@@ -15,7 +15,7 @@
 #include "safeite/render/recording.hpp"
 #include "safeite/render/scene_renderer.hpp"
 #include "safeite/sim/damage.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::render {
 
@@ -44,7 +44,7 @@ enum class ViewerKey {
 class MapViewer {
  public:
   // `first_cell` < 0: the best cell. InvalidArgument if the cell is empty or not in the map.
-  MapViewer(ViewedMap map, const sim::Robot& robot, sim::Damage damage, std::int64_t first_cell = -1,
+  MapViewer(ViewedMap map, const sim::RobotModel& robot, sim::Damage damage, std::int64_t first_cell = -1,
             double seconds = 0.0);
 
   void key(ViewerKey key);
@@ -69,7 +69,7 @@ class MapViewer {
   void step_cvt_cell(int direction);
 
   ViewedMap map_;
-  const sim::Robot& robot_;
+  const sim::RobotModel& robot_;
   sim::Damage damage_;
   double seconds_;
   std::map<std::pair<std::size_t, bool>, std::unique_ptr<Recording>> cache_;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "safeite/render/map_viewer.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::render {
 
@@ -24,7 +24,7 @@ std::string desktop_display();
 // Opens the window on `display` and plays `viewer` until q / esc, the window is closed, or
 // exit_after frames. Keys: space, '.', ',', r, arrows, d, b (ViewerKey); left drag rotates, right
 // drag or scroll zooms. RenderError if GLFW cannot open the display or a window.
-void run_map_window(MapViewer& viewer, const sim::Robot& robot, const std::string& display,
+void run_map_window(MapViewer& viewer, const sim::RobotModel& robot, const std::string& display,
                     const MapWindowOptions& options);
 
 }  // namespace safeite::render

@@ -10,7 +10,7 @@
 #include "safeite/core/range.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/evaluation_result.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 #include "safeite/sim/step_trace.hpp"
 
 namespace safeite::render {
@@ -46,7 +46,7 @@ struct Recording {
 // Runs `params` once, without noise, on `robot` with `damage` (names validated: ConfigError).
 // Throws InvalidArgument for a bad solution or options (fps outside recording_fps(), seconds > 0
 // outside recording_seconds()).
-Recording record_gait(const sim::Robot& robot, const sim::Damage& damage, const std::vector<double>& params,
-                      const RecordOptions& options);
+Recording record_gait(const sim::RobotModel& robot, const sim::Damage& damage,
+                      const std::vector<double>& params, const RecordOptions& options);
 
 }  // namespace safeite::render

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::sim {
 

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "safeite/sim/model_ptr.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::sim {
 
@@ -40,7 +40,7 @@ class Damage {
   static Damage load_file(const std::string& path);
   // "none"/"intact" -> no damage; a name from the robot's `damages:` table; else a YAML file path.
   // Throws ConfigError listing the known names if it is neither.
-  static Damage named(const Robot& robot, const std::string& name_or_file);
+  static Damage named(const RobotModel& robot, const std::string& name_or_file);
 
   const std::string& name() const { return name_; }
   const std::string& description() const { return description_; }
@@ -48,7 +48,7 @@ class Damage {
   bool empty() const { return changes_.empty(); }
 
   // The robot's model with this damage, as a new copy (the intact model itself if empty).
-  ModelPtr apply(const Robot& robot) const;
+  ModelPtr apply(const RobotModel& robot) const;
 
  private:
   std::string name_ = "intact";

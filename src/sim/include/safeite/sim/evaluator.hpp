@@ -18,7 +18,7 @@
 #include "safeite/sim/evaluation_result.hpp"
 #include "safeite/sim/model_ptr.hpp"
 #include "safeite/sim/noise.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 #include "safeite/sim/step_trace.hpp"
 
 namespace safeite::sim {
@@ -26,8 +26,8 @@ namespace safeite::sim {
 class Evaluator {
  public:
   // `model` is the robot's intact model or a damaged copy (Damage::apply); nullptr = intact.
-  // The Robot must outlive the Evaluator.
-  explicit Evaluator(const Robot& robot, ModelPtr model = nullptr);
+  // The RobotModel must outlive the Evaluator.
+  explicit Evaluator(const RobotModel& robot, ModelPtr model = nullptr);
 
   // One episode. `seed` drives the noise draws only (unused when noise is off).
   // Throws InvalidArgument if params is not a valid solution (size, range).
@@ -46,7 +46,7 @@ class Evaluator {
   // beyond episode_seconds() or kMaxEpisodeSteps (robot.hpp).
   void set_duration(double seconds);
 
-  const Robot& robot() const { return *robot_; }
+  const RobotModel& robot() const { return *robot_; }
   const mjModel& model() const { return *model_; }
 
  private:
@@ -55,7 +55,7 @@ class Evaluator {
   const mjModel& prepare_model(const NoiseConfig& noise, Rng& rng);
   void begin_trace();
 
-  const Robot* robot_;
+  const RobotModel* robot_;
   ModelPtr model_;
   std::shared_ptr<mjModel> noisy_model_;  // friction noise only
   DataPtr data_;

@@ -4,7 +4,7 @@
 // descriptor, the body whose displacement is the speed, episode and noise settings, and the
 // robot's named damages. Loading validates everything eagerly against the compiled model:
 // an unknown joint, geom or body name, a wrong type or a bad range is a ConfigError naming
-// the file and the key. A Robot is cheap to copy (the compiled model is shared, read-only).
+// the file and the key. A RobotModel is cheap to copy (the compiled model is shared, read-only).
 
 #include <array>
 #include <cstdint>
@@ -113,10 +113,10 @@ struct RobotConfig {
   std::vector<std::string> damage_order;       // names in file order
 };
 
-class Robot {
+class RobotModel {
  public:
   // Loads and validates a robot YAML file and compiles its MJCF model.
-  static Robot load(const std::string& yaml_path);
+  static RobotModel load(const std::string& yaml_path);
 
   const RobotConfig& config() const { return config_; }
   const std::string& name() const { return config_.name; }

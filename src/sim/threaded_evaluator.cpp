@@ -1,4 +1,4 @@
-#include "safeite/sim/batch_evaluator.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
@@ -7,23 +7,23 @@
 
 namespace safeite::sim {
 
-BatchEvaluator::BatchEvaluator(const Robot& robot, const Damage& damage, int threads)
+ThreadedEvaluator::ThreadedEvaluator(const RobotModel& robot, const Damage& damage, int threads)
     : robot_(&robot), damage_(damage) {
   if (threads < 1)
-    throw InvalidArgument("BatchEvaluator: threads must be >= 1, got " + std::to_string(threads));
+    throw InvalidArgument("ThreadedEvaluator: threads must be >= 1, got " + std::to_string(threads));
   model_ = damage_.apply(robot);
   for (int i = 0; i < threads; ++i) workers_.push_back(std::make_unique<Evaluator>(robot, model_));
 }
 
-BatchEvaluator::~BatchEvaluator() = default;
+ThreadedEvaluator::~ThreadedEvaluator() = default;
 
-void BatchEvaluator::set_duration(double seconds) {
+void ThreadedEvaluator::set_duration(double seconds) {
   for (auto& w : workers_) w->set_duration(seconds);
 }
 
-std::vector<EvaluationResult> BatchEvaluator::evaluate(const std::vector<std::vector<double>>& params,
-                                                       std::uint64_t first_eval_index,
-                                                       const NoiseConfig& noise, std::uint64_t seed) {
+std::vector<EvaluationResult> ThreadedEvaluator::evaluate(const std::vector<std::vector<double>>& params,
+                                                          std::uint64_t first_eval_index,
+                                                          const NoiseConfig& noise, std::uint64_t seed) {
   noise.validate();
   for (std::size_t i = 0; i < params.size(); ++i) {
     try {

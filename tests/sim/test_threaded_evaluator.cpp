@@ -2,7 +2,7 @@
 
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
-#include "safeite/sim/batch_evaluator.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 #include "sim_test_util.hpp"
 
 namespace safeite::sim {
@@ -32,12 +32,12 @@ void expect_same(const std::vector<EvaluationResult>& a, const std::vector<Evalu
   }
 }
 
-TEST(BatchEvaluator, ResultsDoNotDependOnThreadCount) {
+TEST(ThreadedEvaluator, ResultsDoNotDependOnThreadCount) {
   const auto xs = random_batch(10, 3);
   NoiseConfig noise = icub().config().noise;
   ASSERT_TRUE(noise.enabled());
-  BatchEvaluator one(icub(), Damage::named(icub(), "locked_hip"), 1);
-  BatchEvaluator two(icub(), Damage::named(icub(), "locked_hip"), 2);
+  ThreadedEvaluator one(icub(), Damage::named(icub(), "locked_hip"), 1);
+  ThreadedEvaluator two(icub(), Damage::named(icub(), "locked_hip"), 2);
   const auto r1 = one.evaluate(xs, 100, noise, 9);
   const auto r2 = two.evaluate(xs, 100, noise, 9);
   expect_same(r1, r2);
@@ -47,9 +47,9 @@ TEST(BatchEvaluator, ResultsDoNotDependOnThreadCount) {
   expect_same(std::vector<EvaluationResult>(r1.begin() + 4, r1.end()), r3);
 }
 
-TEST(BatchEvaluator, MatchesTheSingleEvaluator) {
+TEST(ThreadedEvaluator, MatchesTheSingleEvaluator) {
   const auto xs = random_batch(3, 11);
-  BatchEvaluator batch(icub(), Damage(), 2);
+  ThreadedEvaluator batch(icub(), Damage(), 2);
   Evaluator single(icub());
   const auto rs = batch.evaluate(xs);
   for (std::size_t i = 0; i < xs.size(); ++i) {
@@ -61,9 +61,9 @@ TEST(BatchEvaluator, MatchesTheSingleEvaluator) {
   }
 }
 
-TEST(BatchEvaluator, BadInputs) {
-  EXPECT_THROW(BatchEvaluator(icub(), Damage(), 0), InvalidArgument);
-  BatchEvaluator batch(icub(), Damage(), 2);
+TEST(ThreadedEvaluator, BadInputs) {
+  EXPECT_THROW(ThreadedEvaluator(icub(), Damage(), 0), InvalidArgument);
+  ThreadedEvaluator batch(icub(), Damage(), 2);
   auto xs = random_batch(3, 1);
   xs[2].pop_back();
   try {
@@ -74,7 +74,7 @@ TEST(BatchEvaluator, BadInputs) {
   }
   EXPECT_TRUE(batch.evaluate({}).empty());
   const Damage bad = Damage::parse("name: x\nchanges:\n  - {type: passive_joint, joint: nope}\n", "inline");
-  EXPECT_THROW(BatchEvaluator(icub(), bad, 1), ConfigError);
+  EXPECT_THROW(ThreadedEvaluator(icub(), bad, 1), ConfigError);
 }
 
 }  // namespace

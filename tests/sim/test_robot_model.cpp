@@ -4,7 +4,7 @@
 
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 #include "sim_test_util.hpp"
 
 namespace safeite::sim {
@@ -13,8 +13,8 @@ namespace {
 using testing::icub;
 using testing::write_temp;
 
-TEST(Robot, IcubModelLoads) {
-  const Robot& r = icub();
+TEST(RobotModel, IcubModelLoads) {
+  const RobotModel& r = icub();
   EXPECT_EQ(r.name(), "icub_crawler");
   EXPECT_EQ(r.config().joints.size(), 12u);
   EXPECT_EQ(r.num_params(), 37u);
@@ -29,8 +29,8 @@ TEST(Robot, IcubModelLoads) {
   EXPECT_EQ(r.damage_names().size(), 4u);
 }
 
-TEST(Robot, AtLeastThreeJointsPerLimbWithTorqueLimits) {
-  const Robot& r = icub();
+TEST(RobotModel, AtLeastThreeJointsPerLimbWithTorqueLimits) {
+  const RobotModel& r = icub();
   const mjModel& m = *r.model();
   for (const char* name :
        {"l_shoulder_pitch", "l_shoulder_roll", "l_elbow", "r_shoulder_pitch", "r_shoulder_roll", "r_elbow",
@@ -43,9 +43,9 @@ TEST(Robot, AtLeastThreeJointsPerLimbWithTorqueLimits) {
   }
 }
 
-TEST(Robot, StandingHeightIsIcubLike) {
+TEST(RobotModel, StandingHeightIsIcubLike) {
   // Joint value 0 is the standing pose: stand the robot up and measure head top minus lowest foot point.
-  const Robot& r = icub();
+  const RobotModel& r = icub();
   const mjModel& m = *r.model();
   DataPtr d = make_data(m);
   for (int i = 0; i < m.nq; ++i) d->qpos[i] = 0;
@@ -59,8 +59,8 @@ TEST(Robot, StandingHeightIsIcubLike) {
   EXPECT_LT(top - bottom, 1.05);
 }
 
-TEST(Robot, InitialPostureHasHandsAndKneesOnTheFloor) {
-  const Robot& r = icub();
+TEST(RobotModel, InitialPostureHasHandsAndKneesOnTheFloor) {
+  const RobotModel& r = icub();
   const mjModel& m = *r.model();
   DataPtr d = make_data(m);
   mj_resetDataKeyframe(&m, d.get(), r.keyframe_id());
@@ -77,7 +77,9 @@ TEST(Robot, InitialPostureHasHandsAndKneesOnTheFloor) {
   EXPECT_EQ(touching, std::vector<int>({1, 1, 1, 1}));
 }
 
-TEST(Robot, MissingFileIsConfigError) { EXPECT_THROW(Robot::load("/nonexistent/robot.yaml"), ConfigError); }
+TEST(RobotModel, MissingFileIsConfigError) {
+  EXPECT_THROW(RobotModel::load("/nonexistent/robot.yaml"), ConfigError);
+}
 
 // Loads the iCub YAML with one textual edit, written next to the original so relative paths resolve.
 std::string edited_icub(const std::string& name, const std::string& from, const std::string& to) {
@@ -92,7 +94,7 @@ std::string edited_icub(const std::string& name, const std::string& from, const 
 
 void expect_config_error(const std::string& path, const std::string& fragment) {
   try {
-    Robot::load(path);
+    RobotModel::load(path);
     ADD_FAILURE() << "expected ConfigError mentioning '" << fragment << "'";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
@@ -101,11 +103,11 @@ void expect_config_error(const std::string& path, const std::string& fragment) {
   }
 }
 
-TEST(Robot, EditedCopyStillLoads) {
-  EXPECT_NO_THROW(Robot::load(edited_icub("same.yaml", "name: icub_crawler", "name: icub_crawler")));
+TEST(RobotModel, EditedCopyStillLoads) {
+  EXPECT_NO_THROW(RobotModel::load(edited_icub("same.yaml", "name: icub_crawler", "name: icub_crawler")));
 }
 
-TEST(Robot, BadInputsNameFileAndProblem) {
+TEST(RobotModel, BadInputsNameFileAndProblem) {
   expect_config_error(edited_icub("bad_yaml.yaml", "joints:", "joints: [oops"), "malformed YAML");
   expect_config_error(edited_icub("bad_joint.yaml", "{name: l_elbow,", "{name: l_elbo,"),
                       "unknown joint 'l_elbo'");
@@ -125,7 +127,7 @@ TEST(Robot, BadInputsNameFileAndProblem) {
   expect_config_error(edited_icub("bad_ref.yaml", "reference: [0.7,", "reference: ["), "expected 37 values");
 }
 
-TEST(Robot, EpisodeLengthsAreBoundedInSecondsAndInSteps) {
+TEST(RobotModel, EpisodeLengthsAreBoundedInSecondsAndInSteps) {
   expect_config_error(edited_icub("long.yaml", "duration: 5.0", "duration: 1e300"),
                       "episode.duration: expected (0, 3600], got 1e300");
   expect_config_error(edited_icub("settle.yaml", "settle: 0.5", "settle: 1e9"),

@@ -1,4 +1,4 @@
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -230,14 +230,14 @@ void check_episode_steps(const std::string& name, double seconds, double timeste
   }
 }
 
-std::size_t Robot::num_params() const { return PeriodicController::num_params(config_); }
+std::size_t RobotModel::num_params() const { return PeriodicController::num_params(config_); }
 
-Robot Robot::load(const std::string& yaml_path) {
+RobotModel RobotModel::load(const std::string& yaml_path) {
   const config::Node root = config::Node::load_file(yaml_path);
   root.expect_keys({"name", "model", "keyframe", "speed_body", "forward_axis", "ground_geoms", "frequency",
                     "controller", "joints", "contact_groups", "episode", "validity", "noise", "reference",
                     "damages"});
-  Robot robot;
+  RobotModel robot;
   RobotConfig& c = robot.config_;
   c.file = yaml_path;
   c.name = root.get<std::string>("name");

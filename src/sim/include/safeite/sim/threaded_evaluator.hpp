@@ -13,18 +13,18 @@
 #include "safeite/sim/evaluation_result.hpp"
 #include "safeite/sim/evaluator.hpp"
 #include "safeite/sim/noise.hpp"
-#include "safeite/sim/robot.hpp"
+#include "safeite/sim/robot_model.hpp"
 
 namespace safeite::sim {
 
-class BatchEvaluator {
+class ThreadedEvaluator {
  public:
   // Applies `damage` to a copy of the robot's model once (names are validated here: ConfigError).
-  // threads >= 1. The Robot must outlive the BatchEvaluator.
-  BatchEvaluator(const Robot& robot, const Damage& damage = Damage(), int threads = 1);
-  ~BatchEvaluator();
-  BatchEvaluator(const BatchEvaluator&) = delete;
-  BatchEvaluator& operator=(const BatchEvaluator&) = delete;
+  // threads >= 1. The RobotModel must outlive the ThreadedEvaluator.
+  ThreadedEvaluator(const RobotModel& robot, const Damage& damage = Damage(), int threads = 1);
+  ~ThreadedEvaluator();
+  ThreadedEvaluator(const ThreadedEvaluator&) = delete;
+  ThreadedEvaluator& operator=(const ThreadedEvaluator&) = delete;
 
   // Evaluates every solution (each validated first: InvalidArgument naming the index). If an
   // evaluation throws, no further one is started and its exception is rethrown once every worker
@@ -36,12 +36,12 @@ class BatchEvaluator {
   void set_duration(double seconds);
 
   int threads() const { return static_cast<int>(workers_.size()); }
-  const Robot& robot() const { return *robot_; }
+  const RobotModel& robot() const { return *robot_; }
   const Damage& damage() const { return damage_; }
   const ModelPtr& model() const { return model_; }
 
  private:
-  const Robot* robot_;
+  const RobotModel* robot_;
   Damage damage_;
   ModelPtr model_;
   std::vector<std::unique_ptr<Evaluator>> workers_;
