@@ -1,9 +1,7 @@
 #include "safeite/core/field.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <functional>
 
 #include "safeite/core/error.hpp"
@@ -148,43 +146,51 @@ json Field::check(const json& v) const {
 
 namespace {
 
-// A YAML scalar as the JSON value it spells: a bool, a number or a string. A number beyond a double
-// stays text (so that a refusal quotes it as typed); one below the smallest normal double is kept.
-json scalar_json(const Node& node) {
-  const std::string s = node.yaml().Scalar();
-  if (s == "true" || s == "false") return s == "true";
-  if (s.empty()) return s;
-  errno = 0;
-  char* end = nullptr;
-  const double x = std::strtod(s.c_str(), &end);
-  const bool overflow = errno == ERANGE && std::isinf(x);
-  if (end == s.c_str() + s.size() && !overflow) return x;
-  return s;
+// A number from a YAML scalar through the one number parser (range.hpp): the type's limits, then
+// the range, with its message ("expected [0, 30], got 1e400").
+json scalar_number(const Node& node, const Range& range, bool whole) {
+  std::string problem;
+  const std::string text = node.yaml().Scalar();
+  if (whole) {
+    if (const auto v = try_parse_number<long>(text, range, &problem)) return static_cast<long long>(*v);
+  } else if (const auto v = try_parse_number<double>(text, range, &problem)) {
+    return *v;
+  }
+  node.fail(problem);
 }
 
 }  // namespace
 
 json Field::read(const Node& node) const {
-  json value;
-  if (node.is_sequence()) {
-    value = json::array();
-    for (const Node& item : node.items()) {
-      if (!item.is_scalar()) item.fail("expected a number");
-      value.push_back(scalar_json(item));
+  if (node.is_map()) node.fail("expected " + expected() + ", got a mapping");
+  const auto scalar_text = [&] { return node.is_scalar() ? node.yaml().Scalar() : std::string(); };
+  switch (kind) {
+    case FieldKind::kNumber:
+    case FieldKind::kCount:
+      if (!node.is_scalar()) node.fail("expected " + expected() + ", got a list");
+      return scalar_number(node, range, kind == FieldKind::kCount);
+    case FieldKind::kOptionalNumber:
+      if (!node.valid() || (!null_word.empty() && scalar_text() == null_word)) return nullptr;
+      if (!node.is_scalar()) node.fail("expected " + expected() + ", got a list");
+      return scalar_number(node, range, false);
+    case FieldKind::kNumberList: {
+      json list = json::array();
+      if (node.is_scalar()) return check(json::array({scalar_number(node, range, false)}));
+      for (const Node& item : node.items()) {
+        if (!item.is_scalar()) item.fail("expected a number (" + range.text() + ")");
+        list.push_back(scalar_number(item, range, false));
+      }
+      if (list.size() < min_size) node.fail("expected " + expected() + ", got " + text(list));
+      return list;
     }
-  } else if (node.is_scalar()) {
-    value = scalar_json(node);
-  } else if (!node.valid()) {
-    value = nullptr;
-  } else {
-    node.fail("expected " + expected() + ", got a mapping");
+    case FieldKind::kFlag:
+      if (scalar_text() == "true" || scalar_text() == "false") return scalar_text() == "true";
+      break;
+    case FieldKind::kChoice:
+      if (std::count(choices.begin(), choices.end(), scalar_text())) return scalar_text();
+      break;
   }
-  try {
-    return check(value);
-  } catch (const InvalidArgument&) {
-    node.fail("expected " + expected() + ", got " +
-              (value.is_string() ? "'" + value.get<std::string>() + "'" : text(value)));
-  }
+  node.fail("expected " + expected() + ", got " + (node.is_scalar() ? "'" + scalar_text() + "'" : "a list"));
 }
 
 json Field::parse_text(const std::string& text_value) const {

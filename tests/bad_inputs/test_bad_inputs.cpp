@@ -564,16 +564,16 @@ std::vector<Case> catalogue() {
   c.push_back({"adapt_config_unknown_key", with(adapt, {"--config", "a.yaml"}), "unknown key 'adapt.colour'",
                1, map_and("a.yaml", "adapt: {colour: 1}\n")});
   c.push_back({"adapt_config_trials_huge", with(adapt, {"--config", "a.yaml"}),
-               "adapt.stopping.max_trials: expected 1..1000, got 1000000000", 1,
+               "adapt.stopping.max_trials: expected 1..1000, got 1e9", 1,
                map_and("a.yaml", "adapt: {stopping: {max_trials: 1e9}}\n")});
   c.push_back({"adapt_config_budget_huge", with(adapt, {"--config", "a.yaml"}),
-               "adapt.budget: expected [0, 1000], got 1e+308", 1,
+               "adapt.budget: expected [0, 1000], got 1e308", 1,
                map_and("a.yaml", "adapt: {algorithm: site-budget, budget: 1e308}\n")});
   c.push_back({"adapt_config_tiny_length_scale", with(adapt, {"--config", "a.yaml"}),
                "adapt.length_scale: expected [0.0001, 1000], got 1e-308", 1,
                map_and("a.yaml", "adapt: {length_scale: 1e-308}\n")});
   c.push_back({"adapt_config_threshold_huge", with(adapt, {"--config", "a.yaml"}),
-               "adapt.thresholds: expected a list of numbers ([-1000000000, 1000000000])", 1,
+               "adapt.thresholds[0]: expected [-1000000000, 1000000000], got 1.7e308", 1,
                map_and("a.yaml", "adapt: {thresholds: [1.7e308]}\n")});
   c.push_back({"adapt_config_wrong_type", with(adapt, {"--config", "a.yaml"}),
                "adapt.length_scale: expected [0.0001, 1000], got 'big'", 1,

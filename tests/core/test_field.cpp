@@ -31,8 +31,8 @@ TEST(Field, NumbersAreCheckedAgainstTheirRange) {
   const Field f = Field::number("budget", 1.0, Range::closed(0, 30), "B");
   EXPECT_EQ(read_yaml(f, "budget: 2.5"), json(2.5));
   EXPECT_EQ(refusal(f, "budget: 31"), "test.yaml: budget: expected [0, 30], got 31");
-  EXPECT_EQ(refusal(f, "budget: .nan"), "test.yaml: budget: expected [0, 30], got '.nan'");
-  EXPECT_EQ(refusal(f, "budget: 1e400"), "test.yaml: budget: expected [0, 30], got '1e400'");
+  EXPECT_EQ(refusal(f, "budget: .nan"), "test.yaml: budget: expected [0, 30], got .nan");
+  EXPECT_EQ(refusal(f, "budget: 1e400"), "test.yaml: budget: expected [0, 30], got 1e400");
   EXPECT_EQ(refusal(f, "budget: two"), "test.yaml: budget: expected [0, 30], got 'two'");
   EXPECT_NE(refusal(f, "budget: {a: 1}").find("got a mapping"), std::string::npos);
   EXPECT_THROW(f.check(true), InvalidArgument);  // a bool is no number
@@ -46,7 +46,7 @@ TEST(Field, CountsAreWholeNumbers) {
   EXPECT_EQ(refusal(f, "stopping: {max_trials: 2.5}"),
             "test.yaml: stopping.max_trials: expected 1..10000, got 2.5");
   EXPECT_EQ(refusal(f, "stopping: {max_trials: 99999999999999999999}"),
-            "test.yaml: stopping.max_trials: expected 1..10000, got 1e+20");
+            "test.yaml: stopping.max_trials: expected 1..10000, got 99999999999999999999");
 }
 
 TEST(Field, ChoicesFlagsListsAndOptionalNumbers) {
@@ -60,8 +60,7 @@ TEST(Field, ChoicesFlagsListsAndOptionalNumbers) {
   const Field list = Field::numbers("scale", {0.25}, Range::positive(), 1, "");
   EXPECT_EQ(read_yaml(list, "scale: 0.5"), json::array({0.5}));  // a number is a list of one
   EXPECT_EQ(read_yaml(list, "scale: [0.5, 1]"), json::array({0.5, 1.0}));
-  EXPECT_NE(refusal(list, "scale: [0.5, -1]").find("expected a list of numbers (a number > 0)"),
-            std::string::npos);
+  EXPECT_EQ(refusal(list, "scale: [0.5, -1]"), "test.yaml: scale[1]: expected a number > 0, got -1");
   EXPECT_NE(refusal(list, "scale: []").find("at least 1"), std::string::npos);
   const Field opt = Field::optional_number("reference.safety", "map_max", Range::any_finite(), "");
   EXPECT_EQ(read_yaml(opt, "reference: {safety: map_max}"), json(nullptr));
