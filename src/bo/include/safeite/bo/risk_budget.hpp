@@ -31,8 +31,9 @@
 // models' P(unsafe) can be optimistic. When U_t unsafe trials have been observed against E_t predicted,
 // the cap (share and floor) is multiplied by min(1, E_t / U_t): a run whose falls came sooner than
 // predicted takes smaller risks per trial and keeps its budget for later, better informed trials; a
-// run whose models were right or pessimistic is unchanged. This is the online correction of a risk
-// level from observed errors of adaptive conformal inference (Gibbs & Candes 2021), in its ratio form.
+// run whose models were right or pessimistic is unchanged. A heuristic inspired by adaptive conformal
+// inference (Gibbs & Candes 2021), whose additive update carries a long-run guarantee; this
+// multiplicative one does not (docs/adaptation.md).
 
 namespace safeite::bo {
 
