@@ -1,18 +1,15 @@
 #include <gtest/gtest.h>
 
+#include "common/error_of.hpp"
 #include "safeite/core/config.hpp"
 
 using safeite::ConfigError;
 using safeite::config::Node;
 
 namespace {
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+template <class F>
+std::string message_of(F&& f) {
+  return safeite::testing::error_of<ConfigError>(f);
 }
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/error_of.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/pipeline/adaptation_session.hpp"
@@ -12,6 +13,8 @@
 
 namespace safeite::pipeline {
 namespace {
+
+using safeite::testing::error_of;
 
 namespace fs = std::filesystem;
 
@@ -209,17 +212,6 @@ TEST(AdaptationSession, ARunThatDiesMidwayLeavesALogThatResumesToTheSameRun) {
   EXPECT_EQ(b.calls, 4);
   EXPECT_EQ(trials_of(dir + "/log.jsonl"), trials_of(dir + "/whole.jsonl"));
   EXPECT_EQ(summary_of(dir + "/log.jsonl"), summary_of(dir + "/whole.jsonl"));
-}
-
-// The message of what `f` throws, "" if it does not.
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(AdaptationSession, ErrorsNameTheLogAndWhatIsWrong) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "common/error_of.hpp"
 #include "pipeline_sim_fixture.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/experiment_layout.hpp"
@@ -17,6 +18,8 @@
 
 namespace safeite::pipeline {
 namespace {
+
+using safeite::testing::error_of;
 
 namespace fs = std::filesystem;
 using testing::lines_of;
@@ -158,17 +161,6 @@ TEST(ExperimentRunner, AKilledExperimentResumesToTheUninterruptedRuns) {
   EXPECT_EQ(j["runs_run"], 3);
   for (std::size_t i = 0; i < plan.size(); ++i) EXPECT_EQ(outcome_of(plan[i].log), whole[i]) << plan[i].log;
   EXPECT_EQ(runs_without_times(out), rows);
-}
-
-// The message of what `f` throws, "" if it does not.
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(ExperimentRunner, RefusalsNameTheFolderTheConfigOrTheRun) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "common/error_of.hpp"
 #include "pipeline_sim_fixture.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/pipeline/map_builder.hpp"
@@ -13,6 +14,8 @@
 
 namespace safeite::pipeline {
 namespace {
+
+using safeite::testing::error_of;
 
 namespace fs = std::filesystem;
 using testing::lines_of;
@@ -118,17 +121,6 @@ TEST(MapBuilder, WritesTheMapItsConfigAndThresholdAndStopsAtWholeBatches) {
   ASSERT_FALSE(stats.empty());
   EXPECT_EQ(stats.back()["evaluations"], 60);
   EXPECT_EQ(stats.back()["filled_cells"], file.archive.size());
-}
-
-// The message of what `build` throws, "" if it does not.
-template <class Build>
-std::string error_of(Build build) {
-  try {
-    build();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(MapBuilder, RefusalsNameTheMapAndWhatToDo) {
