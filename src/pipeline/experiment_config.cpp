@@ -89,9 +89,12 @@ void parse_map_overrides(const config::Node& maps, MapBuildConfig& mb) {
 }
 
 void parse_maps(const config::Node& maps, const std::string& path, ExperimentConfig& c) {
-  maps.expect_keys(
-      {"config", "seeds", "count", "evaluations", "initial_batch", "episode_duration", "paths", "threshold"});
+  maps.expect_keys({"config", "seeds", "count", "evaluations", "initial_batch", "episode_duration", "paths",
+                    "threshold", "threshold_percentile"});
   c.threshold_rule = maps.get<std::string>("threshold", c.threshold_rule);
+  if (maps.has("threshold_percentile")) {
+    c.threshold_percentile = maps.get_in<double>("threshold_percentile", Range::closed(0, 100));
+  }
   if (c.threshold_rule != "per_map" && c.threshold_rule != "pooled") {
     maps.at("threshold").fail("must be per_map or pooled, got '" + c.threshold_rule + "'");
   }
@@ -143,6 +146,9 @@ void parse_adapt(const config::Node& root, ExperimentConfig& c) {
   c.adapt.stopping.max_trials = c.trials;
   if (c.threshold_rule == "pooled" && (!c.adapt.thresholds.empty() || c.safety_measures.size() > 1)) {
     root.at("maps").at("threshold").fail("pooled needs one safety measure and no adapt.thresholds");
+  }
+  if (c.threshold_percentile >= 0 && (!c.adapt.thresholds.empty() || c.safety_measures.size() > 1)) {
+    root.at("maps").at("threshold_percentile").fail("needs one safety measure and no adapt.thresholds");
   }
   try {
     c.adapt.validate();
@@ -205,6 +211,7 @@ std::string to_yaml(const ExperimentConfig& c, const std::string& out) {
   for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) paths.push_back(map_path(c, out, k));
   maps["paths"] = paths;
   if (c.threshold_rule != "per_map") maps["threshold"] = c.threshold_rule;  // absent: older folders resume
+  if (c.threshold_percentile >= 0) maps["threshold_percentile"] = c.threshold_percentile;
   root["maps"] = maps;
   root["damages"] = c.damages;
   root["algorithms"] = c.algorithms;

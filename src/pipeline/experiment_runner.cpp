@@ -64,6 +64,24 @@ void check_episode_length(const ExperimentConfig& c, const MapForAdaptation& m) 
                     " s (maps.episode_duration; 0: the robot file's)");
 }
 
+// The one-measure threshold rules: pooled over the maps, and/or at maps.threshold_percentile.
+void set_thresholds(const ExperimentConfig& c, std::vector<ite::MapPrior>& priors) {
+  const bool pooled = c.threshold_rule == "pooled";
+  if (!pooled && c.threshold_percentile < 0) return;
+  const double percentile =
+      c.threshold_percentile >= 0 ? c.threshold_percentile : c.map_build.threshold.percentile;
+  const auto elites_safety = [](const ite::MapPrior& p) {
+    return std::vector<double>(p.safety.data(), p.safety.data() + p.safety.rows());
+  };
+  std::vector<double> all;
+  for (const auto& p : priors) {
+    const std::vector<double> own = elites_safety(p);
+    all.insert(all.end(), own.begin(), own.end());
+  }
+  const double shared = pooled ? stats::percentile(all, percentile) : 0.0;
+  for (auto& p : priors) p.thresholds = {pooled ? shared : stats::percentile(elites_safety(p), percentile)};
+}
+
 std::unique_ptr<RunContext> load_context(const ExperimentConfig& c, const std::string& out) {
   auto ctx = std::make_unique<RunContext>();
   ctx->config = &c;
@@ -78,13 +96,7 @@ std::unique_ptr<RunContext> load_context(const ExperimentConfig& c, const std::s
     check_episode_length(c, m);
     ctx->priors.push_back(make_map_prior(m, c.safety_measures, c.adapt.thresholds));
   }
-  if (c.threshold_rule == "pooled") {
-    std::vector<double> pooled;
-    for (const auto& p : ctx->priors)
-      pooled.insert(pooled.end(), p.safety.data(), p.safety.data() + p.safety.rows());
-    const double shared = stats::percentile(pooled, c.map_build.threshold.percentile);
-    for (auto& p : ctx->priors) p.thresholds = {shared};
-  }
+  set_thresholds(c, ctx->priors);
   return ctx;
 }
 

@@ -15,6 +15,7 @@
 #include "safeite/ite/trial_log.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
 #include "safeite/pipeline/experiment_runner.hpp"
+#include "safeite/pipeline/map_for_adaptation.hpp"
 
 namespace safeite::pipeline {
 namespace {
@@ -114,6 +115,40 @@ TEST(ExperimentRunner, RunsEveryPlannedRunOnceIntoItsOwnLog) {
         << rows[i + 1];
   }
   EXPECT_EQ(lines_of(ExperimentLayout(out).curves_csv()).size(), 1 + 3 * plan.size());
+}
+
+// maps.threshold_percentile moves each map's threshold to that percentile of its elites' safety:
+// 0 and 100 are the smallest and largest, and the map config's own percentile (50) is the stored one.
+TEST(ExperimentRunner, ThresholdPercentileSetsEachMapsThresholdFromItsElites) {
+  const std::string dir = scratch("runner_percentile");
+  tiny_experiment(dir);  // writes map.yaml
+  const auto threshold_at = [&](const std::string& percentile_line, const std::string& name) {
+    write_text(dir + "/" + name + ".yaml", "maps:\n  config: map.yaml\n  seeds: [5]\n  paths: [map.h5]\n" +
+                                               percentile_line +
+                                               "damages: [intact]\nalgorithms: [site]\nreplicates: 1\n"
+                                               "seed: 3\ntrials: 1\n");
+    const ExperimentConfig c = load_experiment_config(dir + "/" + name + ".yaml");
+    run(c, dir + "/" + name, false, 1);
+    const ite::TrialLogContents log = ite::read_trial_log(plan_runs(c, dir + "/" + name).at(0).log);
+    return log.header.config["thresholds"].at(0).get<double>();
+  };
+  const double stored = threshold_at("", "stored");
+  const double median = threshold_at("  threshold_percentile: 50\n", "p50");
+  const double lowest = threshold_at("  threshold_percentile: 0\n", "p0");
+  const double highest = threshold_at("  threshold_percentile: 100\n", "p100");
+  EXPECT_DOUBLE_EQ(median, stored);
+  const MapForAdaptation map = load_map_for_adaptation(dir + "/map.h5");
+  const ite::MapPrior prior = make_map_prior(map, {}, {});
+  EXPECT_DOUBLE_EQ(lowest, prior.safety.col(0).minCoeff());
+  EXPECT_DOUBLE_EQ(highest, prior.safety.col(0).maxCoeff());
+  EXPECT_LT(lowest, highest);
+  EXPECT_EQ(load_experiment_config(dir + "/p50/experiment.yaml").threshold_percentile, 50);
+
+  write_text(dir + "/bad.yaml",
+             "maps:\n  config: map.yaml\n  seeds: [5]\n  threshold_percentile: 101\n"
+             "damages: [intact]\nalgorithms: [site]\n");
+  EXPECT_NE(error_of([&] { load_experiment_config(dir + "/bad.yaml"); }).find("threshold_percentile"),
+            std::string::npos);
 }
 
 TEST(ExperimentRunner, ARerunReusesEveryFinishedLogAndTheMap) {

@@ -27,6 +27,10 @@ struct ExperimentConfig {
   // maps.threshold: "per_map" (each map's calibrated threshold) or "pooled" (one threshold for every
   // map: the map config's percentile rule over the elites of all maps together).
   std::string threshold_rule = "per_map";
+  // maps.threshold_percentile: the percentile of the elites' safety the threshold is set at, instead
+  // of the map config's (the maps' stored thresholds). Negative: not set. A sensitivity knob
+  // (docs/benchmark.md): the maps stay the same, only the line between safe and unsafe moves.
+  double threshold_percentile = -1;
   ite::AdaptConfig adapt;  // shared settings; algorithm and trial budget set per run
 };
 
