@@ -7,13 +7,15 @@ fraction of the intact robot's, and (beyond Cully et al., who had no safety crit
 
 Reads DIR/experiment.yaml, DIR/runs.csv, DIR/timing.json, every trial log DIR/logs/DAMAGE/ALGO/*.jsonl
 (the best speed of any trial, which IT&E reports, besides the best safe one) and the maps (their best
-elite's speed is the intact speed; MAP.stats.jsonl gives the build time).
+elite's speed is the intact speed; MAP.stats.jsonl gives the build time). An exported folder
+(results/<preset>/, scripts/export_results.py) has no logs and no maps: its log_summary.csv and
+maps/map<k>.json (+ .build.json) hold what the page reads of them. The map-level statistics and
+the pairs tests are report.py's (summarize_folder).
 
 Usage: hexapod_md.py DIR [--out docs/results-hexapod.md] [--commit SHA]
 """
 import argparse
 import csv
-import datetime
 import json
 import math
 import os
@@ -26,11 +28,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import map_file  # noqa: E402  (same folder: the map reader)
-import report  # noqa: E402  (same folder: quartiles, fmt_q, fmt_p, fmt_a12)
+import report  # noqa: E402  (same folder: the statistics, quartiles, fmt_q, fmt_p, fmt_a12)
 import trial_log  # noqa: E402  (same folder: the trial log reader)
 
-NAMES = {"ite": "IT&E", "site": "sIT&E", "site-delta": "sIT&E-delta", "site-budget": "sIT&E-B",
-         "moite": "MO-IT&E", "safeopt": "SafeOpt"}
 # What Cully et al. 2015 state (abstract and main text; ../shared/REFERENCE.md section 2). Their
 # per-damage speeds are in their Fig. 3 and are not restated here: no copy of the paper is at hand.
 CULLY = {"trials": "about 10 (at most 20)", "time": "under 2 minutes",
@@ -90,6 +90,32 @@ def read_map(path):
     return info
 
 
+def read_exported_map(d, k):
+    """The same from an exported folder: maps/map<k>.json (`safe-ite map show --json`) and
+    maps/map<k>.build.json (the build's last stats line)."""
+    path = os.path.join(d, "maps", f"map{k}.json")
+    if not os.path.exists(path):
+        fail(f"{path} not found (the exported map summary: scripts/export_results.py)")
+    with open(path) as f:
+        show = json.load(f)
+    info = {"path": path, "intact_speed": float(show["best_objective"]), "cells": int(show["filled_cells"])}
+    build = os.path.join(d, "maps", f"map{k}.build.json")
+    if os.path.exists(build):
+        with open(build) as f:
+            info["stats"] = json.load(f)
+    return info
+
+
+def exported(d):
+    return os.path.exists(os.path.join(d, "export.json"))
+
+
+def read_maps(d, exp):
+    if exported(d):
+        return [read_exported_map(d, k + 1) for k in range(len(map_paths(d, exp)))]
+    return [read_map(p) for p in map_paths(d, exp)]
+
+
 def read_log(path):
     """Best speed over every successful trial, and over the safe ones, from one trial log."""
     best, best_safe = math.nan, math.nan
@@ -106,18 +132,36 @@ def read_log(path):
     return best, best_safe
 
 
+def read_log_summary(d):
+    """{(damage, algorithm, map, replicate): best speed of any trial} of an exported folder."""
+    path = os.path.join(d, "log_summary.csv")
+    if not os.path.exists(path):
+        fail(f"{path} not found (what the page reads of the trial logs: scripts/export_results.py)")
+    with open(path) as f:
+        return {(r["damage"], r["algorithm"], int(r["map"]), int(r["replicate"])):
+                float(r["best_speed"]) if r["best_speed"] != "" else math.nan for r in csv.DictReader(f)}
+
+
 def read_runs(d, maps):
     path = os.path.join(d, "runs.csv")
     if not os.path.exists(path):
         fail(f"{path} not found")
+    summaries = read_log_summary(d) if exported(d) else None
     runs = []
     with open(path) as f:
         for r in csv.DictReader(f):
             m = int(r["map"])
-            log = os.path.join(d, "logs", r["damage"], r["algorithm"], f"map{m}_rep{r['replicate']}.jsonl")
-            if not os.path.exists(log):
-                fail(f"{log} not found (runs.csv names it)")
-            best, best_safe = read_log(log)
+            key = (r["damage"], r["algorithm"], m, int(r["replicate"]))
+            if summaries is not None:
+                if key not in summaries:
+                    fail(f"{os.path.join(d, 'log_summary.csv')} has no row for run {key} (runs.csv names it)")
+                best = summaries[key]
+                best_safe = float(r["best_safe_speed"]) if r["best_safe_speed"] != "" else math.nan
+            else:
+                log = os.path.join(d, "logs", r["damage"], r["algorithm"], f"map{m}_rep{r['replicate']}.jsonl")
+                if not os.path.exists(log):
+                    fail(f"{log} not found (runs.csv names it)")
+                best, best_safe = read_log(log)
             intact = maps[m - 1]["intact_speed"]
             runs.append({"damage": r["damage"], "algorithm": r["algorithm"], "map": m,
                          "trials": int(r["trials"]), "unsafe": int(r["unsafe_trials"]),
@@ -137,8 +181,8 @@ def robot_minutes(run, episode):
     return (run["trials"] * episode + (0.0 if math.isnan(run["wall_time_s"]) else run["wall_time_s"])) / 60
 
 
-def headline_table(runs, algorithms, episode):
-    rows = ["| | Cully et al. 2015 (IT&E) | " + " | ".join(NAMES.get(a, a) for a in algorithms) + " |",
+def headline_table(runs, algorithms, episode, label):
+    rows = ["| | Cully et al. 2015 (IT&E) | " + " | ".join(label(a) for a in algorithms) + " |",
             "|---|---|" + "---|" * len(algorithms)]
 
     def cells(fn, digits):
@@ -158,7 +202,7 @@ def headline_table(runs, algorithms, episode):
     return rows
 
 
-def damage_table(runs, damages, algorithms):
+def damage_table(runs, damages, algorithms, label):
     rows = ["| damage | algorithm | trials | stopped by the rule | best speed / intact | "
             "best safe speed / intact | unsafe trials | runs without a safe trial |",
             "|---|---|---|---|---|---|---|---|"]
@@ -167,29 +211,25 @@ def damage_table(runs, damages, algorithms):
             g = [r for r in runs if r["damage"] == d and r["algorithm"] == a]
             if not g:
                 continue
-            rows.append(f"| {d} | {NAMES.get(a, a)} | {fmt_q([r['trials'] for r in g], 0)} | "
+            rows.append(f"| {d} | {label(a)} | {fmt_q([r['trials'] for r in g], 0)} | "
                         f"{sum(r['stopped_by_rule'] for r in g)} of {len(g)} | "
                         f"{fmt_q([r['best_fraction'] for r in g], 2)} | {fmt_q([r['safe_fraction'] for r in g], 2)} | "
                         f"{fmt_q([r['unsafe'] for r in g], 0)} | {sum(r['no_safe'] for r in g)} |")
     return rows
 
 
-def tests_table(d, damages):
-    """sIT&E against IT&E and sIT&E-B against sIT&E, from report.py's summary.json (Holm within a damage)."""
-    path = os.path.join(d, "summary.json")
-    if not os.path.exists(path):
-        return ["(no summary.json: run `safe-ite report` on the folder for the pairwise tests)"]
-    with open(path) as f:
-        tests = json.load(f).get("tests", [])
-    rows = ["| damage | pair | pairs | unsafe trials: Holm p | A12 | "
+def tests_table(summary, damages, label):
+    """sIT&E against IT&E, sIT&E-B and sIT&E-delta against sIT&E: report.py's pairs tests (secondary)."""
+    rows = [f"These are {report.SECONDARY_LABEL}.", "",
+            "| damage | pair | pairs | unsafe trials: Holm p | A12 | "
             "best safe speed (no safe trial: 0): Holm p | A12 |",
             "|---|---|---|---|---|---|---|"]
     for dmg in damages:
         for a, b in (("ite", "site"), ("site", "site-budget"), ("site", "site-delta")):
-            t = next((t for t in tests if t["damage"] == dmg and {t["a"], t["b"]} == {a, b}), None)
+            t = next((t for t in summary["tests"] if t["damage"] == dmg and {t["a"], t["b"]} == {a, b}), None)
             if t is None:
                 continue
-            rows.append(f"| {dmg} | {NAMES[t['a']]} vs {NAMES[t['b']]} | {t['pairs']} | "
+            rows.append(f"| {dmg} | {label(t['a'])} vs {label(t['b'])} | {t['pairs']} | "
                         f"{report.fmt_p(t['p_holm_unsafe_trials'])} | {report.fmt_a12(t['a12_unsafe_trials'])} | "
                         f"{report.fmt_p(t['p_holm_best_safe_speed_no_safe_as_0'])} | "
                         f"{report.fmt_a12(t['a12_best_safe_speed_no_safe_as_0'])} |")
@@ -208,17 +248,16 @@ def maps_table(maps):
 
 
 def provenance(d, exp, commit):
-    timing = {}
-    if os.path.exists(os.path.join(d, "timing.json")):
-        with open(os.path.join(d, "timing.json")) as f:
-            timing = json.load(f)
+    timing = report.read_timing(d)
     machine = timing.get("machine", {})
-    commit = commit or timing.get("software", {}).get("git_commit", "unknown")
-    preset = os.path.relpath(exp['_preset'], SOURCE) if os.path.isabs(exp['_preset']) else exp['_preset']
-    return [f"- Preset: `{preset}`; "
-            f"command: `safe-ite experiment --config experiments/hexapod.yaml --out results/hexapod --threads 2`, "
-            f"then `scripts/hexapod_md.py results/hexapod`.",
-            f"- Commit {commit[:12]}; generated {datetime.date.today().isoformat()}; "
+    software = timing.get("software", {})
+    commit = commit or software.get("git_commit", "unknown")
+    fp = software.get("defaults_fingerprint")
+    return [f"- Preset: `{os.path.basename(exp['_preset'])}` (resolved config: "
+            f"`results/{os.path.basename(d)}/experiment.yaml`); command: `safe-ite experiment --config "
+            "experiments/hexapod.yaml --out results/hexapod --threads 2`, then "
+            "`scripts/export_results.py results/hexapod` and `scripts/results_pages.py`.",
+            f"- Commit {commit[:12]}; algorithm defaults' fingerprint {fp or 'not recorded'}; "
             f"{machine.get('nproc', '?')} cores, {timing.get('threads', '?')} threads.",
             f"- {timing.get('runs', '?')} runs; "
             f"adaptation {fmt(timing.get('adaptation_time_s', math.nan) / 60, 1)} min wall, "
@@ -226,11 +265,12 @@ def provenance(d, exp, commit):
             f"{fmt(timing.get('map_time_s', math.nan) / 60, 1)} min wall in this run."]
 
 
-def page(d, commit):
+def page(d, commit, options=report.DEFAULT_OPTIONS, discussion=None):
     exp = read_experiment(d)
-    maps = [read_map(p) for p in map_paths(d, exp)]
+    maps = read_maps(d, exp)
     runs = read_runs(d, maps)
-    algorithms = [a for a in exp["algorithms"] if any(r["algorithm"] == a for r in runs)]
+    _, summary, algos = report.summarize_folder(d, options)
+    algorithms = [a for a in summary["algorithms"] if any(r["algorithm"] == a for r in runs)]
     damages = [x for x in exp["damages"] if any(r["damage"] == x for r in runs)]
     episode = float(exp["maps"].get("episode_duration") or 0) or 5.0
     out = ["# Results: the hexapod (generated by scripts/hexapod_md.py; do not edit by hand)", "",
@@ -238,12 +278,15 @@ def page(d, commit):
            "## Beside Cully et al. (Nature 2015)", "",
            "Medians [quartiles] over every damage, map and replicate. The intact speed is the map's best "
            "elite (the undamaged robot's fastest gait in simulation).", "",
-           *headline_table(runs, algorithms, episode), "",
-           "## Per damage", "", *damage_table(runs, damages, algorithms), "",
-           "## Pairwise tests (paired Wilcoxon signed-rank, Holm-corrected per damage; A12 > 0.5: the first "
-           "is larger)", "", *tests_table(d, damages), "",
+           report.revalidation_note(summary), "",
+           *headline_table(runs, algorithms, episode, algos.label), "",
+           "## Per damage", "", *damage_table(runs, damages, algorithms, algos.label), "",
+           *report.map_effects_markdown(summary), "",
+           *report.per_map_markdown(summary), "",
+           "## Secondary: pairwise tests on pairs of (map, replicate) (paired Wilcoxon signed-rank, Holm-corrected "
+           "per damage; A12 > 0.5: the first is larger)", "", *tests_table(summary, damages, algos.label), "",
            "## The maps", "", *maps_table(maps), ""]
-    notes = os.path.join(SOURCE, "experiments", "hexapod-discussion.md")
+    notes = discussion if discussion is not None else os.path.join(SOURCE, "experiments", "hexapod-discussion.md")
     if os.path.exists(notes):
         with open(notes) as f:
             out += ["## Discussion", "", f.read().strip(), ""]
@@ -252,11 +295,12 @@ def page(d, commit):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("dir", metavar="DIR", help="output folder of safe-ite experiment (hexapod preset)")
+    ap.add_argument("dir", metavar="DIR", help="output folder of safe-ite experiment (hexapod preset), or its export")
     ap.add_argument("--out", default=os.path.join(SOURCE, "docs", "results-hexapod.md"))
     ap.add_argument("--commit", default="", help="commit to name (default: the one in DIR/timing.json)")
+    report.add_options(ap)
     args = ap.parse_args()
-    text = page(args.dir, args.commit)
+    text = page(args.dir, args.commit, report.options_of(args))
     with open(args.out, "w") as f:
         f.write(text)
     print(f"hexapod_md.py: wrote {args.out}")

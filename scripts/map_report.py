@@ -12,7 +12,6 @@ Usage: map_report.py MAP.h5 [--stats MAP.stats.jsonl] [--safe-ite PATH]
 import argparse
 import json
 import os
-import shutil
 import subprocess
 import sys
 
@@ -20,6 +19,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import algorithm_info  # noqa: E402  (same folder: finds the safe-ite binary)
 import map_file  # noqa: E402  (same folder: the map reader)
 
 CVT_INTERVALS = 12
@@ -32,14 +32,10 @@ def fail(msg):
 
 def find_safe_ite(given):
     """--safe-ite, else safe-ite on PATH, else the build tree's or the install prefix's binary."""
-    if given:
-        return given
-    candidates = [shutil.which("safe-ite"), os.path.join(HERE, "..", "build", "apps", "safe-ite"),
-                  os.path.join(HERE, "..", "..", "..", "bin", "safe-ite")]
-    for c in candidates:
-        if c and os.access(c, os.X_OK):
-            return c
-    fail("cannot find safe-ite (put it on PATH or give --safe-ite PATH)")
+    found = algorithm_info.find_safe_ite(given)
+    if not found:
+        fail("cannot find safe-ite (put it on PATH or give --safe-ite PATH)")
+    return found
 
 
 def map_show(safe_ite, path):

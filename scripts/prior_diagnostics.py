@@ -27,7 +27,8 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import report  # noqa: E402  (DAMAGE_ORDER, ALGO_LABEL)
+import algorithm_info  # noqa: E402  (the algorithms' order and titles)
+import report  # noqa: E402  (DAMAGE_ORDER, ordered)
 import trial_log  # noqa: E402  (the trial log reader)
 
 
@@ -67,34 +68,28 @@ def ratio(a, b):
     return a / b if b else math.nan
 
 
-def diagnostics_markdown(dir_, transfer_dir):
-    """The two Markdown tables described in the module docstring."""
-    args = argparse.Namespace(dir=dir_, transfer=transfer_dir)
-    truth = load_transfer(args.transfer)
-    with open(os.path.join(args.dir, "runs.csv")) as f:
+def compute(dir_, transfer_dir):
+    """The numbers of the two tables, as a JSON-able dict (scripts/export_results.py keeps it as
+    diagnostics.json, so that a results page made from committed data has them without the logs)."""
+    truth = load_transfer(transfer_dir)
+    with open(os.path.join(dir_, "runs.csv")) as f:
         runs = list(csv.DictReader(f))
-    damages = [d for d in report.DAMAGE_ORDER if any(r["damage"] == d for r in runs)]
-    algos = [a for a in report.ALGO_ORDER if any(r["algorithm"] == a for r in runs)]
+    names = {r["algorithm"] for r in runs}
+    algos = algorithm_info.Algorithms(names, algorithm_info.experiment_list(dir_, "algorithms")).order
+    damages = report.ordered({r["damage"] for r in runs},
+                             algorithm_info.experiment_list(dir_, "damages") or report.DAMAGE_ORDER)
     maps = sorted({int(r["map"]) for r in runs})
     missing = [(k, d) for k in maps for d in damages if (k, d) not in truth]
     if missing:
-        sys.exit(f"prior_diagnostics: no ground truth for (map, damage) {missing} in {args.transfer}")
-
-    L = ["### What the damaged robot really allows (ground truth of `safe-ite map transfer`)", "",
-         "Every elite of each map re-run once on the damaged robot without noise; medians over the "
-         f"{len(maps)} maps. *Map-safe*: the map's safety value is at or below the map's threshold.", "",
-         "| damage | valid cells | median safety change (BW) | map-safe cells still safe | map-unsafe cells now safe | "
-         "safe cells | fastest safe cell (m/s) | fastest safe among map-safe cells (m/s) | "
-         "maps whose fastest safe cell is map-unsafe |",
-         "|---|---|---|---|---|---|---|---|---|"]
-    oracle = {}
-    thresholds = {}
+        sys.exit(f"prior_diagnostics: no ground truth for (map, damage) {missing} in {transfer_dir}")
+    out = {"maps": maps, "damages": damages, "algorithms": algos, "ground_truth": [], "trials": []}
+    oracle, thresholds = {}, {}
     for d in damages:
         valid, shift, stay, become, safe, best, best_ms, unsafe_best = [], [], [], [], [], [], [], 0
         for k in maps:
             cells = truth[(k, d)]
             # The threshold of map k: the one every run on it used (from a trial log header).
-            logs = glob.glob(os.path.join(args.dir, "logs", d, "*", f"map{k}_rep*.jsonl"))
+            logs = glob.glob(os.path.join(dir_, "logs", d, "*", f"map{k}_rep*.jsonl"))
             header, _ = read_log(logs[0])
             thr = header["config"]["thresholds"][0]
             thresholds[k] = thr
@@ -115,9 +110,67 @@ def diagnostics_markdown(dir_, transfer_dir):
             best_ms.append(max(s_ms) if s_ms else math.nan)
             if s_all and (not s_ms or max(s_ms) < b):
                 unsafe_best += 1
-        L.append(f"| {d} | {pct(median(valid))} | {median(shift):+.3f} | {pct(median(stay))} | {pct(median(become))} | "
-                 f"{median(safe):.0f} | {median(best):.3f} | {median(best_ms):.3f} | {unsafe_best} of {len(maps)} |")
+        out["ground_truth"].append({
+            "damage": d, "valid": median(valid), "safety_change": median(shift), "map_safe_still_safe": median(stay),
+            "map_unsafe_now_safe": median(become), "safe_cells": median(safe), "fastest_safe": median(best),
+            "fastest_safe_map_safe": median(best_ms), "maps_fastest_safe_map_unsafe": unsafe_best})
+    for d in damages:
+        for a in algos:
+            out["trials"].append(algorithm_trials(dir_, truth, thresholds, oracle, maps, d, a))
+    return out
 
+
+def algorithm_trials(dir_, truth, thresholds, oracle, maps, d, a):
+    """Where one algorithm's trials went on one damage, over every run."""
+    n_ms = n_ms_unsafe = n_mu = n_mu_unsafe = 0
+    best_on_mu = with_safe = 0
+    shares = []
+    for k in maps:
+        cells, thr = truth[(k, d)], thresholds[k]
+        for path in sorted(glob.glob(os.path.join(dir_, "logs", d, a, f"map{k}_rep*.jsonl"))):
+            _, trials = read_log(path)
+            best = None
+            for t in trials:
+                if not t.get("ok", True):
+                    continue
+                map_safe = cells[t["cell"]]["map_safety"] <= thr
+                if map_safe:
+                    n_ms += 1
+                    n_ms_unsafe += not t["safe"]
+                else:
+                    n_mu += 1
+                    n_mu_unsafe += not t["safe"]
+                if t["safe"] and (best is None or t["speed"] > best["speed"]):
+                    best = t
+            if best is not None:
+                with_safe += 1
+                best_on_mu += cells[best["cell"]]["map_safety"] > thr
+            shares.append(ratio(best["speed"] if best else 0.0, oracle[(k, d)]))
+    return {"damage": d, "algorithm": a, "trials_map_safe": n_ms, "unsafe_map_safe": n_ms_unsafe,
+            "trials_map_unsafe": n_mu, "unsafe_map_unsafe": n_mu_unsafe, "runs_with_safe_trial": with_safe,
+            "best_safe_on_map_unsafe": best_on_mu, "of_optimum": median(shares)}
+
+
+def nan_of(x):
+    return math.nan if x is None else x
+
+
+def render(data, label=lambda a: a):
+    """The two Markdown tables described in the module docstring, from compute()'s dict (or the
+    diagnostics.json of an exported folder: null for NaN)."""
+    maps = data["maps"]
+    L = ["### What the damaged robot really allows (ground truth of `safe-ite map transfer`)", "",
+         "Every elite of each map re-run once on the damaged robot without noise; medians over the "
+         f"{len(maps)} maps. *Map-safe*: the map's safety value is at or below the map's threshold.", "",
+         "| damage | valid cells | median safety change (BW) | map-safe cells still safe | map-unsafe cells now safe | "
+         "safe cells | fastest safe cell (m/s) | fastest safe among map-safe cells (m/s) | "
+         "maps whose fastest safe cell is map-unsafe |",
+         "|---|---|---|---|---|---|---|---|---|"]
+    for g in data["ground_truth"]:
+        g = {k: nan_of(v) for k, v in g.items()}
+        L.append(f"| {g['damage']} | {pct(g['valid'])} | {g['safety_change']:+.3f} | {pct(g['map_safe_still_safe'])} | "
+                 f"{pct(g['map_unsafe_now_safe'])} | {g['safe_cells']:.0f} | {g['fastest_safe']:.3f} | "
+                 f"{g['fastest_safe_map_safe']:.3f} | {g['maps_fastest_safe_map_unsafe']} of {len(maps)} |")
     L += ["", "### What each algorithm did with the map (every trial of every run)", "",
           "*Trials on map-safe cells*: share of all trials; *unsafe among them / among the others*: share "
           "measured unsafe (with the trial's noise). *Best safe on a map-unsafe cell*: runs whose best safe "
@@ -127,36 +180,18 @@ def diagnostics_markdown(dir_, transfer_dir):
           "| damage | algorithm | trials on map-safe cells | unsafe among them | unsafe among the others | "
           "best safe on a map-unsafe cell | of the optimum |",
           "|---|---|---|---|---|---|---|"]
-    for d in damages:
-        for a in algos:
-            n_ms = n_ms_unsafe = n_mu = n_mu_unsafe = 0
-            best_on_mu = with_safe = 0
-            shares = []
-            for k in maps:
-                cells, thr = truth[(k, d)], thresholds[k]
-                for path in glob.glob(os.path.join(args.dir, "logs", d, a, f"map{k}_rep*.jsonl")):
-                    _, trials = read_log(path)
-                    best = None
-                    for t in trials:
-                        if not t.get("ok", True):
-                            continue
-                        map_safe = cells[t["cell"]]["map_safety"] <= thr
-                        if map_safe:
-                            n_ms += 1
-                            n_ms_unsafe += not t["safe"]
-                        else:
-                            n_mu += 1
-                            n_mu_unsafe += not t["safe"]
-                        if t["safe"] and (best is None or t["speed"] > best["speed"]):
-                            best = t
-                    if best is not None:
-                        with_safe += 1
-                        best_on_mu += cells[best["cell"]]["map_safety"] > thr
-                    shares.append(ratio(best["speed"] if best else 0.0, oracle[(k, d)]))
-            L.append(f"| {d} | {report.ALGO_LABEL.get(a, a)} | {pct(ratio(n_ms, n_ms + n_mu))} | "
-                     f"{pct(ratio(n_ms_unsafe, n_ms))} | {pct(ratio(n_mu_unsafe, n_mu))} | "
-                     f"{pct(ratio(best_on_mu, with_safe))} | {pct(median(shares))} |")
+    for t in data["trials"]:
+        n_ms, n_mu = t["trials_map_safe"], t["trials_map_unsafe"]
+        L.append(f"| {t['damage']} | {label(t['algorithm'])} | {pct(ratio(n_ms, n_ms + n_mu))} | "
+                 f"{pct(ratio(t['unsafe_map_safe'], n_ms))} | {pct(ratio(t['unsafe_map_unsafe'], n_mu))} | "
+                 f"{pct(ratio(t['best_safe_on_map_unsafe'], t['runs_with_safe_trial']))} | "
+                 f"{pct(nan_of(t['of_optimum']))} |")
     return "\n".join(L) + "\n"
+
+
+def diagnostics_markdown(dir_, transfer_dir, label=lambda a: a):
+    """render(compute(...)): the tables of an experiment folder and its ground truth."""
+    return render(compute(dir_, transfer_dir), label)
 
 
 def main():
@@ -165,7 +200,9 @@ def main():
     ap.add_argument("--transfer", required=True, help="folder with map<k>.csv from `safe-ite map transfer --csv`")
     ap.add_argument("--out", help="write the Markdown here instead of stdout")
     args = ap.parse_args()
-    text = diagnostics_markdown(args.dir, args.transfer)
+    rows = report.read_runs(os.path.join(args.dir, "runs.csv"))
+    algos = algorithm_info.Algorithms.of_folder(args.dir, {r["algorithm"] for r in rows})
+    text = diagnostics_markdown(args.dir, args.transfer, algos.label)
     if args.out:
         with open(args.out, "w") as f:
             f.write(text)

@@ -1,22 +1,24 @@
 #!/usr/bin/python3
-"""Writes docs/results.md from a `safe-ite experiment` output folder (never by hand).
+"""Writes docs/results.md from `safe-ite experiment` output folders (never by hand).
 
-Reads DIR/runs.csv (through report.py's functions), DIR/experiment.yaml, DIR/timing.json and
-DIR/fig_*.png; puts the measured medians beside the paper's (Papaspyros et al. 2016), the pairwise
-paired Wilcoxon signed-rank tests (Holm-corrected p, Vargha-Delaney A12), the figures, the machine,
-the wall time and the git commit, and marks the issue's targets met / not met. A discussion of the
-differences is taken from a short text file (default: experiments/discussion.md of the source tree)
-if it exists.
+Reads each DIR's runs.csv, experiment.yaml and timing.json through report.py (so the page has the
+report's statistics: the map-level effects first, the per-map medians, the pairs tests as a
+secondary table), draws the figures beside the page, and puts the measured medians beside the
+paper's (Papaspyros et al. 2016), with the machine, the wall time, the git commit of the binary
+and the algorithm defaults' fingerprint, and marks the issue's targets met / not met. A discussion
+of the differences is taken from a short text file (default: experiments/discussion.md of the
+source tree) if it exists.
+
+DIR is an experiment folder or an exported one (results/<preset>/, scripts/export_results.py);
+the page depends only on what an exported folder holds (no clock, no checkout state), so that
+scripts/results_pages.py can check a committed page against the committed data.
 
 Usage: results_md.py DIR [DIR ...] [--out docs/results.md] [--discussion FILE] [--transfer TDIR] [--commit SHA]
 """
 import argparse
-import datetime
 import json
 import math
 import os
-import shutil
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -40,17 +42,6 @@ PAPER_SPEED = {
     "site-delta": "(not in the paper)",
 }
 DAMAGE_NUMBER = {d: i + 1 for i, d in enumerate(report.DAMAGE_ORDER)}
-
-
-def git_commit():
-    try:
-        commit = subprocess.run(["git", "-C", SOURCE, "rev-parse", "HEAD"], capture_output=True, text=True,
-                                check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", SOURCE, "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True, check=True).stdout.strip()
-        return commit + (" (with uncommitted changes in the work tree)" if dirty else "")
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown (not a git checkout)"
 
 
 def preset_name(dir_):
@@ -169,38 +160,45 @@ def read_yaml(dir_):
 class Preset:
     """One experiment folder: its runs, summary, timing and resolved config."""
 
-    def __init__(self, dir_):
+    def __init__(self, dir_, options=report.DEFAULT_OPTIONS):
         self.dir = dir_
-        self.rows = report.read_runs(os.path.join(dir_, "runs.csv"))
-        self.summary = report.summarize(self.rows)
+        self.rows, self.summary, self.algorithms = report.summarize_folder(dir_, options)
         self.trials = max(r["trials"] for r in self.rows)
         self.name = preset_name(dir_)
         self.stem = os.path.splitext(self.name)[0]
         self.config = read_yaml(dir_)
-        self.timing = {}
-        if os.path.exists(os.path.join(dir_, "timing.json")):
-            with open(os.path.join(dir_, "timing.json")) as f:
-                self.timing = json.load(f)
+        self.timing = report.read_timing(dir_)
 
     def budget(self):
         return float((self.config.get("adapt") or {}).get("budget", math.nan))
 
+    def label(self, a):
+        return self.algorithms.label(a)
 
-def provenance(p, commit):
-    L = [f"- generated: {datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%dT%H:%M:%SZ')} "
-         f"from `{os.path.abspath(p.dir)}`"]
+
+def display_path(path, root=SOURCE):
+    """A path as the page shows it: relative to the source tree when inside it (the same page from
+    any checkout), else as given."""
+    full = os.path.abspath(path)
+    root = os.path.abspath(root)
+    return os.path.relpath(full, root) if full == root or full.startswith(root + os.sep) else path
+
+
+def provenance(p, commit, root=SOURCE):
+    L = [f"- data: `{display_path(p.dir, root)}` (runs.csv, experiment.yaml, timing.json)"]
     software = p.timing.get("software", {})
     if commit:
-        L.append(f"- git commit of the binary that ran the experiment: {commit} (given with --commit); "
-                 f"this page generated at {git_commit()}")
+        L.append(f"- git commit of the binary that ran the experiment: {commit} (given with --commit)")
     elif software.get("git_commit"):
         L.append(f"- git commit of the binary that ran the experiment: {software['git_commit']} "
-                 f"(safe-ite {software.get('version', '?')}); this page generated at {git_commit()}")
+                 f"(safe-ite {software.get('version', '?')})")
     else:
-        L.append(f"- git commit: {git_commit()} (the source tree at generation; timing.json names no commit)")
+        L.append("- git commit of the binary that ran the experiment: unknown (timing.json names none)")
+    fp = software.get("defaults_fingerprint")
+    L.append(f"- algorithm defaults' fingerprint (`safe-ite algorithms --json`): {fp}" if fp else
+             "- algorithm defaults' fingerprint: not recorded (an experiment run before safe-ite recorded it)")
     m = p.timing.get("machine", {})
-    L.append(f"- machine: `{m.get('uname', ' '.join(os.uname()))}`, nproc {m.get('nproc', os.cpu_count())}, "
-             f"{m.get('threads', '?')} threads used")
+    L.append(f"- machine: `{m.get('uname', '?')}`, nproc {m.get('nproc', '?')}, {m.get('threads', '?')} threads used")
     t = p.timing
     if t:
         L.append(f"- wall time of the last `safe-ite experiment` session: maps {t['map_time_s']:.0f} s "
@@ -214,34 +212,42 @@ def provenance(p, commit):
 
 
 def measured_table(p):
+    cols = p.summary["revalidation"]["columns"]
+    extra = [f"best safe speed m/s, re-validated (`{c}`)" for c in cols["speeds"]]
+    extra += ["runs recovered"] if cols["recovered"] else []
     L = ["Medians [first quartile, third quartile]; the paper's figures are for 30 trials"
          + (f", ours for {p.trials} (scale by {p.trials}/30 to compare)." if p.trials != 30 else "."), "",
+         report.revalidation_note(p.summary), "",
          "| damage | algorithm | unsafe trials (measured) | unsafe trials (paper) | "
          "best safe speed m/s, no safe trial as 0 (measured) | best safe speed m/s, runs with a safe trial "
-         "(measured) | best safe speed (paper) | runs without a safe trial |",
-         "|---" * 8 + "|"]
+         "(measured) | best safe speed (paper) | runs without a safe trial |"
+         + "".join(f" {x} |" for x in extra),
+         "|---" * (8 + len(extra)) + "|"]
     for c in p.summary["cells"]:
         d, a = c["damage"], c["algorithm"]
         paper = PAPER_UNSAFE.get(a, {"all": "(not in the paper)"})
         pu = paper.get(d, paper.get("all", "?"))
         label = f"{DAMAGE_NUMBER.get(d, '?')}: {d}"
-        L.append(f"| {label} | {report.ALGO_LABEL.get(a, a)} | {report.fmt_q(c['unsafe_trials'], 1)} | {pu} | "
+        values = [report.fmt_q(c[col], 3) for col in cols["speeds"]]
+        values += [report.fmt_pct(c[cols["recovered"]])] if cols["recovered"] else []
+        L.append(f"| {label} | {p.label(a)} | {report.fmt_q(c['unsafe_trials'], 1)} | {pu} | "
                  f"{report.fmt_q(c['best_safe_speed_no_safe_as_0'], 3)} | {report.fmt_q(c['best_safe_speed'], 3)} | "
-                 f"{PAPER_SPEED.get(a, '(not in the paper)')} | {c['runs_without_safe_trial']} |")
+                 f"{PAPER_SPEED.get(a, '(not in the paper)')} | {c['runs_without_safe_trial']} |"
+                 + "".join(f" {v} |" for v in values))
     return L
 
 
 def tests_table(p):
-    L = ["Two-sided Wilcoxon signed-rank tests on runs paired by (map, replicate): for one damage the "
-         "algorithms' runs with the same map and replicate share the map and the replicate seed, so "
-         "every trial meets the same noise draw (docs/experiment.md, \"Statistics\"). Holm p: corrected "
-         "within each damage and metric, over all algorithm pairs. A12: Vargha-Delaney probability that a "
-         "run of the first algorithm has the larger value (ties count half; 0.5: no difference). Best "
-         "safe speed counts a run without a safe trial as 0.", "",
+    L = [f"These are {report.SECONDARY_LABEL}. Two-sided Wilcoxon signed-rank tests on runs paired by (map, "
+         "replicate): for one damage the algorithms' runs with the same map and replicate share the map and the "
+         "replicate seed, so every trial meets the same noise draw (docs/experiment.md, \"Statistics\"). Holm p: "
+         "corrected within each damage and metric, over all algorithm pairs. A12: Vargha-Delaney probability that "
+         "a run of the first algorithm has the larger value (ties count half; 0.5: no difference). Best safe "
+         "speed counts a run without a safe trial as 0.", "",
          "| damage | pair | pairs | best safe speed: Holm p | A12 | unsafe trials: Holm p | A12 |",
          "|---" * 7 + "|"]
     for t in p.summary["tests"]:
-        pair = f"{report.ALGO_LABEL.get(t['a'], t['a'])} vs {report.ALGO_LABEL.get(t['b'], t['b'])}"
+        pair = f"{p.label(t['a'])} vs {p.label(t['b'])}"
         cols = [str(t["pairs"])]
         for metric in report.PAIRED_METRICS:
             cols += [report.fmt_p(t[f"p_holm_{metric}"]), report.fmt_a12(t[f"a12_{metric}"])]
@@ -249,17 +255,14 @@ def tests_table(p):
     return L
 
 
-def copy_figures(p, out_dir, stem):
-    if not os.path.exists(os.path.join(p.dir, "fig_comparison.png")):
-        report.plot_comparison(p.rows, p.summary, os.path.join(p.dir, "fig_comparison.png"))
-    figures = []
-    for name in ("fig_comparison.png", "fig_curves.png"):
-        src = os.path.join(p.dir, name)
-        if os.path.exists(src):
-            dst = f"{stem}_{name}"
-            shutil.copyfile(src, os.path.join(out_dir, dst))
-            figures.append(dst)
-    return figures
+def figures(p, out_dir, stem, draw):
+    """The figures' file names beside the page (`stem`_fig_*.png); drawn there when `draw`."""
+    names = ["fig_comparison.png", "fig_maps.png"]
+    if os.path.exists(os.path.join(p.dir, "curves.csv")):
+        names.append("fig_curves.png")
+    if draw:
+        report.write_figures(p.dir, p.rows, p.summary, p.algorithms, out_dir, prefix=f"{stem}_")
+    return [f"{stem}_{n}" for n in names]
 
 
 def preset_section(p, args, out_dir, stem, h):
@@ -276,23 +279,27 @@ def preset_section(p, args, out_dir, stem, h):
           f"{len(p.summary['algorithms'])} algorithms x {n_maps} maps x "
           f"{max(int(r['replicate']) for r in p.rows)} replicates, {p.trials} trials each "
           f"({', '.join(map(str, runs_per))} runs per damage and algorithm).", ""]
-    L += [f"{h} Provenance", ""] + provenance(p, args.commit) + [""]
+    L += [f"{h} Provenance", ""] + provenance(p, args.commit, args.root) + [""]
     L += [f"{h} Measured beside the paper", ""] + measured_table(p) + [""]
-    L += [f"{h} Pairwise tests", ""] + tests_table(p) + [""]
+    L += report.map_effects_markdown(p.summary, h) + [""]
+    L += report.per_map_markdown(p.summary, h) + [""]
+    L += [f"{h} Secondary: pairwise tests on pairs of (map, replicate)", ""] + tests_table(p) + [""]
     L += [f"{h} Figures", ""]
-    for f in copy_figures(p, out_dir, stem):
+    for f in figures(p, out_dir, stem, args.figures):
         L += [f"![{f}]({f})", ""]
-    L += ["Upper row: best safe speed of every run; lower row: unsafe trials; black lines: medians "
-          "(the paper's Fig. 2 layout; solid: over the runs with a safe trial, dashed: runs without a safe "
-          "trial counted as 0, drawn as crosses at 0).", ""]
+    L += ["fig_comparison: best safe speed of every run (as measured; as re-validated, when it was run) and unsafe "
+          "trials; black lines: medians (the paper's Fig. 2 layout; solid: over the runs with a safe trial, dashed: "
+          "runs without a safe trial counted as 0, drawn as crosses at 0). fig_maps: each map's median, one line "
+          "per map. fig_curves: median best safe speed after each trial.", ""]
     L += [f"{h} The issue's targets", "", "| target | damage | result | measured |", "|---|---|---|---|"]
     tg = targets(p.summary, p.trials, p.budget())
     for name, d, met, detail in tg:
         L.append(f"| {name} | {d} | {'met' if met else '**not met**'} | {detail} |")
-    L += ["", f"{sum(1 for t in tg if t[2])} of {len(tg)} target checks met.", ""]
+    L += ["", f"{sum(1 for t in tg if t[2])} of {len(tg)} target checks met (the p-value targets use the "
+          "secondary pairs test).", ""]
     import videos_md  # the clips of `safe-ite videos DIR`, if it was run
     L.extend(line.replace("## ", h + " ", 1) if line.startswith("## ") else line
-             for line in videos_md.section(p.dir, out_dir, stem))
+             for line in videos_md.section(p.dir, out_dir, stem, copy=args.figures, label=p.label))
     return L
 
 
@@ -311,10 +318,16 @@ def side_by_side(presets):
         for c in p.summary["cells"]:
             if (c["damage"], c["algorithm"]) not in keys:
                 keys.append((c["damage"], c["algorithm"]))
-    keys.sort(key=lambda k: (report.DAMAGE_ORDER.index(k[0]) if k[0] in report.DAMAGE_ORDER else 99,
-                             report.ALGO_ORDER.index(k[1]) if k[1] in report.ALGO_ORDER else 99))
+    damages = report.ordered({k[0] for k in keys}, presets[0].summary["damages"])
+    algos = []
+    for p in presets:
+        algos += [a for a in p.summary["algorithms"] if a not in algos]
+    keys.sort(key=lambda k: (damages.index(k[0]), algos.index(k[1])))
+    label = {}
+    for p in reversed(presets):
+        label.update(p.summary["algorithm_titles"])
     for d, a in keys:
-        row = f"| {DAMAGE_NUMBER.get(d, '?')}: {d} | {report.ALGO_LABEL.get(a, a)} |"
+        row = f"| {DAMAGE_NUMBER.get(d, '?')}: {d} | {label.get(a, a)} |"
         for p in presets:
             c = cell_of(p.summary, d, a)
             row += (f" {fmt(c['unsafe_trials'][1], 1)} | {fmt(c['best_safe_speed_no_safe_as_0'][1], 3)} | "
@@ -323,21 +336,30 @@ def side_by_side(presets):
     return L
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("dirs", nargs="+", metavar="DIR",
-                    help="experiment output folder(s) (each holds runs.csv); several: the presets side by side")
-    ap.add_argument("--out", default=os.path.join(SOURCE, "docs", "results.md"))
-    ap.add_argument("--discussion", default=os.path.join(SOURCE, "experiments", "discussion.md"))
-    ap.add_argument("--transfer", default="",
-                    help="folder of `safe-ite map transfer --damage all --csv map<k>.csv` files for the first "
-                         "experiment's maps: adds the prior diagnostics section (scripts/prior_diagnostics.py)")
-    ap.add_argument("--commit", default="",
-                    help="git commit of the binary that ran the experiment, if timing.json does not name it "
-                         "(experiments run before safe-ite 0.2.0)")
-    args = ap.parse_args()
+def why_section(first, args):
+    """The prior diagnostics of the first preset: from the trial logs and --transfer, or from the
+    diagnostics.json an exported folder keeps (scripts/export_results.py --transfer); [] if neither."""
+    import prior_diagnostics
+    saved = os.path.join(first.dir, "diagnostics.json")
+    if args.transfer:
+        text = prior_diagnostics.diagnostics_markdown(first.dir, args.transfer, first.label)
+        source = f"`safe-ite map transfer` ground truth in `{display_path(args.transfer, args.root)}`"
+    elif os.path.exists(saved):
+        with open(saved) as f:
+            text = prior_diagnostics.render(json.load(f), first.label)
+        source = (f"`safe-ite map transfer` ground truth, as kept in "
+                  f"`{display_path(saved, args.root)}` when the folder was exported")
+    else:
+        return []
+    return ["## Why: what the maps predicted, and what the damaged robot allowed", "",
+            f"Generated by scripts/prior_diagnostics.py from the trial logs of `{first.name}` and from {source}.", "",
+            text.strip(), ""]
 
-    presets = [Preset(d) for d in args.dirs]
+
+def page(args):
+    """The page's text; its figures drawn beside args.out when args.figures. `args`: dirs, out,
+    discussion, transfer, commit, root (paths on the page are shown relative to it), figures, options."""
+    presets = [Preset(d, args.options) for d in args.dirs]
     stems = [p.stem for p in presets]
     for i, p in enumerate(presets):  # two runs of one preset: their figures must not overwrite each other
         if stems.count(p.stem) > 1:
@@ -353,13 +375,8 @@ def main():
         L += ["## The presets side by side", ""] + side_by_side(presets) + [""]
         for p in presets:
             L += [f"## Preset `{p.name}`", ""] + preset_section(p, args, out_dir, f"{stem}_{p.stem}", "###")
-    if args.transfer:
-        import prior_diagnostics
-        L += ["## Why: what the maps predicted, and what the damaged robot allowed", "",
-              f"Generated by scripts/prior_diagnostics.py from the trial logs of `{presets[0].name}` and from "
-              f"`safe-ite map transfer` ground truth in `{args.transfer}`.", "",
-              prior_diagnostics.diagnostics_markdown(presets[0].dir, args.transfer).strip(), ""]
-    discussion = os.path.relpath(args.discussion, SOURCE) if args.discussion.startswith(SOURCE) else args.discussion
+    L += why_section(presets[0], args)
+    discussion = display_path(args.discussion, args.root)
     L += ["## Discussion of the differences", "",
           f"<!-- From {discussion} "
           "(written by people, kept short); the rest of this file is generated. -->", ""]
@@ -367,10 +384,31 @@ def main():
         with open(args.discussion) as f:
             L.append(f.read().strip())
     else:
-        L.append("*No discussion written yet (experiments/discussion.md does not exist).*")
+        L.append(f"*No discussion written yet ({discussion} does not exist).*")
     L.append("")
+    return "\n".join(L)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("dirs", nargs="+", metavar="DIR",
+                    help="experiment output folder(s) (each holds runs.csv); several: the presets side by side")
+    ap.add_argument("--out", default=os.path.join(SOURCE, "docs", "results.md"))
+    ap.add_argument("--discussion", default=os.path.join(SOURCE, "experiments", "discussion.md"))
+    ap.add_argument("--transfer", default="",
+                    help="folder of `safe-ite map transfer --damage all --csv map<k>.csv` files for the first "
+                         "experiment's maps: adds the prior diagnostics section (scripts/prior_diagnostics.py)")
+    ap.add_argument("--commit", default="",
+                    help="git commit of the binary that ran the experiment, if timing.json does not name it "
+                         "(experiments run before safe-ite 0.2.0)")
+    ap.add_argument("--no-figures", dest="figures", action="store_false", help="write the page only")
+    report.add_options(ap)
+    args = ap.parse_args()
+    args.options = report.options_of(args)
+    args.root = SOURCE
+    text = page(args)
     with open(args.out, "w") as f:
-        f.write("\n".join(L))
+        f.write(text)
     print(f"wrote {args.out}")
 
 

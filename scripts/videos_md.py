@@ -12,15 +12,17 @@ import shutil
 import sys
 
 
-def section(exp_dir, out_dir, stem):
-    """Markdown lines (empty if DIR has no videos); copies the files to OUT_DIR/STEM_videos/."""
+def section(exp_dir, out_dir, stem, copy=True, label=None):
+    """Markdown lines (empty if DIR has no videos/index.json). With `copy`, the clips and plots that
+    DIR/videos holds are copied to OUT_DIR/STEM_videos/ (an exported folder keeps only index.json:
+    its clips are the ones already beside the page)."""
     index_path = os.path.join(exp_dir, "videos", "index.json")
     if not os.path.exists(index_path):
         return []
     with open(index_path) as f:
         index = json.load(f)
+    label = label or {"site": "sIT&E", "ite": "IT&E"}.get
     target = os.path.join(out_dir, f"{stem}_videos")
-    os.makedirs(target, exist_ok=True)
     L = ["## The gaits", "",
          "Per damage, the best safe gait sIT&E found and the best (fastest) gait IT&E found, replayed "
          "without noise, each beside its contact forces (safety statistic dashed, threshold red) and footfall "
@@ -29,8 +31,11 @@ def section(exp_dir, out_dir, stem):
          "|---|---|---|---|---|---|"]
     for e in index:
         for key in ("video", "plot"):
-            shutil.copyfile(os.path.join(exp_dir, "videos", e[key]), os.path.join(target, e[key]))
-        name = ("sIT&E " if e["algorithm"] == "site" else "IT&E ") + e["role"]
+            src = os.path.join(exp_dir, "videos", e[key])
+            if copy and os.path.exists(src):
+                os.makedirs(target, exist_ok=True)
+                shutil.copyfile(src, os.path.join(target, e[key]))
+        name = f"{label(e['algorithm']) or e['algorithm']} {e['role']}"
         link = f"{stem}_videos"
         L.append(f"| {e['damage']} | {name} | {e['logged_speed']:.3f} | {'yes' if e['logged_safe'] else 'no'} "
                  f"| ![{name}]({link}/{e['video']}) | ![forces]({link}/{e['plot']}) |")

@@ -21,6 +21,7 @@
 #include "safeite/core/stats.hpp"
 #include "safeite/core/task_farm.hpp"
 #include "safeite/core/version.hpp"
+#include "safeite/ite/algorithm_registry.hpp"
 #include "safeite/pipeline/adaptation_session.hpp"
 #include "safeite/pipeline/experiment_maps.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
@@ -192,7 +193,12 @@ void finish_experiment(nlohmann::json& result, const std::vector<RunSpec>& runs,
   result["runs_run"] = runs.size() - skipped;
   result["finished"] = ite::utc_timestamp();
   result["machine"] = machine_json(threads);
-  result["software"] = {{"version", kVersion}, {"git_commit", kGitCommit}};
+  // The fingerprint of every algorithm's defaults (`safe-ite algorithms --json`): what a frozen
+  // benchmark checks its held-out run against (scripts/report.py copies it into summary.json as
+  // `defaults_fingerprint`).
+  result["software"] = {{"version", kVersion},
+                        {"git_commit", kGitCommit},
+                        {"defaults_fingerprint", ite::defaults_fingerprint()}};
   write_results(runs, request.out);
   // For docs/results.md (scripts/results_md.py): times of this invocation (a resumed experiment's
   // earlier sessions are not included) and the machine.

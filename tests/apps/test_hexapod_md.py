@@ -106,7 +106,7 @@ def check_page(text, expected):
     check(row in text, f"per-damage row missing: {row}")
     for needle in ("| 1 | 400 | 3 | 0.400 | 1.0 min | 6.7 |", "| 2 | 400 | 3 | 0.500 | 2.0 min | 3.3 |",
                    "Commit abcdef123456", "about 10 (at most 20)", "under 2 minutes",
-                   "(no summary.json: run `safe-ite report`"):
+                   "## Map-level effects", "## Secondary: pairwise tests"):
         check(needle in text, f"page lacks {needle!r}")
 
 

@@ -43,6 +43,7 @@ UNSAFE = {
     ("combined", "site"): [12, 14, 15, 13, 16, 14, 11, 14],
     ("combined", "moite"): [30, 30, 30, 30, 30, 30, 30, 30],
 }
+TITLES = {"ite": "IT&E", "moite": "MO-IT&E", "site": "sIT&E", "site-budget": "sIT&E-B"}
 failures = []
 
 
@@ -69,6 +70,10 @@ def write_inputs(d, rows_order_seed=3):
         for dmg, alg, k, r, s, _, _ in rows:
             for t in (1, 2, 3):
                 w.writerow([dmg, alg, k, r, t, s if t == 3 or s == "" else ""])
+    # The titles as an exported folder keeps them (scripts/export_results.py), so that the pages do
+    # not depend on the binary at hand.
+    with open(os.path.join(d, "algorithms.json"), "w") as f:
+        json.dump({"algorithms": [{"name": a, "title": t} for a, t in TITLES.items()]}, f)
     return rows
 
 
@@ -247,7 +252,8 @@ def check_side_by_side(d, scripts):
     for name, extra in (("paper.yaml", ""), ("safe-ite.yaml", "adapt:\n  budget: 2.0\n")):
         p = os.path.join(d, "side", os.path.splitext(name)[0])
         os.makedirs(p)
-        shutil.copyfile(os.path.join(d, "runs.csv"), os.path.join(p, "runs.csv"))
+        for f in ("runs.csv", "algorithms.json"):
+            shutil.copyfile(os.path.join(d, f), os.path.join(p, f))
         with open(os.path.join(p, "experiment.yaml"), "w") as f:
             f.write(f"# Resolved by safe-ite experiment from /x/experiments/{name}\n{extra}")
         dirs.append(p)
@@ -260,7 +266,8 @@ def check_side_by_side(d, scripts):
     with open(page) as f:
         text = f.read()
     for needle in ("## The presets side by side", "| `paper.yaml` unsafe trials |", "| `safe-ite.yaml` unsafe trials |",
-                   "## Preset `paper.yaml`", "### Pairwise tests", "| 2: locked_hip | sIT&E-B | - | - | - | 4.0 |",
+                   "## Preset `paper.yaml`", "### Secondary: pairwise tests", "### Map-level effects",
+                   "| 2: locked_hip | sIT&E-B | - | - | - | 4.0 |",
                    "| site-budget median unsafe trials <= B + 1 = 3 | locked_hip | **not met** | median 4.0 |",
                    "results_paper_fig_comparison.png", "results_safe-ite_fig_comparison.png"):
         check(needle in text, f"side-by-side page lacks {needle!r}")

@@ -11,6 +11,8 @@
 #include "pipeline_sim_fixture.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/experiment_layout.hpp"
+#include "safeite/core/io.hpp"
+#include "safeite/ite/algorithm_registry.hpp"
 #include "safeite/ite/trial_log.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
 #include "safeite/pipeline/experiment_runner.hpp"
@@ -82,6 +84,9 @@ TEST(ExperimentRunner, RunsEveryPlannedRunOnceIntoItsOwnLog) {
   EXPECT_EQ(j["runs_run"], 8);
   EXPECT_EQ(j["runs_skipped"], 0);
   EXPECT_EQ(j["maps"][0]["action"], "built");
+  // timing.json names the algorithm defaults the runs used (scripts/report.py: summary.json).
+  const nlohmann::json timing = nlohmann::json::parse(io::read_file(ExperimentLayout(out).timing_json()));
+  EXPECT_EQ(timing["software"]["defaults_fingerprint"], ite::defaults_fingerprint());
 
   std::set<std::string> logs;
   for (const RunSpec& r : plan) {

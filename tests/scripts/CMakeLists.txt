@@ -20,3 +20,18 @@ else()
     COMMAND sh -c "echo 'dependency_graph: skipped: the committed diagram is of the full build (sim, MPI, Python module)'; exit 77")
 endif()
 set_tests_properties(dependency_graph PROPERTIES LABELS unit TIMEOUT 60 SKIP_RETURN_CODE 77)
+
+# Map-level statistics (scripts/map_stats.py, report.py): the sign-flip test and the hierarchical
+# bootstrap against brute-force enumerations, Holm, the per-map medians of a tiny runs.csv.
+add_test(NAME map_stats
+  COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_map_stats.py ${PROJECT_SOURCE_DIR}/scripts)
+# The committed-data pipeline (scripts/export_results.py, scripts/results_pages.py) on synthetic
+# experiment folders, with a stand-in safe-ite.
+add_test(NAME results_pages_generator
+  COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_results_pages.py ${PROJECT_SOURCE_DIR}/scripts)
+# The committed results pages (docs/results*.md) against what results_pages.py makes of the committed
+# data (results/<preset>/): stale when they differ. No committed data: skipped (exit 77).
+add_test(NAME results_pages_current
+  COMMAND ${SAFEITE_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/results_pages.py --check --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(map_stats results_pages_generator results_pages_current PROPERTIES LABELS unit TIMEOUT 300
+  SKIP_RETURN_CODE 77)

@@ -1,0 +1,212 @@
+#!/usr/bin/python3
+"""Exports the small tables of a `safe-ite experiment` folder into results/<preset>/ (committed data).
+
+The results pages (docs/results*.md) are made from what this writes, and nothing else, so that
+anyone can regenerate and audit them from the repository (scripts/results_pages.py). The trial logs
+and the maps stay out (large); what the pages read of them is kept as small summaries:
+
+  runs.csv, curves.csv     copied (curves.csv only up to --max-curves-mb; without it no curve figure)
+  experiment.yaml          the resolved config that produced the runs
+  timing.json              machine, wall times, software (version, git commit, defaults_fingerprint)
+  algorithms.json          `safe-ite algorithms --json` at export: the titles and the defaults'
+                           fingerprint, so that a page does not depend on the binary at hand
+  maps/map<k>.json         `safe-ite map show --json` of each map ("map": its file name only)
+  maps/map<k>.build.json   the map build's last stats line (map<k>.stats.jsonl), if it has one
+  log_summary.csv          per run, the best speed of any successful trial (the logs' only number the
+                           hexapod page needs beside runs.csv)
+  diagnostics.json         with --transfer: scripts/prior_diagnostics.py's numbers (the "Why" section)
+  videos/index.json        the clip index of `safe-ite videos DIR`, if it was run (the clips are
+                           the ones already beside the page)
+  summary.json, summary.md report.py's statistics, recomputed from the exported files
+  export.json              what was exported (format version, file list)
+
+Usage: export_results.py DIR [--out results/<preset>] [--transfer TDIR] [--safe-ite PATH]
+                             [--max-curves-mb N]
+Without --out the files are added to DIR itself (an experiment run with --out results/<preset>).
+"""
+import argparse
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import algorithm_info  # noqa: E402  (same folder)
+
+FORMAT = "safe-ite-results"
+VERSION = 1
+# The files a committed results folder may hold (.gitignore lets exactly these through).
+TOP_FILES = ["runs.csv", "curves.csv", "experiment.yaml", "timing.json", "algorithms.json", "log_summary.csv",
+             "diagnostics.json", "summary.json", "summary.md", "export.json"]
+COPIED = ["runs.csv", "experiment.yaml", "timing.json"]
+
+
+def fail(msg):
+    print(f"export_results: error: {msg}", file=sys.stderr)
+    sys.exit(1)
+
+
+def exported_files(dir_):
+    """The relative paths of the export files present in dir_ (TOP_FILES, maps/*.json,
+    videos/index.json), sorted."""
+    out = [f for f in TOP_FILES if os.path.isfile(os.path.join(dir_, f))]
+    maps = os.path.join(dir_, "maps")
+    if os.path.isdir(maps):
+        out += [os.path.join("maps", f) for f in sorted(os.listdir(maps)) if f.endswith(".json")]
+    if os.path.isfile(os.path.join(dir_, "videos", "index.json")):
+        out.append(os.path.join("videos", "index.json"))
+    return sorted(out)
+
+
+def copy_export(src, dst):
+    """Copies only the export files of src into dst (what a checkout of the repository holds)."""
+    for f in exported_files(src):
+        os.makedirs(os.path.dirname(os.path.join(dst, f)), exist_ok=True)
+        shutil.copyfile(os.path.join(src, f), os.path.join(dst, f))
+
+
+def map_paths(dir_, exp):
+    maps = exp.get("maps") or {}
+    paths = maps.get("paths") or []
+    n = len(maps.get("seeds") or []) or len(paths)
+    return [paths[i] if i < len(paths) and paths[i] else os.path.join(dir_, "maps", f"map{i + 1}.h5")
+            for i in range(n)]
+
+
+def map_summary(path, safe_ite):
+    """`safe-ite map show --json` of one map, else (no binary) its best objective and filled cells
+    from scripts/map_file.py."""
+    if safe_ite:
+        r = subprocess.run([safe_ite, "map", "show", path, "--json"], capture_output=True, text=True)
+        if r.returncode != 0:
+            fail(f"safe-ite map show {path}: {r.stderr.strip()}")
+        show = json.loads(r.stdout)
+    else:
+        import map_file
+        with map_file.open_map(path) as m:
+            objective = m.objectives
+        show = {"best_objective": float(objective.max()), "filled_cells": int(objective.size)}
+    show["map"] = os.path.basename(path)
+    return show
+
+
+def export_maps(dir_, out, exp, safe_ite):
+    for k, path in enumerate(map_paths(dir_, exp), start=1):
+        if not os.path.exists(path) and os.path.exists(os.path.join(out, "maps", f"map{k}.json")):
+            continue  # an exported folder exported again: its map summaries stay
+        if not os.path.exists(path):
+            fail(f"map {k}: {path} not found (the map summaries are made from the maps)")
+        os.makedirs(os.path.join(out, "maps"), exist_ok=True)
+        write_json(os.path.join(out, "maps", f"map{k}.json"), map_summary(path, safe_ite))
+        stats = os.path.splitext(path)[0] + ".stats.jsonl"
+        if os.path.exists(stats):
+            with open(stats) as f:
+                lines = [json.loads(x) for x in f if x.strip()]
+            if lines:
+                write_json(os.path.join(out, "maps", f"map{k}.build.json"), lines[-1])
+
+
+def export_log_summary(dir_, out):
+    import hexapod_md  # read_log: the best speed of any successful trial, and of the safe ones
+    if not os.path.isdir(os.path.join(dir_, "logs")) and os.path.exists(os.path.join(out, "log_summary.csv")):
+        return  # an exported folder exported again: its log summary stays
+    with open(os.path.join(dir_, "runs.csv"), newline="") as f:
+        runs = list(csv.DictReader(f))
+    lines = ["damage,algorithm,map,replicate,best_speed"]
+    for r in runs:
+        log = os.path.join(dir_, "logs", r["damage"], r["algorithm"], f"map{r['map']}_rep{r['replicate']}.jsonl")
+        if not os.path.exists(log):
+            fail(f"{log} not found (runs.csv names it)")
+        best, _ = hexapod_md.read_log(log)
+        lines.append(f"{r['damage']},{r['algorithm']},{r['map']},{r['replicate']},"
+                     + ("" if best != best else repr(float(best))))
+    with open(os.path.join(out, "log_summary.csv"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def write_json(path, data):
+    with open(path, "w") as f:
+        json.dump(data, f, indent=1, sort_keys=True)
+        f.write("\n")
+
+
+def read_experiment(dir_):
+    import yaml
+    path = os.path.join(dir_, "experiment.yaml")
+    if not os.path.exists(path):
+        fail(f"{path}: no such file (is this an experiment output folder?)")
+    with open(path) as f:
+        return yaml.safe_load(f) or {}
+
+
+def export(dir_, out, transfer="", safe_ite=None, max_curves_mb=4.0):
+    """Writes the export of experiment folder dir_ into out (may be dir_ itself); returns its files."""
+    for f in ("runs.csv", "experiment.yaml"):
+        if not os.path.exists(os.path.join(dir_, f)):
+            fail(f"{os.path.join(dir_, f)}: no such file (is this an experiment output folder?)")
+    exp = read_experiment(dir_)
+    binary = algorithm_info.find_safe_ite(safe_ite)
+    os.makedirs(out, exist_ok=True)
+    same = os.path.abspath(dir_) == os.path.abspath(out)
+    for f in COPIED:
+        if not same and os.path.exists(os.path.join(dir_, f)):
+            shutil.copyfile(os.path.join(dir_, f), os.path.join(out, f))
+    curves = os.path.join(dir_, "curves.csv")
+    if os.path.exists(curves) and os.path.getsize(curves) <= max_curves_mb * 1e6:
+        if not same:
+            shutil.copyfile(curves, os.path.join(out, "curves.csv"))
+    elif os.path.exists(curves) and same:
+        fail(f"{curves} is larger than --max-curves-mb {max_curves_mb:g}: export into another folder (--out)")
+    elif os.path.exists(os.path.join(out, "curves.csv")):
+        os.remove(os.path.join(out, "curves.csv"))  # an earlier export's
+    registry = algorithm_info.registry_from_binary(binary)
+    if registry is None:
+        fail("no safe-ite binary answered `algorithms --json` (give --safe-ite PATH): the titles and the "
+             "defaults' fingerprint are part of the export")
+    write_json(os.path.join(out, "algorithms.json"), registry)
+    export_maps(dir_, out, exp, binary)
+    export_log_summary(dir_, out)
+    if transfer:
+        import prior_diagnostics
+        import report
+        write_json(os.path.join(out, "diagnostics.json"),
+                   report.json_safe(prior_diagnostics.compute(dir_, transfer)))
+    if os.path.exists(os.path.join(dir_, "videos", "index.json")) and not same:
+        os.makedirs(os.path.join(out, "videos"), exist_ok=True)
+        shutil.copyfile(os.path.join(dir_, "videos", "index.json"), os.path.join(out, "videos", "index.json"))
+    write_json(os.path.join(out, "export.json"), {"format": FORMAT, "version": VERSION, "files": []})
+    write_summary(out)
+    files = exported_files(out)
+    write_json(os.path.join(out, "export.json"), {"format": FORMAT, "version": VERSION, "files": files})
+    return files
+
+
+def write_summary(out):
+    """summary.json and summary.md of the exported folder (report.py, no figures)."""
+    import report
+    _, summary, _ = report.summarize_folder(out)
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        f.write(report.summary_json_text(summary))
+    with open(os.path.join(out, "summary.md"), "w") as f:
+        f.write(report.markdown(summary))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("dir", metavar="DIR", help="experiment output folder (runs.csv, experiment.yaml, logs, maps)")
+    ap.add_argument("--out", default="", help="the export folder, e.g. results/paper (default: DIR itself)")
+    ap.add_argument("--transfer", default="", help="folder of `safe-ite map transfer --csv` files map<k>.csv: "
+                    "adds diagnostics.json (the results page's \"Why\" section)")
+    ap.add_argument("--safe-ite", default=None, help="the safe-ite binary (default: PATH, then the build tree)")
+    ap.add_argument("--max-curves-mb", type=float, default=4.0,
+                    help="leave curves.csv out above this size (default %(default)s MB)")
+    args = ap.parse_args()
+    files = export(args.dir, args.out or args.dir, args.transfer, args.safe_ite, args.max_curves_mb)
+    print(f"export_results: {len(files)} files in {args.out or args.dir}: {', '.join(files)}")
+
+
+if __name__ == "__main__":
+    main()
