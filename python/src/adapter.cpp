@@ -171,7 +171,7 @@ PyAdapter make_adapter(std::shared_ptr<PyMap> map, const std::optional<std::stri
   ite::MapPrior prior = map_prior(map->map, measures, a.config.thresholds);
   a.thresholds = prior.thresholds;
   a.safety_names = prior.safety_names;
-  a.adapter = std::make_unique<ite::Adapter>(std::move(prior), a.config);
+  a.adapter = std::make_unique<ite::Adapter>(std::move(prior), a.config, seed);
   a.map = std::move(map);
   a.seed = seed;
   return a;
@@ -217,8 +217,9 @@ void def_adapter_ask_tell(AdapterClass& cls) {
           py::arg("safety_measures") = py::none(),
           "map: a safeite.Map. algorithm: a name of safeite.algorithms() (default: the config's, else "
           "'site').\n"
-          "config: the `adapt:` mapping of docs/adaptation.md as a dict. seed: recorded in the log (the\n"
-          "simulated robot's noise seed in the CLI). trials: the budget (config stopping.max_trials).\n"
+          "config: the `adapt:` mapping of docs/adaptation.md as a dict. seed: the run's seed, recorded in\n"
+          "the log (the simulated robot's noise seed in the CLI) and drawn from by the algorithms that\n"
+          "use random numbers (random-mapsafe, cbo). trials: the budget (config stopping.max_trials).\n"
           "safety_measures: map measures used as constraints (default: the map's threshold measure).")
       .def(
           "ask",
@@ -268,7 +269,8 @@ void def_adapter_state(AdapterClass& cls) {
           "native_seconds", [](const PyAdapter& a) { return a.native_seconds; },
           "Seconds spent inside the C++ Adapter's ask() and tell() so far (benchmarks).")
       .def_property_readonly(
-          "num_candidates", [](const PyAdapter& a) { return a.adapter->prior().size(); }, "Candidate cells.");
+          "num_candidates", [](const PyAdapter& a) { return a.adapter->candidates().size(); },
+          "Candidates the models are over: the map's cells (cbo: its random controllers).");
 }
 
 // The trial log: log_to, resume, log_path, close.

@@ -80,7 +80,8 @@ ite::Adapter replayed_adapter(const MapData& map, const LogState& state) {
   const ite::AdaptConfig cfg = ite::adapt_config_from_json(config.at("adapt"));
   const auto measures = config.at("safety_measures").get<std::vector<std::string>>();
   const auto thresholds = config.at("thresholds").get<std::vector<double>>();
-  ite::Adapter adapter(ite::map_prior_from_archive(map.file->archive, measures, thresholds, map.hash), cfg);
+  ite::Adapter adapter(ite::map_prior_from_archive(map.file->archive, measures, thresholds, map.hash), cfg,
+                       state.log.contents().header.seed);
   for (const ite::TrialRecord& trial : state.log.contents().trials) adapter.replay(trial);
   return adapter;
 }
@@ -103,6 +104,9 @@ json models_after(const MapData& map, const LogState& state) {
   if (map_hash != map.hash)
     return unavailable("the log was written for another map (hash " + map_hash + ", this map's is " +
                        map.hash + ")");
+  const std::string& algorithm = state.log.contents().header.algorithm;
+  if (ite::has_algorithm(algorithm) && ite::find_algorithm(algorithm).candidates)
+    return unavailable(algorithm + "'s models are over its own candidates, not the map's cells");
   try {
     ite::Adapter adapter = replayed_adapter(map, state);
     const auto& speed = adapter.speed_model().posterior();

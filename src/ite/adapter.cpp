@@ -12,7 +12,8 @@ Adapter::~Adapter() = default;
 Adapter::Adapter(Adapter&&) noexcept = default;
 Adapter& Adapter::operator=(Adapter&&) noexcept = default;
 
-Adapter::Adapter(MapPrior prior, AdaptConfig config) : prior_(std::move(prior)), config_(std::move(config)) {
+Adapter::Adapter(MapPrior prior, AdaptConfig config, std::uint64_t seed)
+    : prior_(std::move(prior)), config_(std::move(config)), seed_(seed) {
   prior_.validate();
   config_.validate();
   algorithm_ = &find_algorithm(config_.algorithm);
@@ -36,38 +37,66 @@ Adapter::Adapter(MapPrior prior, AdaptConfig config) : prior_(std::move(prior)),
   speed_scale_ = config_.speed_scale > 0
                      ? config_.speed_scale
                      : (best > 0 ? best : std::max(1e-6, prior_.speed.cwiseAbs().maxCoeff()));
+  double length_scale = config_.length_scale;
+  if (algorithm_->candidates) {
+    CandidateSet set = algorithm_->candidates(
+        RuleSetup{prior_, config_, thresholds_, constraint_scale_, speed_scale_, seed_});
+    set.candidates.validate();
+    if (set.length_scale > 0) length_scale = set.length_scale;
+    own_candidates_ = std::move(set.candidates);
+  }
+  build_models(length_scale);
+  tried_.assign(static_cast<std::size_t>(candidates().size()), false);
+  rule_ =
+      algorithm_->make(RuleSetup{candidates(), config_, thresholds_, constraint_scale_, speed_scale_, seed_});
+}
 
+// The speed GP and one GP per constraint over the candidates, each with the candidates' values as its
+// prior mean, or (AlgorithmInfo::map_prior_mean) a constant: their mean in the GP's units.
+void Adapter::build_models(double length_scale) {
+  const MapPrior& cand = candidates();
   // Every GP has the same signal variance in its own units, or (signal_variance_from_map) the variance of
   // the map's values in those units: "the damaged robot may differ from the map by the map's own spread".
-  auto kernel_for = [&](const Eigen::VectorXd& prior_mean) {
+  // Always the map's values, whatever the candidates and prior means: the models' scale, not their mean.
+  auto kernel_for = [&](const Eigen::VectorXd& map_values) {
     double variance = config_.signal_variance;
     if (config_.signal_variance_from_map) {
-      const double mean = prior_mean.mean();
-      variance = std::max(1e-4, (prior_mean.array() - mean).square().mean());
+      const double mean = map_values.mean();
+      variance = std::max(1e-4, (map_values.array() - mean).square().mean());
     }
-    return gp::Kernel(gp::parse_kernel_type(config_.kernel),
-                      Eigen::VectorXd::Constant(1, config_.length_scale), variance)
+    return gp::Kernel(gp::parse_kernel_type(config_.kernel), Eigen::VectorXd::Constant(1, length_scale),
+                      variance)
         .with_offset_variance(config_.offset_variance);
+  };
+  auto prior_mean = [](bool from_values, Eigen::VectorXd values) {
+    if (!from_values) values.setConstant(values.mean());
+    return values;
   };
   gp::GpOptions options;
   options.noise_variance = config_.noise;
-  // Storage for every trial the run can have: no more than the map's cells unless cells may repeat.
+  // Storage for every trial the run can have: no more than the candidates unless they may repeat.
   const Eigen::Index capacity = config_.allow_repeats
                                     ? config_.stopping.max_trials
-                                    : std::min<Eigen::Index>(config_.stopping.max_trials, prior_.size());
-  const Eigen::VectorXd speed_prior = prior_.speed / speed_scale_;
-  speed_gp_ = std::make_unique<gp::CandidateGp>(kernel_for(speed_prior), prior_.inputs, speed_prior, options);
+                                    : std::min<Eigen::Index>(config_.stopping.max_trials, cand.size());
+  const PriorMeans& use = algorithm_->map_prior_mean;
+  const Eigen::VectorXd speed_map = prior_.speed / speed_scale_;
+  speed_gp_ = std::make_unique<gp::CandidateGp>(
+      kernel_for(speed_map), cand.inputs,
+      prior_mean(use.speed, own_candidates_ ? Eigen::VectorXd(cand.speed / speed_scale_) : speed_map),
+      options);
   speed_gp_->reserve(capacity);
-  for (std::size_t i = 0; i < m; ++i) {
+  for (std::size_t i = 0; i < thresholds_.size(); ++i) {
     const auto col = static_cast<Eigen::Index>(i);
-    Eigen::VectorXd c = (thresholds_[i] - prior_.safety.col(col).array()) / constraint_scale_[i];
+    const auto margin = [&](const MapPrior& p) -> Eigen::VectorXd {
+      return (thresholds_[i] - p.safety.col(col).array()) / constraint_scale_[i];
+    };
+    Eigen::VectorXd c = margin(prior_);
     const gp::Kernel kernel = kernel_for(c);
-    constraint_gps_.push_back(
-        std::make_unique<gp::CandidateGp>(kernel, prior_.inputs, std::move(c), options));
+    if (own_candidates_) c = margin(cand);
+    constraint_gps_.push_back(std::make_unique<gp::CandidateGp>(
+        kernel, cand.inputs, prior_mean(use.constraints, std::move(c)), options));
     constraint_gps_.back()->reserve(capacity);
   }
-  tried_.assign(static_cast<std::size_t>(prior_.size()), false);
-  rule_ = algorithm_->make(RuleSetup{prior_, config_, thresholds_, constraint_scale_, speed_scale_});
 }
 
 const Proposal& Adapter::ask() {
@@ -92,7 +121,8 @@ std::vector<const gp::Posterior*> Adapter::constraint_posteriors() const {
 }
 
 void Adapter::choose() {
-  const auto n = prior_.size();
+  const MapPrior& cand = candidates();
+  const auto n = cand.size();
   const std::vector<bool> none;
   const std::vector<bool>& excluded = config_.allow_repeats ? none : tried_;
   const gp::Posterior& speed = speed_gp_->posterior();
@@ -102,7 +132,7 @@ void Adapter::choose() {
   const std::vector<const gp::CandidateGp*> models = constraint_models();
   const int trial = static_cast<int>(trials_.size()) + 1;
   const ChoiceInput input{
-      trial,   prior_,      *speed_gp_,        models,      speed, constraints, log_pf, excluded,
+      trial,   cand,        *speed_gp_,        models,      speed, constraints, log_pf, excluded,
       trials_, thresholds_, constraint_scale_, speed_scale_};
   pending_choice_ = rule_->choose(input);
   const bo::Selection& sel = pending_choice_.selection;
@@ -111,9 +141,9 @@ void Adapter::choose() {
   const Eigen::Index c = sel.index;
   p.trial = trial;
   p.candidate = c;
-  p.cell = prior_.cells[static_cast<std::size_t>(c)];
-  p.params = prior_.solutions[static_cast<std::size_t>(c)];
-  p.descriptor = prior_.descriptors[static_cast<std::size_t>(c)];
+  p.cell = cand.cells[static_cast<std::size_t>(c)];
+  p.params = cand.solutions[static_cast<std::size_t>(c)];
+  p.descriptor = cand.descriptors[static_cast<std::size_t>(c)];
   p.acquisition = sel.score;
   p.p_feasible = std::exp(log_pf(c));
   p.feasibility_only = sel.feasibility_only;
@@ -174,6 +204,15 @@ void Adapter::replay(const TrialRecord& record) {
                      std::to_string(record.cell) + " but this run proposes cell " + proposed +
                      " (different map, config or software version?)");
   }
+  // An algorithm's own candidates (cbo's random controllers) are drawn from the seed: the logged
+  // controller must be the one this run draws, not only its index.
+  if (own_candidates_ && !record.params.empty() && record.params != p.params) {
+    pending_.reset();
+    throw StateError("trial log diverges at trial " + std::to_string(record.trial) + ": candidate " +
+                     std::to_string(record.cell) +
+                     " has other controller parameters in the log than in this run " +
+                     "(different seed, candidate count or software version?)");
+  }
   Observation obs;
   obs.ok = record.ok;
   obs.speed = record.speed;
@@ -205,9 +244,11 @@ void Adapter::update_stop() {
     in.max_predicted = mean.maxCoeff() * speed_scale_;
   }
   stop_ = should_stop(config_.stopping, in);
-  if (!stop_.stop() && !config_.allow_repeats && trials_.size() >= static_cast<std::size_t>(prior_.size())) {
+  const auto n = static_cast<std::size_t>(candidates().size());
+  if (!stop_.stop() && !config_.allow_repeats && trials_.size() >= n) {
     stop_.kind = StopKind::kBudget;
-    stop_.reason = "every one of the map's " + std::to_string(prior_.size()) + " cells was tried";
+    stop_.reason = own_candidates_ ? "every one of the " + std::to_string(n) + " candidates was tried"
+                                   : "every one of the map's " + std::to_string(n) + " cells was tried";
   }
 }
 

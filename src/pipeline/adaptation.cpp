@@ -90,7 +90,7 @@ Adaptation open_adaptation(const AdaptRequest& o) {
   const ite::AdaptConfig cfg = resolve_adapt_config(o, measures);
   Adaptation a;
   a.map = load_map_for_adaptation(o.map);
-  ite::Adapter adapter(make_map_prior(a.map, measures, cfg.thresholds), cfg);
+  ite::Adapter adapter(make_map_prior(a.map, measures, cfg.thresholds), cfg, o.seed);
   nlohmann::json robot_json;
   a.robot = make_robot(o, a, adapter, robot_json);
   a.session = std::make_unique<AdaptationSession>(std::move(adapter), *a.robot, robot_json, o.seed);

@@ -14,7 +14,7 @@ std::string adaptation_header_text(const ite::Adapter& adapter, const std::strin
   std::vector<char> buf(robot_name.size() + 256);
   std::snprintf(buf.data(), buf.size(), "%s on %s, %zu candidate cells, threshold%s",
                 adapter.config().algorithm.c_str(), robot_name.c_str(),
-                static_cast<std::size_t>(adapter.prior().size()), thresholds.size() > 1 ? "s" : "");
+                static_cast<std::size_t>(adapter.candidates().size()), thresholds.size() > 1 ? "s" : "");
   std::string s = buf.data();
   for (double t : thresholds) s += " " + format_fixed(t, 3);
   char table[128];

@@ -95,7 +95,7 @@ RunAction run_one(const RunContext& ctx, const RunSpec& spec) {
   const auto k = static_cast<std::size_t>(spec.map - 1);
   const ite::MapPrior& prior = ctx.priors.at(k);
   const double episode = ctx.maps.at(k).episode_duration;
-  ite::Adapter adapter(prior, cfg);
+  ite::Adapter adapter(prior, cfg, spec.seed);
   SimRobot robot(*ctx.robot, ctx.damages.at(spec.damage), prior.safety_names, adapter.thresholds(), ctx.noise,
                  spec.seed, episode);
   const nlohmann::json extra = {{"experiment", fs::absolute(c.file).lexically_normal().string()},

@@ -213,8 +213,9 @@ function mapValues() {
       if (r) { r.post_mean = models.speed_mean[i]; r.p_safe = models.p_safe[i]; }
     }
   }
+  // A trial without a descriptor was no cell of the map (cbo's random controllers): not drawn on it.
   const tried = A.trials.map((t) => {
-    const r = byCell.get(t.cell);
+    const r = t.descriptor && t.descriptor.length ? byCell.get(t.cell) : null;
     return r ? {x: r.x, y: r.y, trial: t.trial, verdict: !t.ok ? "not run" : t.safe ? "safe" : "unsafe"} : null;
   }).filter((r) => r);
   const p = models && models.proposal ? byCell.get(models.proposal.cell) : null;

@@ -24,4 +24,17 @@ bo::Selection select_eci(const ChoiceInput& in, const bo::Incumbent& incumbent, 
                                                      in.excluded);
 }
 
+namespace {
+
+class ExpectedConstrainedImprovement final : public SelectionRule {
+ public:
+  Choice choose(const ChoiceInput& in) override {
+    return {select_eci(in, best_safe_incumbent(in), std::nullopt)};
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<SelectionRule> eci_rule() { return std::make_unique<ExpectedConstrainedImprovement>(); }
+
 }  // namespace safeite::ite

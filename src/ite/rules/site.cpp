@@ -6,17 +6,6 @@
 
 namespace safeite::ite {
 
-namespace {
-
-class ExpectedConstrainedImprovement final : public SelectionRule {
- public:
-  Choice choose(const ChoiceInput& in) override {
-    return {select_eci(in, best_safe_incumbent(in), std::nullopt)};
-  }
-};
-
-}  // namespace
-
 AlgorithmInfo site_algorithm() {
   AlgorithmInfo a;
   a.name = "site";
@@ -24,7 +13,7 @@ AlgorithmInfo site_algorithm() {
   a.description =
       "safety-aware IT&E: speed and constraint GPs with the map as prior, Expected Constrained Improvement "
       "(Papaspyros et al. 2016)";
-  a.make = [](const RuleSetup&) { return std::make_unique<ExpectedConstrainedImprovement>(); };
+  a.make = [](const RuleSetup&) { return eci_rule(); };
   return a;
 }
 

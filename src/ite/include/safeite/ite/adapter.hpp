@@ -6,15 +6,18 @@
 // the returned TrialRecord to the trial log before the next ask().
 //
 // Models (all over the map's candidates, inputs = descriptors scaled to [0,1]^d, prior mean = the
-// map's value, Cully et al. 2015):
+// map's value, Cully et al. 2015; an algorithm may declare other candidates or constant prior means,
+// AlgorithmInfo::candidates and ::map_prior_mean):
 //   speed GP         on speed / speed_scale;
 //   constraint GP i  on c_i = (threshold_i - safety_i) / constraint_scale_i   (safe iff c_i >= 0).
 // The choice of the next cell is the algorithm's selection rule (selection_rule.hpp), found by name in
 // the registry (algorithm_registry.hpp; `safe-ite algorithms` lists them): UCB for ite, ECI for site and
 // its variants, EHVI for moite, SafeOpt's rule for safeopt.
-// There is no randomness: the same map, config and observations give the same trials.
+// The only randomness is the rule's own, drawn from the run's seed (random-mapsafe's choice, cbo's
+// candidates): the same map, config, seed and observations give the same trials.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -56,7 +59,9 @@ class Adapter {
  public:
   // Thresholds: config.thresholds if set, else prior.thresholds. Throws InvalidArgument on a bad config
   // or a map prior that does not fit it.
-  Adapter(MapPrior prior, AdaptConfig config);
+  // `seed`: the run's seed, the one its log header records (RuleSetup::seed); only the rules that draw
+  // random numbers read it.
+  Adapter(MapPrior prior, AdaptConfig config, std::uint64_t seed = 0);
   ~Adapter();
   Adapter(Adapter&&) noexcept;
   Adapter& operator=(Adapter&&) noexcept;
@@ -77,13 +82,17 @@ class Adapter {
   Summary summary() const;
 
   const AdaptConfig& config() const { return config_; }
-  const MapPrior& prior() const { return prior_; }
+  const MapPrior& prior() const { return prior_; }  // the map
+  // What the models are over and a proposal's candidate indexes: the map's elites (prior()), unless
+  // the algorithm brings its own candidates (cbo).
+  const MapPrior& candidates() const { return own_candidates_ ? *own_candidates_ : prior_; }
+  std::uint64_t seed() const { return seed_; }
   const std::vector<double>& thresholds() const { return thresholds_; }
   double speed_scale() const { return speed_scale_; }
   // Models (speed first, then one per constraint), for inspection and tests.
   const gp::CandidateGp& speed_model() const { return *speed_gp_; }
   const gp::CandidateGp& constraint_model(std::size_t i) const { return *constraint_gps_.at(i); }
-  // Candidates excluded from the next proposal (tried cells), one flag per candidate.
+  // Candidates excluded from the next proposal (tried ones), one flag per candidate.
   const std::vector<bool>& excluded() const { return tried_; }
   // The algorithm's declaration and its selection rule (for inspection and tests).
   const AlgorithmInfo& algorithm() const { return *algorithm_; }
@@ -95,9 +104,12 @@ class Adapter {
   std::vector<const gp::CandidateGp*> constraint_models() const;
   std::vector<const gp::Posterior*> constraint_posteriors() const;
   void update_stop();
+  void build_models(double length_scale);
 
   MapPrior prior_;
+  std::optional<MapPrior> own_candidates_;  // AlgorithmInfo::candidates; none: the map's elites
   AdaptConfig config_;
+  std::uint64_t seed_ = 0;
   const AlgorithmInfo* algorithm_ = nullptr;  // owned by the registry
   std::vector<double> thresholds_;
   std::vector<double> constraint_scale_;

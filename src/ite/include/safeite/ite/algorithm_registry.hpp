@@ -37,6 +37,25 @@ struct OptionSection {
   std::function<void(const AdaptConfig&)> check;
 };
 
+// Which models take the candidates' own values (the map's, for the map's elites) as their prior mean
+// (Cully et al. 2015). A model that does not has a constant prior mean at every candidate: the mean of
+// those values in its GP units, so that only the per-cell information is removed (site-flat,
+// site-speed-prior, site-safety-prior; docs/adaptation.md, "Ablations of the map prior").
+struct PriorMeans {
+  bool speed = true;
+  bool constraints = true;  // every constraint GP
+};
+
+// The candidates an algorithm's models are over when they are not the map's elites (cbo's random
+// controllers): one row per candidate of `candidates` (GP inputs, prior values in physical units,
+// controller parameters, descriptors, the ids logged as "cell"), with the safety names, thresholds and
+// map hash of the map. `length_scale` is the kernel's in these inputs' units (0: the config's
+// length_scale, which is the descriptor space's).
+struct CandidateSet {
+  MapPrior candidates;
+  double length_scale = 0.0;
+};
+
 struct AlgorithmInfo {
   std::string name;                     // as typed: "site-budget"
   std::string title;                    // as written in papers and tables: "sIT&E (risk budget)"
@@ -47,6 +66,12 @@ struct AlgorithmInfo {
   // ratio rule's maximum runs over the cells predicted safe. False for IT&E only.
   bool safety_aware = true;
   std::function<std::unique_ptr<SelectionRule>(const RuleSetup&)> make;
+  // The models' hooks (both read by the Adapter when it builds the models, before make()):
+  // which GPs use the map as prior mean (default: all) ...
+  PriorMeans map_prior_mean;
+  // ... and, if set, the candidates the models are over instead of the map's elites. Called with the
+  // map as setup.prior (and the run's seed); make() then gets the returned candidates as its prior.
+  std::function<CandidateSet(const RuleSetup&)> candidates;
 
   // This algorithm's sections and the ones it uses, by name.
   std::vector<std::string> section_names() const;

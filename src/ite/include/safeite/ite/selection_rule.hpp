@@ -7,11 +7,15 @@
 // src/ite/rules/.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "safeite/bo/argmax.hpp"
+#include "safeite/core/io.hpp"
+#include "safeite/core/rng.hpp"
 #include "safeite/gp/candidate_gp.hpp"
 #include "safeite/ite/adapt_config.hpp"
 #include "safeite/ite/map_prior.hpp"
@@ -19,18 +23,25 @@
 
 namespace safeite::ite {
 
-// What a rule is built with: the map, the resolved config and the units the Adapter chose.
+// What a rule is built with: the candidates (the map's elites, unless the algorithm brings its own),
+// the resolved config, the units the Adapter chose and the run's seed.
 struct RuleSetup {
   const MapPrior& prior;
   const AdaptConfig& config;
   const std::vector<double>& thresholds;        // one per constraint
   const std::vector<double>& constraint_scale;  // force margin per constraint-GP unit, one per constraint
   double speed_scale = 1.0;                     // speed GP units: speed / speed_scale
+  std::uint64_t seed = 0;                       // the run's seed (the log header's)
+
+  // The run's random numbers for `stream` (e.g. the algorithm's name): Rng(mix_seed(seed,
+  // fnv1a64(stream))). They depend on the seed and the stream only, and differ from the simulated
+  // robot's per-trial noise, which is drawn from the seed itself.
+  Rng rng(const std::string& stream) const { return Rng(mix_seed(seed, io::fnv1a64(stream))); }
 };
 
-// What a rule sees when it chooses trial `trial`. Posteriors are over every candidate of the map, in
-// GP units: speed / speed_scale, and c_i = (threshold_i - safety_i) / constraint_scale_i (safe iff
-// c_i >= 0).
+// What a rule sees when it chooses trial `trial`. Posteriors are over every candidate (`prior`: the map's
+// elites, unless the algorithm brings its own candidates), in GP units: speed / speed_scale, and c_i =
+// (threshold_i - safety_i) / constraint_scale_i (safe iff c_i >= 0).
 struct ChoiceInput {
   int trial = 1;
   const MapPrior& prior;
