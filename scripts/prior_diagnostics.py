@@ -140,8 +140,10 @@ def diagnostics_markdown(dir_, transfer_dir):
                     for t in trials:
                         if not t.get("ok", True):
                             continue
-                        map_safe = cells[t["cell"]]["map_safety"] <= thr
-                        if map_safe:
+                        # cbo's trials are random controllers, no cell of the map (no descriptor).
+                        if not t.get("descriptor"):
+                            pass
+                        elif cells[t["cell"]]["map_safety"] <= thr:
                             n_ms += 1
                             n_ms_unsafe += not t["safe"]
                         else:
@@ -151,7 +153,7 @@ def diagnostics_markdown(dir_, transfer_dir):
                             best = t
                     if best is not None:
                         with_safe += 1
-                        best_on_mu += cells[best["cell"]]["map_safety"] > thr
+                        best_on_mu += bool(best.get("descriptor")) and cells[best["cell"]]["map_safety"] > thr
                     shares.append(ratio(best["speed"] if best else 0.0, oracle[(k, d)]))
             L.append(f"| {d} | {report.ALGO_LABEL.get(a, a)} | {pct(ratio(n_ms, n_ms + n_mu))} | "
                      f"{pct(ratio(n_ms_unsafe, n_ms))} | {pct(ratio(n_mu_unsafe, n_mu))} | "

@@ -198,6 +198,37 @@ def test_algorithms_come_from_the_registry():
     assert all(a["description"] for a in algos)
 
 
+BASELINES = ["random-mapsafe", "greedy-mapsafe", "ucb-mapsafe", "site-flat", "site-speed-prior",
+             "site-safety-prior", "site-stop-b", "cbo"]
+
+
+def test_algorithms_list_the_baselines_and_ablations():
+    algos = {a["name"]: a for a in safeite.algorithms()}
+    assert [a["name"] for a in safeite.algorithms()][6:14] == BASELINES
+    assert algos["site-stop-b"]["options"]["stop_b"]["default"] == 2
+    assert algos["cbo"]["options"]["cbo_candidates"]["default"] == 10000
+    assert algos["cbo"]["options"]["cbo_length_scale"]["default"] == 0.0
+    assert "kappa" in algos["ucb-mapsafe"]["options"]
+
+
+def test_baselines_run_through_the_python_adapter(small_map):
+    for name in BASELINES:
+        config = {"cbo_candidates": 200} if name == "cbo" else {}
+        a = safeite.Adapter(small_map, algorithm=name, config=config, seed=4, trials=3)
+        cells = []
+        while not a.done:
+            p = a.ask()
+            assert all(0.0 <= x <= 1.0 for x in p.params)
+            cells.append(p.cell)
+            a.tell(speed=0.1, safety=[1.0] * len(a.safety_names))
+        assert len(cells) == 3 and len(set(cells)) == 3, name
+    assert safeite.Adapter(small_map, algorithm="cbo", config={"cbo_candidates": 200}).num_candidates == 200
+    with pytest.raises(safeite.ConfigError, match="stop_b"):
+        safeite.Adapter(small_map, algorithm="site-stop-b", config={"stop_b": -1})
+    with pytest.raises(safeite.ConfigError, match="cbo_candidates"):
+        safeite.Adapter(small_map, algorithm="cbo", config={"cbo_candidates": 0})
+
+
 def test_adapter_options_are_checked_with_their_ranges(small_map):
     with pytest.raises(safeite.ConfigError, match="budget"):
         safeite.Adapter(small_map, algorithm="site-budget", config={"budget": -1})

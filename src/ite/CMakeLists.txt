@@ -31,6 +31,13 @@ safeite_add_library(NAME ite
     rules/site_delta.cpp
     rules/site_budget.cpp
     rules/safeopt.cpp
+    rules/map_safe.cpp
+    rules/random_mapsafe.cpp
+    rules/greedy_mapsafe.cpp
+    rules/ucb_mapsafe.cpp
+    rules/site_priors.cpp
+    rules/site_stop_b.cpp
+    rules/cbo.cpp
     map_prior.cpp
     stopping.cpp
     summary.cpp

@@ -541,6 +541,19 @@ std::vector<Case> catalogue() {
       {"adapt_param_budget_above_trials", with(adapt, {"--algo", "site-budget", "--param", "budget=31"}),
        "budget (expected unsafe trials over the run; at most the run's trials): expected [0, 5], got 31", 1,
        map_and("", "")});
+  // The baselines' options (issue 23): B a count within the run's trials, cbo's set and length-scale.
+  c.push_back(
+      {"adapt_param_stop_b_above_trials", with(adapt, {"--algo", "site-stop-b", "--param", "stop_b=31"}),
+       "stop_b (unsafe trials before the safest cell only; at most the run's trials): expected 0..5, got 31",
+       1, map_and("", "")});
+  c.push_back({"adapt_param_stop_b_fraction", with(adapt, {"--algo", "site-stop-b", "--param", "stop_b=1.5"}),
+               "stop_b: expected 0..1000, got 1.5", 1, map_and("", "")});
+  c.push_back({"adapt_param_cbo_candidates_zero",
+               with(adapt, {"--algo", "cbo", "--param", "cbo_candidates=0"}),
+               "cbo_candidates: expected 1..200000, got 0", 1, map_and("", "")});
+  c.push_back({"adapt_param_cbo_length_scale_tiny",
+               with(adapt, {"--algo", "cbo", "--param", "cbo_length_scale=1e-9"}),
+               "cbo_length_scale (0: sqrt(n / 6)): expected [0.0001, 100], got 1e-09", 1, map_and("", "")});
   c.push_back({"adapt_param_unknown_key", with(adapt, {"--param", "colour=red"}),
                "unknown adapt key 'colour'", 1, map_and("", "")});
   c.push_back({"adapt_param_without_value", with(adapt, {"--param", "budget"}), "--param: expected KEY=VALUE",

@@ -31,5 +31,7 @@ foreach(t test_ite_robot test_ite)
 endforeach()
 
 # The adaptation algorithms on synthetic maps; IT&E's and MO-IT&E's choices against a reference GP and
-# EHVI written in the test (test_adapter_reference.cpp).
-safeite_add_test(NAME test_adapter SOURCES test_adapter.cpp test_adapter_reference.cpp LIBS safeite::ite LABELS unit)
+# EHVI written in the test (test_adapter_reference.cpp); the baselines and ablations against choices
+# recomputed from their logs (test_baselines.cpp).
+safeite_add_test(NAME test_adapter SOURCES test_adapter.cpp test_adapter_reference.cpp test_baselines.cpp LIBS safeite::ite
+                 LABELS unit)

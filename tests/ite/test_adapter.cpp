@@ -59,11 +59,22 @@ Observation observe(const MapPrior& prior, Eigen::Index candidate) {
   return o;
 }
 
+// The same at the proposal's controller parameters: on these maps a cell's solution is its input, and
+// cbo's candidates are parameter vectors that are no cell of the map.
+Observation observe_at(const Proposal& p) {
+  Observation o;
+  o.ok = true;
+  const Eigen::RowVectorXd x = Eigen::Map<const Eigen::RowVectorXd>(p.params.data(), 2);
+  o.speed = true_speed(x);
+  o.safety = {true_safety(x)};
+  return o;
+}
+
 std::vector<TrialRecord> run(const Synthetic& s, AdaptConfig config) {
   Adapter a(s.prior, config);
   while (!a.done()) {
     const Proposal& p = a.ask();
-    a.tell(observe(s.prior, p.candidate));
+    a.tell(observe_at(p));
   }
   return a.trials();
 }
@@ -102,10 +113,11 @@ TEST(Adapter, EveryAlgorithmFindsTheOptimumWhenEverythingIsSafe) {
   const Synthetic s = make_map(20, 100.0);
   const double optimum = best_possible_safe_speed(s);
   for (const std::string& algo : algorithm_names()) {
+    if (algo == "random-mapsafe") continue;  // a random choice is not expected to (see test_baselines.cpp)
     Adapter a(s.prior, config_for(algo));
     while (!a.done()) {
       const Proposal& p = a.ask();
-      Observation o = observe(s.prior, p.candidate);
+      Observation o = observe_at(p);
       o.safety = {1.2};
       a.tell(o);
     }
@@ -197,7 +209,7 @@ TEST(Adapter, ReplayOfALogContinuesIdentically) {
     for (int t = 0; t < 11; ++t) resumed.replay(full[static_cast<std::size_t>(t)]);
     while (!resumed.done()) {
       const Proposal& p = resumed.ask();
-      resumed.tell(observe(s.prior, p.candidate));
+      resumed.tell(observe_at(p));
     }
     ASSERT_EQ(resumed.trials().size(), full.size());
     for (std::size_t t = 0; t < full.size(); ++t) EXPECT_EQ(resumed.trials()[t].cell, full[t].cell) << t;
@@ -465,7 +477,7 @@ TEST(Adapter, SafeOptOnlyTriesCellsInItsSafeSet) {
 
 TEST(Adapter, AlgorithmNamesAreOneList) {
   for (const auto& name : algorithm_names()) EXPECT_EQ(parse_algorithm(name), name);
-  EXPECT_EQ(algorithm_names().size(), 6u);
+  EXPECT_EQ(algorithm_names().size(), 14u);
   try {
     parse_algorithm("safe-opt");
     FAIL();

@@ -82,9 +82,22 @@ MapPrior line_map(int n) {
 TEST(AlgorithmRegistry, BuiltinsComeFirstInTheirOrder) {
   ASSERT_TRUE(kToyRegistered);
   const std::vector<std::string> names = algorithm_names();
-  const std::vector<std::string> builtin = {"ite", "moite", "site", "site-delta", "site-budget", "safeopt"};
+  const std::vector<std::string> builtin = {"ite",
+                                            "moite",
+                                            "site",
+                                            "site-delta",
+                                            "site-budget",
+                                            "safeopt",
+                                            "random-mapsafe",
+                                            "greedy-mapsafe",
+                                            "ucb-mapsafe",
+                                            "site-flat",
+                                            "site-speed-prior",
+                                            "site-safety-prior",
+                                            "site-stop-b",
+                                            "cbo"};
   ASSERT_GE(names.size(), builtin.size());
-  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 6), builtin);
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 14), builtin);
   EXPECT_FALSE(find_algorithm("ite").safety_aware);
   EXPECT_TRUE(find_algorithm("site").safety_aware);
   for (const auto& a : describe_algorithms()) {

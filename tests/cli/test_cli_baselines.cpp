@@ -1,0 +1,75 @@
+// The baselines and ablations of issue 23 through `safe-ite adapt` on the suite's small map: each one
+// logs its trials, and a run cut after trial 3 (with a torn 4th line) and continued with --resume
+// gives the uninterrupted run's trials; `safe-ite algorithms` lists them with their options.
+#include "cli_fixture.hpp"
+
+using namespace cli;
+
+namespace {
+
+const std::vector<std::string> kBaselines = {
+    "random-mapsafe",   "greedy-mapsafe",    "ucb-mapsafe", "site-flat",
+    "site-speed-prior", "site-safety-prior", "site-stop-b", "cbo"};
+
+}  // namespace
+
+TEST_F(Cli, EveryBaselineAdaptsAndResumesAsItRan) {
+  for (const std::string& algo : kBaselines) {
+    const auto d = fresh("baseline_" + algo);
+    const std::string common = kBin + " adapt --map " + map_.string() + " --algo " + algo +
+                               " --damage combined --trials 6 --seed 5 --quiet";
+    const auto r = run(common + " --log " + (d / "full.jsonl").string() + " --json", d);
+    ASSERT_EQ(r.code, 0) << algo << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["algorithm"], algo);
+    EXPECT_EQ(j["trials"], 6);
+    const auto full = safeite::io::read_file((d / "full.jsonl").string());
+    std::size_t pos = 0;
+    for (int i = 0; i < 4; ++i) pos = full.find('\n', pos) + 1;
+    std::ofstream(d / "cut.jsonl") << full.substr(0, pos) + full.substr(pos, 40);
+    const auto resumed = run(common + " --log " + (d / "cut.jsonl").string() + " --resume", d);
+    ASSERT_EQ(resumed.code, 0) << algo << ": " << resumed.err;
+    const auto a = read_lines(d / "full.jsonl"), b = read_lines(d / "cut.jsonl");
+    ASSERT_EQ(a.size(), 8u) << algo;  // header, 6 trials, summary
+    ASSERT_EQ(a.size(), b.size()) << algo;
+    EXPECT_EQ(a[0]["algorithm"], algo);
+    EXPECT_EQ(a[0]["seed"], 5);
+    for (std::size_t i = 1; i + 1 < a.size(); ++i) {
+      EXPECT_EQ(a[i]["cell"], b[i]["cell"]) << algo << " trial " << i;
+      EXPECT_EQ(a[i]["params"], b[i]["params"]) << algo << " trial " << i;
+      EXPECT_EQ(a[i]["speed"], b[i]["speed"]) << algo << " trial " << i;
+      EXPECT_EQ(a[i]["safety"], b[i]["safety"]) << algo << " trial " << i;
+      // cbo's trials are random controllers: no cell of the map, no descriptor.
+      EXPECT_EQ(a[i]["descriptor"].empty(), algo == "cbo") << algo << " trial " << i;
+    }
+    EXPECT_EQ(a.back()["type"], "summary");
+    EXPECT_EQ(a.back()["trials"], b.back()["trials"]) << algo;
+  }
+  // Another seed is another run: a resume under it is refused.
+  const auto d = fresh("baseline_seed");
+  const std::string common = kBin + " adapt --map " + map_.string() +
+                             " --algo random-mapsafe --damage combined --trials 3 --quiet --log " +
+                             (d / "l.jsonl").string();
+  ASSERT_EQ(run(common + " --seed 5", d).code, 0);
+  EXPECT_NE(run(common + " --seed 6 --resume", d).code, 0);
+}
+
+TEST_F(Cli, AlgorithmsListsTheBaselinesWithTheirOptions) {
+  const auto d = fresh("baseline_list");
+  const auto r = run(kBin + " algorithms --json", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  std::map<std::string, nlohmann::json> by_name;
+  for (const auto& a : j["algorithms"]) by_name[a["name"].get<std::string>()] = a;
+  for (const auto& name : kBaselines) {
+    ASSERT_TRUE(by_name.count(name)) << name;
+    EXPECT_FALSE(by_name[name]["description"].get<std::string>().empty()) << name;
+  }
+  EXPECT_EQ(by_name["site-stop-b"]["options"]["stop_b"]["default"], 2);
+  EXPECT_EQ(by_name["ucb-mapsafe"]["options"]["kappa"]["default"], 0.05);
+  EXPECT_EQ(by_name["cbo"]["options"]["cbo_candidates"]["default"], 10000);
+  EXPECT_TRUE(by_name["cbo"]["options"].contains("cbo_length_scale"));
+  const auto text = run(kBin + " algorithms", d);
+  ASSERT_EQ(text.code, 0) << text.err;
+  for (const auto& name : kBaselines) EXPECT_NE(text.out.find(name), std::string::npos) << name;
+}
