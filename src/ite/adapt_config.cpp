@@ -65,7 +65,7 @@ const std::vector<ModelSetting>& model_settings() {
                      "variance of a constant offset shared by the whole map, per model"),
        get_member<&AdaptConfig::offset_variance>, set_member<&AdaptConfig::offset_variance>, K::kDefault},
       {Field::flag("signal_variance_from_map", false,
-                   "each GP's signal variance = the variance of its prior mean over the map"),
+                   "each GP's signal variance = the variance of the map's values in its units"),
        get_member<&AdaptConfig::signal_variance_from_map>, set_member<&AdaptConfig::signal_variance_from_map>,
        K::kDefault, nullptr, is_on},
       {Field::number("speed_scale", 0.0, Range::closed(0, kMaxAbsSpeed),

@@ -53,9 +53,10 @@ OptionSection cbo_section() {
   s.fields = {
       Field::count("cbo_candidates", 10000, Range::count(1, 200000),
                    "cbo: N, the random controllers (fixed for the run) ECI is maximised over"),
-      Field::number("cbo_length_scale", 0.0, Range::closed(0, 100),
-                    "cbo: kernel length-scale in the [0,1]^n parameter space (0: sqrt(n / 6), the "
-                    "typical distance between two random controllers)"),
+      Field::number(
+          "cbo_length_scale", 0.0, Range::closed(0, 100),
+          "cbo: kernel length-scale in the [0,1]^n parameter space, 0 or [0.0001, 100] (0: sqrt(n / 6), the "
+          "typical distance between two random controllers)"),
   };
   // 0 is "automatic"; any other value is a length-scale the GPs can use: adapt.length_scale's range.
   s.check = [](const AdaptConfig& c) {

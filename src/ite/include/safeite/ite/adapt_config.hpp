@@ -34,8 +34,9 @@ struct AdaptConfig {
   // shift every prediction by its estimate of how much the damage slowed or softened the robot.
   double offset_variance = 0.0;
   // Per-GP signal variance from the map (off = `signal_variance` for every GP, the paper): each GP's signal
-  // variance is the variance of its prior mean over the map's cells in its own units (speed / speed_scale,
-  // constraint margins / constraint_scale), at least 1e-4. docs/adaptation.md.
+  // variance is the variance of the map's values over its cells in the GP's own units (speed / speed_scale,
+  // constraint margins / constraint_scale), at least 1e-4, whatever the prior mean (flat or not).
+  // docs/adaptation.md.
   bool signal_variance_from_map = false;
 
   // Normalisation. Speed GP units: speed / speed_scale (0 = the map's best speed, so the map's
