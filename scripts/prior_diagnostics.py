@@ -133,8 +133,10 @@ def algorithm_trials(dir_, truth, thresholds, oracle, maps, d, a):
             for t in trials:
                 if not t.get("ok", True):
                     continue
-                map_safe = cells[t["cell"]]["map_safety"] <= thr
-                if map_safe:
+                # cbo's trials are random controllers, no cell of the map (no descriptor).
+                if not t.get("descriptor"):
+                    pass
+                elif cells[t["cell"]]["map_safety"] <= thr:
                     n_ms += 1
                     n_ms_unsafe += not t["safe"]
                 else:
@@ -144,7 +146,7 @@ def algorithm_trials(dir_, truth, thresholds, oracle, maps, d, a):
                     best = t
             if best is not None:
                 with_safe += 1
-                best_on_mu += cells[best["cell"]]["map_safety"] > thr
+                best_on_mu += bool(best.get("descriptor")) and cells[best["cell"]]["map_safety"] > thr
             shares.append(ratio(best["speed"] if best else 0.0, oracle[(k, d)]))
     return {"damage": d, "algorithm": a, "trials_map_safe": n_ms, "unsafe_map_safe": n_ms_unsafe,
             "trials_map_unsafe": n_mu, "unsafe_map_unsafe": n_mu_unsafe, "runs_with_safe_trial": with_safe,
