@@ -85,7 +85,7 @@ TEST(ExperimentConfig, MissingMapConfigIsNamed) {
 
 TEST(ExperimentConfig, ShippedPresetsAreValid) {
   const std::string dir = scratch_dir("presets");
-  for (const char* preset : {"paper", "safe-ite", "quick", "perf"}) {
+  for (const char* preset : {"paper", "safe-ite", "quick", "perf", "benchmark", "benchmark-dev"}) {
     const CommandResult r = run_safe_ite(std::string("experiment --dry-run --config ") + SAFEITE_SOURCE_DIR +
                                          "/experiments/" + preset + ".yaml --out " + dir + "/out");
     ASSERT_EQ(r.exit_code, 0) << preset << ": " << r.err;
