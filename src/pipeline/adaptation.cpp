@@ -38,7 +38,10 @@ ite::AdaptConfig resolve_adapt_config(const AdaptRequest& o, std::vector<std::st
     try {
       cfg.set_text(param.substr(0, eq), param.substr(eq + 1));
     } catch (const Error& e) {
-      throw InvalidArgument("--param " + param + ": " + e.what());
+      // A value's refusal already names its origin (`--param KEY=VALUE: ...`); an unknown key's does not.
+      const std::string what = e.what();
+      const std::string origin = "--param " + param + ": ";
+      throw InvalidArgument(what.rfind(origin, 0) == 0 ? what : origin + what);
     }
   }
   cfg.validate();

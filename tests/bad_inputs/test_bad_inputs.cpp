@@ -555,7 +555,9 @@ std::vector<Case> catalogue() {
                with(adapt, {"--algo", "cbo", "--param", "cbo_length_scale=1e-9"}),
                "cbo_length_scale (0: sqrt(n / 6)): expected [0.0001, 100], got 1e-09", 1, map_and("", "")});
   c.push_back({"adapt_param_unknown_key", with(adapt, {"--param", "colour=red"}),
-               "unknown adapt key 'colour'", 1, map_and("", "")});
+               "error: --param colour=red: unknown adapt key 'colour'", 1, map_and("", "")});
+  c.push_back({"adapt_param_named_once", with(adapt, {"--param", "kappa=-1"}),
+               "error: --param kappa=-1: kappa: expected [0, 1000], got -1", 1, map_and("", "")});
   c.push_back({"adapt_param_without_value", with(adapt, {"--param", "budget"}), "--param: expected KEY=VALUE",
                1, map_and("", "")});
   c.push_back({"adapt_unknown_robot_mode", with(adapt, {"--robot-mode", "drone"}), "--robot-mode", 2,
