@@ -34,4 +34,5 @@ safeite_add_library(NAME ite
     map_prior.cpp
     stopping.cpp
     summary.cpp
+    revalidation.cpp
   DEPS safeite::ite_robot safeite::gp safeite::bo safeite::qd)

@@ -57,9 +57,10 @@ struct BridgeRobot::Impl {
     return std::string("the bridge process ") + status->text() + " " + when;
   }
 
-  Observation exchange(const TrialRequest& request) {
-    const std::string line = encode_request(request);
-    const std::string trial = "trial " + std::to_string(request.trial) + ": ";
+  // Sends `line` and parses the answer with `parse`; `trial` ("trial 4: ", "re-run 2 (trial 4's gait): ")
+  // begins every error.
+  template <class Parse>
+  Observation exchange(const std::string& line, const std::string& trial, Parse parse) {
     const auto start = Clock::now();
     const auto deadline =
         start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
@@ -98,10 +99,27 @@ struct BridgeRobot::Impl {
       }
       break;
     }
-    Observation obs = parse_answer(answer, request, options.safety_count);
+    Observation obs = parse(answer);
     answered = true;
     obs.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
     return obs;
+  }
+
+  // One exchange of `what` ("trial 4", "re-run 2 (trial 4's gait)"). After any RobotError the bridge is
+  // out of step: this and every later call throws.
+  template <class Parse>
+  Observation call(const std::string& what, const std::string& line, Parse parse) {
+    if (!channel) throw StateError(label() + ": " + what + " after close()");
+    if (!broken.empty()) {
+      throw RobotError(label() + ": " + what + ": the bridge is out of step after an earlier error (" +
+                       broken + "); restart it");
+    }
+    try {
+      return exchange(line, what + ": ", parse);
+    } catch (const RobotError& e) {
+      broken = e.what();
+      throw RobotError(label() + ": " + e.what());
+    }
   }
 };
 
@@ -172,18 +190,19 @@ std::unique_ptr<BridgeRobot> BridgeRobot::connect(const std::string& endpoint, c
 }
 
 Observation BridgeRobot::execute(const TrialRequest& request) {
-  Impl& s = *impl_;
-  if (!s.channel) throw StateError(s.label() + ": execute() after close()");
-  if (!s.broken.empty()) {
-    throw RobotError(s.label() + ": trial " + std::to_string(request.trial) +
-                     ": the bridge is out of step after an earlier error (" + s.broken + "); restart it");
-  }
-  try {
-    return s.exchange(request);
-  } catch (const RobotError& e) {
-    s.broken = e.what();
-    throw RobotError(s.label() + ": " + e.what());
-  }
+  const std::string line = encode_request(request);
+  return impl_->call("trial " + std::to_string(request.trial), line, [&](const std::string& answer) {
+    return parse_answer(answer, request, impl_->options.safety_count);
+  });
+}
+
+Observation BridgeRobot::rerun(const RerunRequest& request) {
+  const std::string line = encode_request(request);
+  const std::string what = "re-run " + std::to_string(request.rerun) + " (trial " +
+                           std::to_string(request.gait.trial) + "'s gait)";
+  return impl_->call(what, line, [&](const std::string& answer) {
+    return parse_answer(answer, request, impl_->options.safety_count);
+  });
 }
 
 std::string BridgeRobot::name() const { return impl_->label(); }

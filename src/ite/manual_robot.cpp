@@ -41,15 +41,14 @@ ManualRobot::ManualRobot(std::istream& in, std::ostream& out, std::size_t safety
   }
 }
 
-ManualRobot::Answer ManualRobot::ask_number(const TrialRequest& request, const std::string& label,
+ManualRobot::Answer ManualRobot::ask_number(const std::string& what, const std::string& label,
                                             const Range& range, double* value) {
   for (;;) {
     out_ << "  " << label << ": " << std::flush;
     std::string line;
     if (!std::getline(in_, line)) {
       out_ << '\n';
-      throw RobotError("manual robot: trial " + std::to_string(request.trial) +
-                       ": end of input while asking for " + label);
+      throw RobotError("manual robot: " + what + ": end of input while asking for " + label);
     }
     const std::string text = trim(line);
     if (text == "abort") return Answer::kAbort;
@@ -64,27 +63,47 @@ ManualRobot::Answer ManualRobot::ask_number(const TrialRequest& request, const s
 
 Observation ManualRobot::execute(const TrialRequest& request) {
   validate_request(request);
-  const auto start = std::chrono::steady_clock::now();
   out_ << "\n=== trial " << request.trial << ": cell " << request.cell << " ===\n";
+  show_gait(request);
+  out_ << "Run this controller on the robot, then enter the measured values ('abort' if it could not run).\n";
+  return ask_measurement("trial " + std::to_string(request.trial), "operator aborted the trial");
+}
+
+Observation ManualRobot::rerun(const RerunRequest& request) {
+  validate_request(request);
+  if (!request.noise) return Robot::rerun(request);  // refused: a robot has no noise-free run
+  const std::string what = "re-run " + std::to_string(request.rerun) + " (trial " +
+                           std::to_string(request.gait.trial) + "'s gait)";
+  out_ << "\n=== re-validation " << request.rerun << " of " << request.reruns << ": trial "
+       << request.gait.trial << "'s gait again, cell " << request.gait.cell << " ===\n";
+  show_gait(request.gait);
+  out_ << "Run this controller on the robot once more (not a trial: the models are not updated), then enter "
+          "the\nmeasured values ('abort' if it could not run).\n";
+  return ask_measurement(what, "operator aborted the re-run");
+}
+
+void ManualRobot::show_gait(const TrialRequest& request) {
   out_ << std::setprecision(6) << "  descriptor: ";
   print_list(out_, request.descriptor);
   out_ << "\n" << std::setprecision(17) << "  params: ";
   print_list(out_, request.params);
-  out_ << std::setprecision(6) << "\n"
-       << "Run this controller on the robot, then enter the measured values ('abort' if it could not run).\n";
+  out_ << std::setprecision(6) << "\n";
+}
 
+Observation ManualRobot::ask_measurement(const std::string& what, const std::string& aborted) {
+  const auto start = std::chrono::steady_clock::now();
   Observation obs;
   obs.ok = true;
-  Answer answer = ask_number(request, "speed (m/s)", speed_range(), &obs.speed);
+  Answer answer = ask_number(what, "speed (m/s)", speed_range(), &obs.speed);
   for (std::size_t i = 0; answer == Answer::kValue && i < safety_names_.size(); ++i) {
     double x = 0.0;
-    answer = ask_number(request, safety_names_[i], safety_range(), &x);
+    answer = ask_number(what, safety_names_[i], safety_range(), &x);
     obs.safety.push_back(x);
   }
   if (answer == Answer::kAbort) {
     obs = Observation{};
     obs.ok = false;
-    obs.message = "operator aborted the trial";
+    obs.message = aborted;
   }
   obs.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return obs;

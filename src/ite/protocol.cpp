@@ -158,6 +158,39 @@ std::string encode_request(const TrialRequest& request) {
   return line.dump();
 }
 
+std::string encode_request(const RerunRequest& request) {
+  validate_request(request);
+  if (!request.noise) {
+    throw InvalidArgument("re-run " + std::to_string(request.rerun) +
+                          ": a bridge runs every gait with the robot's own noise (no noise-free re-run)");
+  }
+  json line = json::parse(encode_request(request.gait));
+  line["revalidation"] = request.rerun;
+  return line.dump();
+}
+
+Observation parse_answer(const std::string& line, const RerunRequest& request, std::size_t safety_count) {
+  const std::string label = "re-run " + std::to_string(request.rerun) + " (trial " +
+                            std::to_string(request.gait.trial) + "'s gait): ";
+  const std::string prefix = "trial " + std::to_string(request.gait.trial) + ": ";
+  try {
+    const json answer = json::parse(mark_unreadable_numbers(line), nullptr, false);
+    if (answer.is_object() && answer.contains("revalidation")) {
+      const json& k = answer["revalidation"];
+      if (!k.is_number_integer() || k.get<long long>() != request.rerun) {
+        throw RobotError(prefix + "answer is for re-run " + k.dump() + ", expected " +
+                         std::to_string(request.rerun) + " (bridge out of step): " + excerpt(line));
+      }
+    }
+    return parse_answer(line, request.gait, safety_count);
+  } catch (const RobotError& e) {
+    // parse_answer names the gait's trial; say that this was a re-run of it.
+    std::string what = e.what();
+    if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+    throw RobotError(label + what);
+  }
+}
+
 Observation parse_answer(const std::string& line, const TrialRequest& request, std::size_t safety_count) {
   if (safety_count < 1) fail(request, "safety_count must be >= 1");
   const json answer = parse_object(line, request);

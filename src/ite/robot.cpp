@@ -8,6 +8,16 @@ namespace safeite::ite {
 
 std::string Robot::name() const { return "robot"; }
 
+Observation Robot::rerun(const RerunRequest& request) {
+  validate_request(request);
+  if (!request.noise) {
+    throw InvalidArgument(name() + ": re-run " + std::to_string(request.rerun) +
+                          ": a noise-free re-run needs a simulated robot (this robot runs every gait with "
+                          "its own noise)");
+  }
+  return execute(request.gait);
+}
+
 void validate_request(const TrialRequest& request) {
   const std::string where = "trial request " + std::to_string(request.trial) + ": ";
   if (request.trial < 1) throw InvalidArgument(where + "trial must be >= 1 (trials count from 1)");
@@ -26,6 +36,14 @@ void validate_request(const TrialRequest& request) {
       throw InvalidArgument(where + "descriptor[" + std::to_string(i) + "] is not finite");
     }
   }
+}
+
+void validate_request(const RerunRequest& request) {
+  if (request.rerun < 1 || request.rerun > request.reruns) {
+    throw InvalidArgument("re-run request: rerun must be in 1.." + std::to_string(request.reruns) + ", got " +
+                          std::to_string(request.rerun));
+  }
+  validate_request(request.gait);
 }
 
 std::string measurement_problem(const Observation& obs) {

@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -30,7 +31,36 @@ int lock_log(const std::string& path) {
   return fd;
 }
 
+// A resume continues the trials (no summary yet) or the re-runs of the plan: the header's, or for a
+// log from before re-validation the resuming run's. The re-runs recorded must fit that plan.
+void check_reruns_continue(const std::string& path, const TrialLogContents& contents,
+                           const LogHeader& expected) {
+  const RevalidationPlan plan =
+      contents.header.revalidation.value_or(expected.revalidation.value_or(RevalidationPlan::off()));
+  for (const RerunRecord& r : contents.reruns) {
+    if (r.rerun > plan.total() || r.noise != plan.is_noisy(r.rerun)) {
+      throw IoError(path + ": cannot resume: the log's re-run " + std::to_string(r.rerun) + " (" +
+                    (r.noise ? "noisy" : "noise-free") + ") does not fit this run's re-validation (" +
+                    plan.text() + ")");
+    }
+  }
+  if (log_is_finished(contents, plan)) {
+    const std::size_t n = contents.reruns.size();
+    throw StateError(path + ": cannot resume: the run is finished (the log ends with its summary" +
+                     (n > 0 ? " and its " + std::to_string(n) + (n == 1 ? " re-run" : " re-runs") : "") +
+                     ")");
+  }
+}
+
 }  // namespace
+
+bool log_is_finished(const TrialLogContents& contents, const RevalidationPlan& plan_if_absent) {
+  if (!contents.summary) return false;
+  const RevalidationPlan plan = contents.header.revalidation.value_or(plan_if_absent);
+  const bool gait = std::any_of(contents.trials.begin(), contents.trials.end(),
+                                [](const TrialRecord& t) { return t.ok && t.safe; });
+  return !gait || static_cast<int>(contents.reruns.size()) >= plan.total();
+}
 
 TrialLogContents read_trial_log(const std::string& path) {
   TrialLogReader reader(path, TrialLogReader::OnBadLine::kThrow);
@@ -39,14 +69,20 @@ TrialLogContents read_trial_log(const std::string& path) {
   return std::move(reader).take_contents();
 }
 
-TrialLogWriter::TrialLogWriter(io::JsonLinesWriter writer, int lock_fd, int next_trial)
-    : writer_(std::move(writer)), lock_fd_(lock_fd), next_trial_(next_trial) {}
+TrialLogWriter::TrialLogWriter(io::JsonLinesWriter writer, int lock_fd, int next_trial, bool finished,
+                               int next_rerun)
+    : writer_(std::move(writer)),
+      lock_fd_(lock_fd),
+      next_trial_(next_trial),
+      finished_(finished),
+      next_rerun_(next_rerun) {}
 
 TrialLogWriter::TrialLogWriter(TrialLogWriter&& other) noexcept
     : writer_(std::move(other.writer_)),
       lock_fd_(std::exchange(other.lock_fd_, -1)),
       next_trial_(other.next_trial_),
-      finished_(other.finished_) {}
+      finished_(other.finished_),
+      next_rerun_(other.next_rerun_) {}
 
 TrialLogWriter& TrialLogWriter::operator=(TrialLogWriter&& other) noexcept {
   if (this != &other) {
@@ -55,6 +91,7 @@ TrialLogWriter& TrialLogWriter::operator=(TrialLogWriter&& other) noexcept {
     lock_fd_ = std::exchange(other.lock_fd_, -1);
     next_trial_ = other.next_trial_;
     finished_ = other.finished_;
+    next_rerun_ = other.next_rerun_;
   }
   return *this;
 }
@@ -91,9 +128,7 @@ TrialLogWriter::Resumed TrialLogWriter::resume(const std::string& path, const Lo
     const std::string mismatch = header_mismatch(contents.header, expected);
     if (!mismatch.empty())
       throw IoError(path + ": cannot resume: the log belongs to another run: " + mismatch);
-    if (contents.summary) {
-      throw StateError(path + ": cannot resume: the run is finished (the log ends with its summary)");
-    }
+    check_reruns_continue(path, contents, expected);
     if (contents.truncated_last_line) {
       // Cut the partial line so the file stays valid JSON lines before appending.
       if (::ftruncate(lock, static_cast<off_t>(contents.valid_bytes)) != 0 || ::fsync(lock) != 0) {
@@ -102,7 +137,9 @@ TrialLogWriter::Resumed TrialLogWriter::resume(const std::string& path, const Lo
     }
     io::JsonLinesWriter writer(path, /*truncate=*/false);
     const int next = static_cast<int>(contents.trials.size()) + 1;
-    return Resumed{TrialLogWriter(std::move(writer), lock, next), std::move(contents)};
+    const int next_rerun = static_cast<int>(contents.reruns.size()) + 1;
+    TrialLogWriter resumed(std::move(writer), lock, next, contents.summary.has_value(), next_rerun);
+    return Resumed{std::move(resumed), std::move(contents)};
   } catch (...) {
     ::close(lock);
     throw;
@@ -118,6 +155,18 @@ void TrialLogWriter::append_trial(const TrialRecord& record) {
   }
   writer_.append(to_json(record));
   ++next_trial_;
+}
+
+void TrialLogWriter::append_rerun(const RerunRecord& record) {
+  if (!writer_.is_open()) throw StateError("trial log: append_rerun() on a closed log");
+  if (!finished_)
+    throw StateError(path() + ": append_rerun() before the summary (re-runs follow the trials)");
+  if (record.rerun != next_rerun_) {
+    throw InvalidArgument(path() + ": re-run " + std::to_string(record.rerun) + " appended where re-run " +
+                          std::to_string(next_rerun_) + " is next");
+  }
+  writer_.append(to_json(record));
+  ++next_rerun_;
 }
 
 void TrialLogWriter::append_summary(const json& summary) {

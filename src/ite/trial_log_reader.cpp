@@ -79,15 +79,18 @@ void TrialLogReader::take_object(json line) {
     throw InvalidArgument("a log line must be a JSON object with a string \"type\"");
   }
   const std::string type = line["type"].get<std::string>();
-  const bool known = type == "header" || type == "trial" || type == "summary";
+  const bool known = type == "header" || type == "trial" || type == "summary" || type == "revalidation";
   if (!known && on_bad_line_ == OnBadLine::kSkip) return;  // a newer writer's additions
   if (!has_header()) {
     if (type != "header")
       throw InvalidArgument("the first line must be the header, got a \"" + type + "\" line");
     contents_.header = header_from_json(line);
     header_line_ = std::move(line);
+  } else if (type == "revalidation") {
+    take_rerun(std::move(line));
   } else if (contents_.summary) {
-    throw InvalidArgument("a \"" + type + "\" line after the summary (the summary must be last)");
+    throw InvalidArgument("a \"" + type +
+                          "\" line after the summary (only the re-validation's lines follow the summary)");
   } else if (type == "trial") {
     TrialRecord record = trial_from_json(line);
     const int expected = static_cast<int>(contents_.trials.size()) + 1;
@@ -104,8 +107,49 @@ void TrialLogReader::take_object(json line) {
   } else if (type == "header") {
     throw InvalidArgument("a second header line (the header is the first line, once)");
   } else {
-    throw InvalidArgument("unknown line type \"" + type + "\" (expected header, trial or summary)");
+    throw InvalidArgument("unknown line type \"" + type +
+                          "\" (expected header, trial, summary or revalidation)");
   }
+}
+
+// A re-run of the run's recommended gait: after the summary, numbered from 1, of a safe trial of the log,
+// within the header's plan (if it has one: logs from before re-validation do not).
+void TrialLogReader::take_rerun(json line) {
+  if (!contents_.summary) {
+    throw InvalidArgument("a \"revalidation\" line before the summary (re-runs follow the trials' summary)");
+  }
+  RerunRecord record = rerun_from_json(line);
+  const int expected = static_cast<int>(contents_.reruns.size()) + 1;
+  if (record.rerun != expected) {
+    throw InvalidArgument("re-run " + std::to_string(record.rerun) + " where re-run " +
+                          std::to_string(expected) + " was expected (re-run numbers are consecutive from 1)");
+  }
+  const auto& trials = contents_.trials;
+  if (record.trial > static_cast<int>(trials.size()) ||
+      !trials[static_cast<std::size_t>(record.trial - 1)].safe ||
+      trials[static_cast<std::size_t>(record.trial - 1)].cell != record.cell) {
+    throw InvalidArgument("re-run " + std::to_string(record.rerun) + " is of trial " +
+                          std::to_string(record.trial) + ", cell " + std::to_string(record.cell) +
+                          ", which is not a safe trial of this log");
+  }
+  if (!contents_.reruns.empty() && contents_.reruns.front().trial != record.trial) {
+    throw InvalidArgument("re-run " + std::to_string(record.rerun) + " is of trial " +
+                          std::to_string(record.trial) + ", re-run 1 of trial " +
+                          std::to_string(contents_.reruns.front().trial) + " (a run re-runs one gait)");
+  }
+  if (const auto& plan = contents_.header.revalidation) {
+    if (record.rerun > plan->total()) {
+      throw InvalidArgument("re-run " + std::to_string(record.rerun) + " beyond the header's plan (" +
+                            plan->text() + ")");
+    }
+    if (record.noise != plan->is_noisy(record.rerun)) {
+      throw InvalidArgument("re-run " + std::to_string(record.rerun) + " is " +
+                            (record.noise ? "noisy" : "noise-free") + ", the header's plan (" + plan->text() +
+                            ") makes it " + (record.noise ? "noise-free" : "noisy"));
+    }
+  }
+  contents_.reruns.push_back(std::move(record));
+  rerun_lines_.push_back(std::move(line));
 }
 
 }  // namespace safeite::ite

@@ -138,6 +138,64 @@ std::string first_differing_line(const std::string& a, const std::string& b) {
 
 std::string utc_timestamp() { return io::utc_timestamp(); }
 
+void RevalidationPlan::validate() const {
+  check_range("revalidation.noisy", noisy, count_range());
+  check_range("revalidation.noise_free", noise_free, count_range());
+}
+
+std::string RevalidationPlan::text() const {
+  if (total() == 0) return "none";
+  std::string out;
+  if (noisy > 0) out = std::to_string(noisy) + " noisy";
+  if (noise_free > 0) out += (out.empty() ? "" : " and ") + std::to_string(noise_free) + " noise-free";
+  return out + (total() == 1 ? " re-run" : " re-runs");
+}
+
+json to_json(const RevalidationPlan& plan) {
+  plan.validate();
+  return {{"noisy", plan.noisy}, {"noise_free", plan.noise_free}};
+}
+
+RevalidationPlan revalidation_plan_from_json(const json& value) {
+  if (!value.is_object())
+    throw InvalidArgument("\"revalidation\" must be an object {noisy, noise_free}, got " + value.dump());
+  RevalidationPlan plan;
+  for (const char* key : {"noisy", "noise_free"}) {
+    const std::int64_t n = integer(require(value, key), std::string("revalidation.") + key);
+    if (!RevalidationPlan::count_range().contains(static_cast<double>(n))) {
+      throw InvalidArgument(std::string("\"revalidation.") + key + "\" must be in 0..100, got " +
+                            std::to_string(n));
+    }
+    (std::string(key) == "noisy" ? plan.noisy : plan.noise_free) = static_cast<int>(n);
+  }
+  return plan;
+}
+
+RerunRecord make_rerun_record(const RerunRequest& request, const Observation& observation,
+                              const std::vector<double>& thresholds) {
+  validate_request(request);
+  const std::string where = "re-run " + std::to_string(request.rerun) + ": observation: ";
+  RerunRecord r;
+  r.rerun = request.rerun;
+  r.noise = request.noise;
+  r.trial = request.gait.trial;
+  r.cell = request.gait.cell;
+  r.ok = observation.ok;
+  r.message = observation.message;
+  r.wall_time = observation.wall_time;
+  if (!std::isfinite(r.wall_time) || r.wall_time < 0) throw InvalidArgument(where + "wall_time is not >= 0");
+  if (!observation.ok) return r;
+  if (!std::isfinite(observation.speed)) throw InvalidArgument(where + "speed is not finite");
+  if (observation.safety.size() != thresholds.size()) {
+    throw InvalidArgument(where + std::to_string(observation.safety.size()) + " safety values, expected " +
+                          std::to_string(thresholds.size()));
+  }
+  r.speed = observation.speed;
+  r.safety = observation.safety;
+  r.safe = is_safe(observation.safety, thresholds);  // refuses a value that is not finite
+  return r;
+}
+
 TrialRecord make_trial_record(const TrialRequest& request, const Observation& observation,
                               const std::vector<double>& thresholds) {
   TrialRecord r;
@@ -174,17 +232,19 @@ json to_json(const LogHeader& header) {
     throw InvalidArgument("log header: config must be a JSON object or a string of YAML text");
   }
   if (!header.extra.is_object()) throw InvalidArgument("log header: extra must be a JSON object");
-  return json{{"type", "header"},
-              {"format", kTrialLogFormat},
-              {"version", kTrialLogVersion},
-              {"map_hash", header.map_hash},
-              {"algorithm", header.algorithm},
-              {"config", header.config},
-              {"seed", header.seed},
-              {"start_time", header.start_time},
-              {"software_version", header.software_version},
-              {"robot", header.robot},
-              {"extra", header.extra}};
+  json line{{"type", "header"},
+            {"format", kTrialLogFormat},
+            {"version", kTrialLogVersion},
+            {"map_hash", header.map_hash},
+            {"algorithm", header.algorithm},
+            {"config", header.config},
+            {"seed", header.seed},
+            {"start_time", header.start_time},
+            {"software_version", header.software_version},
+            {"robot", header.robot},
+            {"extra", header.extra}};
+  if (header.revalidation) line["revalidation"] = to_json(*header.revalidation);
+  return line;
 }
 
 LogHeader header_from_json(const json& line) {
@@ -218,6 +278,7 @@ LogHeader header_from_json(const json& line) {
     if (!line["extra"].is_object()) throw InvalidArgument("\"extra\" must be an object");
     h.extra = line["extra"];
   }
+  if (line.contains("revalidation")) h.revalidation = revalidation_plan_from_json(line["revalidation"]);
   return h;
 }
 
@@ -319,6 +380,57 @@ TrialRecord trial_from_json(const json& line) {
   return r;
 }
 
+json to_json(const RerunRecord& r) {
+  const std::string where = "re-run record " + std::to_string(r.rerun) + ": ";
+  if (r.rerun < 1) throw InvalidArgument("re-run record: rerun must be >= 1, got " + std::to_string(r.rerun));
+  if (r.trial < 1) throw InvalidArgument(where + "trial must be >= 1");
+  if (r.cell < 0) throw InvalidArgument(where + "cell must be >= 0");
+  check_finite(r.wall_time, "wall_time");
+  if (r.wall_time < 0.0) throw InvalidArgument(where + "wall_time is negative");
+  json line = {{"type", "revalidation"}, {"rerun", r.rerun}, {"noise", r.noise},
+               {"trial", r.trial},       {"cell", r.cell},   {"ok", r.ok}};
+  if (r.ok) {
+    check_finite(r.speed, "speed");
+    if (r.safety.empty()) throw InvalidArgument(where + "safety is empty");
+    check_finite(r.safety, "safety");
+    line["speed"] = r.speed;
+    line["safety"] = r.safety;
+  } else if (r.safe) {
+    throw InvalidArgument(where + "a re-run that did not run (ok = false) cannot be safe");
+  }
+  line["safe"] = r.ok && r.safe;
+  line["message"] = r.message;
+  line["wall_time"] = r.wall_time;
+  return line;
+}
+
+RerunRecord rerun_from_json(const json& line) {
+  expect_type(line, "revalidation");
+  RerunRecord r;
+  const std::int64_t rerun = integer(require(line, "rerun"), "rerun");
+  if (rerun < 1 || rerun > 1'000'000) throw InvalidArgument("\"rerun\" must be >= 1");
+  r.rerun = static_cast<int>(rerun);
+  r.noise = boolean(require(line, "noise"), "noise");
+  const std::int64_t trial = integer(require(line, "trial"), "trial");
+  if (trial < 1 || trial > 1'000'000'000) throw InvalidArgument("\"trial\" must be >= 1");
+  r.trial = static_cast<int>(trial);
+  r.cell = integer(require(line, "cell"), "cell");
+  if (r.cell < 0) throw InvalidArgument("\"cell\" must be >= 0");
+  r.ok = boolean(require(line, "ok"), "ok");
+  r.safe = boolean(require(line, "safe"), "safe");
+  if (r.ok) {
+    r.speed = number(require(line, "speed"), "speed");
+    r.safety = numbers(require(line, "safety"), "safety");
+    if (r.safety.empty()) throw InvalidArgument("\"safety\" is empty");
+  } else if (r.safe) {
+    throw InvalidArgument("a re-run with \"ok\": false cannot be \"safe\"");
+  }
+  if (line.contains("message")) r.message = text(line["message"], "message");
+  r.wall_time = number(require(line, "wall_time"), "wall_time");
+  if (r.wall_time < 0.0) throw InvalidArgument("\"wall_time\" is negative");
+  return r;
+}
+
 std::string header_mismatch(const LogHeader& recorded, const LogHeader& expected) {
   std::vector<std::string> problems;
   if (recorded.map_hash != expected.map_hash) {
@@ -343,6 +455,10 @@ std::string header_mismatch(const LogHeader& recorded, const LogHeader& expected
       for (std::size_t i = 0; i < keys.size(); ++i) what += (i ? ", " : "") + keys[i];
     }
     problems.push_back("config differs (" + what + ")");
+  }
+  if (recorded.revalidation && expected.revalidation && *recorded.revalidation != *expected.revalidation) {
+    problems.push_back("re-validation " + recorded.revalidation->text() + " in the log, " +
+                       expected.revalidation->text() + " for this run");
   }
   std::string out;
   for (std::size_t i = 0; i < problems.size(); ++i) out += (i ? "; " : "") + problems[i];

@@ -12,6 +12,7 @@ safeite_add_test(NAME test_ite_robot
 safeite_add_test(NAME test_ite
   SOURCES
     test_trial_log.cpp
+    test_revalidation.cpp
     test_stopping.cpp
     test_summary.cpp
     test_algorithm_registry.cpp

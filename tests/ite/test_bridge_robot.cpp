@@ -180,6 +180,44 @@ TEST(BridgeRobot, ExampleBridgeOverPipes) {
   EXPECT_TRUE(reaped(pid));
 }
 
+// The example bridge answers re-validation requests: the gait again, fresh made-up noise, the key
+// echoed; a bridge that ignores the key (a shell line that answers anything) is answered correctly too.
+TEST(BridgeRobot, ReRunsOfTheExampleBridgeAndOfABridgeThatIgnoresThem) {
+  BridgeOptions options = fast();
+  options.timeout_s = 10.0;
+  auto robot = BridgeRobot::spawn(kBridge + " --quiet", options);
+  const Observation trial = robot->execute(request(4));
+  const Observation first = robot->rerun(RerunRequest{1, 2, true, request(4)});
+  const Observation second = robot->rerun(RerunRequest{2, 2, true, request(4)});
+  for (const Observation* o : {&trial, &first, &second}) {
+    EXPECT_TRUE(o->ok) << o->message;
+    EXPECT_EQ(o->safety.size(), 1u);
+  }
+  EXPECT_NE(first.speed, trial.speed) << "a re-run draws its own noise";
+  EXPECT_NE(first.speed, second.speed);
+  EXPECT_THROW(robot->rerun(RerunRequest{2, 2, false, request(4)}), InvalidArgument);
+  robot->close();
+
+  auto ignoring = BridgeRobot::spawn(
+      "while read line; do echo '{\"trial\": 4, \"speed\": 0.1, \"safety\": [1.2], \"ok\": true}'; done",
+      fast());
+  const Observation o = ignoring->rerun(RerunRequest{1, 1, true, request(4)});
+  EXPECT_TRUE(o.ok);
+  EXPECT_DOUBLE_EQ(o.speed, 0.1);
+  auto wrong = BridgeRobot::spawn(
+      "while read line; do echo '{\"revalidation\": 3, \"speed\": 0.1, \"safety\": [1.2], \"ok\": true}'; "
+      "done",
+      fast());
+  try {
+    wrong->rerun(RerunRequest{1, 1, true, request(4)});
+    FAIL() << "an answer to another re-run";
+  } catch (const RobotError& e) {
+    EXPECT_NE(std::string(e.what()).find("re-run 1 (trial 4's gait): answer is for re-run 3"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(BridgeRobot, ExampleBridgeWithoutHello) {
   BridgeOptions options = fast();
   options.timeout_s = 10.0;

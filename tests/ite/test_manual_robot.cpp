@@ -85,3 +85,28 @@ TEST(ManualRobot, EndOfInputIsARobotError) {
         << e.what();
   }
 }
+
+TEST(ManualRobot, ARerunSaysWhichGaitAndAsksTheSame) {
+  std::istringstream in("0.19\n1.3\nabort\n");
+  std::ostringstream out;
+  ManualRobot robot(in, out, 1);
+  const Observation obs = robot.rerun(RerunRequest{2, 5, true, request()});
+  EXPECT_TRUE(obs.ok);
+  EXPECT_DOUBLE_EQ(obs.speed, 0.19);
+  EXPECT_DOUBLE_EQ(obs.safety.at(0), 1.3);
+  const std::string shown = out.str();
+  EXPECT_NE(shown.find("re-validation 2 of 5: trial 7's gait again, cell 1234"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("params: [0.125, 0.5]"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("not a trial"), std::string::npos) << shown;
+  const Observation aborted = robot.rerun(RerunRequest{3, 5, true, request()});
+  EXPECT_FALSE(aborted.ok);
+  EXPECT_EQ(aborted.message, "operator aborted the re-run");
+  EXPECT_THROW(robot.rerun(RerunRequest{4, 5, false, request()}), InvalidArgument) << "no noise-free run";
+  try {
+    robot.rerun(RerunRequest{4, 5, true, request()});
+    FAIL() << "end of input";
+  } catch (const RobotError& e) {
+    EXPECT_NE(std::string(e.what()).find("re-run 4 (trial 7's gait): end of input"), std::string::npos)
+        << e.what();
+  }
+}

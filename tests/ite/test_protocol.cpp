@@ -177,3 +177,54 @@ TEST(Protocol, ALongRefusedAnswerIsKeptCutAtACharacterBoundary) {
   EXPECT_NE(obs.message.find("... (" + std::to_string(line.size()) + " bytes)"), std::string::npos);
   EXPECT_NO_THROW((void)nlohmann::json(obs.message).dump());  // valid UTF-8: the log can hold it
 }
+
+namespace {
+
+RerunRequest rerun(int k = 2) { return RerunRequest{k, 6, true, request(5)}; }
+
+std::string rerun_error_of(const std::string& line) {
+  try {
+    parse_answer(line, rerun(), 1);
+  } catch (const RobotError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Protocol, ARerunIsTheGaitsTrialRequestWithItsNumber) {
+  const auto line = nlohmann::json::parse(encode_request(rerun()));
+  EXPECT_EQ(line["trial"], 5) << "the gait's trial number, so a bridge that ignores the key runs it again";
+  EXPECT_EQ(line["cell"], 42);
+  EXPECT_EQ(line["revalidation"], 2);
+  nlohmann::json without = line;
+  without.erase("revalidation");
+  EXPECT_EQ(without, nlohmann::json::parse(encode_request(request(5))));
+  RerunRequest noise_free = rerun();
+  noise_free.noise = false;
+  EXPECT_THROW(encode_request(noise_free), InvalidArgument) << "a bridge has no noise-free run";
+  EXPECT_THROW(encode_request(RerunRequest{7, 6, true, request(5)}), InvalidArgument) << "beyond the plan";
+}
+
+TEST(Protocol, ARerunAnswerIsATrialAnswerAndItsEchoMustMatch) {
+  // A bridge that knows nothing of re-runs answers as for the trial.
+  Observation obs = parse_answer(R"({"trial": 5, "speed": 0.2, "safety": [1.1], "ok": true})", rerun(), 1);
+  EXPECT_TRUE(obs.ok);
+  EXPECT_DOUBLE_EQ(obs.speed, 0.2);
+  obs =
+      parse_answer(R"({"trial": 5, "revalidation": 2, "speed": 0.3, "safety": 1.2, "ok": true})", rerun(), 1);
+  EXPECT_DOUBLE_EQ(obs.safety.at(0), 1.2);
+  std::string e =
+      rerun_error_of(R"({"trial": 5, "revalidation": 1, "speed": 0.3, "safety": 1.2, "ok": true})");
+  EXPECT_EQ(e.rfind("re-run 2 (trial 5's gait): answer is for re-run 1, expected 2 (bridge out of step)", 0),
+            0u)
+      << e;
+  e = rerun_error_of(R"({"trial": 4, "speed": 0.3, "safety": 1.2, "ok": true})");
+  EXPECT_EQ(e.rfind("re-run 2 (trial 5's gait): answer is for trial 4, expected 5", 0), 0u) << e;
+  e = rerun_error_of("not json");
+  EXPECT_EQ(e.rfind("re-run 2 (trial 5's gait): answer is not JSON", 0), 0u) << e;
+  obs = parse_answer(R"({"ok": false, "message": "operator abort"})", rerun(), 1);
+  EXPECT_FALSE(obs.ok);
+  EXPECT_EQ(obs.message, "operator abort");
+}

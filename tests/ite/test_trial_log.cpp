@@ -347,3 +347,182 @@ TEST(TrialLogFormat, ReadsTheVersion1Example) {
   ASSERT_TRUE(s.best_safe.has_value());
   EXPECT_EQ(s.best_safe->cell, 88);
 }
+
+namespace {
+
+LogHeader planned(int noisy, int noise_free) {
+  LogHeader h = make_header("0123456789abcdef", "site", json{{"trials", 30}}, 7);
+  h.revalidation = RevalidationPlan{noisy, noise_free};
+  return h;
+}
+
+RerunRecord rerun_of(int k, int trial, bool noise = true, bool safe = true) {
+  RerunRecord r;
+  r.rerun = k;
+  r.noise = noise;
+  r.trial = trial;
+  r.cell = 100 + trial;
+  r.speed = 0.2 + 0.001 * k;
+  r.safety = {safe ? 1.1 : 2.5};
+  r.safe = safe;
+  r.wall_time = 1.5;
+  return r;
+}
+
+}  // namespace
+
+TEST_F(TrialLog, ReRunsFollowTheSummaryAndReadBack) {
+  {
+    auto log = TrialLogWriter::create(path_, planned(2, 1));
+    log.append_trial(record(1, false));
+    log.append_trial(record(2));
+    EXPECT_THROW(log.append_rerun(rerun_of(1, 2)), StateError) << "re-runs come after the trials' summary";
+    log.append_summary(json{{"trials", 2}});
+    EXPECT_THROW(log.append_rerun(rerun_of(2, 2)), InvalidArgument) << "re-run 1 is next";
+    log.append_rerun(rerun_of(1, 2));
+    log.append_rerun(rerun_of(2, 2, true, false));
+    EXPECT_EQ(log.next_rerun(), 3);
+    log.append_rerun(rerun_of(3, 2, false));
+    EXPECT_THROW(log.append_trial(record(3)), StateError);
+  }
+  const TrialLogContents c = read_trial_log(path_);
+  ASSERT_TRUE(c.header.revalidation.has_value());
+  EXPECT_EQ(*c.header.revalidation, (RevalidationPlan{2, 1}));
+  ASSERT_EQ(c.reruns.size(), 3u);
+  EXPECT_EQ(c.reruns[1].rerun, 2);
+  EXPECT_FALSE(c.reruns[1].safe);
+  EXPECT_FALSE(c.reruns[2].noise);
+  EXPECT_EQ(c.reruns[2].cell, 102);
+  EXPECT_EQ(c.reruns[0].speed, rerun_of(1, 2).speed);
+  EXPECT_EQ(json::parse(lines()[4])["type"], "revalidation");
+  EXPECT_TRUE(log_is_finished(c, RevalidationPlan::off()));
+}
+
+TEST_F(TrialLog, ReRunLinesAreCheckedLikeTrials) {
+  {
+    auto log = TrialLogWriter::create(path_, planned(2, 1));
+    log.append_trial(record(1, false));
+    log.append_trial(record(2));
+    log.append_summary(json{{"trials", 2}});
+    log.append_rerun(rerun_of(1, 2));
+  }
+  const auto good = lines();
+  auto with = [&](std::vector<std::string> ls, const std::string& line, std::size_t at) {
+    ls.insert(ls.begin() + static_cast<std::ptrdiff_t>(at), line);
+    write_lines(ls);
+    return read_error();
+  };
+  const std::string again = to_json(rerun_of(1, 2)).dump();
+  EXPECT_NE(
+      with(good, to_json(rerun_of(3, 2)).dump(), 5).find("line 6: re-run 3 where re-run 2 was expected"),
+      std::string::npos)
+      << read_error();
+  EXPECT_NE(with(good, again, 3).find("line 4: a \"revalidation\" line before the summary"),
+            std::string::npos)
+      << read_error();
+  EXPECT_NE(with(good, to_json(rerun_of(2, 1)).dump(), 5).find("not a safe trial of this log"),
+            std::string::npos)
+      << read_error();
+  EXPECT_NE(with(good, to_json(rerun_of(2, 2, false)).dump(), 5).find("the header's plan"), std::string::npos)
+      << read_error();
+  std::vector<std::string> three = good;
+  three.push_back(to_json(rerun_of(2, 2)).dump());
+  three.push_back(to_json(rerun_of(3, 2, false)).dump());
+  EXPECT_NE(with(three, to_json(rerun_of(4, 2, false)).dump(), 7).find("beyond the header's plan"),
+            std::string::npos)
+      << read_error();
+  EXPECT_NE(with(good, R"({"type":"trial","trial":3})", 5).find("line 6: a \"trial\" line after the summary"),
+            std::string::npos)
+      << read_error();
+  // The tolerant reader (the dashboard's) skips such a line and keeps the rest.
+  TrialLogReader tolerant(path_, TrialLogReader::OnBadLine::kSkip);
+  write_lines(good);
+  tolerant.feed(io::read_file(path_) + to_json(rerun_of(3, 2)).dump() + "\n" +
+                to_json(rerun_of(2, 2)).dump() + "\n");
+  tolerant.finish();
+  EXPECT_EQ(tolerant.contents().reruns.size(), 2u);
+  EXPECT_EQ(tolerant.rerun_lines().size(), 2u);
+  ASSERT_EQ(tolerant.problems().size(), 1u);
+  EXPECT_NE(tolerant.problems()[0].find("line 6: re-run 3"), std::string::npos) << tolerant.problems()[0];
+}
+
+TEST_F(TrialLog, AResumeContinuesTheReRunsOfALogWhoseTrialsAreOver) {
+  {
+    auto log = TrialLogWriter::create(path_, planned(2, 1));
+    log.append_trial(record(1));
+    log.append_summary(json{{"trials", 1}});
+    log.append_rerun(rerun_of(1, 1));
+  }
+  append_raw(R"({"type":"revalidation","rerun":2,"no)");  // killed while writing re-run 2
+  {
+    auto resumed = TrialLogWriter::resume(path_, planned(2, 1));
+    EXPECT_TRUE(resumed.writer.has_summary());
+    EXPECT_EQ(resumed.writer.next_rerun(), 2);
+    EXPECT_EQ(resumed.contents.reruns.size(), 1u);
+    EXPECT_THROW(resumed.writer.append_trial(record(2)), StateError);
+    resumed.writer.append_rerun(rerun_of(2, 1));
+    resumed.writer.append_rerun(rerun_of(3, 1, false));
+  }
+  EXPECT_EQ(read_trial_log(path_).reruns.size(), 3u);
+  try {
+    TrialLogWriter::resume(path_, planned(2, 1));
+    FAIL() << "the log is finished";
+  } catch (const StateError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("the run is finished (the log ends with its summary and its 3 re-runs)"),
+        std::string::npos)
+        << e.what();
+  }
+  try {
+    TrialLogWriter::resume(path_, planned(5, 1));
+    FAIL() << "another plan";
+  } catch (const IoError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("re-validation 2 noisy and 1 noise-free re-runs in the log, 5 noisy and "
+                                   "1 noise-free re-runs for this run"),
+        std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(TrialLog, ALogFromBeforeReValidationTakesThePlanOfTheRunThatResumesIt) {
+  {
+    auto log = TrialLogWriter::create(path_, header());  // no plan: as written before re-validation
+    log.append_trial(record(1));
+    log.append_summary(json{{"trials", 1}});
+  }
+  EXPECT_FALSE(read_trial_log(path_).header.revalidation.has_value());
+  EXPECT_THROW(TrialLogWriter::resume(path_, header()), StateError) << "no plan, nothing missing";
+  LogHeader with_plan = header();
+  with_plan.revalidation = RevalidationPlan{1, 1};
+  {
+    auto resumed = TrialLogWriter::resume(path_, with_plan);
+    resumed.writer.append_rerun(rerun_of(1, 1));
+  }
+  with_plan.revalidation = RevalidationPlan{0, 2};
+  EXPECT_THROW(TrialLogWriter::resume(path_, with_plan), IoError) << "re-run 1 was noisy, this plan's is not";
+  // No safe trial: nothing to re-run, the log is finished whatever the plan.
+  const std::string unsafe = (dir_ / "unsafe.jsonl").string();
+  {
+    auto log = TrialLogWriter::create(unsafe, planned(5, 1));
+    log.append_trial(record(1, false));
+    log.append_summary(json{{"trials", 1}});
+  }
+  EXPECT_TRUE(log_is_finished(read_trial_log(unsafe), RevalidationPlan::off()));
+  EXPECT_THROW(TrialLogWriter::resume(unsafe, planned(5, 1)), StateError);
+}
+
+TEST(TrialLogFormat, ReadsTheRevalidationExample) {
+  const TrialLogContents c =
+      read_trial_log(std::string(SAFEITE_ITE_DATA_DIR) + "/trial_log_v1_revalidation.jsonl");
+  EXPECT_EQ(c.trials.size(), 3u);
+  ASSERT_EQ(c.reruns.size(), 3u);
+  EXPECT_EQ(c.header.revalidation, (RevalidationPlan{2, 1}));
+  EXPECT_EQ(c.reruns[0].trial, 2);
+  EXPECT_TRUE(log_is_finished(c, RevalidationPlan::off()));
+  // The example without its re-runs and the header's plan is a log of before, which reads as before.
+  const TrialLogContents old = read_trial_log(std::string(SAFEITE_ITE_DATA_DIR) + "/trial_log_v1.jsonl");
+  EXPECT_FALSE(old.header.revalidation.has_value());
+  EXPECT_TRUE(old.reruns.empty());
+  EXPECT_FALSE(log_is_finished(old, RevalidationPlan::sim_default())) << "it gets its re-runs on resume";
+}

@@ -49,6 +49,9 @@ class BridgeRobot : public Robot {
   // Sends the request and waits for its answer. After any RobotError the
   // bridge is out of step and every later call throws RobotError too (restart it).
   Observation execute(const TrialRequest& request) override;
+  // A re-run of the recommended gait: its trial request with "revalidation": k (docs/robot-bridge.md).
+  // Noise-free re-runs are refused (InvalidArgument): a bridge runs a robot with its own noise.
+  Observation rerun(const RerunRequest& request) override;
   // "bridge 'COMMAND'" or "bridge tcp://HOST:PORT", plus " (robot NAME)" once a hello named it.
   std::string name() const override;
 

@@ -23,11 +23,16 @@ class ManualRobot : public Robot {
   // "abort" returns ok = false ("operator aborted the trial"). End of input is
   // a RobotError naming the trial and the value being asked for.
   Observation execute(const TrialRequest& request) override;
+  // A re-run of the recommended gait: says which re-run of which trial's gait it is and asks the same
+  // way ("abort": "operator aborted the re-run"). A noise-free re-run is refused (InvalidArgument).
+  Observation rerun(const RerunRequest& request) override;
   std::string name() const override { return "manual"; }
 
  private:
   enum class Answer { kValue, kAbort };
-  Answer ask_number(const TrialRequest& request, const std::string& label, const Range& range, double* value);
+  void show_gait(const TrialRequest& request);
+  Observation ask_measurement(const std::string& what, const std::string& aborted);
+  Answer ask_number(const std::string& what, const std::string& label, const Range& range, double* value);
 
   std::istream& in_;
   std::ostream& out_;

@@ -1,7 +1,9 @@
 #pragma once
 // The bridge wire protocol (docs/robot-bridge.md): JSON lines, one request
 // {"trial", "cell", "params", "descriptor"} answered by one line
-// {"speed", "safety", "ok"[, "message"][, "trial"]}. A bridge may first send
+// {"speed", "safety", "ok"[, "message"][, "trial"]}. A re-run of the recommended
+// gait (re-validation) is the gait's trial request with "revalidation": k added,
+// so a bridge that ignores the key runs the gait again and answers correctly. A bridge may first send
 // an optional hello line {"hello": ..., "protocol": 1[, "robot": NAME]}.
 // These functions are pure (no I/O) so every malformed answer is testable.
 
@@ -34,6 +36,14 @@ std::string encode_request(const TrialRequest& request);
 // ok = false answers need no speed/safety; their "message" is kept.
 // Observation::wall_time is left at 0 (the caller measures it).
 Observation parse_answer(const std::string& line, const TrialRequest& request, std::size_t safety_count);
+
+// The request line of a re-run (noisy only: a bridge has no noise-free re-run, InvalidArgument):
+// the gait's trial request and "revalidation": request.rerun.
+std::string encode_request(const RerunRequest& request);
+// The answer to a re-run, as parse_answer for its gait's trial (the answer's "trial", if present,
+// is the gait's trial number); an optional "revalidation" key must equal request.rerun. Errors read
+// "re-run K (trial N's gait): <problem>".
+Observation parse_answer(const std::string& line, const RerunRequest& request, std::size_t safety_count);
 
 struct BridgeHello {
   int protocol = 0;

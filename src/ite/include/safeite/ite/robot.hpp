@@ -20,6 +20,17 @@ struct TrialRequest {
   std::vector<double> descriptor;
 };
 
+// One re-run of a run's recommended gait after its trials (re-validation, docs/adaptation.md): not a
+// trial, it updates no model. `gait` is the request of the best safe trial (its number, cell, params
+// and descriptor); `rerun` counts from 1 over the run's re-runs (`reruns` of them), the noisy ones
+// first. `noise` false asks for a noise-free re-run, which only a simulated robot can give.
+struct RerunRequest {
+  int rerun = 0;
+  int reruns = 0;
+  bool noise = true;
+  TrialRequest gait;
+};
+
 // What a trial measured. When `ok` is false the robot could not run the trial
 // (operator abort, robot fault): `speed` and `safety` are then meaningless and
 // `message` says why. `wall_time` is the time execute() took, in seconds.
@@ -52,6 +63,10 @@ class Robot {
   // robot cannot be talked to (timeout, malformed answer, dead process); a
   // robot that answered "could not run it" returns an Observation with ok = false.
   virtual Observation execute(const TrialRequest& request) = 0;
+  // Runs the recommended gait again (re-validation). By default the gait's trial request is
+  // executed once more, as a robot that knows nothing of re-runs would run it; a noise-free re-run
+  // is refused (InvalidArgument) unless the robot overrides this (the simulated robot does).
+  virtual Observation rerun(const RerunRequest& request);
   // A short name for logs and messages ("bridge 'python3 robot.py'", "manual").
   virtual std::string name() const;
 };
@@ -59,6 +74,8 @@ class Robot {
 // Checks a request before it goes to a robot: trial >= 1, cell >= 0, params in
 // [0, 1] and finite, descriptor finite. Throws InvalidArgument naming the field.
 void validate_request(const TrialRequest& request);
+// The same for a re-run: 1 <= rerun <= reruns and a valid gait.
+void validate_request(const RerunRequest& request);
 
 // A trial is unsafe when any safety value exceeds its threshold (glossary:
 // "feasible / safe"). Throws InvalidArgument if the sizes differ or a value is not finite.
