@@ -24,6 +24,7 @@ struct AdaptFlags {
   std::string video;  // --video FILE: the best safe trial's clip, rendered after the run
   app::ClipOptions clip;
   std::string resume_value;  // `--resume LOG`, the old spelling: refused with a hint
+  bool no_revalidate = false;
 };
 
 // The modes of the old `--robot sim|bridge|manual`, refused with a hint; otherwise a robot file.
@@ -119,6 +120,30 @@ void add_robot_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
       ->capture_default_str();
 }
 
+// The re-validation of the recommended gait: --revalidate, --revalidate-noise-free, --no-revalidate.
+void add_revalidation_options(CLI::App* cmd, pipeline::AdaptRequest* o, bool* off) {
+  const Range counts = ite::RevalidationPlan::count_range();
+  const ite::RevalidationPlan sim = ite::RevalidationPlan::sim_default();
+  auto* noisy =
+      cmd->add_option("--revalidate", o->revalidate,
+                      "After the trials, re-run the best safe trial's gait N times on the robot (not "
+                      "trials: no\nmodel update, not in the budget; logged after the summary). "
+                      "Default " +
+                          std::to_string(sim.noisy) +
+                          " noisy re-runs in sim mode, none for bridge and manual (each re-run\n"
+                          "costs a real run); or the --config's `revalidation:`")
+          ->transform(app::in_range<int>(counts));
+  auto* noise_free =
+      cmd->add_option("--revalidate-noise-free", o->revalidate_noise_free,
+                      "Sim mode: also re-run the gait N times without the per-trial noise (default " +
+                          std::to_string(sim.noise_free) + ")")
+          ->transform(app::in_range<int>(counts));
+  cmd->add_flag("--no-revalidate", *off,
+                "No re-runs after the trials (--revalidate 0 --revalidate-noise-free 0)")
+      ->excludes(noisy)
+      ->excludes(noise_free);
+}
+
 // The algorithms' parameters, overriding the config: --threshold .. --stop-alpha.
 void add_algorithm_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
   const ite::AdaptConfig defaults{};
@@ -156,11 +181,13 @@ void setup(CLI::App& app) {
       "(--algo; " +
           ite::algorithm_list() +
           "), run each on the robot, update the Gaussian processes,\n"
-          "and report the best SAFE trial. Defaults follow the paper (docs/adaptation.md). Every trial is\n"
-          "flushed to --log before the next starts.");
+          "and report the best SAFE trial, then re-run its gait to check it (--revalidate). Defaults\n"
+          "follow the paper (docs/adaptation.md). Every trial and re-run is flushed to --log before the\n"
+          "next starts.");
   add_run_options(cmd, o);
   add_log_options(cmd, f.get());
   add_robot_options(cmd, o);
+  add_revalidation_options(cmd, o, &f->no_revalidate);
   add_algorithm_options(cmd, o);
   cmd->add_flag("--quiet", f->output.quiet, "Only the summary");
   cmd->add_option(
@@ -170,6 +197,7 @@ void setup(CLI::App& app) {
   app::add_clip_options(*cmd, f->clip, "video-");
   cmd->callback([f, cmd] {
     f->request.resume = cmd->count("--resume") > 0;
+    if (f->no_revalidate) f->request.revalidate = f->request.revalidate_noise_free = 0;
     if (!f->video.empty()) app::check_clip_output(f->video, f->clip);  // before the trials, not after
     const std::string log = pipeline::run_adaptation(f->request, f->output, std::cout);
     if (!f->video.empty()) app::write_best_safe_clip(log, f->video, f->clip, f->output.json);

@@ -57,11 +57,15 @@ void run(const ExperimentOptions& o) {
   if (o.json) {
     std::cout << result.dump(2) << "\n";
   } else if (!o.quiet) {
-    std::printf(
-        "maps: %s; adaptation: %zu runs (%zu skipped, %zu resumed) in %s on %d threads\n",
-        format_duration(result["map_time_s"].get<double>()).c_str(), result["runs"].get<std::size_t>(),
-        result["runs_skipped"].get<std::size_t>(), result["runs_resumed"].get<std::size_t>(),
-        format_duration(result["adaptation_time_s"].get<double>()).c_str(), result["threads"].get<int>());
+    const auto revalidated = result["runs_revalidated"].get<std::size_t>();
+    const std::string revalidated_text =
+        revalidated > 0 ? ", " + std::to_string(revalidated) + " only re-validated" : "";
+    std::printf("maps: %s; adaptation: %zu runs (%zu skipped, %zu resumed%s) in %s on %d threads\n",
+                format_duration(result["map_time_s"].get<double>()).c_str(),
+                result["runs"].get<std::size_t>(), result["runs_skipped"].get<std::size_t>(),
+                result["runs_resumed"].get<std::size_t>(), revalidated_text.c_str(),
+                format_duration(result["adaptation_time_s"].get<double>()).c_str(),
+                result["threads"].get<int>());
     if (result.contains("mpi_ranks")) {
       std::printf("MPI: %d ranks (rank 0 built the maps on %d threads and handed out the runs)\n",
                   result["mpi_ranks"].get<int>(), result["threads"].get<int>());

@@ -7,6 +7,7 @@
 #include "safeite/core/log.hpp"
 #include "safeite/ite/bridge_robot.hpp"
 #include "safeite/ite/manual_robot.hpp"
+#include "safeite/pipeline/revalidation_config.hpp"
 #include "safeite/pipeline/sim_robot.hpp"
 #include "safeite/sim/damage.hpp"
 
@@ -16,7 +17,7 @@ ite::AdaptConfig resolve_adapt_config(const AdaptRequest& o, std::vector<std::st
   ite::AdaptConfig cfg;
   if (!o.config.empty()) {
     const auto root = config::Node::load_file(o.config);
-    root.expect_keys({"adapt", "safety_measures"});
+    root.expect_keys({"adapt", "safety_measures", "revalidation"});
     if (root.has("adapt")) cfg = ite::parse_adapt_config(root.at("adapt"));
     measures = root.get<std::vector<std::string>>("safety_measures", {});
   }
@@ -43,6 +44,25 @@ ite::AdaptConfig resolve_adapt_config(const AdaptRequest& o, std::vector<std::st
   }
   cfg.validate();
   return cfg;
+}
+
+ite::RevalidationPlan resolve_revalidation_plan(const AdaptRequest& o) {
+  ite::RevalidationPlan plan = default_revalidation_plan(o.robot_mode);
+  std::string what = "--revalidate-noise-free";
+  if (!o.config.empty()) {
+    const auto root = config::Node::load_file(o.config);
+    if (root.has("revalidation")) {
+      plan = parse_revalidation_plan(root.at("revalidation"), plan);
+      what = o.config + ": revalidation.noise_free";
+    }
+  }
+  if (o.revalidate) plan.noisy = *o.revalidate;
+  if (o.revalidate_noise_free) {
+    plan.noise_free = *o.revalidate_noise_free;
+    what = "--revalidate-noise-free";
+  }
+  check_revalidation_plan(plan, o.robot_mode, what);
+  return plan;
 }
 
 namespace {
@@ -88,12 +108,14 @@ std::unique_ptr<ite::Robot> make_robot(const AdaptRequest& o, Adaptation& a, con
 Adaptation open_adaptation(const AdaptRequest& o) {
   std::vector<std::string> measures;
   const ite::AdaptConfig cfg = resolve_adapt_config(o, measures);
+  const ite::RevalidationPlan plan = resolve_revalidation_plan(o);
   Adaptation a;
   a.map = load_map_for_adaptation(o.map);
   ite::Adapter adapter(make_map_prior(a.map, measures, cfg.thresholds), cfg);
   nlohmann::json robot_json;
   a.robot = make_robot(o, a, adapter, robot_json);
-  a.session = std::make_unique<AdaptationSession>(std::move(adapter), *a.robot, robot_json, o.seed);
+  a.session = std::make_unique<AdaptationSession>(std::move(adapter), *a.robot, robot_json, o.seed,
+                                                  nlohmann::json::object(), plan);
   if (o.log.empty())
     throw InvalidArgument("--log LOG.jsonl is required (with --resume to continue that log)");
   if (o.resume) {

@@ -44,22 +44,51 @@ nlohmann::json adaptation_summary_json(const ite::Summary& summary, const ite::A
   return j;
 }
 
+std::string rerun_row_text(const ite::RerunRecord& r, int reruns) {
+  std::string s = "re-run " + std::to_string(r.rerun) + " of " + std::to_string(reruns) + " (" +
+                  (r.noise ? "noisy" : "noise-free") + "), trial " + std::to_string(r.trial) + "'s gait: ";
+  if (!r.ok) return s + "did not run" + (r.message.empty() ? "" : ": " + r.message) + "\n";
+  s += "speed " + format_fixed(r.speed, 3) + " m/s, safety";
+  for (double v : r.safety) s += " " + format_fixed(v, 3);
+  s += r.safe ? ", safe" : ", UNSAFE";
+  return s + (r.message.empty() ? "" : "  " + r.message) + "\n";
+}
+
+nlohmann::json adaptation_summary_json(const AdaptationSession& session, const std::string& map) {
+  nlohmann::json j = adaptation_summary_json(session.summary(), session.adapter(), session.log_path(), map);
+  j["revalidation"] = ite::to_json(session.revalidation());
+  j["revalidation"]["plan"] = ite::to_json(session.revalidation_plan());
+  return j;
+}
+
 std::string run_adaptation(const AdaptRequest& request, const AdaptOutput& output, std::ostream& out) {
   const Adaptation a = open_adaptation(request);
-  if (request.resume) log::info("resumed {}: {} trials replayed", request.log, a.replayed);
-  const ite::Adapter& adapter = a.session->adapter();
-  const bool show = !output.quiet && !output.json;
-  if (show) out << adaptation_header_text(adapter, a.robot->name());
-  const std::string safety_name = adapter.prior().safety_names.at(0);
-  const ite::Summary summary = a.session->run([&](const ite::TrialRecord& r) {
-    if (show) out << trial_row_text(r, safety_name) << std::flush;
-  });
-  if (output.json) {
-    out << adaptation_summary_json(summary, adapter, a.session->log_path(), request.map).dump(2) << "\n";
-  } else {
-    out << ite::to_text(summary) << "log: " << a.session->log_path() << "\n";
+  const AdaptationSession& session = *a.session;
+  if (request.resume && session.resumed_after_trials()) {
+    log::info("resumed {}: its {} trials are over; re-validating their best safe gait", request.log,
+              session.trials().size());
+  } else if (request.resume) {
+    log::info("resumed {}: {} trials replayed", request.log, a.replayed);
   }
-  return a.session->log_path();
+  const ite::Adapter& adapter = session.adapter();
+  const bool show = !output.quiet && !output.json;
+  if (show && !session.resumed_after_trials()) out << adaptation_header_text(adapter, a.robot->name());
+  const std::string safety_name = adapter.prior().safety_names.at(0);
+  const int reruns = session.revalidation_plan().total();
+  const ite::Summary summary = a.session->run(
+      [&](const ite::TrialRecord& r) {
+        if (show) out << trial_row_text(r, safety_name) << std::flush;
+      },
+      [&](const ite::RerunRecord& r) {
+        if (show) out << rerun_row_text(r, reruns) << std::flush;
+      });
+  if (output.json) {
+    out << adaptation_summary_json(session, request.map).dump(2) << "\n";
+  } else {
+    out << ite::to_text(summary) << ite::to_text(session.revalidation()) << "log: " << session.log_path()
+        << "\n";
+  }
+  return session.log_path();
 }
 
 }  // namespace safeite::pipeline

@@ -13,6 +13,7 @@
 #include "safeite/core/experiment_layout.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/ite/algorithm_registry.hpp"
+#include "safeite/pipeline/revalidation_config.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/robot_model.hpp"
 
@@ -155,8 +156,8 @@ void parse_adapt(const config::Node& root, ExperimentConfig& c) {
 
 ExperimentConfig load_experiment_config(const std::string& path) {
   const auto root = config::Node::load_file(path);
-  root.expect_keys(
-      {"maps", "damages", "algorithms", "replicates", "seed", "trials", "noise", "safety_measures", "adapt"});
+  root.expect_keys({"maps", "damages", "algorithms", "replicates", "seed", "trials", "noise",
+                    "safety_measures", "adapt", "revalidation"});
   ExperimentConfig c;
   c.file = path;
   parse_maps(root.at("maps"), path, c);
@@ -176,6 +177,8 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   c.noise = root.get<bool>("noise", true);
   c.safety_measures = root.get<std::vector<std::string>>("safety_measures", {});
   parse_adapt(root, c);
+  if (root.has("revalidation"))
+    c.revalidation = parse_revalidation_plan(root.at("revalidation"), c.revalidation);
   c.map_build.yaml = to_yaml(c.map_build);
   return c;
 }
@@ -193,7 +196,9 @@ MapBuildConfig map_build_config(const ExperimentConfig& c, int map, int threads)
   return mc;
 }
 
-std::string to_yaml(const ExperimentConfig& c, const std::string& out) {
+namespace {
+
+std::string resolved_yaml(const ExperimentConfig& c, const std::string& out, bool with_revalidation) {
   YAML::Node root;
   YAML::Node maps;
   maps["config"] = c.map_config;
@@ -218,9 +223,18 @@ std::string to_yaml(const ExperimentConfig& c, const std::string& out) {
   adapt["stopping"].erase("max_trials");
   if (adapt["reference"]["safety"].is_null()) adapt["reference"].erase("safety");
   root["adapt"] = YAML::Load(adapt.dump());  // JSON is YAML
+  if (with_revalidation) root["revalidation"] = YAML::Load(revalidation_yaml(c.revalidation));
   for (auto* seq : {"seeds", "paths"}) root["maps"][seq].SetStyle(YAML::EmitterStyle::Flow);
   for (auto* seq : {"damages", "algorithms", "safety_measures"}) root[seq].SetStyle(YAML::EmitterStyle::Flow);
   return "# Resolved by safe-ite experiment from " + absolute(c.file) + "\n" + config::to_yaml(root) + "\n";
+}
+
+}  // namespace
+
+std::string to_yaml(const ExperimentConfig& c, const std::string& out) { return resolved_yaml(c, out, true); }
+
+std::string to_yaml_before_revalidation(const ExperimentConfig& c, const std::string& out) {
+  return resolved_yaml(c, out, false);
 }
 
 }  // namespace safeite::pipeline

@@ -6,6 +6,7 @@
 #include "safeite/core/error.hpp"
 #include "safeite/core/experiment_layout.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/ite/revalidation.hpp"
 #include "safeite/ite/summary.hpp"
 #include "safeite/ite/trial_log.hpp"
 
@@ -27,13 +28,23 @@ std::string field(const std::string& s) {
   return q + "\"";
 }
 
+std::string optional_num(const std::optional<double>& v) { return v ? num(*v) : ""; }
+
+std::string optional_flag(const std::optional<bool>& v) { return v ? (*v ? "1" : "0") : ""; }
+
+// The re-validation columns (docs/experiment.md): reval_speed, reval_noise_free_speed,
+// reval_safe_share, reval_noisy_reruns, reval_noise_free_safe, recovered.
+std::string revalidation_columns(const ite::TrialLogContents& log) {
+  const ite::RevalidationSummary r = ite::summarize_revalidation(log.trials, log.reruns);
+  return optional_num(r.speed) + "," + optional_num(r.noise_free_speed) + "," + optional_num(r.safe_share()) +
+         "," + (r.noisy > 0 ? std::to_string(r.noisy) : "") + "," + optional_flag(r.noise_free_is_safe()) +
+         "," + optional_flag(r.recovered());
+}
+
 }  // namespace
 
 void write_results(const std::vector<RunSpec>& runs, const std::string& out) {
-  std::string csv =
-      "damage,algorithm,map,replicate,seed,best_safe_speed,unsafe_trials,trials,failed_trials,first_safe_"
-      "trial,"
-      "best_cell,stop_reason,wall_time_s\n";
+  std::string csv = std::string(kRunsCsvHeader) + "\n";
   std::string curves = "damage,algorithm,map,replicate,trial,best_safe_speed\n";
   for (const auto& r : runs) {
     const ite::TrialLogContents log = ite::read_trial_log(r.log);
@@ -46,7 +57,7 @@ void write_results(const std::vector<RunSpec>& runs, const std::string& out) {
            std::to_string(s.failed_trials) + "," +
            (s.first_safe_trial ? std::to_string(*s.first_safe_trial) : "") + "," +
            (s.best_safe ? std::to_string(s.best_safe->cell) : "") + "," + field(s.stop_reason) + "," +
-           num(log.summary->value("wall_time_s", 0.0)) + "\n";
+           num(log.summary->value("wall_time_s", 0.0)) + "," + revalidation_columns(log) + "\n";
     std::optional<double> best;
     for (const auto& t : log.trials) {
       if (t.ok && t.safe && (!best || t.speed > *best)) best = t.speed;

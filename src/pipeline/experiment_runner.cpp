@@ -41,8 +41,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// What a run did with its log.
-enum class RunAction : std::uint8_t { kSkipped, kResumed, kRun };
+// What a run did with its log (kRevalidated: its trials were over, only its re-runs were missing).
+enum class RunAction : std::uint8_t { kSkipped, kResumed, kRun, kRevalidated };
 
 // What every run needs, loaded once per process: the robot, the damages, the maps and their priors.
 struct RunContext {
@@ -103,11 +103,18 @@ RunAction run_one(const RunContext& ctx, const RunSpec& spec) {
                                 {"replicate", spec.replicate}};
   AdaptationSession session(std::move(adapter), robot,
                             sim_robot_json(c.map_build.robot, spec.damage, c.noise, episode), spec.seed,
-                            extra);
+                            extra, c.revalidation);
   const AdaptationSession::Start start = session.open(spec.log);
   if (start == AdaptationSession::Start::kFinished) return RunAction::kSkipped;
   session.run();
-  return start == AdaptationSession::Start::kResumed ? RunAction::kResumed : RunAction::kRun;
+  switch (start) {
+    case AdaptationSession::Start::kResumed:
+      return RunAction::kResumed;
+    case AdaptationSession::Start::kRevalidating:
+      return RunAction::kRevalidated;
+    default:
+      return RunAction::kRun;
+  }
 }
 
 // A run's failure names its log.
@@ -146,7 +153,11 @@ void prepare_folder(const ExperimentConfig& c, const ExperimentRequest& request)
   io::make_directories(out);
   const std::string resolved = to_yaml(c, out);
   const std::string resolved_path = ExperimentLayout(out).resolved_config();
-  if (request.resume && io::file_exists(resolved_path) && io::read_file(resolved_path) != resolved) {
+  // A folder made before re-validation existed has no `revalidation` key: it resumes, and gets it.
+  const auto same = [&](const std::string& text) {
+    return text == resolved || text == to_yaml_before_revalidation(c, out);
+  };
+  if (request.resume && io::file_exists(resolved_path) && !same(io::read_file(resolved_path))) {
     throw ConfigError(resolved_path + ": this folder was started with another experiment config than " +
                       c.file + " (compare the two; a resume must use the same config)");
   }
@@ -181,13 +192,15 @@ std::string progress_text(std::size_t done, std::size_t total, std::size_t skipp
 // The runs' timing and tallies, then the CSV files and timing.json.
 void finish_experiment(nlohmann::json& result, const std::vector<RunSpec>& runs,
                        const std::vector<RunAction>& actions, const ExperimentRequest& request, int threads) {
-  std::size_t skipped = 0, resumed = 0;
+  std::size_t skipped = 0, resumed = 0, revalidated = 0;
   for (RunAction a : actions) {
     skipped += a == RunAction::kSkipped;
     resumed += a == RunAction::kResumed;
+    revalidated += a == RunAction::kRevalidated;
   }
   result["runs_skipped"] = skipped;
   result["runs_resumed"] = resumed;
+  result["runs_revalidated"] = revalidated;  // counted in runs_run: their re-runs ran
   result["runs"] = runs.size();
   result["runs_run"] = runs.size() - skipped;
   result["finished"] = ite::utc_timestamp();

@@ -31,8 +31,18 @@ SimRobot::SimRobot(const sim::RobotModel& robot, const sim::Damage& damage,
 ite::Observation SimRobot::execute(const ite::TrialRequest& request) {
   ite::validate_request(request);
   // The evaluation index is the trial number: trial t of a run gets the same noise on every replay.
-  const auto results =
-      evaluator_.evaluate({request.params}, static_cast<std::uint64_t>(request.trial), noise_, seed_);
+  return run(request.params, static_cast<std::uint64_t>(request.trial), noise_);
+}
+
+ite::Observation SimRobot::rerun(const ite::RerunRequest& request) {
+  ite::validate_request(request);
+  return run(request.gait.params, rerun_evaluation_index(request.rerun),
+             request.noise ? noise_ : sim::NoiseConfig{});
+}
+
+ite::Observation SimRobot::run(const std::vector<double>& params, std::uint64_t index,
+                               const sim::NoiseConfig& noise) {
+  const auto results = evaluator_.evaluate({params}, index, noise, seed_);
   const sim::EvaluationResult& r = results.front();
   ite::Observation o;
   o.ok = true;

@@ -100,6 +100,32 @@ TEST(ExperimentConfig, ShippedPresetsAreValid) {
   EXPECT_NE(paper.out.find("evaluations: 30000"), std::string::npos) << paper.out;
 }
 
+TEST(ExperimentConfig, ReValidationDefaultsToFiveNoisyAndOneNoiseFreeReRunAndIsChecked) {
+  const std::string dir = scratch_dir("revalidation");
+  write_text(dir + "/preset.yaml", tiny_preset());
+  CommandResult r =
+      run_safe_ite("experiment --dry-run --config " + dir + "/preset.yaml --out " + dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("revalidation: {noisy: 5, noise_free: 1}"), std::string::npos) << r.out;
+  write_text(dir + "/off.yaml", tiny_preset() + "revalidation: {noisy: 0, noise_free: 0}\n");
+  r = run_safe_ite("experiment --dry-run --config " + dir + "/off.yaml --out " + dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("revalidation: {noisy: 0, noise_free: 0}"), std::string::npos) << r.out;
+  write_text(dir + "/three.yaml", tiny_preset() + "revalidation: {noisy: 3}\n");
+  r = run_safe_ite("experiment --dry-run --config " + dir + "/three.yaml --out " + dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("revalidation: {noisy: 3, noise_free: 1}"), std::string::npos)
+      << "a key left out keeps its default";
+  expect_rejected("revalidation_range", tiny_preset() + "revalidation: {noisy: 101}\n",
+                  {"revalidation.noisy", "101"});
+  expect_rejected("revalidation_negative", tiny_preset() + "revalidation: {noise_free: -1}\n",
+                  {"revalidation.noise_free"});
+  expect_rejected("revalidation_key", tiny_preset() + "revalidation: {noisey: 1}\n",
+                  {"unknown key 'revalidation.noisey'"});
+  expect_rejected("revalidation_scalar", tiny_preset() + "revalidation: 5\n",
+                  {"revalidation", "{noisy: N, noise_free: M}"});
+}
+
 TEST(ExperimentCommand, RefusesANonEmptyFolderWithoutResume) {
   const std::string dir = scratch_dir("nonempty");
   write_text(dir + "/preset.yaml", tiny_preset());

@@ -37,9 +37,21 @@ TEST_F(Cli, AdaptOnTheSimulatedRobotLogsEveryTrial) {
   EXPECT_EQ(j["trials"], 5);
   EXPECT_EQ(j["algorithm"], "site");
   const auto lines = read_lines(log);
-  ASSERT_EQ(lines.size(), 7u);  // header, 5 trials, summary
+  // header, 5 trials, summary, then (sim mode's default) 5 noisy and 1 noise-free re-run of the best
+  // safe trial's gait, if there is one.
+  const std::size_t reruns = j["best_safe"].is_null() ? 0 : 6;
+  ASSERT_EQ(lines.size(), 7u + reruns);
   EXPECT_EQ(lines[0]["type"], "header");
+  EXPECT_EQ(lines[0]["revalidation"], nlohmann::json({{"noisy", 5}, {"noise_free", 1}}));
   EXPECT_EQ(lines[6]["type"], "summary");
+  for (std::size_t k = 1; k <= reruns; ++k) {
+    EXPECT_EQ(lines[6 + k]["type"], "revalidation");
+    EXPECT_EQ(lines[6 + k]["rerun"], k);
+    EXPECT_EQ(lines[6 + k]["noise"], k <= 5);
+    EXPECT_EQ(lines[6 + k]["trial"], j["best_safe"]["trial"]);
+  }
+  EXPECT_EQ(j["revalidation"]["noisy_reruns"], reruns == 0 ? 0 : 5);
+  EXPECT_EQ(j["revalidation"]["plan"]["noise_free"], 1);
   for (int t = 1; t <= 5; ++t) {
     EXPECT_EQ(lines[t]["trial"], t);
     EXPECT_TRUE(lines[t]["predictions"].contains("speed"));
@@ -49,7 +61,60 @@ TEST_F(Cli, AdaptOnTheSimulatedRobotLogsEveryTrial) {
   const auto again =
       run(kBin + " adapt --map " + map_.string() + " --damage locked_hip --log " + log.string(), d);
   EXPECT_NE(again.code, 0);
-  EXPECT_EQ(read_lines(log).size(), 7u);
+  EXPECT_EQ(read_lines(log).size(), 7u + reruns);
+}
+
+// --revalidate N, --revalidate-noise-free M and --no-revalidate set the re-runs; ranges are checked,
+// and a bridge or operator has no noise-free re-run. A run killed during its re-runs resumes them.
+TEST_F(Cli, AdaptReValidationFlags) {
+  const auto d = fresh("adapt_revalidate");
+  const std::string common =
+      kBin + " adapt --map " + map_.string() + " --algo site --damage locked_hip --trials 4 --seed 2 --json";
+  auto lines_of = [&](const std::string& name, const std::string& flags) {
+    const auto r = run(common + " --log " + (d / name).string() + " " + flags, d);
+    EXPECT_EQ(r.code, 0) << flags << ": " << r.err;
+    return read_lines(d / name);
+  };
+  const auto three = lines_of("three.jsonl", "--revalidate 3 --revalidate-noise-free 0");
+  EXPECT_EQ(three[0]["revalidation"], nlohmann::json({{"noisy", 3}, {"noise_free", 0}}));
+  const auto off = lines_of("off.jsonl", "--no-revalidate");
+  EXPECT_EQ(off.size(), 6u) << "header, 4 trials, summary";
+  EXPECT_EQ(off[0]["revalidation"], nlohmann::json({{"noisy", 0}, {"noise_free", 0}}));
+  ASSERT_FALSE(three[5]["best_safe"].is_null()) << "the test needs a safe trial";
+  ASSERT_EQ(three.size(), 9u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    nlohmann::json a = three[i], b = off[i];
+    for (auto* x : {&a, &b}) {
+      for (const char* k : {"start_time", "wall_time", "wall_time_s", "revalidation"}) x->erase(k);
+    }
+    EXPECT_EQ(a, b) << "the trials do not depend on the re-validation; line " << i;
+  }
+  // Killed after its first re-run: --resume runs the other two, as the uninterrupted run did.
+  const auto full = safeite::io::read_file((d / "three.jsonl").string());
+  std::size_t pos = 0;
+  for (int i = 0; i < 7; ++i) pos = full.find('\n', pos) + 1;
+  std::ofstream(d / "cut.jsonl") << full.substr(0, pos) + full.substr(pos, 25);
+  const auto resumed = run(
+      common + " --log " + (d / "cut.jsonl").string() + " --revalidate 3 --revalidate-noise-free 0 --resume",
+      d);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  const auto cut = read_lines(d / "cut.jsonl");
+  ASSERT_EQ(cut.size(), 9u);
+  for (std::size_t i = 6; i < 9; ++i) EXPECT_EQ(cut[i]["speed"], three[i]["speed"]) << "re-run " << i - 5;
+  const auto summary = nlohmann::json::parse(resumed.out)["revalidation"];
+  EXPECT_EQ(summary["noisy_reruns"], 3) << "the summary counts the resumed log's re-run too";
+  EXPECT_EQ(summary["trial"], three[5]["best_safe"]["trial"]);
+  // Refusals: out of range, noise-free re-runs off the simulator, --no-revalidate with a count.
+  auto refused = [&](const std::string& flags, const std::string& says) {
+    const auto r = run(common + " --log " + (d / "refused.jsonl").string() + " " + flags, d);
+    EXPECT_NE(r.code, 0) << flags;
+    EXPECT_NE(r.err.find(says), std::string::npos) << flags << ": " << r.err;
+    EXPECT_FALSE(fs::exists(d / "refused.jsonl")) << flags;
+  };
+  refused("--revalidate 101", "--revalidate");
+  refused("--revalidate -1", "--revalidate");
+  refused("--revalidate-noise-free 1 --robot-mode manual", "noise-free re-runs need the simulated robot");
+  refused("--no-revalidate --revalidate 2", "excludes");
 }
 
 TEST_F(Cli, ResumedAdaptationEqualsTheUninterruptedOne) {
@@ -68,7 +133,9 @@ TEST_F(Cli, ResumedAdaptationEqualsTheUninterruptedOne) {
     ASSERT_EQ(r.code, 0) << algo << ": " << r.err;
     const auto a = read_lines(d / "full.jsonl"), b = read_lines(d / "cut.jsonl");
     ASSERT_EQ(a.size(), b.size()) << algo;
-    for (std::size_t i = 1; i + 1 < a.size(); ++i) {
+    for (std::size_t i = 1; i < a.size(); ++i) {  // the trials, then the re-runs after the summary
+      EXPECT_EQ(a[i]["type"], b[i]["type"]) << algo << " line " << i;
+      if (a[i]["type"] == "summary") continue;
       EXPECT_EQ(a[i]["cell"], b[i]["cell"]) << algo << " trial " << i;
       EXPECT_EQ(a[i]["speed"], b[i]["speed"]) << algo << " trial " << i;
       EXPECT_EQ(a[i]["safety"], b[i]["safety"]) << algo << " trial " << i;

@@ -40,7 +40,12 @@ TEST_F(Cli, MpiExperimentEqualsTheThreadedOneAndResumes) {
   const auto outcomes = [](const fs::path& csv) {
     std::ifstream in(csv);
     std::string all, line;
-    while (std::getline(in, line)) all += line.substr(0, line.rfind(',')) + "\n";  // drop wall_time_s
+    while (std::getline(in, line)) {  // drop wall_time_s, the 13th column
+      std::size_t at = 0;
+      for (int comma = 0; comma < 12; ++comma) at = line.find(',', at) + 1;
+      const std::size_t end = line.find(',', at);
+      all += line.substr(0, at) + (end == std::string::npos ? "" : line.substr(end + 1)) + "\n";
+    }
     return all;
   };
   const std::string mpi = outcomes(d / "mpi" / "runs.csv");

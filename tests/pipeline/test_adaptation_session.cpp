@@ -254,6 +254,165 @@ TEST(AdaptationSession, ErrorsNameTheLogAndWhatIsWrong) {
   EXPECT_EQ(e.rfind(log + ": line 3: corrupt line (not JSON)", 0), 0u) << e;
 }
 
+// Re-runs the FakeRobot's gait: re-run k's speed depends on k and on the noise, every third noisy
+// re-run is unsafe; counts trials and re-runs apart.
+class RerunRobot : public FakeRobot {
+ public:
+  ite::Observation rerun(const ite::RerunRequest& r) override {
+    ++reruns;
+    asked.push_back(r);
+    ite::Observation o = FakeRobot::execute(r.gait);
+    --calls;  // not a trial
+    o.speed *= r.noise ? 1.0 + 0.01 * r.rerun : 1.0;
+    if (r.noise && r.rerun % 3 == 0) o.safety = {5.0};
+    return o;
+  }
+  int reruns = 0;
+  std::vector<ite::RerunRequest> asked;
+};
+
+// The re-run lines without their wall times.
+std::vector<nlohmann::json> reruns_of(const std::string& path) {
+  std::vector<nlohmann::json> out;
+  for (const auto& record : ite::read_trial_log(path).reruns) {
+    nlohmann::json j = ite::to_json(record);
+    j.erase("wall_time");
+    out.push_back(j);
+  }
+  return out;
+}
+
+const ite::RevalidationPlan kPlan{5, 1};
+
+AdaptationSession revalidating(ite::Robot& robot, int trials, ite::RevalidationPlan plan = kPlan) {
+  return AdaptationSession(ite::Adapter(synthetic_prior(), config(trials)), robot, kRobotJson, 1,
+                           nlohmann::json::object(), plan);
+}
+
+TEST(AdaptationSession, TheBestSafeTrialsGaitIsReRunAfterTheTrialsAndIsNotATrial) {
+  const std::string log = scratch("revalidation") + "/log.jsonl";
+  RerunRobot robot;
+  AdaptationSession session = revalidating(robot, 6);
+  EXPECT_EQ(session.open(log), AdaptationSession::Start::kCreated);
+  std::vector<int> seen;
+  const ite::Summary summary = session.run({}, [&](const ite::RerunRecord& r) { seen.push_back(r.rerun); });
+  EXPECT_EQ(seen, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(robot.calls, 6) << "six trials";
+  EXPECT_EQ(robot.reruns, 6) << "5 noisy and 1 noise-free re-run";
+  EXPECT_EQ(summary.trials, 6) << "re-runs are not trials";
+  EXPECT_EQ(session.adapter().trials().size(), 6u) << "no model update";
+  ASSERT_TRUE(summary.best_safe);
+  for (const ite::RerunRequest& r : robot.asked) {
+    EXPECT_EQ(r.gait.trial, summary.best_safe->trial) << "the recommended gait is the best safe trial";
+    EXPECT_EQ(r.gait.cell, summary.best_safe->cell);
+    EXPECT_EQ(r.gait.params, session.adapter().trials().at(summary.best_safe->trial - 1).params);
+    EXPECT_EQ(r.noise, r.rerun <= 5);
+    EXPECT_EQ(r.reruns, 6);
+  }
+  const ite::TrialLogContents c = ite::read_trial_log(log);
+  EXPECT_EQ(c.header.revalidation, kPlan);
+  EXPECT_EQ(c.reruns.size(), 6u);
+  EXPECT_EQ(c.summary->value("trials", 0), 6);
+  EXPECT_EQ(c.summary->value("unsafe_trials", -1), summary.unsafe_trials)
+      << "re-run 3 was unsafe, not a trial";
+  const ite::RevalidationSummary r = session.revalidation();
+  EXPECT_EQ(r.noisy, 5);
+  EXPECT_EQ(r.noisy_safe, 4) << "re-run 3 is unsafe";
+  EXPECT_EQ(r.noise_free_safe, 1);
+  EXPECT_TRUE(*r.recovered()) << "4 of 5 noisy and the noise-free one";
+  EXPECT_EQ(session.open(log), AdaptationSession::Start::kFinished);
+  // Off: no re-run, and the log is finished after its summary.
+  RerunRobot off_robot;
+  AdaptationSession off = revalidating(off_robot, 6, ite::RevalidationPlan::off());
+  off.open(scratch("revalidation_off") + "/log.jsonl");
+  off.run();
+  EXPECT_EQ(off_robot.reruns, 0);
+  EXPECT_FALSE(off.revalidation().recovered().has_value()) << "no verdict without re-runs";
+}
+
+TEST(AdaptationSession, ARunWithoutASafeTrialHasNothingToReRun) {
+  const std::string log = scratch("revalidation_unsafe") + "/log.jsonl";
+  RerunRobot robot;
+  ite::AdaptConfig strict = config(3);
+  strict.thresholds = {0.5};  // every trial of the FakeRobot is unsafe
+  AdaptationSession session(ite::Adapter(synthetic_prior(), strict), robot, kRobotJson, 1,
+                            nlohmann::json::object(), kPlan);
+  session.open(log);
+  session.run();
+  EXPECT_FALSE(session.summary().best_safe);
+  EXPECT_EQ(robot.reruns, 0);
+  EXPECT_TRUE(ite::read_trial_log(log).reruns.empty());
+  EXPECT_FALSE(*session.revalidation().recovered()) << "nothing to deploy: not recovered";
+  EXPECT_EQ(session.open(log), AdaptationSession::Start::kFinished);
+}
+
+TEST(AdaptationSession, KilledDuringTheReValidationItResumesToTheUninterruptedLog) {
+  const std::string dir = scratch("revalidation_killed");
+  RerunRobot a;
+  AdaptationSession whole = revalidating(a, 6);
+  whole.create(dir + "/whole.jsonl");
+  whole.run();
+  const auto lines = lines_of(dir + "/whole.jsonl");
+  ASSERT_EQ(lines.size(), 1u + 6 + 1 + 6);
+  // Killed after the summary and k re-runs, in the middle of writing the next line (k < 6).
+  for (std::size_t k = 0; k <= 6; ++k) {
+    const std::string cut = dir + "/cut" + std::to_string(k) + ".jsonl";
+    {
+      std::ofstream out(cut, std::ios::binary);
+      for (std::size_t i = 0; i < 8 + k; ++i) out << lines[i] << "\n";
+      if (k < 6) out << lines[8 + k].substr(0, 30);
+    }
+    RerunRobot b;
+    AdaptationSession resumed = revalidating(b, 6);
+    if (k == 6) {
+      EXPECT_EQ(resumed.open(cut), AdaptationSession::Start::kFinished);
+      continue;
+    }
+    ASSERT_EQ(resumed.open(cut), AdaptationSession::Start::kRevalidating) << k;
+    EXPECT_TRUE(resumed.resumed_after_trials());
+    const ite::Summary summary = resumed.run();
+    EXPECT_EQ(b.calls, 0) << "the trials are over: none is run or replayed";
+    EXPECT_EQ(b.reruns, static_cast<int>(6 - k)) << "only the missing re-runs";
+    EXPECT_EQ(summary.trials, 6);
+    EXPECT_EQ(trials_of(cut), trials_of(dir + "/whole.jsonl")) << k;
+    EXPECT_EQ(summary_of(cut), summary_of(dir + "/whole.jsonl")) << k;
+    EXPECT_EQ(reruns_of(cut), reruns_of(dir + "/whole.jsonl")) << "killed after " << k << " re-runs";
+    EXPECT_EQ(ite::to_json(resumed.revalidation()), ite::to_json(whole.revalidation())) << k;
+  }
+}
+
+TEST(AdaptationSession, ALogFromBeforeReValidationGetsItsReRunsOnResume) {
+  const std::string dir = scratch("revalidation_old");
+  RerunRobot a;
+  AdaptationSession whole = revalidating(a, 5);
+  whole.create(dir + "/whole.jsonl");
+  whole.run();
+  // The same run as logged before re-validation existed: no plan in the header, no re-runs.
+  const auto lines = lines_of(dir + "/whole.jsonl");
+  nlohmann::json header = nlohmann::json::parse(lines[0]);
+  header.erase("revalidation");
+  {
+    std::ofstream out(dir + "/old.jsonl", std::ios::binary);
+    out << header.dump() << "\n";
+    for (std::size_t i = 1; i <= 6; ++i) out << lines[i] << "\n";
+  }
+  RerunRobot b;
+  AdaptationSession resumed = revalidating(b, 5);
+  ASSERT_EQ(resumed.open(dir + "/old.jsonl"), AdaptationSession::Start::kRevalidating);
+  resumed.run();
+  EXPECT_EQ(b.calls, 0);
+  EXPECT_EQ(b.reruns, 6);
+  EXPECT_EQ(reruns_of(dir + "/old.jsonl"), reruns_of(dir + "/whole.jsonl"));
+  EXPECT_FALSE(ite::read_trial_log(dir + "/old.jsonl").header.revalidation) << "the header is left as it was";
+  RerunRobot c;
+  AdaptationSession again = revalidating(c, 5);
+  EXPECT_EQ(again.open(dir + "/old.jsonl"), AdaptationSession::Start::kFinished);
+  // Another plan than the log's is another run.
+  RerunRobot d;
+  AdaptationSession other = revalidating(d, 5, {3, 0});
+  EXPECT_THROW(other.resume(dir + "/whole.jsonl"), IoError);
+}
+
 TEST(SimRobot, AFallenRobotReportsTwiceEachThreshold) {
   EXPECT_EQ(fallen_robot_safety({1.5, 0.25}), (std::vector<double>{3.0, 0.5}));
   EXPECT_TRUE(fallen_robot_safety({}).empty());

@@ -11,8 +11,10 @@
 #include "pipeline_sim_fixture.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/experiment_layout.hpp"
+#include "safeite/ite/revalidation.hpp"
 #include "safeite/ite/trial_log.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
+#include "safeite/pipeline/experiment_results.hpp"
 #include "safeite/pipeline/experiment_runner.hpp"
 
 namespace safeite::pipeline {
@@ -63,12 +65,38 @@ std::vector<nlohmann::json> outcome_of(const std::string& log) {
   return out;
 }
 
-// runs.csv without its last column (wall_time_s).
+// The fields of one CSV line (no quoted commas in these tables but stop_reason's, which has none here).
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
+    out.push_back(line.substr(start, comma - start));
+  out.push_back(line.substr(start));
+  return out;
+}
+
+// runs.csv without its wall_time_s column (the 13th), the only one that differs between equal runs.
 std::vector<std::string> runs_without_times(const std::string& out) {
   std::vector<std::string> rows;
-  for (const auto& line : lines_of(ExperimentLayout(out).runs_csv()))
-    rows.push_back(line.substr(0, line.rfind(',')));
+  for (const auto& line : lines_of(ExperimentLayout(out).runs_csv())) {
+    std::vector<std::string> f = fields_of(line);
+    f.erase(f.begin() + 12);
+    std::string row;
+    for (std::size_t i = 0; i < f.size(); ++i) row += (i ? "," : "") + f[i];
+    rows.push_back(row);
+  }
   return rows;
+}
+
+// A log's re-run lines without their wall times.
+std::vector<nlohmann::json> reruns_of(const std::string& log) {
+  std::vector<nlohmann::json> out;
+  for (const auto& r : ite::read_trial_log(log).reruns) {
+    nlohmann::json j = ite::to_json(r);
+    j.erase("wall_time");
+    out.push_back(j);
+  }
+  return out;
 }
 
 TEST(ExperimentRunner, RunsEveryPlannedRunOnceIntoItsOwnLog) {
@@ -139,7 +167,11 @@ TEST(ExperimentRunner, AKilledExperimentResumesToTheUninterruptedRuns) {
   run(c, out, false);
   const std::vector<RunSpec> plan = plan_runs(c, out);
   std::vector<std::vector<nlohmann::json>> whole;
-  for (const RunSpec& r : plan) whole.push_back(outcome_of(r.log));
+  std::vector<std::vector<nlohmann::json>> whole_reruns;
+  for (const RunSpec& r : plan) {
+    whole.push_back(outcome_of(r.log));
+    whole_reruns.push_back(reruns_of(r.log));
+  }
   const std::vector<std::string> rows = runs_without_times(out);
 
   // As a kill leaves it: run 0 cut inside its second trial, run 3 killed before its header (an
@@ -150,14 +182,106 @@ TEST(ExperimentRunner, AKilledExperimentResumesToTheUninterruptedRuns) {
   write_text(plan[0].log, text.substr(0, cut + 30));
   write_text(plan[3].log, "");
   fs::remove(plan[5].log);
+  // A run killed during its re-validation: the summary and 2 of its 6 re-runs logged, the third cut.
+  std::size_t in_revalidation = plan.size();
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (i != 0 && i != 3 && i != 5 && whole_reruns[i].size() == 6 && in_revalidation == plan.size())
+      in_revalidation = i;
+  }
+  ASSERT_LT(in_revalidation, plan.size()) << "some run has a safe trial and its 6 re-runs";
+  const std::vector<std::string> lines = lines_of(plan[in_revalidation].log);
+  std::string kept;
+  for (std::size_t i = 0; i < lines.size() - 4; ++i) kept += lines[i] + "\n";
+  write_text(plan[in_revalidation].log, kept + lines[lines.size() - 4].substr(0, 20));
   fs::remove(ExperimentLayout(out).runs_csv());
 
   const nlohmann::json j = run(c, out, true, 1);
-  EXPECT_EQ(j["runs_skipped"], 5);
+  EXPECT_EQ(j["runs_skipped"], 4);
   EXPECT_EQ(j["runs_resumed"], 1);
-  EXPECT_EQ(j["runs_run"], 3);
-  for (std::size_t i = 0; i < plan.size(); ++i) EXPECT_EQ(outcome_of(plan[i].log), whole[i]) << plan[i].log;
+  EXPECT_EQ(j["runs_revalidated"], 1);
+  EXPECT_EQ(j["runs_run"], 4);
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    EXPECT_EQ(outcome_of(plan[i].log), whole[i]) << plan[i].log;
+    EXPECT_EQ(reruns_of(plan[i].log), whole_reruns[i]) << plan[i].log;
+  }
   EXPECT_EQ(runs_without_times(out), rows);
+}
+
+TEST(ExperimentRunner, RunsCsvKeepsItsFirstColumnsAndAppendsTheReValidation) {
+  const std::string dir = scratch("runner_columns");
+  const ExperimentConfig c = tiny_experiment(dir);
+  const std::string out = dir + "/out";
+  run(c, out, false);
+  const auto rows = lines_of(ExperimentLayout(out).runs_csv());
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows[0], kRunsCsvHeader);
+  // The 13 columns of every earlier version, in their order (the identity checks compare 1-12).
+  EXPECT_EQ(rows[0].rfind("damage,algorithm,map,replicate,seed,best_safe_speed,unsafe_trials,trials,"
+                          "failed_trials,first_safe_trial,best_cell,stop_reason,wall_time_s,",
+                          0),
+            0u);
+  EXPECT_EQ(rows[0].substr(rows[0].find("wall_time_s,") + 12),
+            "reval_speed,reval_noise_free_speed,reval_safe_share,reval_noisy_reruns,reval_noise_free_safe,"
+            "recovered");
+  const std::vector<RunSpec> plan = plan_runs(c, out);
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const std::vector<std::string> f = fields_of(rows[i + 1]);
+    ASSERT_EQ(f.size(), 19u) << rows[i + 1];
+    const ite::TrialLogContents log = ite::read_trial_log(plan[i].log);
+    EXPECT_EQ(log.header.revalidation, ite::RevalidationPlan::sim_default()) << "the experiment's default";
+    if (f[5].empty()) {  // no safe trial: nothing re-run, not recovered
+      EXPECT_TRUE(log.reruns.empty());
+      EXPECT_EQ(f[13] + f[14] + f[15] + f[16] + f[17], "") << rows[i + 1];
+      EXPECT_EQ(f[18], "0") << rows[i + 1];
+      continue;
+    }
+    ASSERT_EQ(log.reruns.size(), 6u) << plan[i].log;
+    const ite::RevalidationSummary r = ite::summarize_revalidation(log.trials, log.reruns);
+    EXPECT_EQ(f[16], "5");
+    EXPECT_EQ(f[17], *r.noise_free_is_safe() ? "1" : "0");
+    EXPECT_EQ(f[18], *r.recovered() ? "1" : "0");
+    EXPECT_NEAR(std::stod(f[13]), *r.speed, 5e-6 * *r.speed) << "6 significant digits, as best_safe_speed";
+    EXPECT_NEAR(std::stod(f[15]), *r.safe_share(), 1e-6);
+  }
+}
+
+TEST(ExperimentRunner, AFolderFromBeforeReValidationResumesAndGetsItsReRuns) {
+  const std::string dir = scratch("runner_old_folder");
+  const ExperimentConfig c = tiny_experiment(dir);
+  const std::string out = dir + "/out";
+  run(c, out, false);
+  const std::vector<RunSpec> plan = plan_runs(c, out);
+  std::vector<std::vector<nlohmann::json>> whole, whole_reruns;
+  std::size_t with_safe = 0;
+  for (const RunSpec& r : plan) {
+    whole.push_back(outcome_of(r.log));
+    whole_reruns.push_back(reruns_of(r.log));
+    with_safe += whole_reruns.back().empty() ? 0 : 1;
+  }
+  const std::vector<std::string> rows = runs_without_times(out);
+  // As the previous version left the folder: no `revalidation` key, logs without plan or re-runs.
+  write_text(ExperimentLayout(out).resolved_config(), to_yaml_before_revalidation(c, out));
+  for (const RunSpec& r : plan) {
+    const std::vector<std::string> lines = lines_of(r.log);
+    nlohmann::json header = nlohmann::json::parse(lines[0]);
+    header.erase("revalidation");
+    std::string text = header.dump() + "\n";
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      if (nlohmann::json::parse(lines[i])["type"] != "revalidation") text += lines[i] + "\n";
+    }
+    write_text(r.log, text);
+  }
+  fs::remove(ExperimentLayout(out).runs_csv());
+
+  const nlohmann::json j = run(c, out, true);
+  EXPECT_EQ(j["runs_revalidated"], with_safe);
+  EXPECT_EQ(j["runs_skipped"], plan.size() - with_safe) << "a run without a safe trial has nothing to re-run";
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    EXPECT_EQ(outcome_of(plan[i].log), whole[i]) << plan[i].log;
+    EXPECT_EQ(reruns_of(plan[i].log), whole_reruns[i]) << plan[i].log;
+  }
+  EXPECT_EQ(runs_without_times(out), rows);
+  EXPECT_EQ(io::read_file(ExperimentLayout(out).resolved_config()), to_yaml(c, out)) << "it gets the key";
 }
 
 // The message of what `f` throws, "" if it does not.

@@ -32,5 +32,34 @@ TEST(SimRobotOnTheCrawler, ATrialIsOneEpisodeOfTheDamagedModelWithTheTrialsNoise
       << "one threshold each";
 }
 
+TEST(SimRobotOnTheCrawler, AReRunDrawsItsOwnNoiseOrNone) {
+  const sim::RobotModel robot = sim::RobotModel::load(sim::default_robot_path());
+  const sim::Damage damage = sim::Damage::named(robot, "locked_hip");
+  const std::vector<double> params(robot.num_params(), 0.5);
+  SimRobot sim_robot(robot, damage, {"safety"}, {1.5}, robot.config().noise, 11, 1.0);
+  const ite::TrialRequest gait{2, 7, params, {}};
+  const ite::Observation trial = sim_robot.execute(gait);
+  const ite::Observation noisy1 = sim_robot.rerun({1, 3, true, gait});
+  const ite::Observation noisy2 = sim_robot.rerun({2, 3, true, gait});
+  const ite::Observation clean = sim_robot.rerun({3, 3, false, gait});
+
+  sim::ThreadedEvaluator batch(robot, damage, 1);
+  batch.set_duration(1.0);
+  auto speed_of = [&](std::uint64_t index, const sim::NoiseConfig& noise) {
+    const sim::EvaluationResult r = batch.evaluate({params}, index, noise, 11).front();
+    return r.valid ? r.speed : 0.0;
+  };
+  EXPECT_EQ(noisy1.speed, speed_of(rerun_evaluation_index(1), robot.config().noise))
+      << "mix_seed(seed, 2^32 + 1)";
+  EXPECT_EQ(noisy2.speed, speed_of(rerun_evaluation_index(2), robot.config().noise));
+  EXPECT_EQ(clean.speed, speed_of(0, sim::NoiseConfig{})) << "no noise at all";
+  EXPECT_NE(noisy1.speed, trial.speed) << "a re-run does not repeat the trial's noise";
+  EXPECT_NE(noisy1.speed, noisy2.speed);
+  EXPECT_EQ(sim_robot.rerun({1, 3, true, gait}).speed, noisy1.speed)
+      << "re-run k is the same on every resume";
+  EXPECT_EQ(sim_robot.rerun({3, 3, false, gait}).speed, clean.speed);
+  EXPECT_THROW(sim_robot.rerun({4, 3, true, gait}), InvalidArgument) << "beyond the plan";
+}
+
 }  // namespace
 }  // namespace safeite::pipeline

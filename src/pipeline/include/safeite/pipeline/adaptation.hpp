@@ -1,7 +1,8 @@
 #pragma once
 // `safe-ite adapt` below its flags: the resolved adaptation config (the paper's defaults, then a
-// config file, then explicit settings), the robot (the damaged simulated robot of the map, a real
-// one behind a bridge, or an operator), and an AdaptationSession on a new or resumed log.
+// config file, then explicit settings), the re-validation plan, the robot (the damaged simulated
+// robot of the map, a real one behind a bridge, or an operator), and an AdaptationSession on a new
+// or resumed log.
 
 #include <cstdint>
 #include <iosfwd>
@@ -20,7 +21,7 @@ namespace safeite::pipeline {
 
 struct AdaptRequest {
   std::string map;
-  std::string config;  // YAML with `adapt:` and `safety_measures` (may be empty)
+  std::string config;  // YAML with `adapt:`, `safety_measures` and `revalidation` (may be empty)
   std::string algo;    // empty: the config's
   std::optional<int> trials;
   std::vector<double> thresholds;  // empty: the map's calibrated one
@@ -37,13 +38,20 @@ struct AdaptRequest {
   double timeout = 300.0;                // bridge: s per trial
   std::istream* operator_in = nullptr;   // manual: where the operator answers (default std::cin)
   std::ostream* operator_out = nullptr;  // manual: where the prompts go (default std::cerr)
-  std::string log;                       // the trial log: created, or continued with `resume`
-  bool resume = false;                   // continue the interrupted run recorded in `log`
+  // Re-runs of the recommended gait after the trials (--revalidate, --revalidate-noise-free); unset:
+  // the --config file's `revalidation:`, else the robot mode's default (default_revalidation_plan).
+  std::optional<int> revalidate;             // noisy re-runs (on a real robot, every re-run)
+  std::optional<int> revalidate_noise_free;  // noise-free re-runs (sim only)
+  std::string log;                           // the trial log: created, or continued with `resume`
+  bool resume = false;                       // continue the interrupted run recorded in `log`
 };
 
 // The config of a request: defaults, then the --config file, then the explicit settings; `measures`
 // receives the config file's safety measures. Validated (InvalidArgument / ConfigError).
 ite::AdaptConfig resolve_adapt_config(const AdaptRequest& request, std::vector<std::string>& measures);
+// The re-validation plan of a request: the robot mode's default, then the config file's
+// `revalidation:`, then the flags; noise-free re-runs only in sim mode (InvalidArgument / ConfigError).
+ite::RevalidationPlan resolve_revalidation_plan(const AdaptRequest& request);
 
 // An adaptation ready to run: the map, the robot and the session on its log.
 struct Adaptation {

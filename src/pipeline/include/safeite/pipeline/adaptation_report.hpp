@@ -1,6 +1,7 @@
 #pragma once
 // What `safe-ite adapt` prints: a header (algorithm, robot, candidate cells, thresholds), one table
-// row per trial as it ends, then the summary as text or JSON.
+// row per trial as it ends, one line per re-run of the recommended gait, then the summary (with the
+// re-validation's) as text or JSON.
 
 #include <iosfwd>
 #include <nlohmann/json.hpp>
@@ -19,9 +20,14 @@ std::string adaptation_header_text(const ite::Adapter& adapter, const std::strin
 // One row: trial, cell, predicted and measured speed, predicted and measured `safety_name`, safe.
 std::string trial_row_text(const ite::TrialRecord& r, const std::string& safety_name);
 
+// One line per re-run: "re-run 1 of 6 (noisy), trial 17's gait: speed 0.231 m/s, safety 1.520, safe".
+std::string rerun_row_text(const ite::RerunRecord& r, int reruns);
+
 // ite::to_json(summary) plus algorithm, log, map and thresholds.
 nlohmann::json adaptation_summary_json(const ite::Summary& summary, const ite::Adapter& adapter,
                                        const std::string& log, const std::string& map);
+// The same plus "revalidation": ite::to_json(the session's re-validation summary) with its "plan".
+nlohmann::json adaptation_summary_json(const AdaptationSession& session, const std::string& map);
 
 struct AdaptOutput {
   bool json = false;   // the summary as one JSON object (no table)

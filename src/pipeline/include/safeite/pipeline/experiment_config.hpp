@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "safeite/ite/adapt_config.hpp"
+#include "safeite/ite/trial_record.hpp"
 #include "safeite/pipeline/map_build_config.hpp"
 
 namespace safeite::pipeline {
@@ -28,6 +29,8 @@ struct ExperimentConfig {
   // map: the map config's percentile rule over the elites of all maps together).
   std::string threshold_rule = "per_map";
   ite::AdaptConfig adapt;  // shared settings; algorithm and trial budget set per run
+  // revalidation: each run's re-runs of its recommended gait once its trials are over.
+  ite::RevalidationPlan revalidation = ite::RevalidationPlan::sim_default();
 };
 
 // Parses and validates eagerly (unknown keys, damage and algorithm names, the map config, the robot):
@@ -36,6 +39,9 @@ ExperimentConfig load_experiment_config(const std::string& path);
 // The resolved config as YAML (absolute paths, every value filled in); `out` resolves default map paths.
 // Loading it again gives the same experiment.
 std::string to_yaml(const ExperimentConfig& config, const std::string& out);
+// The resolved config as an experiment folder made before re-validation existed has it (to_yaml
+// without the `revalidation` key): such a folder resumes, and its runs get their re-runs.
+std::string to_yaml_before_revalidation(const ExperimentConfig& config, const std::string& out);
 // Path of map k (1-based).
 std::string map_path(const ExperimentConfig& config, const std::string& out, int map);
 // The build config of map k (1-based): the experiment's map config with that map's seed.

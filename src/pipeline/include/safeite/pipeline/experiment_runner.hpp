@@ -18,7 +18,8 @@ struct ExperimentRequest {
 };
 
 // Runs the whole experiment into request.out and writes runs.csv and curves.csv (not the report).
-// Returns {"runs", "runs_run", "runs_skipped", "runs_resumed", "maps": [...], "map_time_s",
+// Returns {"runs", "runs_run", "runs_skipped", "runs_resumed", "runs_revalidated" (runs whose trials
+// were over and only their re-runs ran; counted in runs_run), "maps": [...], "map_time_s",
 // "adaptation_time_s", "threads"}; under mpirun, worker ranks return {"mpi_worker": rank}.
 // Refuses a non-empty folder without resume (IoError), and a map that was built with another
 // config, robot or episode length than the experiment's (ConfigError).

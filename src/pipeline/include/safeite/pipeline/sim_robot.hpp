@@ -1,7 +1,9 @@
 #pragma once
 // The damaged simulated robot behind the adaptation's Robot interface: each trial is one episode
 // of the elite's controller on a damaged copy of the model, with the robot file's replicate noise
-// (initial state, friction, measurement) drawn from mix_seed(seed, trial).
+// (initial state, friction, measurement) drawn from mix_seed(seed, trial). A noisy re-run k of the
+// recommended gait draws its noise from mix_seed(seed, rerun_evaluation_index(k)), a noise-free one
+// has none.
 
 #include <cstdint>
 #include <string>
@@ -19,6 +21,13 @@ namespace safeite::pipeline {
 // so it is recorded as ok, speed 0 and these (unsafe) values.
 std::vector<double> fallen_robot_safety(const std::vector<double>& thresholds);
 
+// The evaluation index of re-run k (>= 1): 2^32 + k. Trials use their number (at most 1000) and
+// mix_seed(seed, i) is one-to-one in i for a fixed seed, so a re-run never meets a trial's noise.
+inline constexpr std::uint64_t kRerunEvaluationBase = std::uint64_t{1} << 32;
+inline std::uint64_t rerun_evaluation_index(int rerun) {
+  return kRerunEvaluationBase + static_cast<std::uint64_t>(rerun);
+}
+
 class SimRobot : public ite::Robot {
  public:
   // `safety_measures`: the measures reported as Observation::safety, in order (see measure_of),
@@ -29,9 +38,13 @@ class SimRobot : public ite::Robot {
            double duration = 0);
 
   ite::Observation execute(const ite::TrialRequest& request) override;
+  // The gait again, with its own noise (noisy) or none (noise-free), on the same damaged robot.
+  ite::Observation rerun(const ite::RerunRequest& request) override;
   std::string name() const override;
 
  private:
+  ite::Observation run(const std::vector<double>& params, std::uint64_t index, const sim::NoiseConfig& noise);
+
   const sim::RobotModel& robot_;
   std::string damage_name_;
   std::vector<std::string> safety_measures_;
