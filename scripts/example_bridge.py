@@ -13,6 +13,10 @@ Standard library only; runs with any Python 3.6+.
     then:          safe-ite adapt ... --robot-mode bridge --robot-cmd "python3 scripts/example_bridge.py"
               or:  safe-ite adapt ... --robot-mode bridge --robot-cmd tcp://127.0.0.1:5555
 
+A request with a "revalidation": k key (safe-ite adapt --revalidate N) asks to run the trial's gait
+once more, re-run k of the re-validation: run_trial() runs it like any trial (with fresh made-up
+noise here) and the answer echoes the key.
+
 Protocol lines go to stdout (or the socket) only; everything else to stderr.
 """
 
@@ -33,8 +37,9 @@ def log(text):
     sys.stderr.flush()
 
 
-def run_trial(trial, cell, params, descriptor, args):
-    """Runs one trial and returns (speed_m_per_s, [safety values], ok, message).
+def run_trial(trial, cell, params, descriptor, args, rerun=0):
+    """Runs one trial and returns (speed_m_per_s, [safety values], ok, message). rerun > 0: the
+    same gait again, re-run `rerun` of the re-validation (run it exactly as a trial).
 
     REAL ROBOT: put your code here. For instance, with YARP or ROS: send
     `params` (each in [0, 1]) to the controller on the robot, start it, wait
@@ -45,7 +50,7 @@ def run_trial(trial, cell, params, descriptor, args):
     """
     if args.delay > 0:
         time.sleep(args.delay)
-    rng = random.Random(args.seed * 1000003 + trial)
+    rng = random.Random(args.seed * 1000003 + trial + 7919 * rerun)
     mean_param = sum(params) / len(params) if params else 0.5
     # Made-up "robot": faster for larger mean params, rougher for a larger last descriptor entry.
     roughness = descriptor[-1] if descriptor else mean_param
@@ -63,6 +68,9 @@ def check_request(request):
             return "request has no \"%s\" key" % key
     if not isinstance(request["params"], list) or not isinstance(request["descriptor"], list):
         return "\"params\" and \"descriptor\" must be lists"
+    rerun = request.get("revalidation", 0)
+    if not isinstance(rerun, int) or isinstance(rerun, bool) or rerun < 0:
+        return "\"revalidation\" must be a re-run number >= 1"
     return None
 
 
@@ -76,18 +84,21 @@ def answer_line(line, args):
     if problem:
         return json.dumps({"ok": False, "message": "bad request: " + problem})
     trial = request["trial"]
+    rerun = request.get("revalidation", 0)
     speed, safety, ok, message = run_trial(trial, request["cell"], request["params"], request["descriptor"],
-                                           args)
+                                           args, rerun)
+    key = {"trial": trial, "revalidation": rerun} if rerun else {"trial": trial}
     if not ok:
-        return json.dumps({"trial": trial, "ok": False, "message": message})
+        return json.dumps(dict(key, ok=False, message=message))
     if not (math.isfinite(speed) and all(math.isfinite(s) for s in safety)):
-        return json.dumps({"trial": trial, "ok": False, "message": "measurement is not finite"})
-    answer = {"trial": trial, "speed": speed, "safety": safety, "ok": True}
+        return json.dumps(dict(key, ok=False, message="measurement is not finite"))
+    answer = dict(key, speed=speed, safety=safety, ok=True)
     if message:
         answer["message"] = message
     if not args.quiet:
-        log("trial %d cell %s: speed %.4f m/s, safety %s"
-            % (trial, request["cell"], speed, ", ".join("%.3f" % s for s in safety)))
+        what = "re-run %d of trial %d" % (rerun, trial) if rerun else "trial %d" % trial
+        log("%s cell %s: speed %.4f m/s, safety %s"
+            % (what, request["cell"], speed, ", ".join("%.3f" % s for s in safety)))
     return json.dumps(answer, allow_nan=False)
 
 

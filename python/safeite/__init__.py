@@ -21,6 +21,7 @@ from ._safeite import (  # noqa: F401  (re-exported)
     Proposal,
     RobotError,
     RobotModel,
+    Rerun,
     SimulatedRobot,
     StateError,
     TrialRecord,
@@ -47,11 +48,12 @@ def __getattr__(name: str) -> Any:
     raise AttributeError("module 'safeite' has no attribute %r" % name)
 
 
-def run(adapter: Adapter, robot: Callable[[Proposal], Dict[str, Any]],
+def run(adapter: Adapter, robot: Callable[[Any], Dict[str, Any]],
         max_trials: Optional[int] = None) -> Dict[str, Any]:
     """Runs trials until the adapter is done (or max_trials more trials): robot(proposal) returns a
-    dict of tell()'s arguments (speed, safety, and optionally ok, message, wall_time).
-    Returns the adapter's summary."""
+    dict of tell()'s arguments (speed, safety, and optionally ok, message, wall_time). Once the run
+    is done, the re-runs of the adapter's revalidation plan (none by default): robot(rerun) for each
+    safeite.Rerun, as Adapter.revalidate. Returns the adapter's summary."""
     n = 0
     while not adapter.done and (max_trials is None or n < max_trials):
         outcome = robot(adapter.ask())
@@ -60,12 +62,14 @@ def run(adapter: Adapter, robot: Callable[[Proposal], Dict[str, Any]],
                             + type(outcome).__name__)
         adapter.tell(**outcome)
         n += 1
+    if adapter.done:
+        adapter.revalidate(robot)
     return adapter.summary
 
 
 __all__ = [
     "Adapter", "BestTrial", "ConfigError", "Error", "EvaluationResult", "InvalidArgument", "IoError",
-    "Map", "NumericError", "Prediction", "Proposal", "RobotError", "RobotModel", "SimulatedRobot",
+    "Map", "NumericError", "Prediction", "Proposal", "Rerun", "RobotError", "RobotModel", "SimulatedRobot",
     "StateError", "TrialRecord", "__version__", "algorithms", "build_commit", "build_map", "gp",
     "mix_seed", "run",
 ]

@@ -1,7 +1,8 @@
 // safeite.Adapter: the ask/tell adaptation loop of `safe-ite adapt` over a Map, for a robot that
 // Python drives (a function, a real robot's driver, or safeite.SimulatedRobot). log_to() and
 // resume() write and continue the CLI's durable trial log: the same header (map hash, algorithm,
-// resolved config, seed), one fsynced line per trial, the summary line when the run is done.
+// resolved config, seed, re-validation plan), one fsynced line per trial, the summary line when the
+// run is done, then one line per re-run of revalidate().
 
 #include "safeite/ite/adapter.hpp"
 
@@ -18,6 +19,7 @@
 #include "safeite/core/error.hpp"
 #include "safeite/ite/adapt_config.hpp"
 #include "safeite/ite/algorithm_registry.hpp"
+#include "safeite/ite/revalidation.hpp"
 #include "safeite/ite/summary.hpp"
 #include "safeite/ite/trial_log.hpp"
 
@@ -32,6 +34,9 @@ struct PyAdapter {
   std::vector<std::string> safety_names;
   std::vector<double> thresholds;
   std::unique_ptr<ite::Adapter> adapter;
+  ite::RevalidationPlan plan;            // revalidate()'s re-runs, recorded in the log header
+  std::vector<ite::RerunRecord> reruns;  // this run's re-runs so far (a resumed log's first)
+  bool summary_logged = false;           // the log has the trials' summary line
   std::optional<ite::TrialLogWriter> log;
   double native_seconds = 0;  // inside ite::Adapter::ask/tell (the Python-overhead benchmark's reference)
   // Start of this session's run (creation, or resume), for the summary's wall_time_s as the CLI writes it.
@@ -47,18 +52,42 @@ struct PyAdapter {
                                         {"robot", robot_json}};
     ite::LogHeader h = ite::make_header(map->map.hash, config.algorithm, config_json, seed);
     h.robot = robot_name;
+    h.revalidation = plan;
     return h;
   }
-  // The summary line once the run is done; the log is then complete, so its lock is released.
+  // The summary line once the run is done; once the re-runs are logged too (or none is due) the log
+  // is complete, so its lock is released.
   void finish_log() {
     if (!log || !adapter->done()) return;
-    nlohmann::json summary = ite::to_json(adapter->summary());
-    summary["wall_time_s"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    log->append_summary(summary);
-    log->close();
+    if (!summary_logged) {  // a log started after the run: its re-runs so far follow the summary
+      nlohmann::json summary = ite::to_json(adapter->summary());
+      summary["wall_time_s"] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      log->append_summary(summary);
+      summary_logged = true;
+      for (const auto& r : reruns) log->append_rerun(r);
+    }
+    const bool gait = ite::recommended_gait(adapter->trials()).has_value();
+    if (!gait || static_cast<int>(reruns.size()) >= plan.total()) log->close();
   }
 };
+
+// `revalidation=`: {"noisy": N, "noise_free": M} or None (no re-runs).
+ite::RevalidationPlan plan_arg(const py::object& revalidation) {
+  if (revalidation.is_none()) return ite::RevalidationPlan::off();
+  if (!py::isinstance<py::dict>(revalidation)) {
+    throw py::type_error("revalidation: expected a dict {'noisy': N, 'noise_free': M} or None");
+  }
+  const nlohmann::json j = to_json(revalidation, "revalidation");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it.key() != "noisy" && it.key() != "noise_free") {
+      throw InvalidArgument("revalidation: unknown key '" + it.key() + "' (expected noisy, noise_free)");
+    }
+  }
+  nlohmann::json full = {{"noisy", 0}, {"noise_free", 0}};
+  full.update(j);
+  return ite::revalidation_plan_from_json(full);
+}
 
 ite::AdaptConfig parse_config(const py::object& config, const std::optional<std::string>& algorithm,
                               const std::optional<int>& trials, std::vector<std::string>* measures) {
@@ -90,6 +119,29 @@ py::dict observation_dict(const ite::Observation& o) {
   d["message"] = o.message;
   d["wall_time"] = o.wall_time;
   return d;
+}
+
+// safeite.Rerun: what Adapter.revalidate hands the robot for each re-run.
+void bind_rerun(py::module_& m) {
+  using R = ite::RerunRequest;
+  py::class_<R>(m, "Rerun",
+                "A re-run of the recommended gait (Adapter.revalidate): not a trial, no model changes.")
+      .def_readonly("rerun", &R::rerun, "Number of the re-run (1, 2, ...; the noisy ones first).")
+      .def_readonly("reruns", &R::reruns, "How many re-runs the plan has.")
+      .def_readonly("noise", &R::noise, "False: a noise-free re-run (a simulated robot without its noise).")
+      .def_property_readonly(
+          "trial", [](const R& r) { return r.gait.trial; }, "The trial whose gait is re-run.")
+      .def_property_readonly(
+          "cell", [](const R& r) { return r.gait.cell; }, "Its cell.")
+      .def_property_readonly(
+          "params", [](const R& r) { return to_numpy(r.gait.params); }, "Controller parameters to run.")
+      .def_property_readonly(
+          "descriptor", [](const R& r) { return to_numpy(r.gait.descriptor); },
+          "The cell's elite's descriptor.")
+      .def("__repr__", [](const R& r) {
+        return "Rerun(rerun=" + std::to_string(r.rerun) + ", noise=" + (r.noise ? "True" : "False") +
+               ", trial=" + std::to_string(r.gait.trial) + ")";
+      });
 }
 
 void bind_records(py::module_& m) {
@@ -151,6 +203,7 @@ void bind_records(py::module_& m) {
         return "TrialRecord(trial=" + std::to_string(t.trial) + ", cell=" + std::to_string(t.cell) +
                ", speed=" + std::to_string(t.speed) + ", safe=" + (t.safe ? "True" : "False") + ")";
       });
+  bind_rerun(m);
   py::class_<ite::BestTrial>(m, "BestTrial", "The best safe trial of a run.")
       .def_readonly("trial", &ite::BestTrial::trial)
       .def_readonly("cell", &ite::BestTrial::cell)
@@ -163,8 +216,10 @@ void bind_records(py::module_& m) {
 
 PyAdapter make_adapter(std::shared_ptr<PyMap> map, const std::optional<std::string>& algorithm,
                        const py::object& config, std::uint64_t seed, const std::optional<int>& trials,
-                       const std::optional<std::vector<std::string>>& safety_measures) {
+                       const std::optional<std::vector<std::string>>& safety_measures,
+                       const py::object& revalidation) {
   PyAdapter a;
+  a.plan = plan_arg(revalidation);
   std::vector<std::string> measures;
   a.config = parse_config(config, algorithm, trials, &measures);
   if (safety_measures) measures = *safety_measures;
@@ -177,8 +232,9 @@ PyAdapter make_adapter(std::shared_ptr<PyMap> map, const std::optional<std::stri
   return a;
 }
 
-ite::TrialRecord tell(PyAdapter& a, const py::object& speed, const py::object& safety, bool ok,
-                      const std::string& message, double wall_time) {
+// tell()'s arguments as an Observation (the checks of tell).
+ite::Observation observation_arg(const PyAdapter& a, const py::object& speed, const py::object& safety,
+                                 bool ok, const std::string& message, double wall_time) {
   ite::Observation o;
   o.ok = ok;
   o.message = message;
@@ -196,6 +252,12 @@ ite::TrialRecord tell(PyAdapter& a, const py::object& speed, const py::object& s
       o.safety = vector_arg(safety, "safety", n);
     }
   }
+  return o;
+}
+
+ite::TrialRecord tell(PyAdapter& a, const py::object& speed, const py::object& safety, bool ok,
+                      const std::string& message, double wall_time) {
+  const ite::Observation o = observation_arg(a, speed, safety, ok, message, wall_time);
   const auto t0 = std::chrono::steady_clock::now();
   ite::TrialRecord r = a.adapter->tell(o);
   a.native_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -206,20 +268,76 @@ ite::TrialRecord tell(PyAdapter& a, const py::object& speed, const py::object& s
   return r;
 }
 
+// A Python robot for revalidate(): robot(rerun) returns tell()'s arguments as a dict.
+class CallableRobot : public ite::Robot {
+ public:
+  CallableRobot(const PyAdapter& a, py::object robot) : a_(a), robot_(std::move(robot)) {}
+  ite::Observation execute(const ite::TrialRequest&) override {
+    throw StateError("revalidate: the robot is asked for re-runs only");
+  }
+  ite::Observation rerun(const ite::RerunRequest& request) override {
+    const py::object outcome = robot_(request);
+    if (!py::isinstance<py::dict>(outcome)) {
+      throw py::type_error("robot: expected it to return a dict of tell()'s arguments, got " +
+                           std::string(py::str(outcome.get_type().attr("__name__"))));
+    }
+    const py::dict d = outcome.cast<py::dict>();
+    for (auto item : d) {
+      const std::string key = py::str(item.first);
+      if (key != "speed" && key != "safety" && key != "ok" && key != "message" && key != "wall_time") {
+        throw py::type_error("robot: unexpected key '" + key + "' (tell()'s arguments only)");
+      }
+    }
+    auto get = [&](const char* key, py::object fallback) {
+      return d.contains(key) ? py::reinterpret_borrow<py::object>(d[key]) : fallback;
+    };
+    return observation_arg(
+        a_, get("speed", py::none()), get("safety", py::none()), get("ok", py::bool_(true)).cast<bool>(),
+        get("message", py::str("")).cast<std::string>(), get("wall_time", py::float_(0.0)).cast<double>());
+  }
+  std::string name() const override { return "python"; }
+
+ private:
+  const PyAdapter& a_;
+  py::object robot_;
+};
+
+// The re-runs of the plan not yet done, each logged (fsynced) before the next; returns them as dicts.
+py::list revalidate(PyAdapter& a, const py::object& robot) {
+  if (!a.adapter->done()) throw StateError("revalidate: the run is not done (re-runs follow the trials)");
+  py::list out;
+  const auto gait = ite::recommended_gait(a.adapter->trials());
+  if (gait) {
+    CallableRobot callable(a, robot);
+    ite::revalidate(callable, a.plan, *gait, a.thresholds, static_cast<int>(a.reruns.size()),
+                    [&](const ite::RerunRecord& r) {
+                      if (a.log) a.log->append_rerun(r);
+                      a.reruns.push_back(r);
+                      out.append(from_json(ite::to_json(r)));
+                    });
+  }
+  if (a.log) a.finish_log();
+  return out;
+}
+
 }  // namespace
 
 using AdapterClass = py::class_<PyAdapter>;
 
 // The constructor, ask() and tell().
 void def_adapter_ask_tell(AdapterClass& cls) {
-  cls.def(py::init(&make_adapter), py::arg("map"), py::arg("algorithm") = py::none(),
-          py::arg("config") = py::none(), py::arg("seed") = 0, py::arg("trials") = py::none(),
-          py::arg("safety_measures") = py::none(),
-          "map: a safeite.Map. algorithm: a name of safeite.algorithms() (default: the config's, else "
-          "'site').\n"
-          "config: the `adapt:` mapping of docs/adaptation.md as a dict. seed: recorded in the log (the\n"
-          "simulated robot's noise seed in the CLI). trials: the budget (config stopping.max_trials).\n"
-          "safety_measures: map measures used as constraints (default: the map's threshold measure).")
+  cls.def(
+         py::init(&make_adapter), py::arg("map"), py::arg("algorithm") = py::none(),
+         py::arg("config") = py::none(), py::arg("seed") = 0, py::arg("trials") = py::none(),
+         py::arg("safety_measures") = py::none(), py::arg("revalidation") = py::none(),
+         "map: a safeite.Map. algorithm: a name of safeite.algorithms() (default: the config's, else "
+         "'site').\n"
+         "config: the `adapt:` mapping of docs/adaptation.md as a dict. seed: recorded in the log (the\n"
+         "simulated robot's noise seed in the CLI). trials: the budget (config stopping.max_trials).\n"
+         "safety_measures: map measures used as constraints (default: the map's threshold measure).\n"
+         "revalidation: {'noisy': N, 'noise_free': M}, the re-runs of the best safe trial's gait that\n"
+         "revalidate() makes once the run is done (the CLI's sim default is {'noisy': 5, 'noise_free': 1});\n"
+         "None: none. Recorded in the log header.")
       .def(
           "ask",
           [](PyAdapter& a) {
@@ -271,6 +389,32 @@ void def_adapter_state(AdapterClass& cls) {
           "num_candidates", [](const PyAdapter& a) { return a.adapter->prior().size(); }, "Candidate cells.");
 }
 
+// The re-validation of the recommended gait: revalidate, reruns, revalidation.
+void def_adapter_revalidation(AdapterClass& cls) {
+  cls.def("revalidate", &revalidate, py::arg("robot"),
+          "Once the run is done: re-runs the best safe trial's gait as the plan (revalidation=) says,\n"
+          "robot(rerun) returning tell()'s arguments for each safeite.Rerun (a SimulatedRobot draws\n"
+          "fresh noise, or none for rerun.noise == False). Re-runs are not trials: no model changes.\n"
+          "Each is appended to the log, if any, before the next. Returns the new re-runs as log lines.")
+      .def_property_readonly(
+          "reruns",
+          [](const PyAdapter& a) {
+            py::list out;
+            for (const auto& r : a.reruns) out.append(from_json(ite::to_json(r)));
+            return out;
+          },
+          "Every re-run so far, as its trial-log line ('type': 'revalidation').")
+      .def_property_readonly(
+          "revalidation",
+          [](const PyAdapter& a) {
+            nlohmann::json j = ite::to_json(ite::summarize_revalidation(a.adapter->trials(), a.reruns));
+            j["plan"] = ite::to_json(a.plan);
+            return from_json(j);
+          },
+          "What the re-runs say (`safe-ite adapt --json`'s 'revalidation'): speed_m_per_s, safe_share,\n"
+          "noise_free_speed_m_per_s, noise_free_safe, recovered, ..., and the plan.");
+}
+
 // The trial log: log_to, resume, log_path, close.
 void def_adapter_log(AdapterClass& cls) {
   cls.def(
@@ -281,6 +425,7 @@ void def_adapter_log(AdapterClass& cls) {
            auto writer = ite::TrialLogWriter::create(path, a.header(robot, robot_name), overwrite);
            for (const auto& r : a.adapter->trials()) writer.append_trial(r);
            a.log.emplace(std::move(writer));
+           a.summary_logged = false;
            a.finish_log();
          },
          py::arg("path"), py::arg("robot") = py::none(), py::arg("robot_name") = "python",
@@ -297,13 +442,16 @@ void def_adapter_log(AdapterClass& cls) {
               PyErr_WarnEx(PyExc_RuntimeWarning, resumed.contents.warning.c_str(), 1);
             }
             for (const auto& record : resumed.contents.trials) a.adapter->replay(record);
+            a.summary_logged = resumed.contents.summary.has_value();
+            a.reruns = resumed.contents.reruns;
             a.log.emplace(std::move(resumed.writer));
             a.started = std::chrono::steady_clock::now();
             return resumed.contents.trials.size();
           },
           py::arg("path"), py::arg("robot") = py::none(), py::arg("robot_name") = "python",
-          "Continues the interrupted run recorded in a trial log (same map, algorithm, config and seed):\n"
-          "replays its trials into the models and appends to it. Returns the number of trials replayed.")
+          "Continues the interrupted run recorded in a trial log (same map, algorithm, config, seed and\n"
+          "re-validation): replays its trials into the models and appends to it (a log whose trials are\n"
+          "over continues with revalidate()). Returns the number of trials replayed.")
       .def_property_readonly(
           "log_path",
           [](const PyAdapter& a) -> std::optional<std::string> {
@@ -333,6 +481,7 @@ and safety and returns the trial's record. The same map, config and observations
 trials as `safe-ite adapt`.)");
   def_adapter_ask_tell(cls);
   def_adapter_state(cls);
+  def_adapter_revalidation(cls);
   def_adapter_log(cls);
 }
 
@@ -387,6 +536,20 @@ void bind_simulated_robot(py::module_& m) {
           },
           py::arg("proposal"),
           "Runs the trial: a dict with speed, safety, ok, message, wall_time (tell(**result)).")
+      .def(
+          "__call__",
+          [](PySimulatedRobot& s, const ite::RerunRequest& r) {
+            ite::Observation o;
+            {
+              py::gil_scoped_release release;
+              std::lock_guard<std::mutex> lock(s.mutex);
+              o = s.trials->rerun(r);
+            }
+            return observation_dict(o);
+          },
+          py::arg("rerun"),
+          "Runs a re-run of Adapter.revalidate: the gait with noise from mix_seed(seed, 2**32 + rerun), or\n"
+          "none when rerun.noise is False; the same dict.")
       .def_property_readonly(
           "info", [](const PySimulatedRobot& s) { return from_json(s.info); },
           "The robot entry of the trial-log header `safe-ite adapt --robot-mode sim` writes.")

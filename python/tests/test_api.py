@@ -119,6 +119,91 @@ def test_run_helper(small_map):
     assert summary["trials"] == 3 and len(ad.trials) == 3
 
 
+class RerunCounter:
+    """A robot for trials and re-runs: a trial's speed is its params' mean; re-run k of the gait is
+    faster by 0.001 k and unsafe when k is in `unsafe`; `fail_on` raises (a robot that dies)."""
+
+    def __init__(self, threshold, unsafe=(), fail_on=None):
+        self.threshold, self.unsafe, self.fail_on, self.reruns = threshold, set(unsafe), fail_on, []
+
+    def __call__(self, x):
+        if isinstance(x, safeite.Rerun):
+            if x.rerun == self.fail_on:
+                raise RuntimeError("the robot died")
+            self.reruns.append(x)
+            bad = x.rerun in self.unsafe
+            return {"speed": float(x.params.mean()) + 0.001 * x.rerun,
+                    "safety": [self.threshold + (0.5 if bad else -0.1)]}
+        return {"speed": float(x.params.mean()), "safety": [self.threshold - 0.1]}
+
+
+def test_revalidation_reruns_the_best_safe_trials_gait(small_map):
+    ad = safeite.Adapter(small_map, algorithm="site", trials=3, revalidation={"noisy": 2, "noise_free": 1})
+    robot = RerunCounter(ad.thresholds[0], unsafe=[2])
+    with pytest.raises(safeite.StateError):
+        ad.revalidate(robot)  # re-runs follow the trials
+    summary = safeite.run(ad, robot)  # runs the trials, then the re-runs
+    assert summary["trials"] == 3 and len(ad.trials) == 3, "re-runs are not trials"
+    best = ad.best_safe
+    assert [(r.rerun, r.reruns, r.noise, r.trial) for r in robot.reruns] == \
+        [(1, 3, True, best.trial), (2, 3, True, best.trial), (3, 3, False, best.trial)]
+    np.testing.assert_array_equal(robot.reruns[0].params, ad.trials[best.trial - 1].params)
+    assert robot.reruns[0].cell == best.cell
+    assert [r["type"] for r in ad.reruns] == ["revalidation"] * 3
+    assert [r["safe"] for r in ad.reruns] == [True, False, True]
+    v = ad.revalidation
+    assert v["trial"] == best.trial and v["noisy_reruns"] == 2 and v["noisy_safe"] == 1
+    assert v["safe_share"] == 0.5 and v["noise_free_safe"] == 1 and v["recovered"] is False
+    assert v["plan"] == {"noisy": 2, "noise_free": 1}
+    assert ad.revalidate(robot) == [] and len(robot.reruns) == 3, "nothing left to re-run"
+    # The default plan is none: the robot is never asked for a re-run.
+    off = safeite.Adapter(small_map, algorithm="site", trials=2)
+    safeite.run(off, robot)
+    assert off.reruns == [] and off.revalidation["recovered"] is None and len(robot.reruns) == 3
+    for bad, error in [({"noisy": 101}, safeite.InvalidArgument), ({"noisey": 1}, safeite.InvalidArgument),
+                       (5, TypeError)]:
+        with pytest.raises(error):
+            safeite.Adapter(small_map, algorithm="site", revalidation=bad)
+
+
+def test_revalidation_resumes_after_a_robot_that_died(small_map, tmp_path):
+    plan = {"noisy": 3, "noise_free": 0}
+    whole = safeite.Adapter(small_map, algorithm="site", trials=3, revalidation=plan)
+    safeite.run(whole, RerunCounter(whole.thresholds[0]))
+    log = tmp_path / "log.jsonl"
+    first = safeite.Adapter(small_map, algorithm="site", trials=3, revalidation=plan)
+    first.log_to(str(log))
+    with pytest.raises(RuntimeError):
+        safeite.run(first, RerunCounter(first.thresholds[0], fail_on=2))
+    first.close()
+    again = safeite.Adapter(small_map, algorithm="site", trials=3, revalidation=plan)
+    assert again.resume(str(log)) == 3 and again.done
+    robot = RerunCounter(again.thresholds[0])
+    assert [r["rerun"] for r in again.revalidate(robot)] == [2, 3]
+    assert [r.rerun for r in robot.reruns] == [2, 3]
+
+    def strip(r):
+        return {k: v for k, v in r.items() if k != "wall_time"}
+    assert [strip(r) for r in again.reruns] == [strip(r) for r in whole.reruns]
+    with pytest.raises(safeite.StateError):  # finished: its summary and every re-run are logged
+        safeite.Adapter(small_map, algorithm="site", trials=3, revalidation=plan).resume(str(log))
+    with pytest.raises(safeite.IoError):  # another plan is another run
+        safeite.Adapter(small_map, algorithm="site", trials=3, revalidation={"noisy": 4}).resume(str(log))
+
+
+def test_simulated_robot_reruns(small_map):
+    sim = safeite.SimulatedRobot(small_map, "locked_hip", seed=5)
+    ad = safeite.Adapter(small_map, algorithm="site", trials=3, seed=5, revalidation={"noisy": 2, "noise_free": 1})
+    safeite.run(ad, sim)
+    if ad.best_safe is None:
+        pytest.skip("no safe trial: nothing to re-run")
+    speeds = [r["speed"] for r in ad.reruns]
+    assert len(speeds) == 3 and speeds[0] != speeds[1], "each noisy re-run draws its own noise"
+    again = safeite.Adapter(small_map, algorithm="site", trials=3, seed=5, revalidation={"noisy": 2, "noise_free": 1})
+    safeite.run(again, safeite.SimulatedRobot(small_map, "locked_hip", seed=5))
+    assert [r["speed"] for r in again.reruns] == speeds, "re-run k's noise depends only on k and the seed"
+
+
 def exact_posterior(x, prior, obs_idx, y, ls=0.1, sf2=1.0, sn2=0.01):
     def k(a, b):
         d2 = ((a[:, None, :] - b[None, :, :]) ** 2).sum(-1) / ls ** 2

@@ -48,18 +48,25 @@ def test_adaptation_equals_cli_trial_by_trial(small_map_path, small_map, tmp_pat
     run_cli("adapt", "--map", small_map_path, "--algo", "site", "--damage", "locked_hip", "--seed", 5,
             "--trials", 6, "--log", cli_log, "--quiet")
     sim = safeite.SimulatedRobot(small_map, "locked_hip", seed=5)
-    ad = safeite.Adapter(small_map, algorithm="site", trials=6, seed=5)
+    # the CLI's sim default: 5 noisy and 1 noise-free re-run of the best safe trial's gait
+    ad = safeite.Adapter(small_map, algorithm="site", trials=6, seed=5,
+                         revalidation={"noisy": 5, "noise_free": 1})
     py_log = tmp_path / "py.jsonl"
     ad.log_to(str(py_log), robot=sim.info, robot_name=sim.name)
     while not ad.done:
         ad.tell(**sim(ad.ask()))
+    reruns = ad.revalidate(sim)
     cli_lines, py_lines = read_log(cli_log), read_log(py_log)
-    assert len(cli_lines) == len(py_lines) == 8  # header, 6 trials, summary
+    n = 8 + (6 if ad.best_safe is not None else 0)  # header, 6 trials, summary, re-runs
+    assert len(cli_lines) == len(py_lines) == n
     for c, p in zip(cli_lines, py_lines):
         assert strip(c) == strip(p)
     # both summaries give the run's duration, under the same key
-    assert cli_lines[-1]["wall_time_s"] > 0 and py_lines[-1]["wall_time_s"] > 0
+    assert cli_lines[7]["wall_time_s"] > 0 and py_lines[7]["wall_time_s"] > 0
     assert [strip(r.to_dict()) for r in ad.trials] == [strip(x) for x in cli_lines[1:7]]
+    assert [strip(r) for r in reruns] == [strip(x) for x in cli_lines[8:]]
+    assert ad.revalidation["plan"] == {"noisy": 5, "noise_free": 1}
+    assert ad.revalidation["noisy_reruns"] == (5 if ad.best_safe is not None else 0)
 
 
 def test_resume_continues_the_same_run(small_map, tmp_path):

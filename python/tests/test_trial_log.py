@@ -12,6 +12,15 @@ from conftest import SRC, run_cli, trial_log
 def cli_log(small_map_path, tmp_path_factory):
     log = tmp_path_factory.mktemp("trial_log") / "site.jsonl"
     run_cli("adapt", "--map", small_map_path, "--algo", "site", "--damage", "locked_hip", "--seed", 2,
+            "--trials", 4, "--log", log, "--quiet", "--no-revalidate")
+    return log
+
+
+@pytest.fixture(scope="module")
+def revalidated_log(small_map_path, tmp_path_factory):
+    """A CLI log with re-validation (sim mode's default: 5 noisy and 1 noise-free re-run)."""
+    log = tmp_path_factory.mktemp("trial_log") / "site_reval.jsonl"
+    run_cli("adapt", "--map", small_map_path, "--algo", "site", "--damage", "locked_hip", "--seed", 2,
             "--trials", 4, "--log", log, "--quiet")
     return log
 
@@ -67,6 +76,45 @@ def test_corruption_names_the_file_and_line(cli_log, tmp_path, change, message):
     with pytest.raises(trial_log.TrialLogError, match=message) as e:
         trial_log.read(bad)
     assert str(e.value).startswith(str(bad))
+
+
+def test_reads_the_reruns_after_the_summary(revalidated_log):
+    log = trial_log.read(revalidated_log)
+    assert log.header["revalidation"] == {"noisy": 5, "noise_free": 1}
+    assert log.summary is not None
+    best = log.summary["best_safe"]
+    if best is None:
+        assert log.revalidation == []
+        return
+    assert [r["rerun"] for r in log.revalidation] == [1, 2, 3, 4, 5, 6]
+    assert [r["noise"] for r in log.revalidation] == [True] * 5 + [False]
+    assert {r["trial"] for r in log.revalidation} == {best["trial"]}
+    assert log.records == [json.loads(line) for line in revalidated_log.read_text().splitlines()]
+
+
+def test_reads_the_golden_revalidation_log_of_the_cpp_tests():
+    log = trial_log.read(SRC / "tests/data/ite/trial_log_v1_revalidation.jsonl")
+    assert [r["rerun"] for r in log.revalidation] == [1, 2, 3] and log.revalidation[2]["noise"] is False
+    assert trial_log.read(SRC / "tests/data/ite/trial_log_v1.jsonl").revalidation == []
+
+
+@pytest.mark.parametrize("change, message", [  # header, 4 trials, summary, 6 re-runs
+    (lambda lines: lines[:5] + [lines[6]] + lines[5:], "line 6: a re-run before the summary"),
+    (lambda lines: lines[:6] + lines[7:], "line 7: re-run 2, expected 1"),
+    (lambda lines: lines + [lines[1]], "line 13: a line after the summary"),
+    (lambda lines: lines[:6] + [lines[6].replace('"trial":', '"trial": 99, "x":')] + lines[7:],
+     "not a safe trial of this log"),
+    (lambda lines: lines[:11] + [lines[11].replace('"noise":false', '"noise":true')],
+     "does not follow the header's plan"),
+])
+def test_rerun_corruption_names_the_line(revalidated_log, tmp_path, change, message):
+    lines = revalidated_log.read_text().splitlines(keepends=True)
+    if len(lines) < 12:
+        pytest.skip("no safe trial in this run: no re-runs")
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text("".join(change(lines)))
+    with pytest.raises(trial_log.TrialLogError, match=message):
+        trial_log.read(bad)
 
 
 def test_a_missing_log_is_an_os_error(tmp_path):

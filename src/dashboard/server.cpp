@@ -148,6 +148,7 @@ void DashboardServer::Impl::handle_log(const httplib::Request& req, httplib::Res
                   {"trials", std::move(trials)},
                   {"total_trials", lines.size()},
                   {"summary", s.summary()},
+                  {"revalidation", s.log.rerun_lines()},  // the re-runs after the summary, as logged
                   {"problems", s.log.problems()},
                   {"videos", videos()}});
 }

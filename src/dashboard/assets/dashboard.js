@@ -386,8 +386,13 @@ async function pollLog() {
   showProblems(r.problems);
   const h = A.header;
   $("title").textContent = r.path + (h ? " \u2014 " + h.algorithm : "");
+  const reruns = r.revalidation || [];
+  const revalidation = reruns.length === 0 ? ""
+    : "; re-validation of trial " + reruns[0].trial + "'s gait: " + reruns.filter(x => x.safe).length +
+      " of " + reruns.length + " re-runs safe";
   $("status").textContent = !r.exists ? "waiting for the log file"
-    : A.summary ? "finished: " + (A.summary.stop_reason || "") : h ? "running (started " + h.start_time + ")" : "waiting for the header";
+    : A.summary ? "finished: " + (A.summary.stop_reason || "") + revalidation
+    : h ? "running (started " + h.start_time + ")" : "waiting for the header";
   if (changed || !views.speed) {
     const rows = trialRows();
     drawCards(rows);

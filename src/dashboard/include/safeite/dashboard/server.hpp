@@ -5,7 +5,7 @@
 //
 //   GET /                      the page;   GET /assets/NAME   an embedded asset (exact names only)
 //   GET /api/info              what is served (mode, files, version)
-//   GET /api/log?generation=G&since=N   the log's header, trials from N on, summary; everything
+//   GET /api/log?generation=G&since=N   the log's header, trials from N on, summary, re-runs; everything
 //                              again (with "reset": true) when G is not the log's generation
 //   GET /api/map               the map's elites (404 without --map)
 //   GET /api/models            posterior speed and P(safe) per cell and the next proposal
