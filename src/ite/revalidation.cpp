@@ -100,11 +100,12 @@ std::string to_text(const RevalidationSummary& s) {
   auto speed = [](const std::optional<double>& v) { return v ? format_fixed(*v, 4) + " m/s" : "-"; };
   std::string out = "re-validation of trial " + std::to_string(*s.trial) + "'s gait:";
   if (s.noisy > 0) {
-    out += " " + std::to_string(s.noisy_safe) + " of " + std::to_string(s.noisy) + " noisy re-runs safe, mean " +
-           speed(s.speed) + ";";
+    out += " " + std::to_string(s.noisy_safe) + " of " + std::to_string(s.noisy) +
+           " noisy re-runs safe, mean " + speed(s.speed) + ";";
   }
   if (s.noise_free > 0) {
-    out += " noise-free " + speed(s.noise_free_speed) + ", " + (*s.noise_free_is_safe() ? "safe;" : "UNSAFE;");
+    out +=
+        " noise-free " + speed(s.noise_free_speed) + ", " + (*s.noise_free_is_safe() ? "safe;" : "UNSAFE;");
   }
   return out + (*s.recovered() ? " recovered\n" : " NOT recovered\n");
 }

@@ -88,14 +88,15 @@ TEST(Revalidation, TheNoisyReRunsComeFirstAndADoneOneIsNotRepeated) {
   EXPECT_EQ(records[3].cell, 40);
   EXPECT_DOUBLE_EQ(records[0].wall_time, 0.5);
   EXPECT_TRUE(revalidate(robot, RevalidationPlan::off(), gait, {1.5}, 0).empty());
-  EXPECT_THROW(revalidate(robot, plan, gait, {1.5, 1.5}, 0), InvalidArgument) << "one safety value, two thresholds";
+  EXPECT_THROW(revalidate(robot, plan, gait, {1.5, 1.5}, 0), InvalidArgument)
+      << "one safety value, two thresholds";
 }
 
 TEST(Revalidation, RecoveredNeedsTheNoiseFreeReRunSafeAndFourOfFiveNoisyOnes) {
   const std::vector<TrialRecord> trials = {trial(1, 0.3, false), trial(2, 0.2, true)};
-  std::vector<RerunRecord> reruns = {rerun(1, 2, true, 0.21, true),   rerun(2, 2, true, 0.19, false),
-                                     rerun(3, 2, true, 0.20, true),   rerun(4, 2, true, 0.0, false, false),
-                                     rerun(5, 2, true, 0.22, true),   rerun(6, 2, false, 0.205, true)};
+  std::vector<RerunRecord> reruns = {rerun(1, 2, true, 0.21, true), rerun(2, 2, true, 0.19, false),
+                                     rerun(3, 2, true, 0.20, true), rerun(4, 2, true, 0.0, false, false),
+                                     rerun(5, 2, true, 0.22, true), rerun(6, 2, false, 0.205, true)};
   RevalidationSummary s = summarize_revalidation(trials, reruns);
   EXPECT_EQ(s.trial, 2);
   EXPECT_EQ(s.noisy, 5);
@@ -138,8 +139,35 @@ TEST(Revalidation, PlansAreCheckedAndReadBack) {
   EXPECT_THROW((RevalidationPlan{0, 101}).validate(), InvalidArgument);
   EXPECT_EQ(revalidation_plan_from_json(to_json(RevalidationPlan{3, 2})), (RevalidationPlan{3, 2}));
   EXPECT_THROW(revalidation_plan_from_json(nlohmann::json{{"noisy", 3}}), InvalidArgument);
-  EXPECT_THROW(revalidation_plan_from_json(nlohmann::json{{"noisy", -3}, {"noise_free", 0}}), InvalidArgument);
-  EXPECT_THROW(make_rerun_record(RerunRequest{1, 1, true, {1, 0, {0.5}, {}}}, Observation{0.1, {1.0}, true, "", 0},
-                                 {1.5, 1.5}),
+  EXPECT_THROW(revalidation_plan_from_json(nlohmann::json{{"noisy", -3}, {"noise_free", 0}}),
                InvalidArgument);
+  EXPECT_THROW(make_rerun_record(RerunRequest{1, 1, true, {1, 0, {0.5}, {}}},
+                                 Observation{0.1, {1.0}, true, "", 0}, {1.5, 1.5}),
+               InvalidArgument);
+}
+
+TEST(Revalidation, TheRecoveredShareIsCountedNotRounded) {
+  const std::vector<TrialRecord> trials = {trial(1, 0.2, true)};
+  auto noisy = [&](int n, int safe) {
+    std::vector<RerunRecord> reruns;
+    for (int k = 1; k <= n; ++k) reruns.push_back(rerun(k, 1, true, 0.2, k <= safe));
+    return summarize_revalidation(trials, reruns);
+  };
+  EXPECT_GE(kRecoveredSafeShare, 0.8);
+  EXPECT_TRUE(*noisy(5, 4).recovered()) << "4 of 5";
+  EXPECT_FALSE(*noisy(5, 3).recovered()) << "3 of 5";
+  EXPECT_TRUE(*noisy(10, 8).recovered()) << "8 of 10";
+  EXPECT_FALSE(*noisy(9, 7).recovered()) << "7 of 9 is below 0.8";
+  EXPECT_TRUE(*noisy(1, 1).recovered());
+  EXPECT_FALSE(*noisy(1, 0).recovered());
+  EXPECT_FALSE(noisy(3, 3).noise_free_is_safe().has_value())
+      << "no noise-free re-run: no verdict of that kind";
+  // A noise-free re-run that did not run is not safe.
+  const RevalidationSummary s = summarize_revalidation(trials, {rerun(1, 1, false, 0.0, false, false)});
+  EXPECT_FALSE(*s.noise_free_is_safe());
+  EXPECT_FALSE(*s.recovered());
+  EXPECT_FALSE(s.noise_free_speed.has_value()) << "it has no speed";
+  EXPECT_EQ(to_text(summarize_revalidation({trial(1, 0.2, false)}, {})),
+            "re-validation: none (no safe trial to deploy)\n");
+  EXPECT_EQ(to_text(summarize_revalidation(trials, {})), "re-validation: off\n");
 }

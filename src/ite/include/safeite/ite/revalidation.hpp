@@ -36,12 +36,12 @@ std::vector<RerunRecord> revalidate(Robot& robot, const RevalidationPlan& plan, 
 
 // What the re-runs say of the deployed gait (runs.csv's reval_* and recovered columns).
 struct RevalidationSummary {
-  std::optional<int> trial;        // the trial whose gait was re-run; none: no safe trial
-  int noisy = 0;                   // noisy re-runs recorded
-  int noisy_safe = 0;              // ... that ran and were safe
-  std::optional<double> speed;     // mean speed of the noisy re-runs that ran (safe or not), m/s
-  int noise_free = 0;              // noise-free re-runs recorded
-  int noise_free_safe = 0;         // ... that ran and were safe
+  std::optional<int> trial;                // the trial whose gait was re-run; none: no safe trial
+  int noisy = 0;                           // noisy re-runs recorded
+  int noisy_safe = 0;                      // ... that ran and were safe
+  std::optional<double> speed;             // mean speed of the noisy re-runs that ran (safe or not), m/s
+  int noise_free = 0;                      // noise-free re-runs recorded
+  int noise_free_safe = 0;                 // ... that ran and were safe
   std::optional<double> noise_free_speed;  // mean speed of the noise-free re-runs that ran, m/s
 
   // noisy_safe / noisy; none without noisy re-runs.
