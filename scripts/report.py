@@ -10,6 +10,8 @@ Reads DIR/runs.csv (one row per adaptation run) and, when present, DIR/curves.cs
                          runs without a safe trial as 0 and over the runs with one), and pairwise
                          two-sided Wilcoxon signed-rank tests paired on (map, replicate), with
                          Holm-corrected p-values and Vargha-Delaney A12 (scripts/pairwise_stats.py);
+                         with re-validation columns in runs.csv, the re-validated gaits' table (runs
+                         recovered, re-validated speed, safe share of the re-runs);
   - summary.json       : the same numbers, for tools (null where there is no value).
 Usage: report.py DIR [--quiet]
 """
@@ -136,6 +138,18 @@ def pair_test(ga, gb):
     return t
 
 
+def revalidation_cell(g):
+    """The second view of a cell: each run's recommended gait run again after its trials (re-validation,
+    docs/adaptation.md): runs recovered (gait safe on re-test) of the runs with a verdict, and the
+    quartiles of the re-validated speed and of the share of safe noisy re-runs over the runs re-run."""
+    def numbers(key):
+        return [float(r[key]) for r in g if r.get(key, "") != ""]
+    verdicts = [r["recovered"] for r in g if r.get("recovered", "") != ""]
+    return OrderedDict(runs_recovered=sum(1 for v in verdicts if v == "1"), runs_with_verdict=len(verdicts),
+                       reval_speed=quartiles(numbers("reval_speed")),
+                       reval_safe_share=quartiles(numbers("reval_safe_share")))
+
+
 def summarize(rows):
     damages = ordered({r["damage"] for r in rows}, DAMAGE_ORDER)
     algos = ordered({r["algorithm"] for r in rows}, ALGO_ORDER)
@@ -154,6 +168,8 @@ def summarize(rows):
                 best_safe_speed=quartiles(speeds), unsafe_trials=quartiles([r["unsafe_trials"] for r in g]),
                 runs_without_safe_trial=sum(1 for s in speeds if math.isnan(s)),
                 best_safe_speed_no_safe_as_0=quartiles([speed_or_0(r) for r in g])))
+            if "recovered" in g[0]:  # runs.csv of a version with re-validation
+                out["cells"][-1].update(revalidation_cell(g))
         family = []
         for i, a in enumerate(algos):
             for b in algos[i + 1:]:
@@ -193,6 +209,24 @@ MEDIANS_HEADER = ("best safe speed (m/s), no safe trial as 0", "best safe speed 
                   "unsafe trials", "runs without a safe trial")
 
 
+def revalidation_markdown(summary):
+    """The re-validated gaits' table, if runs.csv has the columns (none for folders made before)."""
+    cells = [c for c in summary["cells"] if "runs_recovered" in c]
+    if not cells:
+        return []
+    lines = ["", "## Re-validated gaits: the recommended gait run again after the trials", "",
+             "Recovered: the gait is safe on re-test (every noise-free re-run and at least 80% of the noisy "
+             "ones safe); a run without a safe trial is not recovered. Re-validated speed: mean speed of "
+             "a run's noisy re-runs.", "",
+             "| damage | algorithm | runs recovered | re-validated speed (m/s) | safe share of noisy re-runs |",
+             "|---" * 5 + "|"]
+    for c in cells:
+        lines.append(f"| {c['damage']} | {ALGO_LABEL.get(c['algorithm'], c['algorithm'])} | "
+                     f"{c['runs_recovered']} of {c['runs_with_verdict']} | {fmt_q(c['reval_speed'], 3)} | "
+                     f"{fmt_q(c['reval_safe_share'], 2)} |")
+    return lines
+
+
 def markdown(summary):
     lines = ["## Medians [first quartile, third quartile]", "",
              "| damage | algorithm | runs | " + " | ".join(MEDIANS_HEADER) + " |", "|---" * 7 + "|"]
@@ -200,6 +234,7 @@ def markdown(summary):
         lines.append(f"| {c['damage']} | {ALGO_LABEL.get(c['algorithm'], c['algorithm'])} | {c['runs']} | "
                      f"{fmt_q(c['best_safe_speed_no_safe_as_0'], 3)} | {fmt_q(c['best_safe_speed'], 3)} | "
                      f"{fmt_q(c['unsafe_trials'], 1)} | {c['runs_without_safe_trial']} |")
+    lines += revalidation_markdown(summary)
     lines += ["", "## Pairwise tests: two-sided Wilcoxon signed-rank, paired on (map, replicate)", "",
               "p: the test's p-value; Holm p: corrected within each damage and metric (all algorithm pairs); "
               "A12: Vargha-Delaney P(first > second) + P(equal)/2 over all runs (0.5: no difference). "

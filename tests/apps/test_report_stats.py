@@ -266,6 +266,31 @@ def check_side_by_side(d, scripts):
         check(needle in text, f"side-by-side page lacks {needle!r}")
 
 
+def check_revalidation_view(d, report):
+    """runs.csv with the re-validation columns: the second view (runs recovered, re-validated speed,
+    share of safe re-runs) in summary.json and summary.md; without them (older folders) none."""
+    check("Re-validated gaits" not in open(os.path.join(d, "summary.md")).read(), "a view without its columns")
+    p = os.path.join(d, "reval")
+    os.makedirs(p)
+    head = "damage,algorithm,map,replicate,best_safe_speed,unsafe_trials,trials,reval_speed,reval_safe_share,recovered"
+    rows = ["combined,site,1,1,0.2,1,30,0.19,1,1", "combined,site,1,2,0.3,0,30,0.25,0.6,0",
+            "combined,site,1,3,,5,30,,,0", "combined,site,1,4,0.1,2,30,0.11,0.8,1",
+            "combined,ite,1,1,0.4,9,30,,,", "combined,ite,1,2,0.5,9,30,,,"]  # ite: re-validation off
+    with open(os.path.join(p, "runs.csv"), "w") as f:
+        f.write(head + "\n" + "\n".join(rows) + "\n")
+    subprocess.run([sys.executable, report, p, "--quiet"], check=True, stdout=subprocess.DEVNULL)
+    cells = {c["algorithm"]: c for c in json.load(open(os.path.join(p, "summary.json")))["cells"]}
+    site = cells["site"]
+    check(site["runs_recovered"] == 2 and site["runs_with_verdict"] == 4, f"recovered {site}")
+    check(math.isclose(site["reval_speed"][1], 0.19), f"re-validated speed median {site['reval_speed']}")
+    check(math.isclose(site["reval_safe_share"][1], 0.8), f"safe share median {site['reval_safe_share']}")
+    check(cells["ite"]["runs_with_verdict"] == 0 and cells["ite"]["reval_speed"] == [None] * 3, f"{cells['ite']}")
+    md = open(os.path.join(p, "summary.md")).read()
+    for needle in ("## Re-validated gaits", "| combined | sIT&E | 2 of 4 | 0.190 [0.150, 0.220] | 0.80 [0.70, 0.90] |",
+                   "| combined | IT&E | 0 of 0 | n/a | n/a |"):
+        check(needle in md, f"summary.md lacks {needle!r}")
+
+
 def main():
     warnings.simplefilter("ignore")  # scipy: "sample size too small for normal approximation"
     scripts = os.path.dirname(os.path.abspath(sys.argv[1]))
@@ -280,6 +305,7 @@ def main():
         check_summary(summary)
         check_pages(d, summary, scripts)
         check_side_by_side(d, scripts)
+        check_revalidation_view(d, sys.argv[1])
         # Two runs with the same (map, replicate) in one group: the pairing is ambiguous, a clear error.
         with open(os.path.join(d, "runs.csv"), "a") as f:
             f.write("combined,site,1,1,0.1,3,30\n")
