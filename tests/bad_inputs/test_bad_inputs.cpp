@@ -534,6 +534,14 @@ std::vector<Case> catalogue() {
                "--kappa: expected [0, 1000], got 1e308", 2, map_and("", "")});
   c.push_back({"adapt_timeout_huge", with(adapt, {"--timeout", "1e308"}), "--timeout: expected (0, 86400]", 2,
                map_and("", "")});
+  c.push_back({"adapt_revalidate_huge", with(adapt, {"--revalidate", "1e9"}),
+               "--revalidate: expected 0..100, got 1e9", 2, map_and("", "")});
+  c.push_back({"adapt_revalidate_noise_free_on_a_bridge",
+               with(adapt, {"--robot-mode", "bridge", "--robot-cmd", "true", "--revalidate-noise-free", "1"}),
+               "noise-free re-runs need the simulated robot", 1, map_and("", "")});
+  c.push_back({"adapt_revalidate_config_key", with(adapt, {"--config", "r.yaml"}),
+               "r.yaml: revalidation.noisy: expected 0..100, got -2", 1,
+               map_and("r.yaml", "revalidation: {noisy: -2}\n")});
   c.push_back({"adapt_param_budget_beyond_double",
                with(adapt, {"--algo", "site-budget", "--param", "budget=1e400"}), "--param budget=1e400: ", 1,
                map_and("", "")});

@@ -18,6 +18,7 @@
 
 #include "cli.hpp"
 #include "fixture.hpp"
+#include "safeite/core/io.hpp"
 #include "safeite/core/rng.hpp"
 #include "safeite/ite/trial_log.hpp"
 #include "safeite/qd/archive_file.hpp"
@@ -170,6 +171,12 @@ TEST(CrashResume, KilledAdaptationResumesToTheUninterruptedTrials) {
     }
     ++kills;
     if (!fs::exists(dir / "log.jsonl")) continue;
+    if (safeite::io::read_file((dir / "log.jsonl").string()).find('\n') == std::string::npos) {
+      // Killed between creating the log and writing its header line (on a loaded machine the
+      // creation's fsync can take a while): the run had not started; start it again.
+      fs::remove(dir / "log.jsonl");
+      continue;
+    }
     safeite::ite::TrialLogContents log;
     ASSERT_NO_THROW(log = safeite::ite::read_trial_log((dir / "log.jsonl").string()))
         << "after kill " << kills;
@@ -179,7 +186,9 @@ TEST(CrashResume, KilledAdaptationResumesToTheUninterruptedTrials) {
     last_trials = log.trials.size();
     std::cout << "adapt killed after " << delay << " s: " << last_trials << " trials logged"
               << (log.truncated_last_line ? " (+ a torn last line)" : "") << "\n";
-    if (log.summary) {  // killed after the summary line was written: the run is done
+    // Killed after the summary line and every re-run of the recommended gait: the run is done.
+    // Killed between them (during the re-validation), --resume runs the missing re-runs.
+    if (safeite::ite::log_is_finished(log, safeite::ite::RevalidationPlan::off())) {
       finished = true;
       break;
     }
@@ -194,6 +203,14 @@ TEST(CrashResume, KilledAdaptationResumesToTheUninterruptedTrials) {
   for (std::size_t i = 0; i < done.trials.size(); ++i) expect_same_trial(done.trials[i], ref.trials[i]);
   ASSERT_TRUE(done.summary.has_value());
   EXPECT_EQ(done.summary->value("best_cell", -1), ref.summary->value("best_cell", -1));
+  // The re-runs of the recommended gait (sim mode's 5 noisy and 1 noise-free) as the uninterrupted run's.
+  ASSERT_EQ(done.reruns.size(), ref.reruns.size());
+  for (std::size_t i = 0; i < done.reruns.size(); ++i) {
+    EXPECT_EQ(done.reruns[i].trial, ref.reruns[i].trial) << "re-run " << i + 1;
+    EXPECT_EQ(done.reruns[i].noise, ref.reruns[i].noise) << "re-run " << i + 1;
+    EXPECT_EQ(done.reruns[i].speed, ref.reruns[i].speed) << "re-run " << i + 1;
+    EXPECT_EQ(done.reruns[i].safety, ref.reruns[i].safety) << "re-run " << i + 1;
+  }
   if (!HasFailure()) fs::remove_all(dir);
 }
 

@@ -152,7 +152,27 @@ TEST_F(Cli, ExampleBridgeRunsEndToEnd) {
                      d);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["trials"], 4);
-  EXPECT_EQ(read_lines(d / "b.jsonl").size(), 6u);
+  EXPECT_EQ(read_lines(d / "b.jsonl").size(), 6u) << "no re-validation on a bridge unless asked";
+  // Asked: 2 re-runs of the best safe trial's gait, each a request with "revalidation": k.
+  const auto v =
+      run(kBin + " adapt --map " + map_.string() +
+              " --algo site --trials 4 --robot-mode bridge --robot-cmd '" + python + " " + kSrc +
+              "/scripts/example_bridge.py' --revalidate 2 --log " + (d / "v.jsonl").string() + " --json",
+          d);
+  ASSERT_EQ(v.code, 0) << v.err;
+  const auto j = nlohmann::json::parse(v.out);
+  const auto lines = read_lines(d / "v.jsonl");
+  EXPECT_EQ(lines[0]["revalidation"], nlohmann::json({{"noisy", 2}, {"noise_free", 0}}));
+  if (j["best_safe"].is_null()) {
+    EXPECT_EQ(lines.size(), 6u);
+  } else {
+    ASSERT_EQ(lines.size(), 8u);
+    EXPECT_EQ(lines[6]["type"], "revalidation");
+    EXPECT_EQ(lines[7]["rerun"], 2);
+    EXPECT_EQ(lines[7]["trial"], j["best_safe"]["trial"]);
+    EXPECT_NE(lines[6]["speed"], lines[7]["speed"]) << "the example bridge draws fresh noise per re-run";
+    EXPECT_EQ(j["revalidation"]["noisy_reruns"], 2);
+  }
 }
 
 TEST_F(Cli, ADeadBridgeIsAClearErrorAndTheLogStaysValid) {

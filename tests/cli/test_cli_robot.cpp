@@ -96,7 +96,8 @@ TEST(ThirdRobot, MapBuildAndAdaptFromFilesWrittenByTheTest) {
   const auto j = nlohmann::json::parse(adapted.out);
   EXPECT_EQ(j["trials"], 3);
   const auto lines = read_lines(log);
-  ASSERT_EQ(lines.size(), 5u);  // header, 3 trials, summary
+  // header, 3 trials, summary, and the re-runs of the best safe trial's gait (sim mode's 5 + 1)
+  ASSERT_EQ(lines.size(), 5u + (j["best_safe"].is_null() ? 0 : 6));
   EXPECT_EQ(lines[1]["trial"], 1);
   EXPECT_EQ(lines[1]["params"].size(), 24u) << lines[1].dump();  // 8 signals x 3 parameters
   fs::remove_all(dir);
