@@ -42,12 +42,12 @@ import pairwise_stats  # noqa: E402  (same folder)
 DAMAGE_ORDER = ["locked_shoulder", "locked_hip", "locked_shoulder_angled_elbow", "combined"]
 REQUIRED = ["damage", "algorithm", "map", "replicate", "best_safe_speed", "unsafe_trials", "trials"]
 
-# The re-validation of each run's deployed gait (issue 23) adds columns to runs.csv; they are
-# recognised by name (docs/experiment.md, "runs.csv"), so that files with and without them are read
-# alike: `recovered` (1/0, true/false); a re-validated speed: a name with "revalidat" (or "reval_")
-# and "speed"; the share of safe re-runs: such a name with "safe" and "share", "fraction" or "rate".
-REVALIDATION_PREFIX = re.compile(r"^(re_?validat|reval_)")
-SHARE_WORDS = ("share", "fraction", "rate")
+# The re-validation of each run's deployed gait (docs/adaptation.md, "Re-validation") appends columns
+# to runs.csv after its first 13 (docs/experiment.md, "runs.csv"); files with and without them are
+# read alike.
+REVALIDATION_SPEEDS = ("reval_speed", "reval_noise_free_speed")
+REVALIDATION_SHARES = ("reval_safe_share",)
+RECOVERED = "recovered"
 
 Options = namedtuple("Options", "draws seed level compare safe_ite")
 DEFAULT_OPTIONS = Options(map_stats.BOOTSTRAP_DRAWS, map_stats.BOOTSTRAP_SEED, map_stats.BOOTSTRAP_LEVEL, None, None)
@@ -60,16 +60,10 @@ def fail(msg):
 
 def revalidation_columns(fieldnames):
     """{"speeds": [...], "safe_shares": [...], "recovered": name or None} among runs.csv's columns."""
-    out = {"speeds": [], "safe_shares": [], "recovered": None}
-    for c in fieldnames or []:
-        low = c.lower()
-        if low == "recovered":
-            out["recovered"] = c
-        elif REVALIDATION_PREFIX.match(low) and "speed" in low:
-            out["speeds"].append(c)
-        elif REVALIDATION_PREFIX.match(low) and "safe" in low and any(w in low for w in SHARE_WORDS):
-            out["safe_shares"].append(c)
-    return out
+    names = list(fieldnames or [])
+    return {"speeds": [c for c in REVALIDATION_SPEEDS if c in names],
+            "safe_shares": [c for c in REVALIDATION_SHARES if c in names],
+            "recovered": RECOVERED if RECOVERED in names else None}
 
 
 def has_revalidation(reval):
