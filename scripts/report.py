@@ -25,7 +25,6 @@ import csv
 import json
 import math
 import os
-import re
 import sys
 import textwrap
 import warnings
@@ -272,7 +271,10 @@ def cell_of(groups, d, a, reval):
     for col in reval["safe_shares"]:
         c[col] = mean_or_nan([r[col] for r in g])
     if reval["recovered"]:
-        c[reval["recovered"]] = mean_or_nan([r[reval["recovered"]] for r in g])
+        verdicts = [r[reval["recovered"]] for r in g if not math.isnan(r[reval["recovered"]])]
+        c[reval["recovered"]] = mean_or_nan(verdicts)
+        c["runs_recovered"] = int(sum(verdicts))  # of runs_with_verdict: re-validated, or no safe trial
+        c["runs_with_verdict"] = len(verdicts)
     return c
 
 

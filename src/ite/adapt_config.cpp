@@ -188,8 +188,14 @@ void AdaptConfig::validate() const {
       DeclaredField d;
       (void)declared(key, d).field->check(value);
     }
+    // A section's cross-checks (e.g. stop_b <= the trials) bind the algorithms that use it and any
+    // value set explicitly; another algorithm's default must not refuse a short run.
+    const std::vector<std::string> used = find_algorithm(algorithm).section_names();
     for (const OptionSection* section : option_sections()) {
-      if (section->check) section->check(*this);
+      const bool set_here = std::any_of(section->fields.begin(), section->fields.end(),
+                                        [&](const config::Field& f) { return options.count(f.key) > 0; });
+      if (section->check && (set_here || std::count(used.begin(), used.end(), section->name) > 0))
+        section->check(*this);
     }
   } catch (const InvalidArgument& e) {
     fail(e.what());

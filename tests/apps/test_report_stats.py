@@ -276,7 +276,8 @@ def check_side_by_side(d, scripts):
 def check_revalidation_view(d, report):
     """runs.csv with the re-validation columns: the second view (runs recovered, re-validated speed,
     share of safe re-runs) in summary.json and summary.md; without them (older folders) none."""
-    check("Re-validated gaits" not in open(os.path.join(d, "summary.md")).read(), "a view without its columns")
+    check("Re-validation of the deployed gaits was run" not in open(os.path.join(d, "summary.md")).read(),
+          "a view without its columns")
     p = os.path.join(d, "reval")
     os.makedirs(p)
     head = "damage,algorithm,map,replicate,best_safe_speed,unsafe_trials,trials,reval_speed,reval_safe_share,recovered"
@@ -289,12 +290,15 @@ def check_revalidation_view(d, report):
     cells = {c["algorithm"]: c for c in json.load(open(os.path.join(p, "summary.json")))["cells"]}
     site = cells["site"]
     check(site["runs_recovered"] == 2 and site["runs_with_verdict"] == 4, f"recovered {site}")
-    check(math.isclose(site["reval_speed"][1], 0.19), f"re-validated speed median {site['reval_speed']}")
-    check(math.isclose(site["reval_safe_share"][1], 0.8), f"safe share median {site['reval_safe_share']}")
+    check(math.isclose(site["recovered"], 0.5), f"recovered share {site['recovered']}")
+    # A run without a safe trial deploys nothing: 0 m/s and no safe re-run, as best_safe_speed counts it.
+    check(math.isclose(site["reval_speed"][1], 0.15), f"re-validated speed median {site['reval_speed']}")
+    check(math.isclose(site["reval_safe_share"], 0.6), f"safe share mean {site['reval_safe_share']}")
     check(cells["ite"]["runs_with_verdict"] == 0 and cells["ite"]["reval_speed"] == [None] * 3, f"{cells['ite']}")
     md = open(os.path.join(p, "summary.md")).read()
-    for needle in ("## Re-validated gaits", "| combined | sIT&E | 2 of 4 | 0.190 [0.150, 0.220] | 0.80 [0.70, 0.90] |",
-                   "| combined | IT&E | 0 of 0 | n/a | n/a |"):
+    for needle in ("Re-validation of the deployed gaits was run",
+                   "| combined | sIT&E | 4 | 0.150 [0.075, 0.225] | 0.200 [0.150, 0.250] | 0.150 [0.083, 0.205] |",
+                   "| 0.60 | 50% |", "| combined | IT&E | 2 |"):
         check(needle in md, f"summary.md lacks {needle!r}")
 
 

@@ -231,3 +231,28 @@ TEST(AlgorithmRegistry, KeysAreListedOnceWithTheirDefaults) {
   for (const auto& name : algorithm_names()) EXPECT_NE(text.find(name + " - "), std::string::npos) << name;
   EXPECT_NE(text.find("budget = 1"), std::string::npos);
 }
+
+// A cross-check of an option section (stop_b, budget <= the trials) binds the algorithms that use
+// the section and values set explicitly, not another algorithm's default: a 1-trial sIT&E run is
+// fine although site-stop-b's default B is 2.
+TEST(AlgorithmRegistry, CrossChecksBindTheirAlgorithmsAndExplicitValues) {
+  const auto error_of = [](const AdaptConfig& c) -> std::string {
+    try {
+      c.validate();
+    } catch (const InvalidArgument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  AdaptConfig c;
+  c.stopping.max_trials = 1;
+  for (const std::string& name : {"site", "ite", "site-budget", "cbo"}) {
+    c.algorithm = name;
+    EXPECT_EQ(error_of(c), "") << name;
+  }
+  c.algorithm = "site-stop-b";
+  EXPECT_NE(error_of(c).find("stop_b"), std::string::npos) << "its own B above the trials";
+  c.algorithm = "site";
+  c.set("stop_b", json(5));
+  EXPECT_NE(error_of(c).find("stop_b"), std::string::npos) << "an explicit value is checked";
+}
