@@ -326,18 +326,19 @@ using AdapterClass = py::class_<PyAdapter>;
 
 // The constructor, ask() and tell().
 void def_adapter_ask_tell(AdapterClass& cls) {
-  cls.def(py::init(&make_adapter), py::arg("map"), py::arg("algorithm") = py::none(),
-          py::arg("config") = py::none(), py::arg("seed") = 0, py::arg("trials") = py::none(),
-          py::arg("safety_measures") = py::none(), py::arg("revalidation") = py::none(),
-          "map: a safeite.Map. algorithm: a name of safeite.algorithms() (default: the config's, else "
-          "'site').\n"
-          "config: the `adapt:` mapping of docs/adaptation.md as a dict. seed: the run's seed, recorded in\n"
-          "the log (the simulated robot's noise seed in the CLI) and drawn from by the algorithms that\n"
-          "use random numbers (random-mapsafe, cbo). trials: the budget (config stopping.max_trials).\n"
-          "safety_measures: map measures used as constraints (default: the map's threshold measure).\n"
-          "revalidation: {'noisy': N, 'noise_free': M}, the re-runs of the best safe trial's gait that\n"
-          "revalidate() makes once the run is done (the CLI's sim default is {'noisy': 5, 'noise_free': 1});\n"
-          "None: none. Recorded in the log header.")
+  cls.def(
+         py::init(&make_adapter), py::arg("map"), py::arg("algorithm") = py::none(),
+         py::arg("config") = py::none(), py::arg("seed") = 0, py::arg("trials") = py::none(),
+         py::arg("safety_measures") = py::none(), py::arg("revalidation") = py::none(),
+         "map: a safeite.Map. algorithm: a name of safeite.algorithms() (default: the config's, else "
+         "'site').\n"
+         "config: the `adapt:` mapping of docs/adaptation.md as a dict. seed: the run's seed, recorded in\n"
+         "the log (the simulated robot's noise seed in the CLI) and drawn from by the algorithms that\n"
+         "use random numbers (random-mapsafe, cbo). trials: the budget (config stopping.max_trials).\n"
+         "safety_measures: map measures used as constraints (default: the map's threshold measure).\n"
+         "revalidation: {'noisy': N, 'noise_free': M}, the re-runs of the best safe trial's gait that\n"
+         "revalidate() makes once the run is done (the CLI's sim default is {'noisy': 5, 'noise_free': 1});\n"
+         "None: none. Recorded in the log header.")
       .def(
           "ask",
           [](PyAdapter& a) {
