@@ -30,11 +30,13 @@ TEST_F(Cli, EveryBaselineAdaptsAndResumesAsItRan) {
     const auto resumed = run(common + " --log " + (d / "cut.jsonl").string() + " --resume", d);
     ASSERT_EQ(resumed.code, 0) << algo << ": " << resumed.err;
     const auto a = read_lines(d / "full.jsonl"), b = read_lines(d / "cut.jsonl");
-    ASSERT_EQ(a.size(), 8u) << algo;  // header, 6 trials, summary
+    // header, 6 trials, summary, then the re-validation's re-runs of the best safe trial's gait
+    ASSERT_GE(a.size(), 8u) << algo;
     ASSERT_EQ(a.size(), b.size()) << algo;
     EXPECT_EQ(a[0]["algorithm"], algo);
     EXPECT_EQ(a[0]["seed"], 5);
-    for (std::size_t i = 1; i + 1 < a.size(); ++i) {
+    for (std::size_t i = 1; i <= 6; ++i) {
+      ASSERT_EQ(a[i]["type"], "trial") << algo << " line " << i;
       EXPECT_EQ(a[i]["cell"], b[i]["cell"]) << algo << " trial " << i;
       EXPECT_EQ(a[i]["params"], b[i]["params"]) << algo << " trial " << i;
       EXPECT_EQ(a[i]["speed"], b[i]["speed"]) << algo << " trial " << i;
@@ -42,8 +44,13 @@ TEST_F(Cli, EveryBaselineAdaptsAndResumesAsItRan) {
       // cbo's trials are random controllers: no cell of the map, no descriptor.
       EXPECT_EQ(a[i]["descriptor"].empty(), algo == "cbo") << algo << " trial " << i;
     }
-    EXPECT_EQ(a.back()["type"], "summary");
-    EXPECT_EQ(a.back()["trials"], b.back()["trials"]) << algo;
+    EXPECT_EQ(a[7]["type"], "summary");
+    EXPECT_EQ(a[7]["trials"], b[7]["trials"]) << algo;
+    for (std::size_t i = 8; i < a.size(); ++i) {
+      EXPECT_EQ(a[i]["type"], "revalidation") << algo << " line " << i;
+      EXPECT_EQ(a[i]["speed"], b[i]["speed"]) << algo << " re-run line " << i;
+      EXPECT_EQ(a[i]["safety"], b[i]["safety"]) << algo << " re-run line " << i;
+    }
   }
   // Another seed is another run: a resume under it is refused.
   const auto d = fresh("baseline_seed");
