@@ -114,7 +114,7 @@ TEST(Experiment, EndToEndCsvFigureAndTableAgree) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const std::string md = read_text(page);
   EXPECT_NE(md.find("## Why: what the maps predicted"), std::string::npos);
-  for (const char* row : {"| locked_shoulder | IT&E |", "| combined | sIT&E-δ |"}) {
+  for (const char* row : {"| locked_shoulder | IT&E |", "| combined | sIT&E (P(safe) >= 1 - delta) |"}) {
     EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
   }
 }
