@@ -31,6 +31,7 @@ struct ExperimentOptions {
   bool no_report = false;
   bool json = false;
   bool dry_run = false;
+  bool maps_only = false;
   bool videos = false;  // then `safe-ite videos DIR`: the clips the results page links
   app::ClipOptions clip;
 };
@@ -51,9 +52,17 @@ void run(const ExperimentOptions& o) {
     std::cout << pipeline::to_yaml(config, o.out);
     return;
   }
-  pipeline::ExperimentRequest request{o.out, o.threads, o.resume, o.quiet || o.json};
+  pipeline::ExperimentRequest request{o.out, o.threads, o.resume, o.quiet || o.json, o.maps_only};
   const nlohmann::json result = pipeline::run_experiment(config, request);
   if (result.contains("mpi_worker")) return;  // a worker rank under mpirun: rank 0 reports
+  if (o.maps_only) {
+    if (o.json) std::cout << result.dump(2) << "\n";
+    if (!o.quiet && !o.json) {
+      std::printf("maps: %zu ready in %s under %s (runs: rerun with --resume)\n", result["maps"].size(),
+                  format_duration(result["map_time_s"].get<double>()).c_str(), o.out.c_str());
+    }
+    return;
+  }
   if (o.json) {
     std::cout << result.dump(2) << "\n";
   } else if (!o.quiet) {
@@ -99,6 +108,8 @@ void setup_experiment(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--resume", o->resume, "Continue DIR: finished runs are skipped, interrupted ones resumed");
   cmd->add_flag("--no-report", o->no_report, "Only the CSV files, not the report");
+  cmd->add_flag("--maps-only", o->maps_only,
+                "Build (or resume) the maps, then stop: no runs and no report (then rerun with --resume)");
   cmd->add_flag("--json", o->json, "Print the experiment's summary as JSON (no progress line, quiet report)");
   cmd->add_flag("--quiet", o->quiet, "No progress line and no table");
   cmd->add_flag(

@@ -193,6 +193,11 @@ nlohmann::json prepare_experiment(const ExperimentConfig& c, const ExperimentReq
   return result;
 }
 
+nlohmann::json maps_only_result(nlohmann::json result) {
+  result["maps_only"] = true;
+  return result;
+}
+
 std::string progress_text(std::size_t done, std::size_t total, std::size_t skipped, double elapsed) {
   const double rate = elapsed > 0 ? static_cast<double>(done - skipped) / elapsed : 0.0;
   const double left = static_cast<double>(total - done);
@@ -270,6 +275,10 @@ nlohmann::json run_experiment_mpi(const ExperimentConfig& c, const ExperimentReq
   }
   const int threads = resolve_threads(request.threads);
   nlohmann::json result = prepare_experiment(c, request, threads);
+  if (request.maps_only) {
+    farm.shutdown();
+    return maps_only_result(result);
+  }
   log::info("MPI: rank 0 hands the {} runs to {} worker ranks", runs.size(), farm.workers());
   const RunClock clock;
   ProgressLine progress(!request.quiet);
@@ -303,6 +312,7 @@ nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest
 #endif
   const int threads = resolve_threads(request.threads);
   nlohmann::json result = prepare_experiment(c, request, threads);
+  if (request.maps_only) return maps_only_result(result);
   const std::unique_ptr<RunContext> ctx = load_context(c, request.out);
   const std::vector<RunSpec> runs = plan_runs(c, request.out);
 

@@ -184,6 +184,25 @@ TEST(ExperimentRunner, ThresholdPercentileSetsEachMapsThresholdFromItsElites) {
             std::string::npos);
 }
 
+// maps_only builds the maps and stops: no run, no runs.csv; the runs follow with resume, on that map.
+TEST(ExperimentRunner, MapsOnlyBuildsTheMapsAndTheRunsFollowOnResume) {
+  const std::string dir = scratch("runner_maps_only");
+  const ExperimentConfig c = tiny_experiment(dir);
+  const std::string out = dir + "/out";
+  const nlohmann::json first = run_experiment(c, ExperimentRequest{out, 2, false, true, /*maps_only=*/true});
+  EXPECT_EQ(first["maps_only"], true);
+  EXPECT_EQ(first["maps"][0]["action"], "built");
+  EXPECT_FALSE(first.contains("runs"));
+  EXPECT_TRUE(fs::exists(dir + "/map.h5"));
+  EXPECT_FALSE(fs::exists(ExperimentLayout(out).runs_csv()));
+  for (const RunSpec& r : plan_runs(c, out)) EXPECT_FALSE(fs::exists(r.log)) << r.log;
+
+  const nlohmann::json then = run(c, out, true);
+  EXPECT_EQ(then["maps"][0]["action"], "reused");
+  EXPECT_EQ(then["runs_run"], 8);
+  EXPECT_EQ(lines_of(ExperimentLayout(out).runs_csv()).size(), 9u);
+}
+
 TEST(ExperimentRunner, ARerunReusesEveryFinishedLogAndTheMap) {
   const std::string dir = scratch("runner_rerun");
   const ExperimentConfig c = tiny_experiment(dir);

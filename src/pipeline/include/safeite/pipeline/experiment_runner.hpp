@@ -11,16 +11,18 @@
 namespace safeite::pipeline {
 
 struct ExperimentRequest {
-  std::string out;      // output folder
-  int threads = 0;      // 0: every core
-  bool resume = false;  // continue a folder (finished runs are skipped, partial ones resumed)
-  bool quiet = false;   // no progress line
+  std::string out;         // output folder
+  int threads = 0;         // 0: every core
+  bool resume = false;     // continue a folder (finished runs are skipped, partial ones resumed)
+  bool quiet = false;      // no progress line
+  bool maps_only = false;  // build (or resume) the maps, then stop: no runs, no runs.csv
 };
 
 // Runs the whole experiment into request.out and writes runs.csv and curves.csv (not the report).
 // Returns {"runs", "runs_run", "runs_skipped", "runs_resumed", "runs_revalidated" (runs whose trials
 // were over and only their re-runs ran; counted in runs_run), "maps": [...], "map_time_s",
-// "adaptation_time_s", "threads"}; under mpirun, worker ranks return {"mpi_worker": rank}.
+// "adaptation_time_s", "threads"}; under mpirun, worker ranks return {"mpi_worker": rank}. With
+// maps_only: {"maps", "map_time_s", "map_cpu_s", "threads", "maps_only": true} once the maps are there.
 // Refuses a non-empty folder without resume (IoError), and a map that was built with another
 // config, robot or episode length than the experiment's (ConfigError).
 nlohmann::json run_experiment(const ExperimentConfig& config, const ExperimentRequest& request);
