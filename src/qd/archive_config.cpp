@@ -191,6 +191,13 @@ ArchiveConfig parse_archive_config(const config::Node& node) {
   return out;
 }
 
+namespace {
+
+// -0 and 0 are one bound, but yaml-cpp reads the text "-0" back as +0: the canonical text writes 0.
+double canonical_zero(double x) { return x == 0.0 ? 0.0 : x; }
+
+}  // namespace
+
 std::string to_yaml(const ArchiveConfig& config) {
   std::ostringstream out;
   out.precision(17);
@@ -204,7 +211,7 @@ std::string to_yaml(const ArchiveConfig& config) {
   for (const auto& d : config.dimensions) {
     out << "  - {name: " << config::yaml_double_quoted(d.name);
     if (!config.is_cvt()) out << ", bins: " << d.bins;
-    out << ", lower: " << d.lower << ", upper: " << d.upper << "}\n";
+    out << ", lower: " << canonical_zero(d.lower) << ", upper: " << canonical_zero(d.upper) << "}\n";
   }
   out << "measures: [";
   for (std::size_t i = 0; i < config.measure_names.size(); ++i) {
@@ -212,9 +219,9 @@ std::string to_yaml(const ArchiveConfig& config) {
   }
   out << "]\n";
   out << "replacement: {rule: " << replacement_rule_name(config.rule);
-  if (config.rule == ReplacementRule::kEpsilonCentre) out << ", epsilon: " << config.epsilon;
+  if (config.rule == ReplacementRule::kEpsilonCentre) out << ", epsilon: " << canonical_zero(config.epsilon);
   out << "}\n";
-  out << "qd_score_offset: " << config.qd_score_offset << "\n";
+  out << "qd_score_offset: " << canonical_zero(config.qd_score_offset) << "\n";
   return out.str();
 }
 

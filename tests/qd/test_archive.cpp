@@ -198,6 +198,18 @@ TEST(ArchiveConfig, AnyNameRoundTripsThroughYaml) {
   EXPECT_EQ(to_yaml(back), yaml);
 }
 
+// A bound of -0.0 is the bound 0, and yaml-cpp reads the text "-0" back as +0: the canonical text
+// must not depend on the sign of zero (a fuzz finding, fuzz/regressions/map_config/).
+TEST(ArchiveConfig, NegativeZeroRoundTripsThroughYaml) {
+  const ArchiveConfig c = parse_archive_config(
+      config::Node::parse("dimensions:\n  - {name: a, bins: 2, lower: -0.0, upper: 1}\n"
+                          "replacement: {rule: epsilon_centre, epsilon: -0.0}\nqd_score_offset: -0.0\n",
+                          "negzero.yaml"));
+  const std::string yaml = to_yaml(c);
+  EXPECT_EQ(yaml.find("-0"), std::string::npos) << yaml;
+  EXPECT_EQ(to_yaml(parse_archive_config(config::Node::parse(yaml, "roundtrip"))), yaml);
+}
+
 TEST(ArchiveConfig, ParseErrorsNameTheKey) {
   auto expect_error = [](const std::string& yaml, const std::string& fragment) {
     try {
