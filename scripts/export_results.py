@@ -5,7 +5,9 @@ The results pages (docs/results*.md) are made from what this writes, and nothing
 anyone can regenerate and audit them from the repository (scripts/results_pages.py). The trial logs
 and the maps stay out (large); what the pages read of them is kept as small summaries:
 
-  runs.csv, curves.csv     copied (curves.csv only up to --max-curves-mb; without it no curve figure)
+  runs.csv                 copied
+  curves.csv.gz            curves.csv, compressed (byte-reproducible: no name, no time stamp), if the
+                           result is at most --max-curves-mb; without it no curve figure
   experiment.yaml          the resolved config that produced the runs
   timing.json              machine, wall times, software (version, git commit, defaults_fingerprint)
   algorithms.json          `safe-ite algorithms --json` at export: the titles and the defaults'
@@ -39,7 +41,7 @@ import algorithm_info  # noqa: E402  (same folder)
 FORMAT = "safe-ite-results"
 VERSION = 1
 # The files a committed results folder may hold (.gitignore lets exactly these through).
-TOP_FILES = ["runs.csv", "curves.csv", "experiment.yaml", "timing.json", "algorithms.json", "log_summary.csv",
+TOP_FILES = ["runs.csv", "curves.csv.gz", "experiment.yaml", "timing.json", "algorithms.json", "log_summary.csv",
              "diagnostics.json", "summary.json", "summary.md", "export.json"]
 COPIED = ["runs.csv", "experiment.yaml", "timing.json"]
 
@@ -142,7 +144,44 @@ def read_experiment(dir_):
         return yaml.safe_load(f) or {}
 
 
-def export(dir_, out, transfer="", safe_ite=None, max_curves_mb=4.0):
+def gzip_bytes(data):
+    """data gzip-compressed without a file name or time stamp, so that one table gives one file."""
+    import gzip
+    import io
+    buf = io.BytesIO()
+    with gzip.GzipFile(filename="", mode="wb", fileobj=buf, mtime=0, compresslevel=9) as g:
+        g.write(data)
+    return buf.getvalue()
+
+
+def export_curves(dir_, out, max_curves_mb):
+    """out/curves.csv.gz from dir_/curves.csv (or dir_'s own curves.csv.gz), left out above
+    max_curves_mb; an older export's plain curves.csv in out is removed."""
+    gz = os.path.join(out, "curves.csv.gz")
+    src = os.path.join(dir_, "curves.csv")
+    if os.path.exists(src):
+        with open(src, "rb") as f:
+            data = gzip_bytes(f.read())
+    elif os.path.exists(os.path.join(dir_, "curves.csv.gz")):
+        with open(os.path.join(dir_, "curves.csv.gz"), "rb") as f:
+            data = f.read()
+    else:
+        data = None
+    if os.path.abspath(dir_) != os.path.abspath(out) and os.path.exists(os.path.join(out, "curves.csv")):
+        os.remove(os.path.join(out, "curves.csv"))  # an export of before curves.csv.gz
+    if data is not None and len(data) > max_curves_mb * 2**20:
+        print(f"export_results: curves.csv.gz would be {len(data) / 2**20:.2f} MiB, more than --max-curves-mb "
+              f"{max_curves_mb:g}: left out (no curve figure)", file=sys.stderr)
+        data = None
+    if data is None:
+        if os.path.exists(gz) and os.path.abspath(dir_) != os.path.abspath(out):
+            os.remove(gz)  # an earlier export's
+        return
+    with open(gz, "wb") as f:
+        f.write(data)
+
+
+def export(dir_, out, transfer="", safe_ite=None, max_curves_mb=1.0):
     """Writes the export of experiment folder dir_ into out (may be dir_ itself); returns its files."""
     for f in ("runs.csv", "experiment.yaml"):
         if not os.path.exists(os.path.join(dir_, f)):
@@ -154,14 +193,7 @@ def export(dir_, out, transfer="", safe_ite=None, max_curves_mb=4.0):
     for f in COPIED:
         if not same and os.path.exists(os.path.join(dir_, f)):
             shutil.copyfile(os.path.join(dir_, f), os.path.join(out, f))
-    curves = os.path.join(dir_, "curves.csv")
-    if os.path.exists(curves) and os.path.getsize(curves) <= max_curves_mb * 1e6:
-        if not same:
-            shutil.copyfile(curves, os.path.join(out, "curves.csv"))
-    elif os.path.exists(curves) and same:
-        fail(f"{curves} is larger than --max-curves-mb {max_curves_mb:g}: export into another folder (--out)")
-    elif os.path.exists(os.path.join(out, "curves.csv")):
-        os.remove(os.path.join(out, "curves.csv"))  # an earlier export's
+    export_curves(dir_, out, max_curves_mb)
     registry = algorithm_info.registry_from_binary(binary)
     if registry is None:
         fail("no safe-ite binary answered `algorithms --json` (give --safe-ite PATH): the titles and the "
@@ -201,8 +233,9 @@ def main():
     ap.add_argument("--transfer", default="", help="folder of `safe-ite map transfer --csv` files map<k>.csv: "
                     "adds diagnostics.json (the results page's \"Why\" section)")
     ap.add_argument("--safe-ite", default=None, help="the safe-ite binary (default: PATH, then the build tree)")
-    ap.add_argument("--max-curves-mb", type=float, default=4.0,
-                    help="leave curves.csv out above this size (default %(default)s MB)")
+    ap.add_argument("--max-curves-mb", type=float, default=1.0,
+                    help="leave curves.csv.gz out above this size (default %(default)s MiB: git's "
+                    "tracked files stay small)")
     args = ap.parse_args()
     files = export(args.dir, args.out or args.dir, args.transfer, args.safe_ite, args.max_curves_mb)
     print(f"export_results: {len(files)} files in {args.out or args.dir}: {', '.join(files)}")

@@ -3,7 +3,7 @@
 
 Reads DIR/runs.csv (one row per adaptation run), DIR/experiment.yaml (the order of the algorithms
 and damages), DIR/timing.json (the software that ran, with the algorithm defaults' fingerprint)
-and, when present, DIR/curves.csv (best safe speed after each trial), and writes into DIR:
+and, when present, DIR/curves.csv or DIR/curves.csv.gz (best safe speed after each trial), and writes into DIR:
   - fig_comparison.png : like the paper's Fig. 2 — best safe speed (as measured, and as
                          re-validated when runs.csv has the re-validation columns), then unsafe
                          trials, one column per damage, every run a point, medians marked;
@@ -661,13 +661,13 @@ def plot_maps(summary, path):
     plt.close(fig)
 
 
-def plot_curves(curves_path, summary, path, algorithms=None):
+def plot_curves(curves_file, summary, path, algorithms=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     algorithms = algorithms or algorithm_info.Algorithms(summary["algorithms"])
     data = defaultdict(lambda: defaultdict(list))
-    with open(curves_path, newline="") as f:
+    with open_curves(curves_file) as f:
         for row in csv.DictReader(f):
             v = float(row["best_safe_speed"]) if row["best_safe_speed"] != "" else math.nan
             data[(row["damage"], row["algorithm"])][int(row["trial"])].append(v)
@@ -694,6 +694,23 @@ def plot_curves(curves_path, summary, path, algorithms=None):
     plt.close(fig)
 
 
+def curves_path(dir_):
+    """DIR/curves.csv, or the exported DIR/curves.csv.gz (committed folders keep it compressed: it
+    is the largest table), or None."""
+    for name in ("curves.csv", "curves.csv.gz"):
+        if os.path.exists(os.path.join(dir_, name)):
+            return os.path.join(dir_, name)
+    return None
+
+
+def open_curves(path):
+    """A text reader of curves.csv or curves.csv.gz."""
+    if path.endswith(".gz"):
+        import gzip
+        return gzip.open(path, "rt", newline="")
+    return open(path, newline="")
+
+
 def write_figures(dir_, rows, summary, algorithms, out_dir=None, prefix=""):
     """fig_comparison.png, fig_maps.png and (with DIR/curves.csv) fig_curves.png into out_dir (default DIR)."""
     out_dir = out_dir or dir_
@@ -702,8 +719,8 @@ def write_figures(dir_, rows, summary, algorithms, out_dir=None, prefix=""):
                        ("fig_maps.png", lambda p: plot_maps(summary, p))):
         draw(os.path.join(out_dir, prefix + name))
         written.append(prefix + name)
-    curves = os.path.join(dir_, "curves.csv")
-    if os.path.exists(curves):
+    curves = curves_path(dir_)
+    if curves:
         plot_curves(curves, summary, os.path.join(out_dir, prefix + "fig_curves.png"), algorithms)
         written.append(prefix + "fig_curves.png")
     return written

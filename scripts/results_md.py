@@ -258,7 +258,7 @@ def tests_table(p):
 def figures(p, out_dir, stem, draw):
     """The figures' file names beside the page (`stem`_fig_*.png); drawn there when `draw`."""
     names = ["fig_comparison.png", "fig_maps.png"]
-    if os.path.exists(os.path.join(p.dir, "curves.csv")):
+    if report.curves_path(p.dir):
         names.append("fig_curves.png")
     if draw:
         report.write_figures(p.dir, p.rows, p.summary, p.algorithms, out_dir, prefix=f"{stem}_")

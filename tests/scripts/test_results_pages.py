@@ -13,6 +13,7 @@ presets, are exported into results/<preset>/ of a scratch source tree with a sta
 
 Usage: test_results_pages.py SCRIPTS_DIR   (exit 0 when every check passes)
 """
+import gzip
 import json
 import os
 import shutil
@@ -89,11 +90,20 @@ def check_export(tmp, root, fake):
         live[name] = os.path.join(tmp, "live", name)
         make_experiment(live[name], preset)
         files = export_results.export(live[name], os.path.join(root, "results", name), safe_ite=fake)
-        want = {"runs.csv", "curves.csv", "experiment.yaml", "timing.json", "algorithms.json", "log_summary.csv",
+        want = {"runs.csv", "curves.csv.gz", "experiment.yaml", "timing.json", "algorithms.json", "log_summary.csv",
                 "summary.json", "summary.md", "export.json", "maps/map1.json", "maps/map2.json",
                 "maps/map1.build.json", "maps/map2.build.json"}
         check(set(files) == want, f"{name}: exported {sorted(files)}")
         check(not os.path.exists(os.path.join(root, "results", name, "logs")), f"{name}: logs exported")
+        # curves.csv is committed compressed, byte for byte the same table, and one table gives one file
+        gz = os.path.join(root, "results", name, "curves.csv.gz")
+        with gzip.open(gz, "rb") as f, open(os.path.join(live[name], "curves.csv"), "rb") as g:
+            check(f.read() == g.read(), f"{name}: curves.csv.gz is not curves.csv")
+        with open(gz, "rb") as f:
+            first = f.read()
+        export_results.export(live[name], os.path.join(root, "results", name), safe_ite=fake)
+        with open(gz, "rb") as f:
+            check(f.read() == first, f"{name}: a second export changed curves.csv.gz")
         with open(os.path.join(root, "results", name, "summary.json")) as f:
             s = json.load(f)
         check(s["defaults_fingerprint"] == REGISTRY["defaults_fingerprint"], "summary.json: defaults_fingerprint")
