@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Regenerates docs/results*.md from the committed data in results/<preset>/, or checks them.
 
-Each page of PAGES is made by its script (results_md.py, hexapod_md.py) from the exported files of
+Each page of PAGES is made by its script (results_md.py, hexapod_md.py, benchmark_md.py) from the exported files of
 its folders only (scripts/export_results.py: runs.csv, summary.json, experiment.yaml, timing.json,
 algorithms.json, map summaries, ...): the folders are first copied, export files only, into a
 scratch tree, so that the logs and maps an experiment folder may also hold cannot change the page,
@@ -35,6 +35,12 @@ PAGES = [
      "discussion": "experiments/discussion.md"},
     {"page": "docs/results-hexapod.md", "script": "hexapod_md", "folders": ["results/hexapod"],
      "discussion": "experiments/hexapod-discussion.md"},
+    # docs/benchmark.md's development half: the first folder is the run, the others its sensitivity runs
+    {"page": "docs/results-development.md", "script": "benchmark_md",
+     "folders": ["results/benchmark-dev"] + [f"results/sensitivity-{c}" for c in (
+         "threshold-p30", "threshold-p70", "constraint-scale-0.1", "constraint-scale-1", "length-scale-0.05",
+         "length-scale-0.2")],
+     "discussion": "experiments/benchmark-dev-discussion.md"},
 ]
 
 
@@ -66,6 +72,11 @@ def make_page(spec, scratch, figures_dir=None):
     if spec["script"] == "hexapod_md":
         import hexapod_md
         return hexapod_md.page(dirs[0], "", report.DEFAULT_OPTIONS, discussion)
+    if spec["script"] == "benchmark_md":
+        import benchmark_md
+        args = types.SimpleNamespace(dev=dirs[0], sensitivity=dirs[1:], heldout="", out=out, discussion=discussion,
+                                     root=scratch, figures=figures_dir is not None)
+        return benchmark_md.page(args)
     raise ValueError(f"unknown page script {spec['script']!r}")
 
 

@@ -48,6 +48,20 @@ TEST(BenchmarkProtocol, HeldOutSeedsAreFrozenAndNeverSeenByADesignChoice) {
                            [](const std::string& p) { return p.find("/dev/") != std::string::npos; }));
 }
 
+// MO-IT&E at the paper's 20 BW reference runs on the held-out maps with only the reference (and the
+// algorithms) changed.
+TEST(BenchmarkProtocol, TheMoiteReferenceRunIsTheHeldOutRunWithThePapersReference) {
+  const ExperimentConfig held_out = load("benchmark");
+  ExperimentConfig c = load("benchmark-moite-20bw");
+  EXPECT_EQ(c.adapt.get<std::optional<double>>("reference.safety"), std::optional<double>(20.0));
+  EXPECT_EQ(held_out.adapt.get<std::optional<double>>("reference.safety"), std::nullopt) << "map_max";
+  EXPECT_EQ(c.algorithms, (std::vector<std::string>{"moite", "site"}));
+  c.adapt.set("reference.safety", nullptr);
+  c.algorithms = held_out.algorithms;
+  c.file = held_out.file;
+  EXPECT_EQ(to_yaml(c, "out"), to_yaml(held_out, "out"));
+}
+
 // Each sensitivity config, with its one value set back and the development half's algorithms, is
 // the development half.
 TEST(BenchmarkProtocol, EachSensitivityConfigChangesOneValueOfTheDevelopmentHalf) {

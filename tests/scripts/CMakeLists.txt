@@ -35,3 +35,12 @@ add_test(NAME results_pages_current
   COMMAND ${SAFEITE_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/results_pages.py --check --root ${PROJECT_SOURCE_DIR})
 set_tests_properties(map_stats results_pages_generator results_pages_current PROPERTIES LABELS unit TIMEOUT 300
   SKIP_RETURN_CODE 77)
+# The benchmark pages (scripts/benchmark_md.py) on synthetic folders with known effects.
+add_test(NAME benchmark_md
+  COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_benchmark_md.py ${PROJECT_SOURCE_DIR}/scripts)
+set_tests_properties(benchmark_md PROPERTIES LABELS unit TIMEOUT 300)
+# The held-out benchmark's frozen defaults (docs/benchmark.md) against the code's, through the binary.
+add_test(NAME benchmark_frozen_defaults
+  COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_frozen_defaults.py $<TARGET_FILE:safe-ite>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(benchmark_frozen_defaults PROPERTIES LABELS cli TIMEOUT 60)

@@ -1,0 +1,471 @@
+#!/usr/bin/python3
+"""Writes the benchmark's pages (docs/benchmark.md's protocol) from exported result folders.
+
+  development page: benchmark_md.py --dev results/benchmark-dev --sensitivity results/sensitivity-* --out PAGE
+  held-out page:    benchmark_md.py --heldout results/benchmark --moite-20bw results/benchmark-moite-20bw
+                                    --dev results/benchmark-dev --out PAGE
+
+Every number comes from report.py's statistics of the folders (the map is the unit of inference:
+map-level effects with a bootstrap interval over maps, then replicates), so that
+scripts/results_pages.py can check a committed page against the committed data. The sensitivity
+section states, for each of the protocol's conclusions, whether it survives each changed choice.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+from collections import OrderedDict, defaultdict
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import map_stats  # noqa: E402  (same folder)
+import report  # noqa: E402  (same folder)
+import results_md  # noqa: E402  (same folder)
+
+# The questions of docs/benchmark.md ("The algorithms"), in the page's order.
+GROUPS = [
+    ("the paper's comparison", ["ite", "moite", "site"]),
+    ("ours", ["site-delta", "site-budget", "safeopt"]),
+    ("is the map's safety filter alone enough?", ["random-mapsafe", "greedy-mapsafe", "ucb-mapsafe"]),
+    ("what does each prior buy?", ["site-flat", "site-speed-prior", "site-safety-prior"]),
+    ("what does site-budget add to stopping after B unsafe trials?", ["site-stop-b"]),
+    ("what does the map buy at all?", ["cbo"]),
+]
+SPEED = "best_safe_speed_no_safe_as_0"
+REVAL = "reval_speed"
+UNSAFE = "unsafe_trials"
+RECOVERED = "recovered"
+# The conclusions each sensitivity run re-checks: (key, a, b, metric, wording). Each is the map-level
+# effect of a minus b; its verdict is "higher", "lower" or "no clear difference" (95% interval).
+CONCLUSIONS = [
+    ("C1", "site", "ite", UNSAFE, "unsafe trials, sIT&E minus IT&E"),
+    ("C2", "site", "ite", SPEED, "best safe speed (measured), sIT&E minus IT&E"),
+    ("C3", "site", "ite", RECOVERED, "share of runs recovered, sIT&E minus IT&E"),
+    ("C4", "site", "random-mapsafe", SPEED, "best safe speed (measured), sIT&E minus random-mapsafe"),
+    ("C5", "site", "random-mapsafe", UNSAFE, "unsafe trials, sIT&E minus random-mapsafe"),
+    ("C6", "site-budget", "site", UNSAFE, "unsafe trials, site-budget minus sIT&E"),
+    ("C7", "site-budget", "site-stop-b", SPEED, "best safe speed (measured), site-budget minus site-stop-b"),
+    ("C8", "site-budget", "site-stop-b", UNSAFE, "unsafe trials, site-budget minus site-stop-b"),
+]
+BUDGETS = (10, 20, 30)
+# The anytime figure's algorithms (all of them are in its table).
+CURVE_ALGORITHMS = ["ite", "moite", "site", "site-budget", "site-stop-b", "random-mapsafe", "site-flat", "cbo"]
+
+
+class Folder:
+    """An exported (or live) experiment folder and report.py's summary of it."""
+
+    def __init__(self, dir_, options=report.DEFAULT_OPTIONS):
+        self.dir = dir_
+        self.name = os.path.basename(os.path.normpath(dir_))
+        self.rows, self.summary, self.algorithms = report.summarize_folder(dir_, options)
+        self.timing = report.read_timing(dir_) or {}
+        self.preset = results_md.preset_name(dir_)
+        ml = self.summary["map_level"]
+        self.metrics = {m["key"]: m for m in ml["metrics"]}
+        self.effects = {(e["damage"], e["a"], e["b"], e["metric"]): e for e in ml["effects"]}
+        self.cells = {(c["damage"], c["algorithm"]): c for c in self.summary["cells"]}
+
+    def label(self, a):
+        return report.label_of(self.summary, a)
+
+    def effect(self, d, a, b, metric):
+        """The map-level effect of a minus b (swapping a report comparison b - a if needed)."""
+        e = self.effects.get((d, a, b, metric))
+        if e:
+            return e["effect"], e["ci_low"], e["ci_high"], e["p_holm_over_damages"]
+        e = self.effects.get((d, b, a, metric))
+        if e:
+            return -e["effect"], -e["ci_high"], -e["ci_low"], e["p_holm_over_damages"]
+        return None
+
+
+def verdict(effect):
+    if effect is None or any(math.isnan(x) for x in effect[:3]):
+        return "n/a"
+    if effect[1] > 0:
+        return "higher"
+    if effect[2] < 0:
+        return "lower"
+    return "no clear difference"
+
+
+def fmt_effect(f, effect, metric):
+    if effect is None:
+        return "n/a"
+    m = f.metrics[metric]
+    return (f"{report.fmt_value(effect[0], m, True)} [{report.fmt_value(effect[1], m, True)}, "
+            f"{report.fmt_value(effect[2], m, True)}]")
+
+
+def ratio_vs(f, d, a, b):
+    """Speed of a as a share of b's: the ratio of mean per-map medians, with its interval."""
+    e = f.effects.get((d, a, b, SPEED))
+    if not e or math.isnan(e.get("ratio", math.nan)):
+        return "-"
+    return f"{report.fmt_pct(e['ratio'])} [{report.fmt_pct(e['ratio_ci_low'])}, {report.fmt_pct(e['ratio_ci_high'])}]"
+
+
+def provenance(f, what):
+    t = f.timing
+    s = t.get("software", {})
+    n_maps = len(f.summary["map_level"]["maps"])
+    runs = len(f.rows)
+    reps = sorted({r["replicate"] for r in f.rows})
+    return [f"- {what}: `{f.dir_rel}` ({runs} runs: {len(f.summary['damages'])} damages x "
+            f"{len(f.summary['algorithms'])} algorithms x {n_maps} maps x {len(reps)} replicates; config "
+            f"`{f.preset}`)",
+            f"- binary: safe-ite {s.get('version', '?')}, commit {s.get('git_commit', '?')}; algorithm defaults' "
+            f"fingerprint {f.summary.get('defaults_fingerprint') or '?'}",
+            f"- machine: `{machine_of(t)}`, {t.get('threads', '?')} threads; per-run wall time: median "
+            f"{percentile([float(r['wall_time_s']) for r in f.rows if r.get('wall_time_s')], 50):.1f} s, sum "
+            f"{sum(float(r['wall_time_s']) for r in f.rows if r.get('wall_time_s')) / 60:.0f} min"]
+
+
+def machine_of(timing):
+    m = timing.get("machine", "?")
+    return f"{m.get('uname', '?')}, nproc {m.get('nproc', '?')}" if isinstance(m, dict) else m
+
+
+def percentile(x, q):
+    if not x:
+        return math.nan
+    x = sorted(x)
+    k = (len(x) - 1) * q / 100.0
+    lo, hi = int(math.floor(k)), int(math.ceil(k))
+    return x[lo] + (x[hi] - x[lo]) * (k - lo)
+
+
+def algorithms_table(f, h):
+    """Every algorithm per damage: medians, recovered share, and the map-level effect against sIT&E."""
+    lines = [f"{h} Every algorithm against sIT&E", "",
+             "Medians over all runs of a damage and algorithm (a run without a safe trial counts as speed 0); "
+             "recovered: the share of runs whose deployed gait was safe again on re-test (docs/adaptation.md, "
+             "\"Re-validation\"). Against sIT&E: the map-level effect (mean over maps of the per-map difference "
+             "of medians) with its 95% hierarchical-bootstrap interval; speed as the ratio of the mean per-map "
+             "medians. Holm p: sign-flip test over maps, corrected over the four damages.", ""]
+    head = ["question", "algorithm", "unsafe trials", "speed m/s (measured)", "speed m/s (re-validated)",
+            "recovered", "speed vs sIT&E [95% CI]", "unsafe trials vs sIT&E [95% CI]", "Holm p (unsafe)"]
+    for d in f.summary["damages"]:
+        lines += [f"**{results_md.DAMAGE_NUMBER.get(d, '?')}: {d}**", "", "| " + " | ".join(head) + " |",
+                  "|---" * len(head) + "|"]
+        for question, algos in GROUPS:
+            for a in algos:
+                c = f.cells.get((d, a))
+                if not c:
+                    continue
+                if a == "site":
+                    vs = ["(reference)", "(reference)", ""]
+                else:
+                    e = f.effect(d, a, "site", UNSAFE)
+                    vs = [ratio_vs(f, d, a, "site"), fmt_effect(f, e, UNSAFE), report.fmt_p(e[3]) if e else "n/a"]
+                lines.append(f"| {question} | {f.label(a)} | {c[UNSAFE][1]:.1f} | {c[SPEED][1]:.3f} | "
+                             f"{results_md.fmt(c.get(REVAL, [math.nan] * 3)[1], 3)} | "
+                             f"{report.fmt_pct(c.get(RECOVERED, math.nan))} | " + " | ".join(vs) + " |")
+        lines.append("")
+    return lines[:-1]
+
+
+def stop_b_table(f, h):
+    """site-budget against its baseline, per damage and metric."""
+    if not all((f.summary["damages"][0], a) in f.cells for a in ("site-budget", "site-stop-b")):
+        return []
+    lines = [f"{h} site-budget against site-stop-b", "",
+             "site-stop-b is sIT&E until B = 2 unsafe trials, then the safest untried cell: what site-budget "
+             "must beat. Effect: site-budget minus site-stop-b, map level, 95% interval.", "",
+             "| damage | speed (measured) | speed (re-validated) | unsafe trials | recovered | speed ratio |",
+             "|---" * 6 + "|"]
+    for d in f.summary["damages"]:
+        cols = [fmt_effect(f, f.effect(d, "site-budget", "site-stop-b", m), m) for m in (SPEED, REVAL, UNSAFE,
+                                                                                          RECOVERED)]
+        lines.append(f"| {d} | " + " | ".join(cols) + f" | {ratio_vs(f, d, 'site-budget', 'site-stop-b')} |")
+    return lines
+
+
+def read_curves(dir_):
+    """{(damage, algorithm): {trial: [best safe speed of each run, no safe trial as 0]}}."""
+    path = report.curves_path(dir_)
+    data = defaultdict(lambda: defaultdict(list))
+    if not path:
+        return data
+    with report.open_curves(path) as fh:
+        for row in csv.DictReader(fh):
+            v = float(row["best_safe_speed"]) if row["best_safe_speed"] != "" else 0.0
+            data[(row["damage"], row["algorithm"])][int(row["trial"])].append(v)
+    return data
+
+
+def keyed_curves(dir_):
+    """{(damage, algorithm, trial): {(map, replicate): best safe speed, no safe trial yet as 0}}."""
+    path = report.curves_path(dir_)
+    out = defaultdict(dict)
+    if not path:
+        return out
+    with report.open_curves(path) as fh:
+        for row in csv.DictReader(fh):
+            v = float(row["best_safe_speed"]) if row["best_safe_speed"] != "" else 0.0
+            out[(row["damage"], row["algorithm"], int(row["trial"]))][(int(row["map"]), int(row["replicate"]))] = v
+    return out
+
+
+def curve_effect(curves, d, a, b, trial, options=report.DEFAULT_OPTIONS):
+    """The map-level effect of a minus b on best safe speed after `trial` trials, as Folder.effect gives it."""
+    va, vb = curves.get((d, a, trial)), curves.get((d, b, trial))
+    if not va or not vb:
+        return None
+    groups = {}
+    for k in sorted(set(va) & set(vb)):
+        groups.setdefault(k[0], ([], []))
+        groups[k[0]][0].append(va[k])
+        groups[k[0]][1].append(vb[k])
+    groups = {m: (map_stats.np.array(x), map_stats.np.array(y)) for m, (x, y) in groups.items()}
+    rng = map_stats.rng_for(options.seed, d, a, b, SPEED, trial)
+    e = map_stats.compare(groups, "median", options.draws, options.level, rng)
+    return e["effect"], e["ci_low"], e["ci_high"], math.nan
+
+
+def budget_conclusions(f, h):
+    """The speed conclusions after 10, 20 and 30 trials (from the anytime curves)."""
+    curves = keyed_curves(f.dir)
+    if not curves:
+        return []
+    lines = [f"{h} Trial budget: do the speed conclusions hold after 10 and 20 trials?", "",
+             "The speed conclusions of the sensitivity section, judged the same way on the best safe speed "
+             "after 10, 20 and 30 trials of the same runs (curves.csv; unsafe trials by trial t are not in it).",
+             "", "| conclusion | damage | " + " | ".join(f"after {b} trials" for b in BUDGETS) + " |",
+             "|---" * (2 + len(BUDGETS)) + "|"]
+    kept = defaultdict(lambda: [0, 0])
+    for key, a, b, metric, words in CONCLUSIONS:
+        if metric != SPEED:
+            continue
+        for d in f.summary["damages"]:
+            effects = [curve_effect(curves, d, a, b, t) for t in BUDGETS]
+            final = verdict(effects[-1])
+            cells = []
+            for t, e in zip(BUDGETS, effects):
+                v = verdict(e)
+                cells.append(f"{fmt_effect(f, e, metric)} {v_short(v)}" + ("" if v == final else " (differs)"))
+                if t != BUDGETS[-1]:
+                    kept[key][1] += 1
+                    kept[key][0] += v == final
+            lines.append(f"| {key}: {words} | {d} | " + " | ".join(cells) + " |")
+    lines += [""] + [f"- {k}: the 30-trial verdict already holds in {n} of {t} (budget, damage) pairs"
+                     for k, (n, t) in kept.items()]
+    return lines
+
+
+def budget_table(f, h):
+    """Median best safe speed after 10, 20 and 30 trials [quartiles over runs]."""
+    curves = read_curves(f.dir)
+    if not curves:
+        return []
+    lines = [f"{h} Trial budget: 10, 20 and 30 trials", "",
+             "The anytime curves of the 30-trial runs: best safe speed (m/s, no safe trial yet as 0) after 10, 20 "
+             "and 30 trials, median [first, third quartile] over the runs. fig_budget.png draws the medians with "
+             "the interquartile band.", "",
+             "| damage | algorithm | " + " | ".join(f"after {b} trials" for b in BUDGETS) + " |",
+             "|---" * (2 + len(BUDGETS)) + "|"]
+    for d in f.summary["damages"]:
+        for _, algos in GROUPS:
+            for a in algos:
+                per = curves.get((d, a))
+                if not per:
+                    continue
+                cols = []
+                for b in BUDGETS:
+                    x = per.get(b, [])
+                    cols.append(report.fmt_q([percentile(x, 25), percentile(x, 50), percentile(x, 75)], 3)
+                                if x else "n/a")
+                lines.append(f"| {d} | {f.label(a)} | " + " | ".join(cols) + " |")
+    return lines
+
+
+def plot_budget(f, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    curves = read_curves(f.dir)
+    damages = f.summary["damages"]
+    fig, axes = plt.subplots(1, len(damages), figsize=(3.3 * len(damages) + 0.6, 3.5), squeeze=False)
+    for j, d in enumerate(damages):
+        ax = axes[0][j]
+        for a in CURVE_ALGORITHMS:
+            per = curves.get((d, a))
+            if not per:
+                continue
+            ts = sorted(per)
+            med = [percentile(per[t], 50) for t in ts]
+            line, = ax.plot(ts, med, label=f.label(a), lw=1.3)
+            ax.fill_between(ts, [percentile(per[t], 25) for t in ts], [percentile(per[t], 75) for t in ts],
+                            color=line.get_color(), alpha=0.15, lw=0)
+        for b in BUDGETS:
+            ax.axvline(b, color="0.8", lw=0.6, zorder=0)
+        ax.set_title(d, fontsize=8)
+        ax.set_xlabel("trial")
+        if j == 0:
+            ax.set_ylabel("best safe speed (m/s)")
+    axes[0][-1].legend(fontsize=6, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def changed_choice(f):
+    """What a sensitivity config changes, from its resolved config's first comment lines."""
+    name = f.name[len("sensitivity-"):] if f.name.startswith("sensitivity-") else f.name
+    labels = {"threshold-p30": "threshold: 30th percentile", "threshold-p70": "threshold: 70th percentile",
+              "constraint-scale-0.1": "constraint scale 0.1 BW", "constraint-scale-1": "constraint scale 1 BW",
+              "length-scale-0.05": "length-scale 0.05", "length-scale-0.2": "length-scale 0.2"}
+    return labels.get(name, name)
+
+
+def sensitivity_section(dev, sens, h):
+    lines = [f"{h} Sensitivity: which conclusions survive each change", "",
+             "Each conclusion is a map-level effect (first algorithm minus second) on the development maps, "
+             "judged by its 95% interval: **higher**, **lower** or no clear difference (the interval holds 0). "
+             "The default column is the development run (threshold: each map's median, constraint scale 0.25 "
+             "BW, length-scale 0.1); each other column changes one of them (experiments/sensitivity/). A "
+             "conclusion survives a change when its verdict is the default's; with 4 maps, an interval that "
+             "touches 0 is weak evidence either way.", ""]
+    cols = [("default", dev)] + [(changed_choice(s), s) for s in sens]
+    lines += ["| conclusion | damage | " + " | ".join(c for c, _ in cols) + " |", "|---" * (2 + len(cols)) + "|"]
+    survive = OrderedDict()
+    for key, a, b, metric, words in CONCLUSIONS:
+        for d in dev.summary["damages"]:
+            base = verdict(dev.effect(d, a, b, metric))
+            cells = []
+            for name, f in cols:
+                e = f.effect(d, a, b, metric)
+                v = verdict(e)
+                mark = "" if name == "default" or v == base else " (changed)"
+                cells.append(f"{fmt_effect(f, e, metric)} {v_short(v)}{mark}")
+                if name != "default":
+                    survive.setdefault(key, [0, 0])
+                    survive[key][1] += 1
+                    survive[key][0] += v == base
+            lines.append(f"| {key}: {words} | {d} | " + " | ".join(cells) + " |")
+    lines += ["", "Survival: how many of the (change, damage) pairs keep the default's verdict.", ""]
+    for key, a, b, metric, words in CONCLUSIONS:
+        kept, total = survive.get(key, [0, 0])
+        lines.append(f"- {key} ({words}): {kept} of {total}")
+    return lines
+
+
+def replication_section(dev, held, h):
+    """The conclusions on the development maps against the same conclusions on the held-out maps."""
+    lines = [f"{h} Did the development maps' conclusions hold on the held-out maps?", "",
+             "The conclusions of docs/results-development.md's sensitivity section, judged the same way (95% "
+             "interval of the map-level effect) on the 4 development maps and on the held-out maps.", "",
+             "| conclusion | damage | development maps | held-out maps |", "|---|---|---|---|"]
+    held_same = 0
+    total = 0
+    for key, a, b, metric, words in CONCLUSIONS:
+        for d in held.summary["damages"]:
+            ed, eh = dev.effect(d, a, b, metric), held.effect(d, a, b, metric)
+            vd, vh = verdict(ed), verdict(eh)
+            total += 1
+            held_same += vd == vh
+            mark = "" if vd == vh else " (differs)"
+            lines.append(f"| {key}: {words} | {d} | {fmt_effect(dev, ed, metric)} {v_short(vd)} | "
+                         f"{fmt_effect(held, eh, metric)} {v_short(vh)}{mark} |")
+    lines += ["", f"The same verdict on {held_same} of {total} (conclusion, damage) pairs."]
+    return lines
+
+
+def reference_section(held, ref, h):
+    """MO-IT&E at the map's highest safety value (the main run) and at the paper's 20 BW."""
+    lines = [f"{h} MO-IT&E at both EHVI reference points", "",
+             "The main run puts EHVI's reference point at each map's highest safety value (`map_max`, our "
+             "choice); experiments/benchmark-moite-20bw.yaml runs MO-IT&E at the paper's 20 BW on the same maps "
+             "and seeds (its sIT&E runs are the main run's again, so each folder pairs MO-IT&E with sIT&E). "
+             "Medians over the runs; against sIT&E: map-level effect [95% CI].", "",
+             "| damage | reference | unsafe trials | speed m/s (measured) | speed m/s (re-validated) | recovered | "
+             "speed vs sIT&E | unsafe trials vs sIT&E |", "|---" * 8 + "|"]
+    for d in held.summary["damages"]:
+        for name, f in (("map_max (main run)", held), ("20 BW (the paper's)", ref)):
+            c = f.cells.get((d, "moite"))
+            if not c:
+                continue
+            lines.append(f"| {d} | {name} | {c[UNSAFE][1]:.1f} | {c[SPEED][1]:.3f} | "
+                         f"{results_md.fmt(c.get(REVAL, [math.nan] * 3)[1], 3)} | "
+                         f"{report.fmt_pct(c.get(RECOVERED, math.nan))} | {ratio_vs(f, d, 'moite', 'site')} | "
+                         f"{fmt_effect(f, f.effect(d, 'moite', 'site', UNSAFE), UNSAFE)} |")
+    return lines
+
+
+def v_short(v):
+    return {"higher": "**higher**", "lower": "**lower**", "no clear difference": "(no clear difference)"}.get(v, v)
+
+
+def page(args):
+    rel = args.root or os.path.dirname(HERE)
+    dev = Folder(args.dev) if args.dev else None
+    sens = [Folder(s) for s in args.sensitivity]
+    held = Folder(args.heldout) if args.heldout else None
+    ref = Folder(args.moite_20bw) if getattr(args, "moite_20bw", "") else None
+    for f in [x for x in [dev, held, ref] if x] + sens:
+        f.dir_rel = os.path.relpath(f.dir, rel)
+    stem = os.path.splitext(os.path.basename(args.out))[0]
+    L = []
+    if held:
+        L += [f"# Benchmark: held-out maps", "", "<!-- Generated by scripts/benchmark_md.py from committed data; "
+              "do not edit by hand. -->", "",
+              "The headline of docs/benchmark.md's protocol: 16 map seeds nobody looked at, run once with the "
+              "frozen defaults (docs/benchmark.md, \"Frozen before the held-out run\").", "", "## Provenance", ""]
+        L += provenance(held, "held-out run") + [""]
+        if ref:
+            L += provenance(ref, "MO-IT&E at 20 BW")[:1] + [""]
+        L += algorithms_table(held, "##") + [""] + stop_b_table(held, "##") + [""]
+        if ref:
+            L += reference_section(held, ref, "##") + [""]
+        if dev:
+            L += replication_section(dev, held, "##") + [""]
+        L += budget_table(held, "##") + [""] + budget_conclusions(held, "##") + [""]
+        L += [f"![{stem}_fig_budget.png]({stem}_fig_budget.png)", ""]
+        if args.figures:
+            plot_budget(held, os.path.join(os.path.dirname(args.out), f"{stem}_fig_budget.png"))
+    else:
+        L += ["# Development results: the benchmark's development maps and the sensitivity runs", "",
+              "<!-- Generated by scripts/benchmark_md.py from committed data; do not edit by hand. -->", "",
+              "**These are development results.** Maps 1-4 are the maps every design choice so far looked at "
+              "(docs/benchmark.md); the numbers here chose and froze the defaults and are not evidence for "
+              "them. The held-out run is the headline.", "", "## Provenance", ""]
+        L += provenance(dev, "development run") + [""]
+        for s in sens:
+            L += provenance(s, f"sensitivity ({changed_choice(s)})")[:1]
+        L += [""] + algorithms_table(dev, "##") + [""] + stop_b_table(dev, "##") + [""]
+        L += budget_table(dev, "##") + ["", f"![{stem}_fig_budget.png]({stem}_fig_budget.png)", ""]
+        L += budget_conclusions(dev, "##") + [""]
+        if sens:
+            L += sensitivity_section(dev, sens, "##") + [""]
+        if args.figures:
+            plot_budget(dev, os.path.join(os.path.dirname(args.out), f"{stem}_fig_budget.png"))
+    if args.discussion and os.path.exists(args.discussion):
+        with open(args.discussion) as fh:
+            L += ["## Discussion", "", fh.read().strip(), ""]
+    return "\n".join(L).rstrip() + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--dev", default="", help="the development run's folder (results/benchmark-dev)")
+    ap.add_argument("--sensitivity", nargs="*", default=[], help="sensitivity folders (results/sensitivity-*)")
+    ap.add_argument("--heldout", default="", help="the held-out run's folder (results/benchmark)")
+    ap.add_argument("--moite-20bw", default="", help="MO-IT&E at the paper's reference on the held-out maps "
+                    "(results/benchmark-moite-20bw)")
+    ap.add_argument("--out", required=True, help="the page (its figures go beside it)")
+    ap.add_argument("--discussion", default="", help="people-written text appended to the page")
+    ap.add_argument("--root", default="", help="paths on the page are relative to this (default: the source tree)")
+    ap.add_argument("--no-figures", dest="figures", action="store_false")
+    args = ap.parse_args()
+    if not args.dev and not args.heldout:
+        ap.error("give --dev or --heldout")
+    text = page(args)
+    with open(args.out, "w") as fh:
+        fh.write(text)
+    print(f"benchmark_md: wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

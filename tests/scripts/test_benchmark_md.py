@@ -1,0 +1,130 @@
+#!/usr/bin/python3
+"""scripts/benchmark_md.py on synthetic folders whose effects are known by construction: the
+conclusions' signs (a report comparison b - a is swapped back to a - b), the verdicts, the survival
+counts of the sensitivity section and the trial-budget table.
+
+Usage: test_benchmark_md.py SCRIPTS_DIR"""
+import csv
+import json
+import os
+import sys
+import tempfile
+import types
+
+sys.path.insert(0, os.path.abspath(sys.argv[1]))
+import benchmark_md  # noqa: E402
+
+failures = []
+ALGOS = ["ite", "moite", "site", "site-budget", "site-stop-b", "random-mapsafe"]
+DAMAGES = ["locked_shoulder", "locked_hip"]
+
+
+def check(cond, msg):
+    if not cond:
+        failures.append(msg)
+
+
+def write_folder(d, unsafe, speed):
+    """4 maps x 3 replicates; unsafe[a] and speed[a] give every run of a (map k adds k / 100 to speed,
+    and replicate r adds r / 1000, so that medians and pairs are not ties)."""
+    os.makedirs(d)
+    with open(os.path.join(d, "experiment.yaml"), "w") as f:
+        f.write("# Resolved by safe-ite experiment from /x/experiments/synthetic.yaml\n")
+        f.write("damages: [%s]\nalgorithms: [%s]\n" % (", ".join(DAMAGES), ", ".join(ALGOS)))
+    with open(os.path.join(d, "algorithms.json"), "w") as f:
+        json.dump({"algorithms": [{"name": a, "title": a.upper()} for a in ALGOS],
+                   "defaults_fingerprint": "00ff00ff00ff00ff", "settings": []}, f)
+    with open(os.path.join(d, "timing.json"), "w") as f:
+        json.dump({"machine": {"uname": "test", "nproc": 2}, "threads": 2,
+                   "software": {"version": "0", "git_commit": "abc", "defaults_fingerprint": "00ff00ff00ff00ff"}}, f)
+    cols = ["damage", "algorithm", "map", "replicate", "seed", "best_safe_speed", "unsafe_trials", "trials",
+            "wall_time_s", "reval_speed", "recovered"]
+    curves = [["damage", "algorithm", "map", "replicate", "trial", "best_safe_speed"]]
+    with open(os.path.join(d, "runs.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for dmg in DAMAGES:
+            for a in ALGOS:
+                for k in range(1, 5):
+                    for r in range(1, 4):
+                        s = speed[a] + k / 100 + r / 1000
+                        w.writerow([dmg, a, k, r, r, s, unsafe[a], 30, 1.0, s, 1 if unsafe[a] < 10 else 0])
+                        for t in range(1, 31):
+                            curves.append([dmg, a, k, r, t, s * t / 30])
+    with open(os.path.join(d, "curves.csv"), "w", newline="") as f:
+        csv.writer(f).writerows(curves)
+
+
+def main():
+    tmp = tempfile.mkdtemp()
+    base_unsafe = {"ite": 20, "moite": 8, "site": 5, "site-budget": 2, "site-stop-b": 2, "random-mapsafe": 5}
+    base_speed = {"ite": 0.10, "moite": 0.22, "site": 0.20, "site-budget": 0.19, "site-stop-b": 0.19, "random-mapsafe": 0.15}
+    write_folder(os.path.join(tmp, "benchmark-dev"), base_unsafe, base_speed)
+    # the changed choice flips C1 (sIT&E now more unsafe than IT&E) and leaves the speeds
+    flipped = dict(base_unsafe, site=25)
+    write_folder(os.path.join(tmp, "sensitivity-threshold-p30"), flipped, base_speed)
+    dev = benchmark_md.Folder(os.path.join(tmp, "benchmark-dev"))
+    sens = benchmark_md.Folder(os.path.join(tmp, "sensitivity-threshold-p30"))
+
+    e = dev.effect("locked_hip", "site", "ite", benchmark_md.UNSAFE)  # the report compares ite - site
+    check(e is not None and abs(e[0] - (-15.0)) < 1e-9, f"C1 effect: {e}")
+    check(e is not None and e[1] <= e[0] <= e[2], f"C1 interval: {e}")
+    check(benchmark_md.verdict(e) == "lower", f"C1 verdict: {benchmark_md.verdict(e)}")
+    e = dev.effect("locked_hip", "site-budget", "site-stop-b", benchmark_md.UNSAFE)
+    check(benchmark_md.verdict(e) == "no clear difference", f"C8 verdict: {e}")
+    e = dev.effect("locked_hip", "site", "ite", benchmark_md.SPEED)
+    check(e is not None and abs(e[0] - 0.10) < 1e-9 and benchmark_md.verdict(e) == "higher", f"C2: {e}")
+    check(benchmark_md.verdict(None) == "n/a", "no effect: n/a")
+
+    text = "\n".join(benchmark_md.sensitivity_section(dev, [sens], "##"))
+    check("- C1 (unsafe trials, sIT&E minus IT&E): 0 of 2" in text, "C1 must survive 0 of 2 changes:\n" + text)
+    check("- C2 (best safe speed (measured), sIT&E minus IT&E): 2 of 2" in text, "C2 survives both:\n" + text)
+    # sIT&E at 25 unsafe trials also loses its recovered runs (C3) and its lead on random-mapsafe (C5)
+    check("- C5 (unsafe trials, sIT&E minus random-mapsafe): 0 of 2" in text, "C5 flips too:\n" + text)
+    check("- C4 (best safe speed (measured), sIT&E minus random-mapsafe): 2 of 2" in text, "C4 stays:\n" + text)
+    check(text.count("(changed)") == 6, f"C1, C3 and C5 change on both damages: {text.count('(changed)')}")
+
+    budget = "\n".join(benchmark_md.budget_table(dev, "##"))
+    # site's runs: speed 0.2 + k/100 + r/1000; after 15 trials half of it. After 30: median 0.227 (k 2-3, r 2)
+    check("| locked_shoulder | SITE | " in budget and "0.227" in budget.split("| locked_shoulder | SITE | ")[1]
+          .split("\n")[0], "budget table: sIT&E's median after 30 trials:\n" + budget)
+
+    # the curves grow as t / 30: sIT&E minus IT&E is 0.1 after 30 trials and 0.1 / 3 after 10
+    lines = benchmark_md.budget_conclusions(dev, "##")
+    c2 = [x for x in lines if x.startswith("| C2: ") and "| locked_hip |" in x]
+    check(len(c2) == 1 and "+0.033 [+0.033, +0.033] **higher**" in c2[0] and "+0.100 [+0.100, +0.100]" in c2[0],
+          f"C2 after 10 and 30 trials: {c2}")
+    check("- C2: the 30-trial verdict already holds in 4 of 4 (budget, damage) pairs" in lines, "\n".join(lines))
+
+    args = types.SimpleNamespace(dev=os.path.join(tmp, "benchmark-dev"),
+                                 sensitivity=[os.path.join(tmp, "sensitivity-threshold-p30")], heldout="",
+                                 out=os.path.join(tmp, "page.md"), discussion="", root=tmp, figures=True)
+    page = benchmark_md.page(args)
+    check(page.startswith("# Development results"), "the development page's title")
+    check("**These are development results.**" in page, "the development label")
+    check("`benchmark-dev`" in page, "provenance names the folder relative to the root")
+    check(os.path.exists(os.path.join(tmp, "page_fig_budget.png")), "the budget figure is drawn")
+    check(benchmark_md.page(args) == page, "the page is deterministic")
+    args.heldout, args.sensitivity = args.dev, []
+    held = benchmark_md.page(args)
+    check(held.startswith("# Benchmark: held-out maps") and "development results" not in held, "held-out page")
+    check("The same verdict on 16 of 16 (conclusion, damage) pairs." in held, "replication: a folder against itself")
+    args.heldout = os.path.join(tmp, "sensitivity-threshold-p30")
+    held = benchmark_md.page(args)
+    check("The same verdict on 10 of 16 (conclusion, damage) pairs." in held, "replication: C1, C3, C5 differ")
+    # MO-IT&E at the paper's reference: its own folder's medians beside the main run's
+    write_folder(os.path.join(tmp, "moite-20bw"), dict(base_unsafe, moite=21), base_speed)
+    args.heldout, args.moite_20bw = args.dev, os.path.join(tmp, "moite-20bw")
+    held = benchmark_md.page(args)
+    check("| locked_hip | map_max (main run) | 8.0 | " in held, "MO-IT&E at map_max:\n" + held)
+    check("| locked_hip | 20 BW (the paper's) | 21.0 | " in held and "| +16.0 [+16.0, +16.0] |" in held,
+          "MO-IT&E at 20 BW and its unsafe trials against sIT&E")
+
+    if failures:
+        print("\n".join(failures))
+        sys.exit(1)
+    print("test_benchmark_md: all checks passed")
+
+
+if __name__ == "__main__":
+    main()
