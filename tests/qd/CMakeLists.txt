@@ -1,7 +1,7 @@
 find_package(HDF5 REQUIRED COMPONENTS CXX)
 safeite_add_test(NAME test_qd
   SOURCES test_archive.cpp test_variation.cpp test_map_elites.cpp test_archive_file.cpp test_map_summary.cpp
-          test_cvt.cpp
+          test_cvt.cpp test_cma_es.cpp
   LIBS safeite::qd LABELS unit)
 # The file tests craft foreign and future-version files with the HDF5 API directly.
 target_include_directories(test_qd PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -54,3 +54,12 @@ add_test(NAME qd_heatmap_script_cvt
   COMMAND sh -c "\"$<TARGET_FILE:qd_write_example_map>\" \"$1\" crawler5d_cvt && \"${SAFEITE_PYTHON}\" \"${PROJECT_SOURCE_DIR}/scripts/map_heatmap.py\" \"$1\" \"$2\" --dims safety,contact_left_arm && test -s \"$2\""
           sh ${CMAKE_CURRENT_BINARY_DIR}/crawler5d_cvt.h5 ${CMAKE_CURRENT_BINARY_DIR}/crawler5d_cvt.png)
 set_tests_properties(qd_heatmap_script_cvt PROPERTIES LABELS unit TIMEOUT 120)
+
+# CMA-ES against python3-cmaes (Debian's implementation of the same tutorial): equal default
+# parameters, statistically equal speed to 1e-8. Skipped (exit 77) without python3-cmaes.
+add_executable(qd_cma_es_runs cma_es_runs.cpp)
+target_link_libraries(qd_cma_es_runs PRIVATE safeite::qd safeite::options nlohmann_json::nlohmann_json)
+target_include_directories(qd_cma_es_runs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME qd_cma_es_vs_python_cmaes
+  COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cmaes_reference.py $<TARGET_FILE:qd_cma_es_runs>)
+set_tests_properties(qd_cma_es_vs_python_cmaes PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)
