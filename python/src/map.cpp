@@ -101,7 +101,7 @@ std::shared_ptr<PyMap> from_arrays(const py::list& grid, py::handle solutions, p
     throw InvalidArgument("descriptors, measures: expected one row per solution");
   if (x.cols() == 0) throw InvalidArgument("solutions: expected at least one column");
   auto file = std::make_shared<qd::ArchiveFile>(
-      qd::ArchiveFile{qd::Archive(config, static_cast<std::size_t>(x.cols())), {}, {}, {}});
+      qd::ArchiveFile{qd::Archive(config, static_cast<std::size_t>(x.cols())), {}, {}, {}, {}});
   for (Eigen::Index i = 0; i < n; ++i) {
     file->archive.add(x.row(i).data(), f[i], d.row(i).data(), mm.row(i).data(),
                       static_cast<std::uint64_t>(i));

@@ -6,6 +6,7 @@ safeite_add_library(NAME qd
           run.cpp stats_writer.cpp archive_file.cpp planar_arm_benchmark.cpp
           map_summary.cpp cvt_benchmark.cpp cma_es.cpp
           state_bag.cpp threshold_archive.cpp emitter_config.cpp variation_emitter.cpp cma_emitter.cpp scheduler.cpp
+          h5_state_bag.cpp
   DEPS safeite::core Eigen3::Eigen)
 # Paths rather than imported targets, so that consumers in other directories link without
 # calling find_package(HDF5) themselves.

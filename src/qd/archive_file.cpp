@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "h5_state_bag.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/core/version.hpp"
@@ -296,8 +297,15 @@ EliteArrays elite_arrays(const Archive& archive) {
 // FNV-1a digest of everything the file holds (grid, elites, metadata, state), stored in the root
 // attribute "checksum": HDF5 checksums its object headers but not raw data (the elite arrays and
 // the string datasets), so this is what catches flipped bits there.
+// The emitters of a checkpoint that has them (format version 4): their config as YAML text and
+// their state.
+struct EmittersPart {
+  std::string config_yaml;
+  EmitterCheckpoint state;
+};
+
 std::uint64_t content_digest(const Archive& archive, const ArchiveMetadata& m, const MapElitesConfig* c,
-                             const MapElitesState* s) {
+                             const MapElitesState* s, const EmittersPart* e) {
   std::uint64_t h = kFnvOffset;
   hash_string(h, to_yaml(archive.config()));
   hash_u64(h, archive.solution_dim());
@@ -311,7 +319,28 @@ std::uint64_t content_digest(const Archive& archive, const ArchiveMetadata& m, c
     std::visit([&hash](const auto& v) { hash("", v); }, entry.second);
   }
   if (s != nullptr && c != nullptr) map_elites_fields(*s, *c, hash);
+  // Version 4: the emitters (nothing without them, whose digest is version 3's).
+  if (e != nullptr) {
+    hash_string(h, e->config_yaml);
+    h = h5::hash_state_bag(e->state.scheduler, h);
+    for (const StateBag& bag : e->state.emitters) h = h5::hash_state_bag(bag, h);
+    h = h5::hash_state_bag(e->state.thresholds, h);
+  }
   return h;
+}
+
+void write_emitters(H5::H5File& file, const EmittersPart& e) {
+  H5::Group g = file.createGroup("emitters");
+  write_attr(g, "config_yaml", e.config_yaml);
+  write_attr(g, "count", static_cast<std::uint64_t>(e.state.emitters.size()), H5::PredType::NATIVE_UINT64);
+  H5::Group scheduler = g.createGroup("scheduler");
+  h5::write_state_bag(scheduler, e.state.scheduler);
+  for (std::size_t i = 0; i < e.state.emitters.size(); ++i) {
+    H5::Group one = g.createGroup("emitter_" + std::to_string(i));
+    h5::write_state_bag(one, e.state.emitters[i]);
+  }
+  H5::Group thresholds = g.createGroup("thresholds");
+  h5::write_state_bag(thresholds, e.state.thresholds);
 }
 
 void write_grid(H5::H5File& file, const Archive& archive) {
@@ -373,7 +402,7 @@ void write_metadata(H5::H5File& file, const ArchiveMetadata& meta) {
 }
 
 void write_file(const std::string& path, const Archive& archive, const ArchiveMetadata& meta_in,
-                const MapElitesConfig* me_config, const MapElitesState* state) {
+                const MapElitesConfig* me_config, const MapElitesState* state, const EmittersPart* emitters) {
   H5::FileAccPropList fapl;
   // Object headers with checksums (HDF5 >= 1.8 format), readable by h5py.
   fapl.setLibverBounds(H5F_LIBVER_V18, H5F_LIBVER_LATEST);
@@ -382,9 +411,12 @@ void write_file(const std::string& path, const Archive& archive, const ArchiveMe
   meta.software_version = kVersion;
   meta.created_utc = io::utc_timestamp();
   write_attr(file, "format", std::string(kArchiveFormat));
-  write_attr(file, "checksum", io::hex64(content_digest(archive, meta, me_config, state)));
-  write_attr(file, "format_version", static_cast<std::int32_t>(kArchiveFormatVersion),
-             H5::PredType::NATIVE_INT32);
+  write_attr(file, "checksum", io::hex64(content_digest(archive, meta, me_config, state, emitters)));
+  // The oldest version that holds the content: a file without emitters stays readable by builds
+  // that read version 3.
+  const std::int32_t version =
+      emitters != nullptr ? kArchiveFormatVersion : kArchiveFormatVersionWithoutEmitters;
+  write_attr(file, "format_version", version, H5::PredType::NATIVE_INT32);
   write_grid(file, archive);
   write_elites(file, archive);
   write_metadata(file, meta);
@@ -392,16 +424,18 @@ void write_file(const std::string& path, const Archive& archive, const ArchiveMe
     H5::Group g = file.createGroup("map_elites");
     map_elites_fields(*state, *me_config, AttrWriter{g});
   }
+  if (emitters != nullptr) write_emitters(file, *emitters);
   file.close();
 }
 
 void save_atomic(const std::string& path, const Archive& archive, const ArchiveMetadata& meta,
-                 const MapElitesConfig* me_config, const MapElitesState* state) {
+                 const MapElitesConfig* me_config, const MapElitesState* state,
+                 const EmittersPart* emitters) {
   check_extra(meta);
   H5::Exception::dontPrint();
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   try {
-    write_file(tmp, archive, meta, me_config, state);
+    write_file(tmp, archive, meta, me_config, state, emitters);
   } catch (const H5::Exception& e) {
     std::remove(tmp.c_str());
     throw IoError(path + ": cannot write archive (HDF5: " + e.getDetailMsg() + ")");
@@ -791,16 +825,49 @@ void read_map_elites(const Reader& r, const H5::H5File& file, ArchiveFile& out) 
   out.map_elites_state = s;
 }
 
+// The /emitters group of a version-4 checkpoint: the config goes into out.map_elites_config.
+std::optional<EmittersPart> read_emitters(const Reader& r, const H5::H5File& file, int version,
+                                          ArchiveFile& out) {
+  if (version < 4 || !file.nameExists("emitters")) return std::nullopt;
+  if (!out.map_elites_config) r.fail("/emitters without /map_elites");
+  H5::Group g = file.openGroup("emitters");
+  EmittersPart e;
+  e.config_yaml = r.string_attr(g, "/emitters/", "config_yaml");
+  try {
+    parse_emitters_yaml(e.config_yaml, *out.map_elites_config);
+  } catch (const Error& ex) {
+    r.fail(std::string("/emitters/config_yaml: ") + ex.what());
+  }
+  const std::uint64_t count = r.u64_attr(g, "/emitters/", "count");
+  if (count != out.map_elites_config->emitter_pool().size())
+    r.fail("/emitters/count is " + std::to_string(count) + " but the config has " +
+           std::to_string(out.map_elites_config->emitter_pool().size()) + " emitters");
+  const auto fail = [&r](const std::string& what) { r.fail(what); };
+  try {
+    e.state.scheduler = h5::read_state_bag(r.group(g, "scheduler"), "/emitters/scheduler/", fail);
+    for (std::uint64_t i = 0; i < count; ++i) {
+      const std::string name = "emitter_" + std::to_string(i);
+      e.state.emitters.push_back(h5::read_state_bag(r.group(g, name), "/emitters/" + name + "/", fail));
+    }
+    e.state.thresholds = h5::read_state_bag(r.group(g, "thresholds"), "/emitters/thresholds/", fail);
+  } catch (const InvalidArgument& ex) {
+    r.fail(std::string("/emitters: ") + ex.what());
+  }
+  out.emitter_state = e.state;
+  return e;
+}
+
 ArchiveFile read_file(const Reader& r, const H5::H5File& file) {
   const int version = check_format(r, file);
-  ArchiveFile out{read_grid(r, file, version), {}, std::nullopt, std::nullopt};
+  ArchiveFile out{read_grid(r, file, version), {}, std::nullopt, std::nullopt, std::nullopt};
   read_elites(r, file, out.archive);
   out.metadata = read_metadata(r, file);
   read_map_elites(r, file, out);
+  const std::optional<EmittersPart> emitters = read_emitters(r, file, version, out);
   const std::string stored = r.string_attr(file, "/", "checksum");
-  const std::string computed = io::hex64(
-      content_digest(out.archive, out.metadata, out.map_elites_config ? &*out.map_elites_config : nullptr,
-                     out.map_elites_state ? &*out.map_elites_state : nullptr));
+  const std::string computed = io::hex64(content_digest(
+      out.archive, out.metadata, out.map_elites_config ? &*out.map_elites_config : nullptr,
+      out.map_elites_state ? &*out.map_elites_state : nullptr, emitters ? &*emitters : nullptr));
   if (stored != computed) {
     r.fail("corrupt archive: content checksum " + computed + " does not match the stored checksum " + stored);
   }
@@ -824,14 +891,19 @@ double ArchiveMetadata::number(const std::string& key) const {
 }
 
 void save_archive(const std::string& path, const Archive& archive, const ArchiveMetadata& metadata) {
-  save_atomic(path, archive, metadata, nullptr, nullptr);
+  save_atomic(path, archive, metadata, nullptr, nullptr, nullptr);
 }
 
 void save_checkpoint(const std::string& path, const MapElites& me, ArchiveMetadata metadata) {
   const MapElitesState state = me.state();
   metadata.evaluations = state.evaluations;
   metadata.invalid_evaluations = state.invalid_evaluations;
-  save_atomic(path, me.archive(), metadata, &me.config(), &state);
+  if (!me.config().has_emitters()) {
+    save_atomic(path, me.archive(), metadata, &me.config(), &state, nullptr);
+    return;
+  }
+  const EmittersPart emitters{YAML::Dump(emitters_yaml_node(me.config())), me.emitter_state()};
+  save_atomic(path, me.archive(), metadata, &me.config(), &state, &emitters);
 }
 
 ArchiveFile load_archive(const std::string& path) {
@@ -858,6 +930,15 @@ MapElites resume_map_elites(ArchiveFile file) {
   }
   MapElites me(*file.map_elites_config, std::move(file.archive), Rng(file.metadata.seed));
   me.restore(*file.map_elites_state);
+  if (file.map_elites_config->has_emitters() && !file.emitter_state)
+    throw IoError("resume: the checkpoint's config has emitters but the file holds no emitter state");
+  if (file.emitter_state) {
+    try {
+      me.restore_emitters(*file.emitter_state);
+    } catch (const InvalidArgument& e) {
+      throw IoError(std::string("resume: ") + e.what());
+    }
+  }
   return me;
 }
 

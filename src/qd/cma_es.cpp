@@ -126,8 +126,9 @@ void CmaEs::restore(const CmaState& s) {
 }
 
 void CmaEs::decompose() {
-  // Symmetric by construction up to rounding; the solver reads the lower triangle.
-  state_.C = 0.5 * (state_.C + state_.C.transpose());
+  // Symmetric by construction up to rounding. Exactly symmetric afterwards, so that a restored C
+  // (symmetrised again) is the same matrix; eval() because C^T aliases C.
+  state_.C = (0.5 * (state_.C + state_.C.transpose())).eval();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(state_.C);
   if (solver.info() != Eigen::Success || !state_.C.allFinite()) {
     B_ = Eigen::MatrixXd::Identity(n_, n_);

@@ -1,7 +1,7 @@
 find_package(HDF5 REQUIRED COMPONENTS CXX)
 safeite_add_test(NAME test_qd
   SOURCES test_archive.cpp test_variation.cpp test_map_elites.cpp test_archive_file.cpp test_map_summary.cpp
-          test_cvt.cpp test_cma_es.cpp
+          test_cvt.cpp test_cma_es.cpp test_emitters.cpp test_emitter_checkpoint.cpp
   LIBS safeite::qd LABELS unit)
 # The file tests craft foreign and future-version files with the HDF5 API directly.
 target_include_directories(test_qd PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -212,15 +212,15 @@ TEST_F(ArchiveFileTest, ForeignHdf5FilesAreRejected) {
 }
 
 TEST_F(ArchiveFileTest, OtherFormatVersionsAreRejected) {
-  const std::string p = write_checkpoint("v4.h5");
+  const std::string p = write_checkpoint("v5.h5");
   {
     H5::H5File f(p, H5F_ACC_RDWR);
     f.removeAttr("format_version");
-    const std::int32_t v = 4;
+    const std::int32_t v = kArchiveFormatVersion + 1;
     f.createAttribute("format_version", H5::PredType::NATIVE_INT32, H5::DataSpace(H5S_SCALAR))
         .write(H5::PredType::NATIVE_INT32, &v);
   }
-  expect_io_error(p, "unsupported archive format version 4");
+  expect_io_error(p, "unsupported archive format version 5");
 }
 
 TEST_F(ArchiveFileTest, VariableLengthTextIsRefusedWithoutReadingIt) {

@@ -16,10 +16,12 @@
 namespace safeite::qd {
 
 inline constexpr const char* kArchiveFormat = "safe-ite-map";
-// Version 3 (archive type, CVT centroids) is written; versions 2 (fixed-length strings, grids
-// only) and 3 are read; version 1 files are converted by scripts/convert_archive_v1.py
-// (docs/archive-format.md).
-inline constexpr int kArchiveFormatVersion = 3;
+// Version 4 (the /emitters group: emitters' config and state) is written for checkpoints with
+// emitters, version 3 (archive type, CVT centroids) for every other file; versions 2
+// (fixed-length strings, grids only) to 4 are read; version 1 files are converted by
+// scripts/convert_archive_v1.py (docs/archive-format.md).
+inline constexpr int kArchiveFormatVersion = 4;
+inline constexpr int kArchiveFormatVersionWithoutEmitters = 3;
 inline constexpr int kOldestReadFormatVersion = 2;
 
 // A free-form metadata value: a number or a string.
@@ -48,6 +50,8 @@ struct ArchiveFile {
   // Present in checkpoints (files written by save_checkpoint).
   std::optional<MapElitesConfig> map_elites_config;
   std::optional<MapElitesState> map_elites_state;
+  // Present in checkpoints of runs with emitters (format version 4).
+  std::optional<EmitterCheckpoint> emitter_state;
 
   bool is_checkpoint() const { return map_elites_state.has_value(); }
 };
