@@ -21,7 +21,7 @@ import h5py
 import numpy as np
 
 FORMAT = "safe-ite-map"
-VERSIONS = (2, 3)  # what safe-ite reads (src/qd/archive_file.cpp); 1 only for the converter
+VERSIONS = (2, 3, 4)  # what safe-ite reads (src/qd/archive_file.cpp); 1 only for the converter
 
 
 class MapError(ValueError):

@@ -43,9 +43,9 @@ namespace {
 bool continues(const qd::ArchiveFile& file, const MapBuildConfig& mc) {
   if (!file.is_checkpoint()) return false;
   const std::uint64_t done = file.map_elites_state->evaluations;
-  const auto& me = file.map_elites_config ? *file.map_elites_config : mc.map_elites;
-  const std::uint64_t next_batch = done == 0 ? me.initial_batch : me.batch_size;
-  return done + next_batch <= mc.evaluations;
+  if (!file.map_elites_config) return false;
+  // The next batch of the checkpoint's own scheduler (its emitters' sizes).
+  return done + qd::resume_map_elites(file).next_batch_size() <= mc.evaluations;
 }
 
 }  // namespace

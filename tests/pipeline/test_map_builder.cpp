@@ -86,6 +86,31 @@ TEST(MapBuilder, AKilledBuildResumesToTheUninterruptedMap) {
       << "the resume cuts the statistics the checkpoint does not cover";
 }
 
+// The same with CMA-ME and CMA-MAE emitters on 2 threads: each batch holds both emitters' asks.
+TEST(MapBuilder, AKilledBuildWithEmittersResumesToTheUninterruptedMap) {
+  const std::string dir = scratch("map_killed_emitters");
+  std::string yaml = map_config_yaml(100, 40);
+  yaml.replace(yaml.find("map_elites: {initial_batch: 20, batch_size: 20}"), std::string::npos,
+               "map_elites: {initial_batch: 20, emitters: [{type: cma_me, batch_size: 10}, {type: cma_mae, "
+               "batch_size: 10}]}\n");
+  write_text(dir + "/map.yaml", yaml);
+  const MapBuildConfig config = load_map_build_config(dir + "/map.yaml");
+  ASSERT_TRUE(config.map_elites.has_emitters());
+  build_map(config, quiet_request(dir + "/whole.h5"));
+  MapBuildRequest killed = quiet_request(dir + "/cut.h5");
+  killed.on_progress = [](const qd::RunProgress& p, const qd::ArchiveStats&) {
+    if (p.evaluations == 60) throw Killed();
+  };
+  EXPECT_THROW(build_map(config, killed), Killed);
+  ASSERT_TRUE(qd::load_archive(dir + "/cut.h5").emitter_state.has_value());
+  build_map(config, quiet_request(dir + "/cut.h5", true));
+  expect_same_map(dir + "/cut.h5", dir + "/whole.h5");
+  const qd::ArchiveFile a = qd::load_archive(dir + "/cut.h5"), b = qd::load_archive(dir + "/whole.h5");
+  ASSERT_TRUE(a.emitter_state && b.emitter_state);
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_TRUE(a.emitter_state->emitters[i] == b.emitter_state->emitters[i]);
+  EXPECT_TRUE(a.emitter_state->thresholds == b.emitter_state->thresholds);
+}
+
 TEST(MapBuilder, AStoppedBuildCheckpointsWhereItStoppedAndResumesToTheSameMap) {
   const std::string dir = scratch("map_stopped");
   const MapBuildConfig config = config_in(dir, 80, 1000);  // no checkpoint before the end

@@ -8,7 +8,7 @@ def text(v):  # fixed-length strings read as bytes
 
 
 with h5py.File(sys.argv[1], "r") as f:
-    assert text(f.attrs["format"]) == "safe-ite-map" and f.attrs["format_version"] in (2, 3)
+    assert text(f.attrs["format"]) == "safe-ite-map" and f.attrs["format_version"] in (2, 3, 4)
     grid = f["grid"]
     names = [text(n) for n in grid["names"][:]]
     if text(grid.attrs.get("archive_type", "grid")) == "cvt":  # version 2 files are grids

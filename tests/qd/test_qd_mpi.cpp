@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/qd/archive_file.hpp"
 #include "safeite/qd/mpi_evaluator.hpp"
@@ -30,6 +31,16 @@ MapElites make() {
   MapElitesConfig c;
   c.initial_batch = 100;
   c.batch_size = 64;
+  return MapElites(c, Archive(arm.archive_config(32), arm.solution_dim()), Rng(2026));
+}
+
+// CMA-ME, CMA-MAE and iso+line under the bandit: one batch holds several emitters' asks.
+MapElites make_with_emitters() {
+  const PlanarArm arm;
+  const MapElitesConfig c = parse_map_elites_config(config::Node::parse(
+      "{initial_batch: 100, emitters: [{type: cma_me, count: 2, batch_size: 20}, {type: cma_mae, count: 2,"
+      " batch_size: 20}, {type: variation, batch_size: 40}], scheduler: {type: bandit, active: 3}}",
+      "test_qd_mpi"));
   return MapElites(c, Archive(arm.archive_config(32), arm.solution_dim()), Rng(2026));
 }
 
@@ -72,6 +83,12 @@ int main(int argc, char** argv) {
   check(parallel.invalid_evaluations() == serial.invalid_evaluations() && parallel.invalid_evaluations() > 0,
         "invalid evaluations counted alike");
   check(parallel.archive().size() > 500, "the map is filled");
+  MapElites parallel_emitters = make_with_emitters();
+  run_map_elites(parallel_emitters, evaluator, options);
+  MapElites serial_emitters = make_with_emitters();
+  run_map_elites(serial_emitters, serial_evaluator, options);
+  check(parallel_emitters.archive() == serial_emitters.archive() && parallel_emitters.archive().size() > 300,
+        "emitters: MPI archive equals the serial archive");
 
   if (argc > 1) {
     ArchiveMetadata meta;
