@@ -107,7 +107,8 @@ TEST(MapBuilder, AKilledBuildWithEmittersResumesToTheUninterruptedMap) {
   expect_same_map(dir + "/cut.h5", dir + "/whole.h5");
   const qd::ArchiveFile a = qd::load_archive(dir + "/cut.h5"), b = qd::load_archive(dir + "/whole.h5");
   ASSERT_TRUE(a.emitter_state && b.emitter_state);
-  for (std::size_t i = 0; i < 2; ++i) EXPECT_TRUE(a.emitter_state->emitters[i] == b.emitter_state->emitters[i]);
+  for (std::size_t i = 0; i < 2; ++i)
+    EXPECT_TRUE(a.emitter_state->emitters[i] == b.emitter_state->emitters[i]);
   EXPECT_TRUE(a.emitter_state->thresholds == b.emitter_state->thresholds);
 }
 
