@@ -58,7 +58,8 @@ def write_folder(d, unsafe, speed):
 def main():
     tmp = tempfile.mkdtemp()
     base_unsafe = {"ite": 20, "moite": 8, "site": 5, "site-budget": 2, "site-stop-b": 2, "random-mapsafe": 5}
-    base_speed = {"ite": 0.10, "moite": 0.22, "site": 0.20, "site-budget": 0.19, "site-stop-b": 0.19, "random-mapsafe": 0.15}
+    base_speed = {"ite": 0.10, "moite": 0.22, "site": 0.20, "site-budget": 0.19, "site-stop-b": 0.19,
+                  "random-mapsafe": 0.15}
     write_folder(os.path.join(tmp, "benchmark-dev"), base_unsafe, base_speed)
     # the changed choice flips C1 (sIT&E now more unsafe than IT&E) and leaves the speeds
     flipped = dict(base_unsafe, site=25)
