@@ -120,7 +120,10 @@ def provenance(f, what):
             f"fingerprint {f.summary.get('defaults_fingerprint') or '?'}",
             f"- machine: `{machine_of(t)}`, {t.get('threads', '?')} threads; per-run wall time: median "
             f"{percentile([float(r['wall_time_s']) for r in f.rows if r.get('wall_time_s')], 50):.1f} s, sum "
-            f"{sum(float(r['wall_time_s']) for r in f.rows if r.get('wall_time_s')) / 60:.0f} min"]
+            f"{sum(float(r['wall_time_s']) for r in f.rows if r.get('wall_time_s')) / 60:.0f} min; the last "
+            f"`safe-ite experiment` session: adaptation {t.get('adaptation_time_s', math.nan) / 60:.1f} min wall "
+            f"for {t.get('runs_run', '?')} runs ({t.get('runs_skipped', 0)} skipped as done), maps "
+            f"{t.get('map_time_s', math.nan) / 60:.1f} min"]
 
 
 def machine_of(timing):

@@ -74,8 +74,11 @@ def make_page(spec, scratch, figures_dir=None):
         return hexapod_md.page(dirs[0], "", report.DEFAULT_OPTIONS, discussion)
     if spec["script"] == "benchmark_md":
         import benchmark_md
-        args = types.SimpleNamespace(dev=dirs[0], sensitivity=dirs[1:], heldout="", out=out, discussion=discussion,
-                                     root=scratch, figures=figures_dir is not None)
+        if spec.get("mode") == "heldout":  # folders: the held-out run, MO-IT&E at 20 BW, the development run
+            args = types.SimpleNamespace(heldout=dirs[0], moite_20bw=dirs[1], dev=dirs[2], sensitivity=[])
+        else:  # folders: the development run, then its sensitivity runs
+            args = types.SimpleNamespace(dev=dirs[0], sensitivity=dirs[1:], heldout="", moite_20bw="")
+        args.out, args.discussion, args.root, args.figures = out, discussion, scratch, figures_dir is not None
         return benchmark_md.page(args)
     raise ValueError(f"unknown page script {spec['script']!r}")
 
