@@ -183,7 +183,30 @@ def stop_b_table(f, h):
         metrics = (SPEED, REVAL, UNSAFE, RECOVERED)
         cols = [fmt_effect(f, f.effect(d, "site-budget", "site-stop-b", m), m) for m in metrics]
         lines.append(f"| {d} | " + " | ".join(cols) + f" | {ratio_vs(f, d, 'site-budget', 'site-stop-b')} |")
+    beats, wins, losses = stop_b_decision(f)
+    lines += ["", "docs/benchmark.md's decision 2 (fixed before the held-out run): site-budget beats site-stop-b "
+              "if, on some damage, it is clearly better in re-validated speed, share recovered or unsafe trials, "
+              "and on no damage clearly worse in one of them. Here: **site-budget "
+              + ("beats" if beats else "does not beat") + " site-stop-b** (clearly better: "
+              + ("; ".join(wins) or "nowhere") + "; clearly worse: " + ("; ".join(losses) or "nowhere") + ")."]
     return lines
+
+
+def stop_b_decision(f):
+    """docs/benchmark.md's decision 2, fixed before the held-out run: (beats, wins, losses). site-budget
+    beats site-stop-b if on some damage site-budget minus site-stop-b is higher for re-validated speed
+    or the share recovered, or lower for unsafe trials (95% interval), and on no damage the reverse."""
+    good = {REVAL: "higher", RECOVERED: "higher", UNSAFE: "lower"}
+    bad = {REVAL: "lower", RECOVERED: "lower", UNSAFE: "higher"}
+    wins, losses = [], []
+    for d in f.summary["damages"]:
+        for m in (REVAL, RECOVERED, UNSAFE):
+            v = verdict(f.effect(d, "site-budget", "site-stop-b", m))
+            if v == good[m]:
+                wins.append(f"{d}: {f.metrics[m]['short']} {v}")
+            elif v == bad[m]:
+                losses.append(f"{d}: {f.metrics[m]['short']} {v}")
+    return bool(wins) and not losses, wins, losses
 
 
 def read_curves(dir_):

@@ -90,6 +90,17 @@ def main():
     check("| locked_shoulder | SITE | " in budget and "0.227" in budget.split("| locked_shoulder | SITE | ")[1]
           .split("\n")[0], "budget table: sIT&E's median after 30 trials:\n" + budget)
 
+    # decision 2: equal unsafe trials and a speed 0.19 against 0.19: no win, no loss
+    check(benchmark_md.stop_b_decision(dev) == (False, [], []), f"decision 2: {benchmark_md.stop_b_decision(dev)}")
+    beats_dir = os.path.join(tmp, "budget-beats")
+    write_folder(beats_dir, dict(base_unsafe, **{"site-stop-b": 4}), base_speed)
+    beats, wins, losses = benchmark_md.stop_b_decision(benchmark_md.Folder(beats_dir))
+    check(beats and len(wins) == 2 and not losses, f"decision 2, fewer unsafe trials on both damages: {wins} {losses}")
+    mixed_dir = os.path.join(tmp, "budget-mixed")
+    write_folder(mixed_dir, dict(base_unsafe, **{"site-stop-b": 4}), dict(base_speed, **{"site-stop-b": 0.25}))
+    beats, wins, losses = benchmark_md.stop_b_decision(benchmark_md.Folder(mixed_dir))
+    check(not beats and len(wins) == 2 and len(losses) == 2, f"decision 2, safer but slower: {wins} {losses}")
+
     # the curves grow as t / 30: sIT&E minus IT&E is 0.1 after 30 trials and 0.1 / 3 after 10
     lines = benchmark_md.budget_conclusions(dev, "##")
     c2 = [x for x in lines if x.startswith("| C2: ") and "| locked_hip |" in x]
