@@ -211,14 +211,9 @@ def stop_b_decision(f):
 
 def read_curves(dir_):
     """{(damage, algorithm): {trial: [best safe speed of each run, no safe trial as 0]}}."""
-    path = report.curves_path(dir_)
     data = defaultdict(lambda: defaultdict(list))
-    if not path:
-        return data
-    with report.open_curves(path) as fh:
-        for row in csv.DictReader(fh):
-            v = float(row["best_safe_speed"]) if row["best_safe_speed"] != "" else 0.0
-            data[(row["damage"], row["algorithm"])][int(row["trial"])].append(v)
+    for (d, a, t), runs in keyed_curves(dir_).items():
+        data[(d, a)][t] = [runs[k] for k in sorted(runs)]
     return data
 
 
