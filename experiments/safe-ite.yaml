@@ -3,6 +3,9 @@
 # 4 maps x 4 damages x 6 algorithms x 20 replicates = 1,920 adaptations of 30 trials.
 #   safe-ite experiment --config experiments/safe-ite.yaml --out results/safe-ite --threads 2
 # It can share the paper preset's maps: maps.paths: [../results/paper/maps/map1.h5, ...].
+# For a hard bound on failures the held-out benchmark (docs/results-benchmark.md) recommends site-stop-b
+# (sIT&E until 2 unsafe trials, then the safest cell): site-budget did not beat it there. site-budget stays
+# here so that this preset's committed runs (results/safe-ite) can be reproduced run for run.
 # experiments/paper.yaml names the source of every paper choice; here the differences are:
 maps:
   config: ../configs/map_icub_crawler.yaml

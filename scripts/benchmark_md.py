@@ -415,6 +415,19 @@ def reference_section(held, ref, h):
     return lines
 
 
+def per_map_sections(f, stem, out_dir, draw, h):
+    """Per-map medians of every algorithm (folded: 16 maps make a wide table), their figure with one
+    line per map, and the secondary pairwise tests over (map, replicate) pairs."""
+    fig = f"{stem}_fig_maps.png"
+    if draw:
+        report.plot_maps(f.summary, os.path.join(out_dir, fig))
+    per_map = report.per_map_markdown(f.summary, h)
+    pairs = report.pairwise_markdown(f.summary, h)
+    return (per_map[:4] + [f"![{fig}]({fig})", "", "<details><summary>The per-map table</summary>", ""]
+            + per_map[4:] + ["", "</details>", ""] + pairs[:4]
+            + ["<details><summary>The pairwise table</summary>", ""] + pairs[4:] + ["", "</details>"])
+
+
 def v_short(v):
     return {"higher": "**higher**", "lower": "**lower**", "no clear difference": "(no clear difference)"}.get(v, v)
 
@@ -434,9 +447,10 @@ def page(args):
               "do not edit by hand. -->", "",
               "The headline of docs/benchmark.md's protocol: 16 map seeds nobody looked at, run once with the "
               "frozen defaults (docs/benchmark.md, \"Frozen before the held-out run\").", "", "## Provenance", ""]
-        L += provenance(held, "held-out run") + [""]
+        L += provenance(held, "held-out run")
         if ref:
-            L += provenance(ref, "MO-IT&E at 20 BW")[:1] + [""]
+            L += provenance(ref, "MO-IT&E at 20 BW")[:1]
+        L += [""]
         L += algorithms_table(held, "##") + [""] + stop_b_table(held, "##") + [""]
         if ref:
             L += reference_section(held, ref, "##") + [""]
@@ -444,6 +458,7 @@ def page(args):
             L += replication_section(dev, held, "##") + [""]
         L += budget_table(held, "##") + [""] + budget_conclusions(held, "##") + [""]
         L += [f"![{stem}_fig_budget.png]({stem}_fig_budget.png)", ""]
+        L += per_map_sections(held, stem, os.path.dirname(args.out), args.figures, "##") + [""]
         if args.figures:
             plot_budget(held, os.path.join(os.path.dirname(args.out), f"{stem}_fig_budget.png"))
     else:
@@ -460,6 +475,7 @@ def page(args):
         L += budget_conclusions(dev, "##") + [""]
         if sens:
             L += sensitivity_section(dev, sens, "##") + [""]
+        L += per_map_sections(dev, stem, os.path.dirname(args.out), args.figures, "##") + [""]
         if args.figures:
             plot_budget(dev, os.path.join(os.path.dirname(args.out), f"{stem}_fig_budget.png"))
     if args.discussion and os.path.exists(args.discussion):

@@ -23,8 +23,13 @@ and the maps stay out (large); what the pages read of them is kept as small summ
   export.json              what was exported (format version, file list)
 
 Usage: export_results.py DIR [--out results/<preset>] [--transfer TDIR] [--safe-ite PATH]
-                             [--max-curves-mb N]
+                             [--max-curves-mb N] [--maps-from EXPORTED] [--without-logs]
 Without --out the files are added to DIR itself (an experiment run with --out results/<preset>).
+
+--maps-from takes the map summaries from another exported folder that ran on the same map files (the
+same maps.paths and maps.seeds in both experiment.yaml: checked), for a run whose maps are no longer on
+the machine. --without-logs leaves log_summary.csv out when DIR has no logs/ folder (only the hexapod
+page reads it); without it a missing log is an error.
 """
 import argparse
 import csv
@@ -111,10 +116,34 @@ def export_maps(dir_, out, exp, safe_ite):
                 write_json(os.path.join(out, "maps", f"map{k}.build.json"), lines[-1])
 
 
-def export_log_summary(dir_, out):
+def copy_maps_from(src, out, exp):
+    """The map summaries of exported folder src, which must have run on exp's very map files."""
+    mine = exp.get("maps") or {}
+    theirs = (read_experiment(src).get("maps") or {})
+    for key in ("paths", "seeds", "config", "evaluations"):
+        if mine.get(key) != theirs.get(key):
+            fail(f"--maps-from {src}: its maps.{key} ({theirs.get(key)}) is not this run's ({mine.get(key)})")
+    n = len(map_paths(src, {"maps": theirs}))
+    for k in range(1, n + 1):
+        for name in (f"map{k}.json", f"map{k}.build.json"):
+            f = os.path.join(src, "maps", name)
+            if name == f"map{k}.json" and not os.path.exists(f):
+                fail(f"--maps-from {src}: {f} not found (is it an exported folder?)")
+            if os.path.exists(f):
+                os.makedirs(os.path.join(out, "maps"), exist_ok=True)
+                shutil.copyfile(f, os.path.join(out, "maps", name))
+
+
+def export_log_summary(dir_, out, without_logs=False):
     import hexapod_md  # read_log: the best speed of any successful trial, and of the safe ones
     if not os.path.isdir(os.path.join(dir_, "logs")) and os.path.exists(os.path.join(out, "log_summary.csv")):
         return  # an exported folder exported again: its log summary stays
+    if without_logs:
+        if os.path.isdir(os.path.join(dir_, "logs")):
+            fail(f"--without-logs: {os.path.join(dir_, 'logs')} exists (export its log summary instead)")
+        print("export_results: --without-logs: no log_summary.csv (the hexapod page needs it; the others do not)",
+              file=sys.stderr)
+        return
     with open(os.path.join(dir_, "runs.csv"), newline="") as f:
         runs = list(csv.DictReader(f))
     lines = ["damage,algorithm,map,replicate,best_speed"]
@@ -181,7 +210,7 @@ def export_curves(dir_, out, max_curves_mb):
         f.write(data)
 
 
-def export(dir_, out, transfer="", safe_ite=None, max_curves_mb=1.0):
+def export(dir_, out, transfer="", safe_ite=None, max_curves_mb=1.0, maps_from="", without_logs=False):
     """Writes the export of experiment folder dir_ into out (may be dir_ itself); returns its files."""
     for f in ("runs.csv", "experiment.yaml"):
         if not os.path.exists(os.path.join(dir_, f)):
@@ -199,8 +228,11 @@ def export(dir_, out, transfer="", safe_ite=None, max_curves_mb=1.0):
         fail("no safe-ite binary answered `algorithms --json` (give --safe-ite PATH): the titles and the "
              "defaults' fingerprint are part of the export")
     write_json(os.path.join(out, "algorithms.json"), registry)
-    export_maps(dir_, out, exp, binary)
-    export_log_summary(dir_, out)
+    if maps_from:
+        copy_maps_from(maps_from, out, exp)
+    else:
+        export_maps(dir_, out, exp, binary)
+    export_log_summary(dir_, out, without_logs)
     if transfer:
         import prior_diagnostics
         import report
@@ -236,8 +268,14 @@ def main():
     ap.add_argument("--max-curves-mb", type=float, default=1.0,
                     help="leave curves.csv.gz out above this size (default %(default)s MiB: git's "
                     "tracked files stay small)")
+    ap.add_argument("--maps-from", default="", metavar="EXPORTED",
+                    help="copy the map summaries from this exported folder (same maps.paths and seeds: checked), "
+                    "for a run whose maps are gone")
+    ap.add_argument("--without-logs", action="store_true",
+                    help="DIR has no logs/: leave log_summary.csv out (only the hexapod page needs it)")
     args = ap.parse_args()
-    files = export(args.dir, args.out or args.dir, args.transfer, args.safe_ite, args.max_curves_mb)
+    files = export(args.dir, args.out or args.dir, args.transfer, args.safe_ite, args.max_curves_mb,
+                   args.maps_from, args.without_logs)
     print(f"export_results: {len(files)} files in {args.out or args.dir}: {', '.join(files)}")
 
 

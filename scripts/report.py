@@ -553,10 +553,18 @@ def markdown(summary):
     return "\n".join(lines) + "\n"
 
 
-def tick_labels(ax, names, summary):
+MANY_TICKS = 8  # beyond this many algorithms the wrapped titles overlap: one line each, upright
+
+
+def tick_labels(ax, names, summary, shown=True):
     ax.set_xticks(range(len(names)))
-    ax.set_xticklabels([textwrap.fill(label_of(summary, a), 14) for a in names], rotation=30, fontsize=7,
-                       ha="right")
+    if not shown:
+        ax.set_xticklabels([])
+    elif len(names) > MANY_TICKS:
+        ax.set_xticklabels([label_of(summary, a) for a in names], rotation=90, fontsize=6)
+    else:
+        ax.set_xticklabels([textwrap.fill(label_of(summary, a), 14) for a in names], rotation=30, fontsize=7,
+                           ha="right")
 
 
 def plot_comparison(rows, summary, path, algorithms=None):
@@ -646,18 +654,20 @@ def plot_maps(summary, path):
             with warnings.catch_warnings():  # an algorithm without a value on any map: no point
                 warnings.simplefilter("ignore", RuntimeWarning)
                 ax.plot(x, np.nanmean(table, axis=0), color="black", linewidth=2.2, label="mean over maps")
-            tick_labels(ax, algos, summary)
+            tick_labels(ax, algos, summary, shown=len(algos) <= MANY_TICKS or i == len(metrics) - 1)
             ax.grid(alpha=0.3)
             if i == 0:
                 ax.set_title(f"damage: {d}", fontsize=10)
             if j == 0:
                 ax.set_ylabel(textwrap.fill("per-map " + ("mean " if m["aggregate"] == "mean" else "median ")
                                             + m["short"], 24), fontsize=8)
-    if len(maps) <= 20:
+    if len(maps) <= 8:
         axes[0][-1].legend(fontsize=6, loc="best")
+    elif len(maps) <= 20:  # a long legend would hide a panel's lines: beside the figure
+        axes[0][-1].legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.suptitle("One line per map: each map's median over its replicates (shares: the mean)", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    fig.savefig(path, dpi=130, bbox_inches="tight")
     plt.close(fig)
 
 

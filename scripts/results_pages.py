@@ -32,7 +32,7 @@ SKIP = 77  # CTest SKIP_RETURN_CODE
 # and the people-written text it includes.
 PAGES = [
     {"page": "docs/results.md", "script": "results_md", "folders": ["results/paper", "results/safe-ite"],
-     "discussion": "experiments/discussion.md"},
+     "discussion": "experiments/discussion.md", "preface": "experiments/results-preface.md"},
     {"page": "docs/results-hexapod.md", "script": "hexapod_md", "folders": ["results/hexapod"],
      "discussion": "experiments/hexapod-discussion.md"},
     # docs/benchmark.md's development half: the first folder is the run, the others its sensitivity runs
@@ -41,6 +41,10 @@ PAGES = [
          "threshold-p30", "threshold-p70", "constraint-scale-0.1", "constraint-scale-1", "length-scale-0.05",
          "length-scale-0.2")],
      "discussion": "experiments/benchmark-dev-discussion.md"},
+    # docs/benchmark.md's headline: the held-out run, MO-IT&E at 20 BW on the same maps, the development run
+    {"page": "docs/results-benchmark.md", "script": "benchmark_md", "mode": "heldout",
+     "folders": ["results/benchmark", "results/benchmark-moite-20bw", "results/benchmark-dev"],
+     "discussion": "experiments/benchmark-discussion.md"},
 ]
 
 
@@ -52,10 +56,11 @@ def mirror(root, spec, scratch):
     """A scratch source tree with the export files of the page's folders and its discussion."""
     for folder in spec["folders"]:
         export_results.copy_export(os.path.join(root, folder), os.path.join(scratch, folder))
-    src = os.path.join(root, spec["discussion"])
-    if os.path.exists(src):
-        os.makedirs(os.path.dirname(os.path.join(scratch, spec["discussion"])), exist_ok=True)
-        shutil.copyfile(src, os.path.join(scratch, spec["discussion"]))
+    for text in (spec["discussion"], spec.get("preface")):
+        src = os.path.join(root, text) if text else ""
+        if src and os.path.exists(src):
+            os.makedirs(os.path.dirname(os.path.join(scratch, text)), exist_ok=True)
+            shutil.copyfile(src, os.path.join(scratch, text))
 
 
 def make_page(spec, scratch, figures_dir=None):
@@ -66,8 +71,9 @@ def make_page(spec, scratch, figures_dir=None):
                        os.path.basename(spec["page"]))
     if spec["script"] == "results_md":
         import results_md
+        preface = os.path.join(scratch, spec["preface"]) if spec.get("preface") else ""
         args = types.SimpleNamespace(dirs=dirs, out=out, discussion=discussion, transfer="", commit="", root=scratch,
-                                     figures=figures_dir is not None, options=report.DEFAULT_OPTIONS)
+                                     figures=figures_dir is not None, options=report.DEFAULT_OPTIONS, preface=preface)
         return results_md.page(args)
     if spec["script"] == "hexapod_md":
         import hexapod_md

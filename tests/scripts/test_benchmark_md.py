@@ -117,6 +117,11 @@ def main():
     check("`benchmark-dev`" in page, "provenance names the folder relative to the root")
     check(os.path.exists(os.path.join(tmp, "page_fig_budget.png")), "the budget figure is drawn")
     check(benchmark_md.page(args) == page, "the page is deterministic")
+    # per-map medians (one line per map in the figure) and the secondary pairwise tests, folded
+    check("## Per-map medians" in page and "![page_fig_maps.png](page_fig_maps.png)" in page
+          and os.path.exists(os.path.join(tmp, "page_fig_maps.png")), "the per-map section and its figure")
+    check("## Secondary: pairwise tests on pairs of (map, replicate)" in page
+          and page.count("<details>") == 2 and page.count("</details>") == 2, "the folded tables")
     args.heldout, args.sensitivity = args.dev, []
     held = benchmark_md.page(args)
     check(held.startswith("# Benchmark: held-out maps") and "development results" not in held, "held-out page")

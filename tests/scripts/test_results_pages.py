@@ -121,6 +121,35 @@ def check_export(tmp, root, fake):
     check("0123456789abcdef" in b, "results page: the defaults' fingerprint")
 
 
+def check_maps_from(tmp, root, fake):
+    """A run whose maps and logs are gone is exported with another export's map summaries."""
+    src = os.path.join(root, "results", "paper")
+    gone = os.path.join(tmp, "live", "gone")
+    make_experiment(gone, "paper.yaml")
+    shutil.rmtree(os.path.join(gone, "logs"))
+    shutil.rmtree(os.path.join(gone, "maps"))
+    out = os.path.join(tmp, "export-gone")
+    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "export_results.py"), gone, "--out", out,
+                        "--safe-ite", fake], capture_output=True, text=True)
+    check(r.returncode == 1 and "not found" in r.stderr, f"no maps, no --maps-from: {r.returncode} {r.stderr}")
+    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "export_results.py"), gone, "--out", out,
+                        "--safe-ite", fake, "--maps-from", src], capture_output=True, text=True)
+    check(r.returncode == 1 and "logs" in r.stderr, f"no logs, no --without-logs: {r.returncode} {r.stderr}")
+    files = export_results.export(gone, out, safe_ite=fake, maps_from=src, without_logs=True)
+    check("log_summary.csv" not in files and "maps/map1.json" in files and "maps/map2.build.json" in files,
+          f"--maps-from --without-logs exported {files}")
+    with open(os.path.join(src, "maps", "map1.json")) as f, open(os.path.join(out, "maps", "map1.json")) as g:
+        check(f.read() == g.read(), "--maps-from: map1.json is not the source's")
+    # another run's maps are refused
+    with open(os.path.join(gone, "experiment.yaml")) as f:
+        text = f.read()
+    with open(os.path.join(gone, "experiment.yaml"), "w") as f:
+        f.write(text.replace("seeds: [1, 2]", "seeds: [7, 8]"))
+    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "export_results.py"), gone, "--out", out,
+                        "--safe-ite", fake, "--maps-from", src, "--without-logs"], capture_output=True, text=True)
+    check(r.returncode == 1 and "maps.seeds" in r.stderr, f"--maps-from with other maps: {r.returncode} {r.stderr}")
+
+
 def run(root, *extra):
     return subprocess.run([sys.executable, os.path.join(SCRIPTS, "results_pages.py"), "--root", root, *extra],
                           capture_output=True, text=True)
@@ -186,6 +215,7 @@ def main():
         os.chmod(fake, os.stat(fake).st_mode | stat.S_IEXEC)
         root = os.path.join(tmp, "root")
         check_export(tmp, root, fake)
+        check_maps_from(tmp, root, fake)
         check_pages(root)
     for f in failures:
         print("FAIL:", f)
