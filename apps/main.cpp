@@ -27,7 +27,11 @@ std::string unknown_command(const CLI::App& app, int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
     if (word.empty() || word[0] == '-') {
-      if (word == "--log-level") ++i;  // the only top-level option with a separate value
+      // An option's separate value ("--config FILE") is not a command: a command with both options
+      // and subcommands (`experiment`, `experiment merge`) must not read FILE as one.
+      const CLI::Option* opt =
+          word.find('=') == std::string::npos ? level->get_option_no_throw(word) : nullptr;
+      if (opt != nullptr && opt->get_items_expected_max() > 0) ++i;
       continue;
     }
     const auto subs = level->get_subcommands([](const CLI::App*) { return true; });

@@ -49,6 +49,9 @@ foreach(_script IN LISTS _scripts)
     install(FILES ${_script} DESTINATION ${SAFEITE_INSTALL_DATADIR}/scripts COMPONENT runtime)
   endif()
 endforeach()
+# The Slurm job scripts (docs/cluster.md): templates a user copies or submits as they are.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/slurm DESTINATION ${SAFEITE_INSTALL_DATADIR}/scripts
+        USE_SOURCE_PERMISSIONS COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md
   DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs COMPONENT runtime

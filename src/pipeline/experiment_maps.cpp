@@ -62,6 +62,19 @@ void check_existing_maps(const ExperimentConfig& c, const std::string& out) {
   }
 }
 
+void check_maps_ready(const ExperimentConfig& c, const std::string& out) {
+  for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
+    const std::string path = map_path(c, out, k);
+    const bool missing = !io::file_exists(path);
+    if (missing || continues(qd::load_archive(path), map_build_config(c, k, 0))) {
+      throw StateError("map " + std::to_string(k) + ": " + path +
+                       (missing ? " does not exist" : " is not finished") +
+                       "; a shard never builds maps: build them first with `safe-ite experiment --config " +
+                       c.file + " --out " + out + " --maps-only`");
+    }
+  }
+}
+
 nlohmann::json prepare_map(const ExperimentConfig& c, const std::string& path, int k, int threads,
                            bool quiet) {
   const MapBuildConfig mc = map_build_config(c, k, threads);

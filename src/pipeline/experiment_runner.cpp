@@ -158,7 +158,7 @@ void prepare_folder(const ExperimentConfig& c, const ExperimentRequest& request)
   const std::string& out = request.out;
   if (out.empty()) throw InvalidArgument("--out DIR is required");
   if (fs::exists(out) && !fs::is_directory(out)) throw IoError(out + ": exists and is not a folder");
-  if (!request.resume && folder_has_entries(out)) {
+  if (!request.resume && !request.shard.active() && folder_has_entries(out)) {
     throw IoError(out +
                   ": the folder exists and is not empty; pass --resume to continue the experiment in it, "
                   "or choose another --out");
@@ -180,6 +180,12 @@ void prepare_folder(const ExperimentConfig& c, const ExperimentRequest& request)
 // The part of an experiment before its runs: the folder, then the maps (each build uses every thread).
 nlohmann::json prepare_experiment(const ExperimentConfig& c, const ExperimentRequest& request, int threads) {
   check_existing_maps(c, request.out);  // a foreign map is refused before anything is written
+  if (request.shard.active()) {
+    // Shards run side by side: one building a map while another reads it would race.
+    if (request.maps_only)
+      throw InvalidArgument("--shard runs a part of the runs; --maps-only builds the maps: not both");
+    check_maps_ready(c, request.out);
+  }
   prepare_folder(c, request);
   nlohmann::json result = {{"threads", threads}, {"maps", nlohmann::json::array()}};
   const auto t_maps = std::chrono::steady_clock::now();
@@ -229,6 +235,10 @@ void finish_experiment(nlohmann::json& result, const std::vector<RunSpec>& runs,
   result["software"] = {{"version", kVersion},
                         {"git_commit", kGitCommit},
                         {"defaults_fingerprint", ite::defaults_fingerprint()}};
+  if (request.shard.active()) {  // `safe-ite experiment merge` writes the tables once every shard is done
+    write_shard_record(request.out, request.shard, runs, result);
+    return;
+  }
   write_results(runs, request.out);
   // For docs/results.md (scripts/results_md.py): times of this invocation (a resumed experiment's
   // earlier sessions are not included) and the machine.
@@ -260,7 +270,7 @@ nlohmann::json run_experiment_mpi(const ExperimentConfig& c, const ExperimentReq
   int argc = 0;
   char** argv = nullptr;
   qd::MpiSession session(argc, argv);
-  const std::vector<RunSpec> runs = plan_runs(c, request.out);
+  const std::vector<RunSpec> runs = select_shard(plan_runs(c, request.out), request.shard);
   std::unique_ptr<RunContext> ctx;
   qd::MpiTaskFarm<std::uint64_t, RunAction> farm(
       MPI_COMM_WORLD,
@@ -314,7 +324,7 @@ nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest
   nlohmann::json result = prepare_experiment(c, request, threads);
   if (request.maps_only) return maps_only_result(result);
   const std::unique_ptr<RunContext> ctx = load_context(c, request.out);
-  const std::vector<RunSpec> runs = plan_runs(c, request.out);
+  const std::vector<RunSpec> runs = select_shard(plan_runs(c, request.out), request.shard);
 
   std::atomic<std::size_t> skipped{0};
   const ThreadTaskFarm<RunSpec, RunAction> farm(threads, [&](const RunSpec& spec, std::uint64_t) {

@@ -1,6 +1,6 @@
 // `safe-ite experiment` end to end on a tiny preset: the CSV, figures and table exist and agree;
 // --resume does not redo finished runs and completes cut ones with the same outcome; the outcome
-// does not depend on the thread count.
+// does not depend on the thread count; shards merge to the one-process run.
 
 #include <gtest/gtest.h>
 
@@ -176,6 +176,40 @@ TEST(Experiment, OutcomeDoesNotDependOnTheThreadCount) {
   EXPECT_FALSE(fs::exists(dir + "/two/maps"));
   EXPECT_EQ(outcomes(dir + "/one"), outcomes(dir + "/two"));
   EXPECT_EQ(read_text(dir + "/one/curves.csv"), read_text(dir + "/two/curves.csv"));
+}
+
+// `--shard I/N` then `experiment merge`: the merged tables are the one-process run's, and the
+// report runs on them; bad shards and merges exit non-zero with the input named.
+TEST(Experiment, ShardsThenMergeGiveTheOneProcessRunAndItsReport) {
+  const std::string dir = scratch_dir("shards_cli");
+  write_text(dir + "/one.yaml", tiny_preset());
+  ASSERT_EQ(experiment(dir + "/one.yaml", dir + "/one", "--no-report").exit_code, 0);
+  write_text(dir + "/two.yaml", tiny_preset(dir + "/one/maps/map1.h5"));
+  const std::string two = dir + "/two";
+  for (const char* bad : {"0/2", "3/2", "2", "x/2"}) {
+    const CommandResult r = experiment(dir + "/two.yaml", two, std::string("--shard ") + bad);
+    EXPECT_EQ(r.exit_code, 1) << bad;
+    EXPECT_NE(r.err.find("--shard '" + std::string(bad) + "'"), std::string::npos) << r.err;
+  }
+  EXPECT_NE(experiment(dir + "/two.yaml", two, "--shard 1/2 --maps-only").err.find("not both"),
+            std::string::npos);
+  const CommandResult first =
+      run_safe_ite("experiment --config " + dir + "/two.yaml --out " + two + " --shard 1/2");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.out.find("shard 1/2: 8 runs"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("safe-ite experiment merge " + two), std::string::npos) << first.out;
+  const CommandResult early = run_safe_ite("experiment merge " + two);
+  EXPECT_EQ(early.exit_code, 1);
+  EXPECT_NE(early.err.find("missing shard 2/2"), std::string::npos) << early.err;
+  EXPECT_FALSE(fs::exists(two + "/runs.csv"));
+  ASSERT_EQ(experiment(dir + "/two.yaml", two, "--shard 2/2").exit_code, 0);
+  const CommandResult merged = run_safe_ite("experiment merge " + two + " --quiet");
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(outcomes(dir + "/one"), outcomes(two));
+  EXPECT_EQ(read_text(dir + "/one/curves.csv"), read_text(two + "/curves.csv"));
+  EXPECT_TRUE(fs::exists(two + "/summary.json")) << "the merge runs the report";
+  EXPECT_EQ(run_safe_ite("experiment merge").exit_code, 2) << "DIR is required";
+  EXPECT_EQ(run_safe_ite("experiment --out " + two).exit_code, 2) << "--config is still required";
 }
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {

@@ -52,5 +52,20 @@ TEST(ExperimentLayout, OnlyTheNamesItWritesAreRunsLogs) {
   }
 }
 
+TEST(ExperimentLayout, OnlyTheNamesItWritesAreShardRecords) {
+  EXPECT_EQ(ExperimentLayout("out").shard_record(3, 8), "out/shards/shard-3-of-8.json");
+  for (const auto& [i, n] : std::vector<std::pair<int, int>>{{1, 1}, {3, 8}, {100000, 100000}}) {
+    const auto parsed = ExperimentLayout::parse_shard_record_name(ExperimentLayout::shard_record_name(i, n));
+    ASSERT_TRUE(parsed);
+    EXPECT_EQ(parsed->index, i);
+    EXPECT_EQ(parsed->count, n);
+  }
+  for (const char* other :
+       {"", "shard-0-of-2.json", "shard-3-of-2.json", "shard-01-of-2.json", "shard-1-of-2.jsonl",
+        "shard-1-of-2.json.tmp", "shard-1of-2.json", "shard--1-of-2.json", "shard-1-of-.json"}) {
+    EXPECT_FALSE(ExperimentLayout::parse_shard_record_name(other)) << "'" << other << "'";
+  }
+}
+
 }  // namespace
 }  // namespace safeite

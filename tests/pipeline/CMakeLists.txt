@@ -9,5 +9,5 @@ safeite_add_test(NAME test_pipeline
   LABELS unit)
 safeite_add_test(NAME test_pipeline_sim
   SOURCES test_sim_robot.cpp test_eval_sim.cpp test_gait_source_sim.cpp test_map_builder.cpp
-          test_experiment_runner.cpp
+          test_experiment_runner.cpp test_experiment_shards.cpp
   LIBS safeite::pipeline LABELS sim)

@@ -2,12 +2,16 @@
 
 #include <set>
 
+#include "common/error_of.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/pipeline/experiment_maps.hpp"
 #include "safeite/pipeline/experiment_plan.hpp"
+#include "safeite/pipeline/experiment_shards.hpp"
 
 namespace safeite::pipeline {
 namespace {
+
+using safeite::testing::error_of;
 
 ExperimentConfig two_by_two() {
   ExperimentConfig c;
@@ -47,6 +51,49 @@ qd::ArchiveFile stored_map(const MapBuildConfig& built) {
   f.metadata.seed = built.seed;
   f.metadata.config_yaml = built.yaml;
   return f;
+}
+
+TEST(ExperimentShards, ParseShardTakesIOfNAndNamesWhatIsWrong) {
+  const Shard s = parse_shard("3/8");
+  EXPECT_EQ(s.index, 3);
+  EXPECT_EQ(s.count, 8);
+  EXPECT_TRUE(parse_shard("1/1").active());
+  EXPECT_FALSE(Shard{}.active());
+  for (const char* bad : {"", "3", "3/", "/8", "a/8", "3/b", "3/8/1", " 3/8", "3/8 ", "+3/8", "3.0/8"}) {
+    const std::string e = error_of<InvalidArgument>([&] { parse_shard(bad); });
+    EXPECT_NE(e.find("expected I/N"), std::string::npos) << bad << ": " << e;
+  }
+  for (const char* bad : {"0/8", "9/8", "-1/8"}) {
+    EXPECT_NE(error_of<InvalidArgument>([&] { parse_shard(bad); }).find("I must be between 1 and N"),
+              std::string::npos)
+        << bad;
+  }
+  for (const char* bad : {"1/0", "1/100001", "1/99999999999999999999"}) {
+    const std::string e = error_of<InvalidArgument>([&] { parse_shard(bad); });
+    EXPECT_TRUE(e.find("N must be between 1 and 100000") != std::string::npos ||
+                e.find("expected I/N") != std::string::npos)
+        << bad << ": " << e;
+  }
+}
+
+// The shards partition the plan: every run in exactly one, in plan order, sizes within one.
+TEST(ExperimentShards, TheShardsPartitionThePlan) {
+  std::vector<RunSpec> plan;
+  for (int i = 0; i < 23; ++i) plan.push_back(RunSpec{"d", "a", 1, i + 1, 0, "log" + std::to_string(i)});
+  for (int n : {1, 2, 5, 23, 30}) {
+    std::vector<int> seen(plan.size(), 0);
+    for (int i = 1; i <= n; ++i) {
+      const auto part = select_shard(plan, Shard{i, n});
+      EXPECT_LE(part.size(), (plan.size() + n - 1) / n);
+      EXPECT_GE(part.size(), plan.size() / n);
+      for (std::size_t k = 0; k < part.size(); ++k) {
+        ++seen.at(static_cast<std::size_t>(part[k].replicate - 1));
+        if (k > 0) EXPECT_LT(part[k - 1].replicate, part[k].replicate);
+      }
+    }
+    for (int count : seen) EXPECT_EQ(count, 1) << n << " shards";
+  }
+  EXPECT_EQ(select_shard(plan, Shard{}).size(), plan.size());
 }
 
 TEST(ExperimentMaps, AReusedMapMustMatchTheWholeMapConfig) {

@@ -27,22 +27,12 @@ namespace {
 using safeite::testing::error_of;
 
 namespace fs = std::filesystem;
+using testing::fields_of;
 using testing::lines_of;
+using testing::runs_without_times;
 using testing::scratch;
+using testing::tiny_experiment;
 using testing::write_text;
-
-// 2 damages x 2 algorithms x 1 map x 2 replicates = 8 runs of 3 trials; the map (40 evaluations)
-// is built at <dir>/map.h5 on the first run.
-ExperimentConfig tiny_experiment(const std::string& dir, int trials = 3) {
-  write_text(dir + "/map.yaml", testing::map_config_yaml(40, 20));
-  write_text(dir + "/experiment.yaml",
-             "maps:\n  config: map.yaml\n  seeds: [5]\n  paths: [map.h5]\n"
-             "damages: [intact, locked_front_left]\n"
-             "algorithms: [ite, site]\n"
-             "replicates: 2\nseed: 3\ntrials: " +
-                 std::to_string(trials) + "\nnoise: true\n");
-  return load_experiment_config(dir + "/experiment.yaml");
-}
 
 nlohmann::json run(const ExperimentConfig& c, const std::string& out, bool resume, int threads = 2) {
   return run_experiment(c, ExperimentRequest{out, threads, resume, /*quiet=*/true});
@@ -69,29 +59,6 @@ std::vector<nlohmann::json> outcome_of(const std::string& log) {
   if (summary.is_object()) summary.erase("wall_time_s");
   out.push_back(summary);
   return out;
-}
-
-// The fields of one CSV line (no quoted commas in these tables but stop_reason's, which has none here).
-std::vector<std::string> fields_of(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
-    out.push_back(line.substr(start, comma - start));
-  out.push_back(line.substr(start));
-  return out;
-}
-
-// runs.csv without its wall_time_s column (the 13th), the only one that differs between equal runs.
-std::vector<std::string> runs_without_times(const std::string& out) {
-  std::vector<std::string> rows;
-  for (const auto& line : lines_of(ExperimentLayout(out).runs_csv())) {
-    std::vector<std::string> f = fields_of(line);
-    f.erase(f.begin() + 12);
-    std::string row;
-    for (std::size_t i = 0; i < f.size(); ++i) row += (i ? "," : "") + f[i];
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 // A log's re-run lines without their wall times.

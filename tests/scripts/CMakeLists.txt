@@ -44,3 +44,8 @@ add_test(NAME benchmark_frozen_defaults
   COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_frozen_defaults.py $<TARGET_FILE:safe-ite>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(benchmark_frozen_defaults PROPERTIES LABELS cli TIMEOUT 60)
+# scripts/slurm/ run as plain bash with a Slurm job's environment (no cluster): syntax, refusals,
+# and maps -> 3 array tasks -> merge equal to the one-process experiment.
+add_test(NAME slurm_scripts
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_scripts.sh $<TARGET_FILE:safe-ite> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_scripts PROPERTIES LABELS cli TIMEOUT 300)

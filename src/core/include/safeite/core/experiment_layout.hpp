@@ -9,6 +9,7 @@
 //   DIR/timing.json                                   times, machine and software of the last session
 //   DIR/summary.md, summary.json, fig_*.png           the report (scripts/report.py)
 //   DIR/videos/index.md, index.json, <clips>          `safe-ite videos`
+//   DIR/shards/shard-<I>-of-<N>.json                  a shard's record (`experiment --shard I/N`)
 //
 // Paths are DIR joined with "/" (relative stays relative; trailing slashes of DIR are dropped, so
 // that "out/" and "out" give the same paths).
@@ -35,6 +36,8 @@ class ExperimentLayout {
   std::string summary_json() const { return in("summary.json"); }
   std::string summary_md() const { return in("summary.md"); }
   std::string videos_dir() const { return in("videos"); }
+  std::string shards_dir() const { return in("shards"); }
+  std::string shard_record(int index, int count) const;  // shard `index` (1-based) of `count`
 
   // "map<k>_rep<r>.jsonl", the file name of a run's log in its algorithm's folder.
   static std::string run_log_name(int map, int replicate);
@@ -45,6 +48,13 @@ class ExperimentLayout {
   // The map and replicate of a run's log file name; none for any other name (exactly the names
   // run_log_name writes: "map01_rep1.jsonl" or "map1_rep1.jsonl.bak" are not runs' logs).
   static std::optional<RunLogName> parse_run_log_name(const std::string& file_name);
+  // "shard-<I>-of-<N>.json", and back (exactly that spelling, with 1 <= I <= N).
+  static std::string shard_record_name(int index, int count);
+  struct ShardRecordName {
+    int index = 0;
+    int count = 0;
+  };
+  static std::optional<ShardRecordName> parse_shard_record_name(const std::string& file_name);
 
  private:
   std::string in(const std::string& name) const { return (dir_ == "/" ? "" : dir_) + "/" + name; }

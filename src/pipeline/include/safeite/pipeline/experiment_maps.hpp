@@ -20,6 +20,10 @@ void check_experiment_map(const ExperimentConfig& config, int k, const std::stri
 // model against the experiment's robot), before anything is written.
 void check_existing_maps(const ExperimentConfig& config, const std::string& out);
 
+// StateError unless every map of the experiment exists and is finished (what a shard needs: it
+// never builds one), naming the first that is not and the command that builds them.
+void check_maps_ready(const ExperimentConfig& config, const std::string& out);
+
 // Builds map k (1-based) at `path` if missing, continues it if its checkpoint is short of the
 // budget, else reuses it; returns {"map", "path", "seed", "action": built|resumed|reused[, "build"]}.
 nlohmann::json prepare_map(const ExperimentConfig& config, const std::string& path, int k, int threads,

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "safeite/pipeline/experiment_config.hpp"
+#include "safeite/pipeline/experiment_shards.hpp"
 
 namespace safeite::pipeline {
 
@@ -16,6 +17,9 @@ struct ExperimentRequest {
   bool resume = false;     // continue a folder (finished runs are skipped, partial ones resumed)
   bool quiet = false;      // no progress line
   bool maps_only = false;  // build (or resume) the maps, then stop: no runs, no runs.csv
+  // Only this shard's runs (experiment_shards.hpp): the maps must be built already, the folder may
+  // hold other shards' work (a shard resumes its own), and a shard record replaces runs.csv.
+  Shard shard;
 };
 
 // Runs the whole experiment into request.out and writes runs.csv and curves.csv (not the report).
@@ -24,7 +28,8 @@ struct ExperimentRequest {
 // "adaptation_time_s", "threads"}; under mpirun, worker ranks return {"mpi_worker": rank}. With
 // maps_only: {"maps", "map_time_s", "map_cpu_s", "threads", "maps_only": true} once the maps are there.
 // Refuses a non-empty folder without resume (IoError), and a map that was built with another
-// config, robot or episode length than the experiment's (ConfigError).
+// config, robot or episode length than the experiment's (ConfigError). A shard refuses maps that
+// are missing or unfinished (StateError) and maps_only (InvalidArgument).
 nlohmann::json run_experiment(const ExperimentConfig& config, const ExperimentRequest& request);
 
 }  // namespace safeite::pipeline
