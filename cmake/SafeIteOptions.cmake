@@ -38,6 +38,7 @@ endfunction()
 # dashboard in headless Chromium driven by python3-selenium; skipped when they are missing).
 # render: headless OpenGL through EGL/Mesa, ffmpeg, Xvfb (docs/rendering.md).
 # The pytest suites of the Python module (python/tests) carry the label python.
+# slurm: scripts/slurm/ on a one-node Slurm cluster the test starts itself (tests/scripts/).
 function(safeite_add_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})

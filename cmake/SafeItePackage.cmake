@@ -32,8 +32,10 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS
 if(SAFEITE_PYTHON_DEB_DEPENDS)  # the safeite Python module (python/CMakeLists.txt)
   string(APPEND CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS ", ${SAFEITE_PYTHON_DEB_DEPENDS}")
 endif()
-# mpirun for MPI runs; `safe-ite render` opens libEGL at run time (dlopen) and encodes with ffmpeg.
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "openmpi-bin, ffmpeg, libegl1, libegl-mesa0, libgl1-mesa-dri")
+# mpirun for MPI runs; `safe-ite render` opens libEGL at run time (dlopen) and encodes with ffmpeg;
+# sbatch/srun for the Slurm job scripts (share/safe-ite/scripts/slurm, docs/cluster.md).
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS
+    "openmpi-bin, ffmpeg, libegl1, libegl-mesa0, libgl1-mesa-dri, slurm-client")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
     "A damaged robot finds a new, safe way to move in a handful of trials:\n"
     "MAP-Elites maps built in a MuJoCo simulation are the prior of Gaussian\n"

@@ -49,3 +49,11 @@ set_tests_properties(benchmark_frozen_defaults PROPERTIES LABELS cli TIMEOUT 60)
 add_test(NAME slurm_scripts
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_scripts.sh $<TARGET_FILE:safe-ite> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_scripts PROPERTIES LABELS cli TIMEOUT 300)
+# scripts/slurm/ on a real one-node Slurm cluster (slurmctld, slurmd, munged from Debian) that the
+# test starts on loopback and stops: an MPI map job, a 4-shard array and its merge, a requeued shard.
+# Skipped (77) without the packages or root. RUN_SERIAL: its node has every core.
+if(SAFEITE_WITH_MPI)  # its map job is an MPI job
+  add_test(NAME slurm_cluster
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_cluster.sh $<TARGET_FILE:safe-ite> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_cluster PROPERTIES LABELS "slurm;mpi" TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()

@@ -4,7 +4,7 @@
 # merged runs.csv (but for wall_time_s) must equal a one-process run's.
 # Usage: test_slurm_scripts.sh SAFE_ITE SOURCE_DIR
 set -uo pipefail
-safe_ite=$1
+safe_ite=$(readlink -f "$1")
 src=$(cd "$2" && pwd)
 slurm=$src/scripts/slurm
 tmp=$(mktemp -d)
