@@ -170,8 +170,25 @@ Damage Damage::named(const RobotModel& robot, const std::string& name_or_file) {
                     "' (known: intact, " + known + ") and not an existing YAML file");
 }
 
+Damage Damage::named(const RobotModel& robot, const std::string& name_or_file, const std::string& gap,
+                     std::uint64_t seed) {
+  const Damage damage = named(robot, name_or_file);
+  if (gap.empty()) return damage;
+  return damage.with_gap(GapProfile::named(robot, gap).draw_for_run(seed));
+}
+
+Damage Damage::with_gap(GapProfile gap) const {
+  if (!gap.resolved()) {
+    throw InvalidArgument("damage '" + name_ + "' with gap profile '" + gap.name() +
+                          "': the profile still has draws in it (resolve it with draw())");
+  }
+  Damage d = *this;
+  d.gap_ = std::move(gap);
+  return d;
+}
+
 ModelPtr Damage::apply(const RobotModel& robot) const {
-  if (changes_.empty()) return robot.model();
+  if (empty()) return robot.model();
   std::shared_ptr<mjModel> copy = copy_model(*robot.model());
   mjModel& m = *copy;
   bool inertia_changed = false;
@@ -207,6 +224,8 @@ ModelPtr Damage::apply(const RobotModel& robot) const {
     DataPtr d = make_data(m);
     mj_setConst(&m, d.get());
   }
+  // the damaged robot across the gap: the gap's scales act on the damaged values
+  if (!gap_.empty()) gap_.apply(m, robot);
   return copy;
 }
 

@@ -9,6 +9,7 @@
 #include "safeite/core/rng.hpp"
 #include "safeite/core/stats.hpp"
 #include "safeite/sim/controller.hpp"
+#include "safeite/sim/gap.hpp"
 
 namespace safeite::sim {
 
@@ -46,6 +47,11 @@ void Evaluator::set_duration(double seconds) {
     check_episode_steps("episode duration", seconds, model_->opt.timestep);
   }
   duration_ = seconds > 0 ? seconds : robot_->config().episode.duration;
+}
+
+void Evaluator::set_control_latency(int steps) {
+  check_range("control latency (steps)", steps, Range::count(0, kMaxLatencySteps));
+  latency_steps_ = steps;
 }
 
 void Evaluator::begin_trace() {
@@ -207,11 +213,14 @@ bool Evaluator::Episode::settle() {
   return ok_;
 }
 
-// The measured control steps, until `duration` or the first invalid state.
+// The measured control steps, until `duration` or the first invalid state. With a control latency of
+// L steps the actuators get the command of step k - L (the open-loop controller's targets at that
+// time), and the settled posture's before the first one arrives.
 void Evaluator::Episode::run(const PeriodicController& controller) {
+  const std::int64_t latency = ev_.latency_steps_;
   for (std::int64_t k = 0; k < n_steps_ && ok_; ++k) {
     const double t = static_cast<double>(k) * dt_;
-    controller.targets(t, d_->ctrl);
+    if (k >= latency) controller.targets(static_cast<double>(k - latency) * dt_, d_->ctrl);
     ok_ = step(t);
     if (!ok_) break;
     ++measured_;

@@ -12,7 +12,10 @@ ThreadedEvaluator::ThreadedEvaluator(const RobotModel& robot, const Damage& dama
   if (threads < 1)
     throw InvalidArgument("ThreadedEvaluator: threads must be >= 1, got " + std::to_string(threads));
   model_ = damage_.apply(robot);
-  for (int i = 0; i < threads; ++i) workers_.push_back(std::make_unique<Evaluator>(robot, model_));
+  for (int i = 0; i < threads; ++i) {
+    workers_.push_back(std::make_unique<Evaluator>(robot, model_));
+    workers_.back()->set_control_latency(damage_.gap().latency_steps());
+  }
 }
 
 ThreadedEvaluator::~ThreadedEvaluator() = default;
@@ -23,7 +26,9 @@ void ThreadedEvaluator::set_duration(double seconds) {
 
 std::vector<EvaluationResult> ThreadedEvaluator::evaluate(const std::vector<std::vector<double>>& params,
                                                           std::uint64_t first_eval_index,
-                                                          const NoiseConfig& noise, std::uint64_t seed) {
+                                                          const NoiseConfig& trial_noise,
+                                                          std::uint64_t seed) {
+  const NoiseConfig noise = damage_.gap().with_sensor_noise(trial_noise);
   noise.validate();
   for (std::size_t i = 0; i < params.size(); ++i) {
     try {

@@ -16,9 +16,11 @@
 // when the damage is applied: an unknown joint, actuator or body is a ConfigError naming the file
 // and the key.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "safeite/sim/gap.hpp"
 #include "safeite/sim/model_ptr.hpp"
 #include "safeite/sim/robot_model.hpp"
 
@@ -41,19 +43,31 @@ class Damage {
   // "none"/"intact" -> no damage; a name from the robot's `damages:` table; else a YAML file path.
   // Throws ConfigError listing the known names if it is neither.
   static Damage named(const RobotModel& robot, const std::string& name_or_file);
+  // The damage `name_or_file` across the gap profile `gap` (GapProfile::named; "" or "nominal": none),
+  // drawn for the run with `seed` (GapProfile::draw_for_run).
+  static Damage named(const RobotModel& robot, const std::string& name_or_file, const std::string& gap,
+                      std::uint64_t seed);
 
   const std::string& name() const { return name_; }
   const std::string& description() const { return description_; }
   const std::vector<Change>& changes() const { return changes_; }
-  bool empty() const { return changes_.empty(); }
+  // No change and no gap: the intact, nominal robot.
+  bool empty() const { return changes_.empty() && gap_.empty(); }
 
-  // The robot's model with this damage, as a new copy (the intact model itself if empty).
+  // This damage on a robot across a reality gap (gap.hpp): apply() makes the damage's changes, then
+  // the gap's model perturbations; evaluators take its latency and sensor noise from gap(). The
+  // profile must be resolved (GapProfile::draw); InvalidArgument otherwise. The name stays the damage's.
+  Damage with_gap(GapProfile gap) const;
+  const GapProfile& gap() const { return gap_; }
+
+  // The robot's model with this damage (and gap), as a new copy (the intact model itself if empty).
   ModelPtr apply(const RobotModel& robot) const;
 
  private:
   std::string name_ = "intact";
   std::string description_;
   std::vector<Change> changes_;
+  GapProfile gap_;
 };
 
 }  // namespace safeite::sim

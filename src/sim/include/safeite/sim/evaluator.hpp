@@ -46,6 +46,12 @@ class Evaluator {
   // beyond episode_seconds() or kMaxEpisodeSteps (robot.hpp).
   void set_duration(double seconds);
 
+  // Control latency (a gap profile's `latency`): the actuators receive at step k the command the
+  // controller gave at step k - steps, and hold the posture before that. 0 (the default): none.
+  // InvalidArgument beyond 0..kMaxLatencySteps (gap.hpp).
+  void set_control_latency(int steps);
+  int control_latency() const { return latency_steps_; }
+
   const RobotModel& robot() const { return *robot_; }
   const mjModel& model() const { return *model_; }
 
@@ -62,6 +68,7 @@ class Evaluator {
   StepObserver observer_;
   StepTrace* trace_ = nullptr;
   double duration_;
+  int latency_steps_ = 0;
   std::vector<double> force_;  // per-step summed normal force (N)
   // Settling holds the posture, so without initial-state or friction noise it ends in the same state
   // for every controller: it is simulated once per Evaluator and later episodes start from a copy

@@ -19,14 +19,16 @@ namespace safeite::sim {
 
 class ThreadedEvaluator {
  public:
-  // Applies `damage` to a copy of the robot's model once (names are validated here: ConfigError).
+  // Applies `damage` (and its gap) to a copy of the robot's model once (names are validated here:
+  // ConfigError).
   // threads >= 1. The RobotModel must outlive the ThreadedEvaluator.
   ThreadedEvaluator(const RobotModel& robot, const Damage& damage = Damage(), int threads = 1);
   ~ThreadedEvaluator();
   ThreadedEvaluator(const ThreadedEvaluator&) = delete;
   ThreadedEvaluator& operator=(const ThreadedEvaluator&) = delete;
 
-  // Evaluates every solution (each validated first: InvalidArgument naming the index). If an
+  // Evaluates every solution (each validated first: InvalidArgument naming the index), with the
+  // damage's gap (its latency, and its sensor noise added to `noise` when that is on). If an
   // evaluation throws, no further one is started and its exception is rethrown once every worker
   // has stopped (ThreadPool's rule).
   std::vector<EvaluationResult> evaluate(const std::vector<std::vector<double>>& params,
