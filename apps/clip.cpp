@@ -30,8 +30,9 @@ nlohmann::json write_clip(const pipeline::Gait& gait, const ClipOptions& options
   r.label = gait.label;
   r.threshold = gait.threshold;
   r.scripts = &python_scripts();
-  const render::Recording rec = render::write_gait_clip(
-      gait.robot, sim::Damage::named(gait.robot, gait.damage), gait.params, r, video, plot);
+  const render::Recording rec =
+      render::write_gait_clip(gait.robot, sim::Damage::named(gait.robot, gait.damage).with_gap(gait.gap),
+                              gait.params, r, video, plot);
   return nlohmann::json{{"speed", rec.result.speed}, {"safety", rec.result.safety}};
 }
 

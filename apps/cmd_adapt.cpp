@@ -56,7 +56,7 @@ std::string algorithm_help(const std::string& fallback) {
   return text;
 }
 
-// --map, --algo, --damage, --trials, --seed.
+// --map, --algo, --damage, --gap, --trials, --seed.
 void add_run_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
   const ite::AdaptConfig defaults{};
   cmd->add_option("--map", o->map, "Behavior-performance map (HDF5) from `safe-ite map build`")
@@ -68,10 +68,15 @@ void add_run_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
                   "Damage of the simulated robot: 'intact', a named damage of the robot (`safe-ite eval\n"
                   "--reference --damage all` lists them) or a damage YAML file; informative only for the\n"
                   "bridge and manual modes");
+  cmd->add_option(
+      "--gap", o->gap,
+      "Reality-gap profile of the simulated robot: a built-in one (gap-easy, gap-medium, gap-hard),\n"
+      "'nominal' or a profile YAML file; drawn from --seed, recorded in the log's header (a resume\n"
+      "draws it again the same; docs/reality-gap.md)");
   cmd->add_option("--trials", o->trials,
                   "Trial budget (default " + std::to_string(defaults.stopping.max_trials) + ", the paper's)")
       ->transform(app::in_range<int>(ite::adapt_field("stopping.max_trials").range));
-  cmd->add_option("--seed", o->seed, "Seed of the simulated robot's per-trial noise")
+  cmd->add_option("--seed", o->seed, "Seed of the simulated robot's per-trial noise and of its --gap draw")
       ->transform(app::in_range<std::uint64_t>(limits::seed()))
       ->capture_default_str();
 }

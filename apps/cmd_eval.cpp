@@ -38,7 +38,7 @@ void plot(const EvalOptions& f) {
       o.reference ? robot.config().reference : sim::parse_solution(o.params, "--params");
   render::PlotOptions options;
   options.threshold = f.threshold;
-  render::plot_gait(robot, sim::Damage::named(robot, o.damage), x, o.duration, f.plot, options,
+  render::plot_gait(robot, sim::Damage::named(robot, o.damage, o.gap, o.seed), x, o.duration, f.plot, options,
                     app::python_scripts());
   if (!o.json) std::cout << "plot:        " << f.plot << "\n";
 }
@@ -58,6 +58,11 @@ void setup_eval(CLI::App& app) {
                   "Damage: 'intact', a named damage of the robot file, a damage YAML file, or 'all' for a\n"
                   "table of the intact robot and every named damage (`--reference --damage all` lists them)")
       ->capture_default_str();
+  cmd->add_option(
+      "--gap", o->gap,
+      "Reality-gap profile: a built-in one of the robot (gap-easy, gap-medium, gap-hard), 'nominal'\n"
+      "or a profile YAML file; its ranges are drawn from --seed and the drawn profile printed\n"
+      "(docs/reality-gap.md)");
   cmd->add_option("--params", o->params,
                   "Controller parameters: comma-separated values in [0,1] (3 per joint + 1)");
   cmd->add_flag("--random", o->random, "Evaluate uniformly random controllers drawn from --seed");

@@ -76,6 +76,7 @@ void run_transfer(const TransferOptions& o) {
         if (!o.json) print_text(damage, j);
       });
   if (!o.csv.empty()) io::atomic_write_file(o.csv, result.csv());
+  if (!o.json && result.json.contains("gap")) std::printf("gap: %s\n", result.json["gap"].dump().c_str());
   if (o.json) std::cout << result.json.dump(2) << "\n";
 }
 
@@ -91,6 +92,13 @@ void setup(CLI::App& parent) {
   cmd->add_option("--damage", opts->request.damage,
                   "A named damage of the robot, a damage YAML file, or 'all'")
       ->required();
+  cmd->add_option(
+      "--gap", opts->request.gap,
+      "Reality-gap profile applied with every damage: a built-in one (gap-easy, gap-medium, gap-hard)\n"
+      "or a profile YAML file, drawn from --seed (docs/reality-gap.md); 'nominal': none");
+  cmd->add_option("--seed", opts->request.seed, "With --gap: the seed of the profile's draw")
+      ->transform(app::in_range<std::uint64_t>(limits::seed()))
+      ->capture_default_str();
   cmd->add_option("--robot", opts->request.robot,
                   "Robot: a YAML file or a built-in name (default: the one the map was built with)")
       ->transform(safeite::app::builtin_or_file("configs"));

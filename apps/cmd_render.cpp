@@ -42,8 +42,9 @@ void run_render(const RenderOptions& o) {
   request.label = gait.label;
   request.threshold = gait.threshold;
   request.scripts = &app::python_scripts();
-  const render::GaitVideo video = render::render_gait_video(
-      gait.robot, sim::Damage::named(gait.robot, gait.damage), gait.params, request, o.out);
+  const render::GaitVideo video =
+      render::render_gait_video(gait.robot, sim::Damage::named(gait.robot, gait.damage).with_gap(gait.gap),
+                                gait.params, request, o.out);
   if (!o.quiet) std::cout << render::gait_video_text(video, o.out);
 }
 

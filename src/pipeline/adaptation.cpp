@@ -79,13 +79,17 @@ std::unique_ptr<ite::Robot> make_robot(const AdaptRequest& o, Adaptation& a, con
     if (o.damage.empty()) throw InvalidArgument("--robot-mode sim needs --damage NAME|FILE (or 'intact')");
     std::string robot_path;
     a.sim_robot = std::make_unique<sim::RobotModel>(load_robot_for(a.map, o.robot_config, &robot_path));
-    const sim::Damage damage = sim::Damage::named(*a.sim_robot, o.damage);
+    // the gap is drawn from the run's seed, so a resume draws it again the same (the header checks it)
+    const sim::Damage damage = sim::Damage::named(*a.sim_robot, o.damage, o.gap, o.seed);
     const sim::NoiseConfig noise = o.noise ? a.sim_robot->config().noise : sim::NoiseConfig{};
     // The map's episode length, so that the trials measure what the map's elites were rated on.
-    robot_json = sim_robot_json(robot_path, o.damage, o.noise, a.map.episode_duration);
+    robot_json = sim_robot_json(robot_path, o.damage, o.noise, a.map.episode_duration, damage.gap());
     return std::make_unique<SimRobot>(*a.sim_robot, damage, names, thresholds, noise, o.seed,
                                       a.map.episode_duration);
   }
+  if (!o.gap.empty())
+    throw InvalidArgument("--gap perturbs the simulated robot: it needs --robot-mode sim, not " +
+                          o.robot_mode);
   robot_json = {{"mode", o.robot_mode}};
   if (!o.damage.empty()) robot_json["damage"] = o.damage;
   if (o.robot_mode == "bridge") {

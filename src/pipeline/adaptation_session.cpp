@@ -10,12 +10,14 @@
 namespace safeite::pipeline {
 
 nlohmann::json sim_robot_json(const std::string& robot_path, const std::string& damage, bool noise,
-                              double episode_duration) {
-  return {{"mode", "sim"},
-          {"robot", robot_path},
-          {"damage", damage},
-          {"noise", noise},
-          {"episode_duration", episode_duration}};  // 0: the robot file's
+                              double episode_duration, const sim::GapProfile& gap) {
+  nlohmann::json j = {{"mode", "sim"},
+                      {"robot", robot_path},
+                      {"damage", damage},
+                      {"noise", noise},
+                      {"episode_duration", episode_duration}};  // 0: the robot file's
+  if (!gap.empty()) j["gap"] = gap.to_json();
+  return j;
 }
 
 AdaptationSession::AdaptationSession(ite::Adapter adapter, ite::Robot& robot,

@@ -53,23 +53,30 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
 // A number of the summary JSON (null: NaN).
 double num(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
 
-void print_results(const EvalRequest& o, const sim::RobotModel& robot, const std::string& damage,
-                   std::size_t n_damages, const std::vector<sim::EvaluationResult>& results,
-                   std::ostream& out) {
+// A result as JSON, with the resolved gap profile when there is one.
+nlohmann::json result_json(const sim::EvaluationResult& r, const sim::Damage& damage) {
+  nlohmann::json j = r.to_json();
+  if (!damage.gap().empty()) j["gap"] = damage.gap().to_json();
+  return j;
+}
+
+void print_results(const EvalRequest& o, const sim::RobotModel& robot, const std::string& name,
+                   const sim::Damage& damage, std::size_t n_damages,
+                   const std::vector<sim::EvaluationResult>& results, std::ostream& out) {
   if (n_damages > 1) {
     const auto& r = results[0];
     if (o.json) {
-      auto j = r.to_json();
-      j["damage"] = damage;
+      auto j = result_json(r, damage);
+      j["damage"] = name;
       out << j.dump() << "\n";
     } else {
-      out << damage_table_row(damage, r);
+      out << damage_table_row(name, r);
     }
     return;
   }
   for (std::size_t i = 0; i < results.size(); ++i) {
     if (o.json) {
-      auto j = results[i].to_json();
+      auto j = result_json(results[i], damage);
       if (results.size() > 1) j["index"] = i;
       out << j.dump() << "\n";
     } else {
@@ -230,13 +237,17 @@ void run_eval(const EvalRequest& o, std::ostream& out) {
     throw InvalidArgument(
         "--plot draws one controller (--params or --reference) on one robot, not --damage all");
 
+  const sim::GapProfile gap = sim::Damage::named(robot, "intact", o.gap, o.seed).gap();
+  // the resolved profile is the same for every damage: one draw from --seed
+  if (!gap.empty() && !o.json) out << "gap:         " << gap.to_json().dump() << "\n";
   if (damages.size() > 1 && !o.json) {
     std::vector<std::string> groups;
     for (const auto& g : robot.config().contact_groups) groups.push_back(g.name);
     out << damage_table_header(groups);
   }
   for (const auto& name : damages) {
-    sim::ThreadedEvaluator batch(robot, sim::Damage::named(robot, name), threads);
+    const sim::Damage damage = sim::Damage::named(robot, name, o.gap, o.seed);
+    sim::ThreadedEvaluator batch(robot, damage, threads);
     if (o.duration > 0) batch.set_duration(o.duration);
     const auto t0 = std::chrono::steady_clock::now();
     const auto results = batch.evaluate(solutions, 0, noise, o.seed);
@@ -245,7 +256,7 @@ void run_eval(const EvalRequest& o, std::ostream& out) {
       const nlohmann::json j = eval_summary_json(results, wall, threads);
       out << (o.json ? j.dump() + "\n" : eval_summary_text(j));
     } else {
-      print_results(o, robot, name, damages.size(), results, out);
+      print_results(o, robot, name, damage, damages.size(), results, out);
     }
   }
 }

@@ -43,7 +43,8 @@ Gait from_map(const GaitSourceOptions& o) {
          o.damage.empty() ? "intact" : o.damage,
          o.threshold ? o.threshold : map.threshold,
          map.episode_duration,
-         ""};
+         "",
+         {}};
   g.params.assign(archive.solution_data(cell), archive.solution_data(cell) + archive.solution_dim());
   g.label = base_name(o.map) + " cell " + std::to_string(cell);
   if (qd::has_measure(archive, "speed"))
@@ -99,8 +100,13 @@ Gait from_log(const GaitSourceOptions& o) {
          damage,
          threshold,
          seconds.is_number() ? seconds.get<double>() : 0.0,
-         ""};
+         "",
+         {}};
   g.label = base_name(o.log) + " trial " + std::to_string(trial) + " (" + log.header.algorithm + ")";
+  // the run's own draw, exactly as its header recorded it (no re-draw: the profile file may have moved)
+  const auto gap = recorded(log.header, "robot", "gap");
+  if (o.gap.empty() && gap.is_object())
+    g.gap = sim::GapProfile::from_json(gap, o.log + ": header: robot.gap");
   return g;
 }
 
@@ -110,7 +116,8 @@ Gait from_params(const GaitSourceOptions& o) {
          o.damage.empty() ? "intact" : o.damage,
          o.threshold,
          0.0,
-         o.reference ? "reference gait" : "--params"};
+         o.reference ? "reference gait" : "--params",
+         {}};
   if (o.reference && g.robot.config().reference.empty())
     throw ConfigError(g.robot.config().file + ": no 'reference' gait defined for robot '" + g.robot.name() +
                       "'");
@@ -136,6 +143,7 @@ Gait resolve_gait(const GaitSourceOptions& o) {
     throw InvalidArgument("--threshold: expected a force > 0 in body weights");
   Gait g = !o.map.empty() ? from_map(o) : !o.log.empty() ? from_log(o) : from_params(o);
   sim::PeriodicController::validate(g.robot.config(), g.params);
+  if (!o.gap.empty()) g.gap = sim::GapProfile::named(g.robot, o.gap).draw_for_run(o.seed);
   return g;
 }
 

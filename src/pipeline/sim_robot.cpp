@@ -16,7 +16,7 @@ SimRobot::SimRobot(const sim::RobotModel& robot, const sim::Damage& damage,
                    std::vector<std::string> safety_measures, const std::vector<double>& thresholds,
                    sim::NoiseConfig noise, std::uint64_t seed, double duration)
     : robot_(robot),
-      damage_name_(damage.name()),
+      damage_name_(damage.gap().empty() ? damage.name() : damage.name() + ", gap " + damage.gap().name()),
       safety_measures_(std::move(safety_measures)),
       fallen_safety_(fallen_robot_safety(thresholds)),
       noise_(noise),

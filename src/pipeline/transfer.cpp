@@ -166,11 +166,12 @@ TransferResult run_transfer(const TransferRequest& o,
   result.damages = o.damage == "all" ? robot.damage_names() : std::vector<std::string>{o.damage};
   std::vector<sim::Damage> parsed;
   for (const auto& d : result.damages)
-    parsed.push_back(sim::Damage::named(robot, d));  // all names checked first
+    parsed.push_back(sim::Damage::named(robot, d, o.gap, o.seed));  // all names checked first
   result.json = {{"map", o.map},
                  {"robot", robot_path},
                  {"episode_duration", map.episode_duration},
                  {"damages", json::object()}};
+  if (!parsed.front().gap().empty()) result.json["gap"] = parsed.front().gap().to_json();
   ProgressLine progress(o.progress);
   for (std::size_t d = 0; d < parsed.size(); ++d) {
     result.rows.push_back(

@@ -25,6 +25,7 @@ Recording record_gait(const sim::RobotModel& robot, const sim::Damage& damage,
   rec.seconds = options.seconds > 0 ? options.seconds : robot.config().episode.duration;
 
   sim::Evaluator evaluator(robot, rec.model);
+  evaluator.set_control_latency(damage.gap().latency_steps());
   evaluator.set_duration(rec.seconds);
   evaluator.set_trace(&rec.trace);
   const double dt = rec.model->opt.timestep;

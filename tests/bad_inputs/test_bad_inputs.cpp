@@ -234,6 +234,54 @@ std::vector<Case> number_cases() {
   return c;
 }
 
+// Gap profiles (docs/reality-gap.md): refused where they enter, naming the file and key.
+std::vector<Case> gap_cases() {
+  std::vector<Case> c;
+  const std::vector<std::string> eval_gap = {"eval", "--reference", "--gap", "g.yaml"};
+  const auto gap_file = [](const std::string& body) { return write("g.yaml", "name: g\n" + body); };
+  c.push_back(
+      {"eval_gap_unknown_name",
+       {"eval", "--reference", "--gap", "gap-huge"},
+       "unknown gap profile 'gap-huge': not a built-in profile of robot 'icub_crawler' (known: nominal, "
+       "gap-easy, gap-hard, gap-medium)"});
+  c.push_back({"eval_gap_unknown_key", eval_gap, "g.yaml: unknown key 'frictoin'", 1,
+               gap_file("frictoin: {scale: 0.8}\n")});
+  c.push_back({"eval_gap_negative_scale", eval_gap, "g.yaml: mass.scale: expected [0.1, 10], got -1", 1,
+               gap_file("mass: {scale: -1}\n")});
+  c.push_back(
+      {"eval_gap_nan_scale", eval_gap, "g.yaml: friction.scale", 1, gap_file("friction: {scale: .nan}\n")});
+  c.push_back({"eval_gap_absurd_scale", eval_gap, "g.yaml: joint_damping.scale: expected [0.1, 10], got 1000",
+               1, gap_file("joint_damping: {scale: 1000}\n")});
+  c.push_back({"eval_gap_latency_too_long", eval_gap, "g.yaml: latency.steps: expected 0..100, got 5000", 1,
+               gap_file("latency: {steps: 5000}\n")});
+  c.push_back({"eval_gap_range_reversed", eval_gap, "g.yaml: mass.scale.uniform: expected lo <= hi", 1,
+               gap_file("mass: {scale: {uniform: [1.2, 0.8]}}\n")});
+  c.push_back({"eval_gap_unknown_body", eval_gap, "g.yaml: mass: unknown body 'tail' in the robot model", 1,
+               gap_file("mass: {scale: 1.1, bodies: [tail]}\n")});
+  c.push_back({"eval_gap_unknown_joint", eval_gap, "g.yaml: joint_armature: unknown joint 'wing'", 1,
+               gap_file("joint_armature: {scale: 1.1, joints: [wing]}\n")});
+  c.push_back({"adapt_gap_unknown_actuator",
+               {"adapt", "--map", "map.h5", "--damage", "locked_hip", "--gap", "g.yaml", "--log", "n.jsonl"},
+               "g.yaml: torque_limit: unknown actuator 'jet'",
+               1,
+               map_and("g.yaml", "name: g\ntorque_limit: {scale: 0.9, actuators: [jet]}\n")});
+  c.push_back({"adapt_gap_on_a_bridge",
+               {"adapt", "--map", "map.h5", "--robot-mode", "bridge", "--robot-cmd", "true", "--gap",
+                "gap-easy", "--log", "b.jsonl"},
+               "--gap perturbs the simulated robot: it needs --robot-mode sim",
+               1,
+               map_and("", "")});
+  c.push_back({"transfer_gap_bad_slope",
+               {"map", "transfer", "map.h5", "--damage", "locked_hip", "--gap", "g.yaml"},
+               "g.yaml: terrain.slope: expected [-30, 30], got 60",
+               1,
+               map_and("g.yaml", "name: g\nterrain: {slope: 60}\n")});
+  c.push_back({"render_gap_missing_file",
+               {"render", "--reference", "--gap", "nosuch.yaml", "--out", "x.png"},
+               "unknown gap profile 'nosuch.yaml'"});
+  return c;
+}
+
 std::vector<Case> catalogue() {
   const std::string p37 = params(37, "0.5");
   std::vector<Case> c;
@@ -794,6 +842,7 @@ std::vector<Case> catalogue() {
                1,
                write("bogus.h5", "not an HDF5 file\n")});
   for (Case& n : number_cases()) c.push_back(std::move(n));
+  for (Case& n : gap_cases()) c.push_back(std::move(n));
   return c;
 }
 

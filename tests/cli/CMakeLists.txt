@@ -1,5 +1,5 @@
 # End-to-end tests of `safe-ite map build` and `safe-ite adapt` through the real binary.
-safeite_add_test(NAME test_cli SOURCES test_cli.cpp test_cli_baselines.cpp LIBS safeite::core safeite::qd nlohmann_json::nlohmann_json LABELS cli TIMEOUT 600)
+safeite_add_test(NAME test_cli SOURCES test_cli.cpp test_cli_baselines.cpp test_cli_gap.cpp LIBS safeite::core safeite::qd nlohmann_json::nlohmann_json LABELS cli TIMEOUT 600)
 add_dependencies(test_cli safe-ite)
 target_compile_definitions(test_cli PRIVATE SAFEITE_PYTHON="${SAFEITE_PYTHON}")
 

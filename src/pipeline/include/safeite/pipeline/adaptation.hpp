@@ -31,6 +31,7 @@ struct AdaptRequest {
   std::vector<std::string> params;
   std::string robot_mode = "sim";        // --robot-mode: sim, bridge or manual
   std::string damage;                    // sim: required; otherwise informative
+  std::string gap;                       // sim: a gap profile name or file, drawn from `seed` ("": none)
   std::string robot_config;              // sim: robot YAML, --robot (empty: the map's)
   bool noise = true;                     // sim: the robot file's per-trial noise
   std::uint64_t seed = 0;                // sim: seed of the per-trial noise

@@ -15,12 +15,14 @@
 #include "safeite/ite/robot.hpp"
 #include "safeite/ite/summary.hpp"
 #include "safeite/ite/trial_log.hpp"
+#include "safeite/sim/gap.hpp"
 
 namespace safeite::pipeline {
 
-// What a log header records of a simulated robot.
+// What a log header records of a simulated robot; with a gap profile, its resolved draw as `gap`
+// (none without one, so the headers of runs without a gap are as they always were).
 nlohmann::json sim_robot_json(const std::string& robot_path, const std::string& damage, bool noise,
-                              double episode_duration);
+                              double episode_duration, const sim::GapProfile& gap = {});
 
 class AdaptationSession {
  public:

@@ -17,17 +17,18 @@ namespace safeite::pipeline {
 struct EvalRequest {
   std::string robot;              // robot YAML file; empty: the built-in crawler
   std::string damage = "intact";  // a damage name or file, or "all" (intact + every named damage)
-  std::string params;             // comma-separated controller parameters
-  bool random = false;            // `count` uniformly random controllers drawn from `seed`
-  bool reference = false;         // the robot file's reference gait
-  std::uint64_t seed = 0;         // random controllers and noise
-  int count = 1;                  // with `random`
-  int threads = 1;                // 0: every core
-  bool summary = false;           // statistics instead of each result
-  bool json = false;              // one JSON object per line
-  bool noise = false;             // the robot file's replicate noise
-  double duration = 0.0;          // s; 0: the robot file's
-  bool plot = false;              // a gait plot follows: one controller on one robot
+  std::string gap;         // a gap profile name or file (docs/reality-gap.md), drawn from `seed`; "": none
+  std::string params;      // comma-separated controller parameters
+  bool random = false;     // `count` uniformly random controllers drawn from `seed`
+  bool reference = false;  // the robot file's reference gait
+  std::uint64_t seed = 0;  // random controllers and noise
+  int count = 1;           // with `random`
+  int threads = 1;         // 0: every core
+  bool summary = false;    // statistics instead of each result
+  bool json = false;       // one JSON object per line
+  bool noise = false;      // the robot file's replicate noise
+  double duration = 0.0;   // s; 0: the robot file's
+  bool plot = false;       // a gait plot follows: one controller on one robot
 };
 
 // InvalidArgument naming the flag when the request is inconsistent (checked before loading anything).

@@ -9,12 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "safeite/sim/gap.hpp"
 #include "safeite/sim/robot_model.hpp"
 
 namespace safeite::pipeline {
 
 // The flags of a gait source (--params, --reference, --map, --cell, --best, --log, --trial,
-// --best-safe, --robot, --damage, --threshold): exactly one source.
+// --best-safe, --robot, --damage, --gap, --seed, --threshold): exactly one source.
 struct GaitSourceOptions {
   std::string params;
   bool reference = false;
@@ -24,8 +25,10 @@ struct GaitSourceOptions {
   std::string log;
   int trial = 0;
   bool best_safe = false;
-  std::string robot;   // override of the map's / log's robot file
-  std::string damage;  // override of the log's damage ("" = the log's, or intact)
+  std::string robot;       // override of the map's / log's robot file
+  std::string damage;      // override of the log's damage ("" = the log's, or intact)
+  std::string gap;         // override of the log's gap profile ("" = the log's resolved one, or none)
+  std::uint64_t seed = 0;  // the draw of `gap`
   std::optional<double> threshold;
 };
 
@@ -36,6 +39,7 @@ struct Gait {
   std::optional<double> threshold;  // BW
   double seconds = 0.0;             // episode length of the map or log; 0: the robot file's
   std::string label;                // where it comes from, for the overlay and messages
+  sim::GapProfile gap;              // resolved: --gap drawn from --seed, or the log's recorded one
 };
 
 // Resolves exactly one source (InvalidArgument if none or several; an empty cell, a trial not in

@@ -3,7 +3,8 @@
 // of the elite's controller on a damaged copy of the model, with the robot file's replicate noise
 // (initial state, friction, measurement) drawn from mix_seed(seed, trial). A noisy re-run k of the
 // recommended gait draws its noise from mix_seed(seed, rerun_evaluation_index(k)), a noise-free one
-// has none.
+// has none. A damage with a gap profile (sim::Damage::with_gap) is the damaged robot across that
+// gap: its model perturbations, latency and sensor noise (added to the trial noise) in every trial.
 
 #include <cstdint>
 #include <string>

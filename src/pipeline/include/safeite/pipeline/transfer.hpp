@@ -5,6 +5,7 @@
 // truth behind an adaptation experiment (`safe-ite map transfer`).
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -28,14 +29,19 @@ nlohmann::json analyse_transfer(const std::vector<CellOutcome>& rows, double thr
 struct TransferRequest {
   std::string map;
   std::string damage;  // a damage name of the robot, a damage YAML file, or "all"
-  std::string robot;   // robot YAML; empty: the one the map was built with
-  int threads = 0;     // 0: every core
+  // A gap profile name or file (docs/reality-gap.md), drawn from `seed`, applied with every damage:
+  // its model perturbations and latency (the re-runs are noise-free, so not its sensor noise).
+  std::string gap;
+  std::uint64_t seed = 0;
+  std::string robot;  // robot YAML; empty: the one the map was built with
+  int threads = 0;    // 0: every core
   int top = 30;
   bool progress = false;  // a progress line on stderr
 };
 
 struct TransferResult {
-  nlohmann::json json;  // {"map", "robot", "episode_duration", "damages": {name: analyse_transfer}}
+  // {"map", "robot", "episode_duration", ["gap": the resolved profile,] "damages": {name: analyse_transfer}}
+  nlohmann::json json;
   std::vector<std::string> damages;
   std::vector<std::vector<CellOutcome>> rows;  // per damage
   // damage,cell,map_speed,map_safety,valid,speed,safety (full precision)
