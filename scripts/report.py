@@ -90,6 +90,13 @@ def parse_revalidation(row, reval):
             row[c] = parse_flag(text) if c == reval["recovered"] else float(text)
 
 
+def condition(row):
+    """What a run's statistics group by: its damage, or "<damage>+<gap>" when the experiment lists
+    gap profiles (a `gap` column; the name of the run's log folder), so gaps are never pooled."""
+    gap = row.get("gap")
+    return f"{row['damage']}+{gap}" if gap else row["damage"]
+
+
 def read_runs(path, with_columns=False):
     """The rows of runs.csv with numbers parsed; with_columns: (rows, re-validation columns)."""
     if not os.path.exists(path):
@@ -109,6 +116,7 @@ def read_runs(path, with_columns=False):
                 row["map"] = int(row["map"])  # with replicate, the key that pairs runs across algorithms
                 row["replicate"] = int(row["replicate"])
                 parse_revalidation(row, reval)
+                row["damage"] = condition(row)
             except ValueError as e:
                 fail(f"{path}: line {i}: {e}")
             rows.append(row)
@@ -670,7 +678,7 @@ def plot_curves(curves_file, summary, path, algorithms=None):
     with open_curves(curves_file) as f:
         for row in csv.DictReader(f):
             v = float(row["best_safe_speed"]) if row["best_safe_speed"] != "" else math.nan
-            data[(row["damage"], row["algorithm"])][int(row["trial"])].append(v)
+            data[(condition(row), row["algorithm"])][int(row["trial"])].append(v)
     damages, algos = summary["damages"], summary["algorithms"]
     fig, axes = plt.subplots(1, len(damages), figsize=(3.2 * len(damages) + 0.6, 3.4), squeeze=False)
     for j, d in enumerate(damages):

@@ -85,7 +85,9 @@ long planned_runs(const std::string& experiment_yaml) {
     const auto maps = root.at("maps");
     const long n_maps =
         maps.has("seeds") ? static_cast<long>(maps.at("seeds").size()) : maps.get<long>("count");
-    return n_maps * static_cast<long>(root.at("damages").size()) *
+    // with `gaps:` every damage runs once per gap profile (docs/reality-gap.md)
+    const long n_gaps = root.has("gaps") ? static_cast<long>(root.at("gaps").size()) : 1;
+    return n_maps * n_gaps * static_cast<long>(root.at("damages").size()) *
            static_cast<long>(root.at("algorithms").size()) * root.get<long>("replicates");
   } catch (const std::exception&) {
     return -1;

@@ -162,7 +162,7 @@ void parse_adapt(const config::Node& root, ExperimentConfig& c) {
 
 ExperimentConfig load_experiment_config(const std::string& path) {
   const auto root = config::Node::load_file(path);
-  root.expect_keys({"maps", "damages", "algorithms", "replicates", "seed", "trials", "noise",
+  root.expect_keys({"maps", "damages", "gaps", "algorithms", "replicates", "seed", "trials", "noise",
                     "safety_measures", "adapt", "revalidation"});
   ExperimentConfig c;
   c.file = path;
@@ -175,6 +175,14 @@ ExperimentConfig load_experiment_config(const std::string& path) {
       throw InvalidArgument("must be a damage name of the robot (it names a log folder), not a file");
     }
   });
+  if (root.has("gaps")) {
+    c.gaps = parse_names(root, "gaps", "gap profile", "a", [&](const std::string& g) {
+      (void)sim::GapProfile::named(robot, g);
+      if (g.find_first_of("/+") != std::string::npos)
+        throw InvalidArgument(
+            "must be a built-in gap profile name of the robot (it names a log folder), not a file");
+    });
+  }
   c.algorithms = parse_names(root, "algorithms", "algorithm", "an",
                              [](const std::string& a) { (void)ite::find_algorithm(a); });
   c.replicates = root.get_in<int>("replicates", Range::count(1, kMaxReplicates), 20);
@@ -219,6 +227,7 @@ std::string resolved_yaml(const ExperimentConfig& c, const std::string& out, boo
   if (c.threshold_percentile >= 0) maps["threshold_percentile"] = c.threshold_percentile;
   root["maps"] = maps;
   root["damages"] = c.damages;
+  if (!c.gaps.empty()) root["gaps"] = c.gaps;  // absent without gaps: older folders resume
   root["algorithms"] = c.algorithms;
   root["replicates"] = c.replicates;
   root["seed"] = c.seed;
@@ -233,6 +242,7 @@ std::string resolved_yaml(const ExperimentConfig& c, const std::string& out, boo
   if (with_revalidation) root["revalidation"] = YAML::Load(revalidation_yaml(c.revalidation));
   for (auto* seq : {"seeds", "paths"}) root["maps"][seq].SetStyle(YAML::EmitterStyle::Flow);
   for (auto* seq : {"damages", "algorithms", "safety_measures"}) root[seq].SetStyle(YAML::EmitterStyle::Flow);
+  if (!c.gaps.empty()) root["gaps"].SetStyle(YAML::EmitterStyle::Flow);
   return "# Resolved by safe-ite experiment from " + absolute(c.file) + "\n" + config::to_yaml(root) + "\n";
 }
 

@@ -11,11 +11,16 @@ std::uint64_t replicate_seed(std::uint64_t base, int map, int replicate) {
 std::vector<RunSpec> plan_runs(const ExperimentConfig& c, const std::string& out) {
   const ExperimentLayout layout(out);
   std::vector<RunSpec> runs;
-  for (const auto& d : c.damages) {
-    for (const auto& a : c.algorithms) {
-      for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
-        for (int r = 1; r <= c.replicates; ++r) {
-          runs.push_back(RunSpec{d, a, k, r, replicate_seed(c.seed, k, r), layout.run_log(d, a, k, r)});
+  const std::vector<std::string> gaps = c.gaps.empty() ? std::vector<std::string>{""} : c.gaps;
+  for (const auto& g : gaps) {
+    for (const auto& d : c.damages) {
+      for (const auto& a : c.algorithms) {
+        for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
+          for (int r = 1; r <= c.replicates; ++r) {
+            RunSpec spec{d, g, a, k, r, replicate_seed(c.seed, k, r), ""};
+            spec.log = layout.run_log(spec.condition(), a, k, r);
+            runs.push_back(spec);
+          }
         }
       }
     }

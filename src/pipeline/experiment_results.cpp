@@ -1,5 +1,6 @@
 #include "safeite/pipeline/experiment_results.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 
@@ -44,9 +45,12 @@ std::string revalidation_columns(const ite::TrialLogContents& log) {
 }  // namespace
 
 void write_results(const std::vector<RunSpec>& runs, const std::string& out) {
-  std::string csv = std::string(kRunsCsvHeader) + "\n";
-  std::string curves = "damage,algorithm,map,replicate,trial,best_safe_speed\n";
+  const bool gaps = std::any_of(runs.begin(), runs.end(), [](const RunSpec& r) { return !r.gap.empty(); });
+  const std::string gap_header = gaps ? ",gap" : "";
+  std::string csv = std::string(kRunsCsvHeader) + gap_header + "\n";
+  std::string curves = "damage,algorithm,map,replicate,trial,best_safe_speed" + gap_header + "\n";
   for (const auto& r : runs) {
+    const std::string gap = gaps ? "," + field(r.gap) : "";
     const ite::TrialLogContents log = ite::read_trial_log(r.log);
     if (!log.summary) throw StateError(r.log + ": the run did not finish (no summary line)");
     const ite::Summary s = ite::summarize(log.trials, log.summary->value("stop_reason", ""));
@@ -57,11 +61,11 @@ void write_results(const std::vector<RunSpec>& runs, const std::string& out) {
            std::to_string(s.failed_trials) + "," +
            (s.first_safe_trial ? std::to_string(*s.first_safe_trial) : "") + "," +
            (s.best_safe ? std::to_string(s.best_safe->cell) : "") + "," + field(s.stop_reason) + "," +
-           num(log.summary->value("wall_time_s", 0.0)) + "," + revalidation_columns(log) + "\n";
+           num(log.summary->value("wall_time_s", 0.0)) + "," + revalidation_columns(log) + gap + "\n";
     std::optional<double> best;
     for (const auto& t : log.trials) {
       if (t.ok && t.safe && (!best || t.speed > *best)) best = t.speed;
-      curves += key + "," + std::to_string(t.trial) + "," + (best ? num(*best) : "") + "\n";
+      curves += key + "," + std::to_string(t.trial) + "," + (best ? num(*best) : "") + gap + "\n";
     }
   }
   const ExperimentLayout layout(out);

@@ -50,6 +50,7 @@ struct RunContext {
   const ExperimentConfig* config = nullptr;
   std::unique_ptr<sim::RobotModel> robot;
   std::map<std::string, sim::Damage> damages;
+  std::map<std::string, sim::GapProfile> gaps;  // as loaded: each run draws its own
   std::vector<MapForAdaptation> maps;
   std::vector<ite::MapPrior> priors;  // one per map, copied by each run's Adapter
   sim::NoiseConfig noise;
@@ -89,6 +90,7 @@ std::unique_ptr<RunContext> load_context(const ExperimentConfig& c, const std::s
   ctx->robot = std::make_unique<sim::RobotModel>(sim::RobotModel::load(c.map_build.robot));
   const sim::RobotModel& robot = *ctx->robot;
   for (const auto& d : c.damages) ctx->damages.emplace(d, sim::Damage::named(robot, d));
+  for (const auto& g : c.gaps) ctx->gaps.emplace(g, sim::GapProfile::named(robot, g));
   ctx->noise = c.noise ? robot.config().noise : sim::NoiseConfig{};
   for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
     ctx->maps.push_back(load_map_for_adaptation(map_path(c, out, k)));
@@ -109,14 +111,16 @@ RunAction run_one(const RunContext& ctx, const RunSpec& spec) {
   const ite::MapPrior& prior = ctx.priors.at(k);
   const double episode = ctx.maps.at(k).episode_duration;
   ite::Adapter adapter(prior, cfg, spec.seed);
-  SimRobot robot(*ctx.robot, ctx.damages.at(spec.damage), prior.safety_names, adapter.thresholds(), ctx.noise,
-                 spec.seed, episode);
+  // the run's gap draw comes from its seed: paired runs share it, and a resume draws it again the same
+  sim::Damage damage = ctx.damages.at(spec.damage);
+  if (!spec.gap.empty()) damage = damage.with_gap(ctx.gaps.at(spec.gap).draw_for_run(spec.seed));
+  SimRobot robot(*ctx.robot, damage, prior.safety_names, adapter.thresholds(), ctx.noise, spec.seed, episode);
   const nlohmann::json extra = {{"experiment", fs::absolute(c.file).lexically_normal().string()},
                                 {"map", spec.map},
                                 {"replicate", spec.replicate}};
   AdaptationSession session(std::move(adapter), robot,
-                            sim_robot_json(c.map_build.robot, spec.damage, c.noise, episode), spec.seed,
-                            extra, c.revalidation);
+                            sim_robot_json(c.map_build.robot, spec.damage, c.noise, episode, damage.gap()),
+                            spec.seed, extra, c.revalidation);
   const AdaptationSession::Start start = session.open(spec.log);
   if (start == AdaptationSession::Start::kFinished) return RunAction::kSkipped;
   session.run();

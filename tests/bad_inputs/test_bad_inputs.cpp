@@ -784,6 +784,17 @@ std::vector<Case> catalogue() {
   c.push_back({"experiment_map_other_episode_length", experiment,
                "was built with another map config than map 1's (episode_duration: 1 vs 2", 1,
                experiment_on_map("  episode_duration: 2.0\n", tiny_map_config())});
+  c.push_back({"experiment_gap_unknown", experiment, "exp.yaml: gaps[1]: unknown gap profile 'gap-extreme'",
+               1, [&](const fs::path& dir, const fs::path& fx) {
+                 experiment_on_map("", tiny_map_config())(dir, fx);
+                 spit(dir / "exp.yaml", slurp(dir / "exp.yaml") + "gaps: [gap-easy, gap-extreme]\n");
+               }});
+  c.push_back({"experiment_gap_file", experiment, "exp.yaml: gaps[0]: must be a built-in gap profile name", 1,
+               [&](const fs::path& dir, const fs::path& fx) {
+                 experiment_on_map("", tiny_map_config())(dir, fx);
+                 spit(dir / "g.yaml", "name: g\nfriction: {scale: 0.9}\n");
+                 spit(dir / "exp.yaml", slurp(dir / "exp.yaml") + "gaps: [./g.yaml]\n");
+               }});
   c.push_back({"experiment_map_other_budget", experiment, "(evaluations: 300 vs 200", 1,
                experiment_on_map("  evaluations: 200\n", tiny_map_config())});
   c.push_back({"experiment_map_other_grid", experiment, "(archive (grid, measures or replacement rule)", 1,

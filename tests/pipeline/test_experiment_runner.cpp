@@ -346,6 +346,90 @@ TEST(ExperimentRunner, AFolderFromBeforeReValidationResumesAndGetsItsReRuns) {
   EXPECT_EQ(io::read_file(ExperimentLayout(out).resolved_config()), to_yaml(c, out)) << "it gets the key";
 }
 
+// gaps: [nominal, gap-test] (the test robot's profile, tests/data/robots/gaps/quadruped/): every run
+// adapts on gap + damage in logs/<damage>+<gap>/, its header records the drawn profile, runs.csv and
+// curves.csv end with a gap column; the nominal runs are the runs of the config without `gaps:`.
+ExperimentConfig gap_experiment(const std::string& dir, const std::string& gaps_line) {
+  write_text(dir + "/map.yaml", testing::map_config_yaml(40, 20));
+  write_text(dir + "/experiment.yaml",
+             "maps:\n  config: map.yaml\n  seeds: [5]\n  paths: [map.h5]\n"
+             "damages: [intact]\nalgorithms: [site]\nreplicates: 2\nseed: 3\ntrials: 3\nnoise: true\n" +
+                 gaps_line);
+  return load_experiment_config(dir + "/experiment.yaml");
+}
+
+TEST(ExperimentRunner, GapsGiveEachRunItsDrawnProfileAndAGapColumn) {
+  const std::string dir = scratch("runner_gaps");
+  const ExperimentConfig c = gap_experiment(dir, "gaps: [nominal, gap-test]\n");
+  const std::string out = dir + "/out";
+  run(c, out, false);
+  const std::vector<RunSpec> plan = plan_runs(c, out);
+  ASSERT_EQ(plan.size(), 4u);
+  std::vector<nlohmann::json> draws;
+  for (const RunSpec& r : plan) {
+    EXPECT_EQ(fs::relative(r.log, out).string(),
+              "logs/intact+" + r.gap + "/site/map1_rep" + std::to_string(r.replicate) + ".jsonl");
+    const ite::TrialLogContents log = ite::read_trial_log(r.log);
+    const nlohmann::json& robot = log.header.config["robot"];
+    EXPECT_EQ(robot["damage"], "intact");
+    if (r.gap == "nominal") {
+      EXPECT_FALSE(robot.contains("gap")) << "a nominal run records no gap";
+      continue;
+    }
+    ASSERT_TRUE(robot.contains("gap")) << r.log;
+    EXPECT_EQ(robot["gap"]["name"], "gap-test");
+    EXPECT_TRUE(robot["gap"]["mass"]["scale"].is_number()) << "the resolved draw, not the range";
+    draws.push_back(robot["gap"]);
+  }
+  ASSERT_EQ(draws.size(), 2u);
+  EXPECT_NE(draws[0], draws[1]) << "replicates have different seeds, so different draws";
+  const auto rows = lines_of(ExperimentLayout(out).runs_csv());
+  EXPECT_EQ(rows[0], std::string(kRunsCsvHeader) + ",gap");
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    EXPECT_EQ(fields_of(rows[i + 1]).front(), "intact");
+    EXPECT_EQ(fields_of(rows[i + 1]).back(), plan[i].gap);
+  }
+  const auto curves = lines_of(ExperimentLayout(out).curves_csv());
+  EXPECT_EQ(curves[0], "damage,algorithm,map,replicate,trial,best_safe_speed,gap");
+  EXPECT_EQ(fields_of(curves.back()).back(), "gap-test");
+  EXPECT_NE(io::read_file(ExperimentLayout(out).resolved_config()).find("gaps: [nominal, gap-test]"),
+            std::string::npos);
+
+  // Without `gaps:` nothing of this: no gap column, logs under logs/<damage>/, no `gaps` key; and the
+  // nominal runs above are these runs, trial for trial.
+  const std::string plain_dir = scratch("runner_no_gaps");
+  const ExperimentConfig plain = gap_experiment(plain_dir, "");
+  run(plain, plain_dir + "/out", false);
+  EXPECT_EQ(lines_of(ExperimentLayout(plain_dir + "/out").runs_csv())[0], kRunsCsvHeader);
+  EXPECT_EQ(io::read_file(ExperimentLayout(plain_dir + "/out").resolved_config()).find("\ngaps:"),
+            std::string::npos);
+  const std::vector<RunSpec> plain_plan = plan_runs(plain, plain_dir + "/out");
+  ASSERT_EQ(plain_plan.size(), 2u);
+  for (std::size_t i = 0; i < plain_plan.size(); ++i) {
+    EXPECT_EQ(fs::relative(plain_plan[i].log, plain_dir + "/out").string(),
+              "logs/intact/site/map1_rep" + std::to_string(i + 1) + ".jsonl");
+    EXPECT_EQ(outcome_of(plain_plan[i].log), outcome_of(plan[i].log)) << "nominal is no gap";
+  }
+}
+
+// A run with a gap killed after its first trial resumes with the same draw (the header check would
+// refuse another) to the uninterrupted run.
+TEST(ExperimentRunner, AKilledRunWithAGapResumesWithTheSameDraw) {
+  const std::string dir = scratch("runner_gap_resume");
+  const ExperimentConfig c = gap_experiment(dir, "gaps: [gap-test]\n");
+  const std::string out = dir + "/out";
+  run(c, out, false);
+  const std::vector<RunSpec> plan = plan_runs(c, out);
+  const std::vector<nlohmann::json> whole = outcome_of(plan[1].log);
+  const nlohmann::json header = ite::read_trial_log(plan[1].log).header.config;
+  const std::vector<std::string> lines = lines_of(plan[1].log);
+  write_text(plan[1].log, lines[0] + "\n" + lines[1] + "\n");
+  const nlohmann::json j = run(c, out, true, 1);
+  EXPECT_EQ(j["runs_resumed"], 1);
+  EXPECT_EQ(outcome_of(plan[1].log), whole);
+  EXPECT_EQ(ite::read_trial_log(plan[1].log).header.config, header);
+}
+
 TEST(ExperimentRunner, RefusalsNameTheFolderTheConfigOrTheRun) {
   const std::string dir = scratch("runner_refusals");
   const ExperimentConfig c = tiny_experiment(dir);

@@ -38,7 +38,7 @@ class ExperimentScanner {
   std::map<std::string, Run> runs_;  // by path
 };
 
-// Total runs planned by a resolved experiment.yaml (maps x damages x algorithms x replicates), or
+// Total runs planned by a resolved experiment.yaml (maps x [gaps x] damages x algorithms x replicates), or
 // -1 if the file is missing or does not say.
 long planned_runs(const std::string& experiment_yaml);
 

@@ -19,9 +19,12 @@ struct ExperimentConfig {
   std::vector<std::uint64_t> map_seeds;  // one map per seed
   std::vector<std::string> map_paths;    // one per map; empty: <out>/maps/map<k>.h5
   std::vector<std::string> damages;      // names known to the robot (sim::Damage::named)
-  std::vector<std::string> algorithms;   // ite::algorithm_names()
-  int replicates = 20;                   // per map
-  std::uint64_t seed = 1;                // base of the replicate seeds (replicate_seed)
+  // gaps: gap profile names of the robot (sim::GapProfile::named; "nominal" for none): each run adapts
+  // on gap + damage. Empty (no `gaps:` key): no gap, and the folder's files are as they always were.
+  std::vector<std::string> gaps;
+  std::vector<std::string> algorithms;  // ite::algorithm_names()
+  int replicates = 20;                  // per map
+  std::uint64_t seed = 1;               // base of the replicate seeds (replicate_seed)
   int trials = 30;
   bool noise = true;                         // the robot file's per-trial noise
   std::vector<std::string> safety_measures;  // empty: the map's threshold measure
@@ -37,7 +40,7 @@ struct ExperimentConfig {
   ite::RevalidationPlan revalidation = ite::RevalidationPlan::sim_default();
 };
 
-// Parses and validates eagerly (unknown keys, damage and algorithm names, the map config, the robot):
+// Parses and validates eagerly (unknown keys, damage, gap and algorithm names, the map config, the robot):
 // ConfigError naming the file and key.
 ExperimentConfig load_experiment_config(const std::string& path);
 // The resolved config as YAML (absolute paths, every value filled in); `out` resolves default map paths.

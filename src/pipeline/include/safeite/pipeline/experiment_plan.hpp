@@ -1,6 +1,6 @@
 #pragma once
-// The runs of an experiment: one per (damage, algorithm, map, replicate), each with its noise seed
-// and trial log.
+// The runs of an experiment: one per (damage, algorithm, map, replicate), and per gap profile when the
+// config lists `gaps:`, each with its noise seed and trial log.
 
 #include <cstdint>
 #include <string>
@@ -16,14 +16,18 @@ std::uint64_t replicate_seed(std::uint64_t base, int map, int replicate);
 
 struct RunSpec {
   std::string damage;
+  std::string gap;  // a gap profile name ("" without `gaps:`); its draw comes from `seed`
   std::string algorithm;
   int map = 1;        // 1-based
   int replicate = 1;  // 1-based
   std::uint64_t seed = 0;
-  std::string log;  // ExperimentLayout::run_log: <out>/logs/<damage>/<algorithm>/map<k>_rep<r>.jsonl
+  std::string log;  // ExperimentLayout::run_log: <out>/logs/<condition>/<algorithm>/map<k>_rep<r>.jsonl
+  // The folder name of the run's robot: the damage, or "<damage>+<gap>" with a gap.
+  std::string condition() const { return gap.empty() ? damage : damage + "+" + gap; }
 };
 
-// Every run, in a fixed order (damage, algorithm, map, replicate).
+// Every run, in a fixed order ([gap,] damage, algorithm, map, replicate). Paired runs of a gap share
+// its draw: it comes from the replicate's seed, like the trial noise.
 std::vector<RunSpec> plan_runs(const ExperimentConfig& config, const std::string& out);
 
 }  // namespace safeite::pipeline

@@ -19,6 +19,8 @@ inline constexpr const char* kRunsCsvHeader =
 
 // Reads every run's log and writes <out>/runs.csv and <out>/curves.csv (StateError if a run has
 // not finished). runs.csv's columns after wall_time_s are the re-validation's (docs/experiment.md).
+// When the runs have gap profiles (`gaps:`), both tables end with a `gap` column; otherwise they
+// have none, as before gaps existed.
 void write_results(const std::vector<RunSpec>& runs, const std::string& out);
 
 // Runs scripts/report.py on `dir` with `scripts` (the CLI's: apps/python_scripts.hpp). Throws
