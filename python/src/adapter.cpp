@@ -504,26 +504,27 @@ void bind_simulated_robot(py::module_& m) {
       .def(py::init([](const std::shared_ptr<PyMap>& map, const std::string& damage, std::uint64_t seed,
                        bool noise, const std::optional<std::string>& robot,
                        const std::optional<std::vector<std::string>>& safety_measures,
-                       const std::optional<std::vector<double>>& thresholds) {
+                       const std::optional<std::vector<double>>& thresholds,
+                       const std::optional<std::string>& gap) {
              auto s = std::make_unique<PySimulatedRobot>();
              std::string path;
              s->robot = std::make_unique<sim::RobotModel>(robot_for_map(map->map, robot.value_or(""), &path));
              const ite::MapPrior prior =
                  map_prior(map->map, safety_measures.value_or(std::vector<std::string>{}),
                            thresholds.value_or(std::vector<double>{}));
-             s->trials = simulated_trial_robot(*s->robot, damage, prior.safety_names, prior.thresholds, noise,
-                                               seed, map->map.episode_duration);
-             s->info = {{"mode", "sim"},
-                        {"robot", path},
-                        {"damage", damage},
-                        {"noise", noise},
-                        {"episode_duration", map->map.episode_duration}};
+             s->trials =
+                 simulated_trial_robot(*s->robot, damage, gap.value_or(""), prior.safety_names,
+                                       prior.thresholds, noise, seed, map->map.episode_duration, &s->info);
+             s->info["robot"] = path;
              return s;
            }),
            py::arg("map"), py::arg("damage"), py::arg("seed") = 0, py::arg("noise") = true,
            py::arg("robot") = py::none(), py::arg("safety_measures") = py::none(),
-           py::arg("thresholds") = py::none(),
-           "The map's robot (or `robot`) under `damage`; trial t's noise is drawn from mix_seed(seed, t).")
+           py::arg("thresholds") = py::none(), py::arg("gap") = py::none(),
+           "The map's robot (or `robot`) under `damage`, across the reality-gap profile `gap` (name or YAML\n"
+           "file) drawn from `seed`, as `safe-ite adapt --gap`; trial t's noise is drawn from mix_seed(seed, "
+           "t).\n"
+           "`info` records the drawn profile as `gap`.")
       .def(
           "__call__",
           [](PySimulatedRobot& s, const ite::Proposal& p) {

@@ -3,6 +3,7 @@
 
 #include "from_apps.hpp"
 
+#include "safeite/pipeline/adaptation_session.hpp"
 #include "safeite/pipeline/map_build_config.hpp"
 #include "safeite/pipeline/map_builder.hpp"
 #include "safeite/pipeline/map_for_adaptation.hpp"
@@ -24,12 +25,14 @@ sim::RobotModel robot_for_map(const LoadedMap& map, const std::string& robot_pat
 }
 
 std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::RobotModel& robot, const std::string& damage,
+                                                  const std::string& gap,
                                                   const std::vector<std::string>& safety_measures,
                                                   const std::vector<double>& thresholds, bool noise,
-                                                  std::uint64_t seed, double duration) {
+                                                  std::uint64_t seed, double duration, nlohmann::json* info) {
   const sim::NoiseConfig n = noise ? robot.config().noise : sim::NoiseConfig{};
-  return std::make_unique<pipeline::SimRobot>(robot, sim::Damage::named(robot, damage), safety_measures,
-                                              thresholds, n, seed, duration);
+  const sim::Damage d = sim::Damage::named(robot, damage, gap, seed);
+  if (info) *info = pipeline::sim_robot_json(robot.config().file, damage, noise, duration, d.gap());
+  return std::make_unique<pipeline::SimRobot>(robot, d, safety_measures, thresholds, n, seed, duration);
 }
 
 nlohmann::json build_map(const BuildRequest& r) {

@@ -33,10 +33,12 @@ sim::RobotModel robot_for_map(const LoadedMap& map, const std::string& robot_pat
                               std::string* resolved_path);
 // The damaged simulated robot of `safe-ite adapt --robot-mode sim` (fallen robot: speed 0, safety 2x
 // threshold); `robot` must outlive it.
+// `gap` ("" none) is drawn from `seed`; *info (if given) receives what `adapt` records of the robot.
 std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::RobotModel& robot, const std::string& damage,
+                                                  const std::string& gap,
                                                   const std::vector<std::string>& safety_measures,
                                                   const std::vector<double>& thresholds, bool noise,
-                                                  std::uint64_t seed, double duration);
+                                                  std::uint64_t seed, double duration, nlohmann::json* info);
 
 struct BuildRequest {
   std::string config;  // map config YAML

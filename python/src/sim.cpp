@@ -16,6 +16,7 @@
 #include "safeite/core/rng.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/evaluator.hpp"
+#include "safeite/sim/gap.hpp"
 #include "safeite/sim/robot_model.hpp"
 #include "safeite/sim/threaded_evaluator.hpp"
 
@@ -30,26 +31,41 @@ struct PyRobotModel {
   // two Python threads from sharing one mjData.
   std::mutex mutex;
   std::map<std::string, std::unique_ptr<sim::Evaluator>> evaluators;
+  std::map<std::string, std::unique_ptr<sim::GapProfile>> gaps;  // each evaluator's resolved gap
 
   sim::NoiseConfig noise(bool on) const { return on ? robot.config().noise : sim::NoiseConfig{}; }
 };
 
 std::string damage_name(const std::optional<std::string>& damage) { return damage ? *damage : "intact"; }
 
+// The damage across the gap profile (if any) drawn from `seed`, as `safe-ite eval --gap --seed`.
+sim::Damage condition(const PyRobotModel& r, const std::string& damage, const std::optional<std::string>& gap,
+                      std::uint64_t seed) {
+  return sim::Damage::named(r.robot, damage, gap.value_or(""), seed);
+}
+
 sim::EvaluationResult evaluate(PyRobotModel& r, const std::vector<double>& params, const std::string& damage,
-                               std::uint64_t seed, bool noise, std::uint64_t index, double duration) {
+                               const std::optional<std::string>& gap, std::uint64_t seed, bool noise,
+                               std::uint64_t index, double duration) {
   std::lock_guard<std::mutex> lock(r.mutex);
-  auto& ev = r.evaluators[damage];
+  // a gap's draw depends on the seed, so its evaluator is kept per (damage, gap, seed)
+  const std::string key = gap ? damage + "\n" + *gap + "\n" + std::to_string(seed) : damage;
+  auto& ev = r.evaluators[key];
+  std::unique_ptr<sim::GapProfile>& drawn = r.gaps[key];
   if (!ev) {
     try {
-      ev = std::make_unique<sim::Evaluator>(r.robot, sim::Damage::named(r.robot, damage).apply(r.robot));
+      const sim::Damage d = condition(r, damage, gap, seed);
+      ev = std::make_unique<sim::Evaluator>(r.robot, d.apply(r.robot));
+      ev->set_control_latency(d.gap().latency_steps());
+      drawn = std::make_unique<sim::GapProfile>(d.gap());
     } catch (...) {
-      r.evaluators.erase(damage);
+      r.evaluators.erase(key);
+      r.gaps.erase(key);
       throw;
     }
   }
   ev->set_duration(duration);
-  return ev->evaluate(params, r.noise(noise), mix_seed(seed, index));
+  return ev->evaluate(params, drawn->with_sensor_noise(r.noise(noise)), mix_seed(seed, index));
 }
 
 double duration_arg(const std::optional<double>& d) {
@@ -105,22 +121,24 @@ void def_robot_evaluation(RobotClass& cls) {
           "evaluate",
           [](PyRobotModel& r, py::handle params, const std::optional<std::string>& damage,
              std::optional<std::uint64_t> seed, bool noise, std::uint64_t index,
-             std::optional<double> duration) {
+             std::optional<double> duration, const std::optional<std::string>& gap) {
             const auto p = vector_arg(params, "params", static_cast<std::ptrdiff_t>(r.robot.num_params()));
             const double d = duration_arg(duration);
             py::gil_scoped_release release;
-            return evaluate(r, p, damage_name(damage), seed.value_or(0), noise, index, d);
+            return evaluate(r, p, damage_name(damage), gap, seed.value_or(0), noise, index, d);
           },
           py::arg("params"), py::arg("damage") = py::none(), py::arg("seed") = py::none(),
           py::arg("noise") = false, py::arg("index") = 0, py::arg("duration") = py::none(),
-          "One episode of a controller (params in [0, 1]), intact or under a damage (name or YAML file).\n"
+          py::arg("gap") = py::none(),
+          "One episode of a controller (params in [0, 1]), intact or under a damage (name or YAML file),\n"
+          "across a reality-gap profile `gap` (name or YAML file) drawn from `seed` (gap_profile shows it).\n"
           "Noise (noise=True: the robot file's replicate noise) is drawn from mix_seed(seed, index).\n"
           "Runs without the GIL.")
       .def(
           "evaluate_batch",
           [](PyRobotModel& r, py::handle params, const std::optional<std::string>& damage,
              std::optional<std::uint64_t> seed, bool noise, std::uint64_t first_index, int threads,
-             std::optional<double> duration) {
+             std::optional<double> duration, const std::optional<std::string>& gap) {
             const RowMatrix p =
                 matrix_arg(params, "params", static_cast<std::ptrdiff_t>(r.robot.num_params()));
             if (threads < 0)
@@ -133,16 +151,17 @@ void def_robot_evaluation(RobotClass& cls) {
             const int n =
                 threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
             py::gil_scoped_release release;
-            sim::ThreadedEvaluator batch(r.robot, sim::Damage::named(r.robot, dn),
+            sim::ThreadedEvaluator batch(r.robot, condition(r, dn, gap, seed.value_or(0)),
                                          std::max(1, std::min<int>(n, static_cast<int>(rows.size()))));
             batch.set_duration(d);
             return batch.evaluate(rows, first_index, r.noise(noise), seed.value_or(0));
           },
           py::arg("params"), py::arg("damage") = py::none(), py::arg("seed") = py::none(),
           py::arg("noise") = false, py::arg("first_index") = 0, py::arg("threads") = 0,
-          py::arg("duration") = py::none(),
+          py::arg("duration") = py::none(), py::arg("gap") = py::none(),
           "Evaluates every row of a 2-D array on `threads` threads (0: every core) without the GIL;\n"
-          "row i draws its noise from mix_seed(seed, first_index + i), as `safe-ite eval`.");
+          "row i draws its noise from mix_seed(seed, first_index + i), as `safe-ite eval`; `gap` as "
+          "evaluate's.");
 }
 
 // The robot file's settings as attributes, and repr.
@@ -150,6 +169,19 @@ void def_robot_attributes(RobotClass& cls) {
   cls.def_property_readonly(
          "damages", [](const PyRobotModel& r) { return r.robot.damage_names(); },
          "Names of the robot's damages.")
+      .def_property_readonly(
+          "gaps", [](const PyRobotModel& r) { return sim::GapProfile::builtin_names(r.robot); },
+          "Names of the robot's built-in reality-gap profiles (configs/gaps/<robot>/).")
+      .def(
+          "gap_profile",
+          [](const PyRobotModel& r, const std::string& gap, std::optional<std::uint64_t> seed) {
+            const sim::GapProfile g = sim::GapProfile::named(r.robot, gap);
+            return from_json((seed ? g.draw_for_run(*seed) : g).to_json());
+          },
+          py::arg("gap"), py::arg("seed") = py::none(),
+          "A reality-gap profile (name or YAML file) as a dict: as written, or drawn for the run with "
+          "`seed`\n"
+          "(what `safe-ite adapt --gap G --seed S` records in its log header).")
       .def_property_readonly(
           "name", [](const PyRobotModel& r) { return r.robot.name(); }, "The robot's name.")
       .def_property_readonly(

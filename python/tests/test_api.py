@@ -90,6 +90,20 @@ def test_robot_evaluate(robot):
     assert [x.speed for x in batch] == [a.speed, b.speed]
 
 
+def test_gap_profiles(robot):
+    assert robot.gaps == ["gap-easy", "gap-hard", "gap-medium"]
+    written = robot.gap_profile("gap-hard")
+    assert written["mass"]["scale"] == {"uniform": [0.7, 1.3]}
+    a, b, c = (robot.gap_profile("gap-hard", seed=s) for s in (1, 1, 2))
+    assert a == b and a != c, "a draw depends on the seed alone"
+    assert 0.7 <= a["mass"]["scale"] <= 1.3 and a["latency"]["steps"] in (0, 1, 2, 3)
+    plain = robot.evaluate(robot.reference, duration=1.0)
+    gapped = robot.evaluate(robot.reference, gap="gap-hard", seed=1, duration=1.0)
+    assert gapped.speed != plain.speed
+    assert robot.evaluate(robot.reference, gap="gap-hard", seed=1, duration=1.0).speed == gapped.speed
+    assert robot.evaluate(robot.reference, gap="nominal", duration=1.0).speed == plain.speed
+
+
 def test_adapter_ask_tell(small_map):
     ad = safeite.Adapter(small_map, algorithm="site", trials=4)
     assert ad.algorithm == "site" and ad.num_candidates == len(small_map) and ad.safety_names == ["safety"]

@@ -43,6 +43,24 @@ def test_robot_files_same_messages_as_cli(tmp_path):
     assert "no_such_builtin" in str(e.value)
 
 
+@pytest.mark.parametrize("body, words", [
+    ("mass: {scale: -1}\n", "mass.scale: expected [0.1, 10], got -1"),
+    ("latency: {steps: 1000}\n", "latency.steps: expected 0..100, got 1000"),
+    ("mass: {scale: 1.1, bodies: [tail]}\n", "mass: unknown body 'tail' in the robot model"),
+    ("friction: {scael: 1}\n", "scael"),
+])
+def test_gap_profiles_same_messages_as_cli(robot, tmp_path, body, words):
+    bad = tmp_path / "g.yaml"
+    bad.write_text("name: g\n" + body)
+    for call in (lambda: robot.evaluate(robot.reference, gap=str(bad)), lambda: robot.gap_profile(str(bad))):
+        with pytest.raises(safeite.ConfigError) as e:
+            call()
+        assert words in str(e.value)
+        assert str(e.value) == cli_error("eval", "--reference", "--gap", bad)
+    with pytest.raises(safeite.ConfigError, match="unknown gap profile 'gap-none-such'"):
+        robot.evaluate(robot.reference, gap="gap-none-such")
+
+
 @pytest.mark.parametrize("params, exc, words", [
     ([0.5] * 3, ValueError, "37"),
     ([[0.5] * 37], ValueError, "1-D"),

@@ -89,3 +89,37 @@ def test_resume_continues_the_same_run(small_map, tmp_path):
     # A finished log is refused, as by the CLI.
     with __import__("pytest").raises(safeite.StateError):
         safeite.Adapter(small_map, algorithm="site", trials=5).resume(str(log))
+
+
+def test_evaluate_with_a_gap_equals_cli(robot):
+    r = run_cli("eval", "--reference", "--damage", "locked_hip", "--gap", "gap-hard", "--seed", 3, "--noise",
+                "--duration", 1.5, "--json")
+    cli = json.loads(r.stdout)
+    py = robot.evaluate(robot.reference, damage="locked_hip", gap="gap-hard", seed=3, noise=True,
+                        duration=1.5).to_dict()
+    for key in ("speed", "safety", "contacts", "valid", "steps"):
+        assert py[key] == cli[key], key
+    assert cli["gap"] == robot.gap_profile("gap-hard", seed=3)
+    batch = robot.evaluate_batch(np.array([robot.reference]), damage="locked_hip", gap="gap-hard", seed=3,
+                                 noise=True, duration=1.5)
+    assert batch[0].speed == py["speed"]
+
+
+def test_adaptation_with_a_gap_equals_cli_trial_by_trial(small_map_path, small_map, tmp_path):
+    cli_log = tmp_path / "cli.jsonl"
+    run_cli("adapt", "--map", small_map_path, "--algo", "site", "--damage", "locked_hip", "--gap", "gap-medium",
+            "--seed", 5, "--trials", 4, "--log", cli_log, "--quiet")
+    sim = safeite.SimulatedRobot(small_map, "locked_hip", seed=5, gap="gap-medium")
+    assert sim.info["gap"]["name"] == "gap-medium"
+    ad = safeite.Adapter(small_map, algorithm="site", trials=4, seed=5,
+                         revalidation={"noisy": 5, "noise_free": 1})
+    py_log = tmp_path / "py.jsonl"
+    ad.log_to(str(py_log), robot=sim.info, robot_name=sim.name)
+    while not ad.done:
+        ad.tell(**sim(ad.ask()))
+    ad.revalidate(sim)
+    cli_lines, py_lines = read_log(cli_log), read_log(py_log)
+    assert cli_lines[0]["config"]["robot"]["gap"] == py_lines[0]["config"]["robot"]["gap"]
+    assert len(cli_lines) == len(py_lines)
+    for c, p in zip(cli_lines, py_lines):
+        assert strip(c) == strip(p)
