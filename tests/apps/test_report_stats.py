@@ -302,6 +302,29 @@ def check_revalidation_view(d, report):
         check(needle in md, f"summary.md lacks {needle!r}")
 
 
+def check_gap_column(report):
+    """runs.csv and curves.csv with a gap column (an experiment with `gaps:`): every run once per gap,
+    the same (map, replicate) in each, grouped by <damage>+<gap> and so never paired across gaps."""
+    with tempfile.TemporaryDirectory() as d:
+        rows = write_inputs(d)
+        for name, header, lines in (
+                ("runs.csv", ["damage", "algorithm", "map", "replicate", "best_safe_speed", "unsafe_trials", "trials"],
+                 rows),
+                ("curves.csv", ["damage", "algorithm", "map", "replicate", "trial", "best_safe_speed"],
+                 [[dmg, alg, k, r, 3, s] for dmg, alg, k, r, s, _, _ in rows])):
+            with open(os.path.join(d, name), "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(header + ["gap"])
+                for gap in ("gap-easy", "gap-hard"):
+                    w.writerows(row + [gap] for row in lines)
+        r = subprocess.run([sys.executable, report, d, "--quiet"], capture_output=True, text=True)
+        check(r.returncode == 0, f"report with a gap column: {r.stderr!r}")
+        with open(os.path.join(d, "summary.json")) as f:
+            damages = json.load(f)["damages"]
+        expected = {f"{dmg}+{gap}" for dmg in ("locked_hip", "combined") for gap in ("gap-easy", "gap-hard")}
+        check(set(damages) == expected, f"gap conditions {damages}")
+
+
 def main():
     warnings.simplefilter("ignore")  # scipy: "sample size too small for normal approximation"
     scripts = os.path.dirname(os.path.abspath(sys.argv[1]))
@@ -317,6 +340,7 @@ def main():
         check_pages(d, summary, scripts)
         check_side_by_side(d, scripts)
         check_revalidation_view(d, sys.argv[1])
+        check_gap_column(sys.argv[1])
         # Two runs with the same (map, replicate) in one group: the pairing is ambiguous, a clear error.
         with open(os.path.join(d, "runs.csv"), "a") as f:
             f.write("combined,site,1,1,0.1,3,30\n")
