@@ -20,6 +20,18 @@ Range scale_range() { return Range::closed(0.1, 10.0); }
 Range noise_range() { return Range::closed(0.0, 1.0); }  // relative std
 Range latency_range() { return Range::count(0, kMaxLatencySteps); }
 
+// Text that a log header will record must be valid UTF-8, as JSON needs: nlohmann's own check, so that
+// what passes here is dumped later without a throw.
+std::string utf8_text(const config::Node& n) {
+  const std::string s = n.as<std::string>();
+  try {
+    (void)nlohmann::json(s).dump();
+  } catch (const nlohmann::json::type_error&) {
+    n.fail("expected UTF-8 text");
+  }
+  return s;
+}
+
 // A number or {uniform: [lo, hi]}, each bound in `range`.
 GapValue read_value(const config::Node& n, const Range& range) {
   if (n.is_map()) {
@@ -45,9 +57,12 @@ GapScale read_scale(const config::Node& n, const char* names_key) {
   GapScale s;
   s.where = n.origin() + ": " + n.path();
   s.factor = read_value(n.at("scale"), scale_range());
-  s.names = n.get<std::vector<std::string>>(names_key, {});
-  if (n.has(names_key) && s.names.empty())
-    n.at(names_key).fail("expected at least one name (omit it for all)");
+  if (n.has(names_key)) {
+    const config::Node list = n.at(names_key);
+    if (!list.is_sequence() || list.size() == 0)
+      list.fail("expected a list of at least one name (omit it for all)");
+    for (const config::Node& name : list.items()) s.names.push_back(utf8_text(name));
+  }
   return s;
 }
 
@@ -118,21 +133,28 @@ GapValue draw_value(const GapValue& v, Rng rng) {
   return {x, x, v.integer};
 }
 
-// Calls f on every number of the profile, in a fixed order: the index of a number is its stream.
+// Calls f(slot, value) on every number of the profile. A number's slot is fixed by its key (not by
+// which other keys are present), and it is the index of its draw's stream: adding or removing a key,
+// or making a fixed number a range, changes no other number's draw.
 template <class P, class F>
 void for_each_value(P& p, F f) {
+  std::uint64_t slot = 0;
   for (auto* s :
-       {&p.mass, &p.friction, &p.joint_damping, &p.joint_armature, &p.actuator_gain, &p.torque_limit})
-    if (*s) f((*s)->factor);
-  for (auto* v : {&p.latency, &p.speed_noise, &p.safety_noise})
-    if (*v) f(**v);
-  if (p.ground && p.ground->solref)
-    for (auto& v : *p.ground->solref) f(v);
-  if (p.ground && p.ground->solimp)
-    for (auto& v : *p.ground->solimp) f(v);
+       {&p.mass, &p.friction, &p.joint_damping, &p.joint_armature, &p.actuator_gain, &p.torque_limit}) {
+    if (*s) f(slot, (*s)->factor);
+    ++slot;
+  }
+  for (auto* v : {&p.latency, &p.speed_noise, &p.safety_noise}) {
+    if (*v) f(slot, **v);
+    ++slot;
+  }
+  for (std::size_t k = 0; k < 2; ++k, ++slot)
+    if (p.ground && p.ground->solref) f(slot, (*p.ground->solref)[k]);
+  for (std::size_t k = 0; k < 5; ++k, ++slot)
+    if (p.ground && p.ground->solimp) f(slot, (*p.ground->solimp)[k]);
   if (p.terrain) {
-    f(p.terrain->slope);
-    f(p.terrain->direction);
+    f(slot, p.terrain->slope);
+    f(slot + 1, p.terrain->direction);
   }
 }
 
@@ -162,10 +184,10 @@ GapProfile GapProfile::parse(const std::string& yaml_text, const std::string& or
   root.expect_keys({"name", "description", "mass", "friction", "joint_damping", "joint_armature",
                     "actuator_gain", "torque_limit", "latency", "sensor_noise", "ground", "terrain"});
   GapProfile g;
-  g.name_ = root.get<std::string>("name");
+  g.name_ = utf8_text(root.at("name"));
   if (g.name_.empty() || g.name_.find_first_of("/,\n") != std::string::npos)
     root.at("name").fail("expected a name without '/', ',' or a line break");
-  g.description_ = root.get<std::string>("description", "");
+  g.description_ = root.has("description") ? utf8_text(root.at("description")) : "";
   g.p_ = read_perturbations(root);
   if (g.empty()) root.fail("expected at least one perturbation (mass, friction, ..., terrain)");
   return g;
@@ -221,20 +243,19 @@ GapProfile GapProfile::named(const RobotModel& robot, const std::string& name_or
 
 bool GapProfile::empty() const {
   bool any = false;
-  for_each_value(p_, [&](const GapValue&) { any = true; });
+  for_each_value(p_, [&](std::uint64_t, const GapValue&) { any = true; });
   return !any;
 }
 
 bool GapProfile::resolved() const {
   bool fixed = true;
-  for_each_value(p_, [&](const GapValue& v) { fixed = fixed && v.fixed(); });
+  for_each_value(p_, [&](std::uint64_t, const GapValue& v) { fixed = fixed && v.fixed(); });
   return fixed;
 }
 
 GapProfile GapProfile::draw(const Rng& rng) const {
   GapProfile g = *this;
-  std::uint64_t index = 0;
-  for_each_value(g.p_, [&](GapValue& v) { v = draw_value(v, rng.split(index++)); });
+  for_each_value(g.p_, [&](std::uint64_t slot, GapValue& v) { v = draw_value(v, rng.split(slot)); });
   return g;
 }
 

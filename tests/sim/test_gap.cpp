@@ -158,8 +158,10 @@ TEST(Gap, DrawsAreReproduciblePerSeedAndDifferAcrossSeeds) {
   const GapProfile fixed_mass = gap("mass: {scale: 1}\nfriction: {scale: {uniform: [0.5, 1.5]}}");
   const GapProfile drawn_mass =
       gap("mass: {scale: {uniform: [0.5, 1.5]}}\nfriction: {scale: {uniform: [0.5, 1.5]}}");
-  EXPECT_EQ(fixed_mass.draw_for_run(3).perturbations().friction->factor.value(),
-            drawn_mass.draw_for_run(3).perturbations().friction->factor.value());
+  const GapProfile no_mass = gap("friction: {scale: {uniform: [0.5, 1.5]}}");
+  const double friction = fixed_mass.draw_for_run(3).perturbations().friction->factor.value();
+  EXPECT_EQ(drawn_mass.draw_for_run(3).perturbations().friction->factor.value(), friction);
+  EXPECT_EQ(no_mass.draw_for_run(3).perturbations().friction->factor.value(), friction);
   EXPECT_THROW(Damage().with_gap(hard), InvalidArgument);  // draws left
 }
 
@@ -227,6 +229,11 @@ TEST(Gap, BadProfilesAreRefusedNamingTheFileAndKey) {
   has(error_of("terrain: {slope: 45}"), "terrain.slope: expected [-30, 30], got 45");
   has(error_of("sensor_noise: {speed_std: 2}"), "sensor_noise.speed_std");
   has(error_of("description: nothing"), "expected at least one perturbation");
+  // found by fuzz_gap: text a log header records must be valid UTF-8 (fuzz/regressions/gap/)
+  has(error_of("description: 10\xc8"
+               "50 ms\nmass: {scale: 1}"),
+      "t.yaml: description: expected UTF-8 text");
+  has(error_of("mass: {scale: 1, bodies: []}"), "mass.bodies: expected a list of at least one name");
   EXPECT_THROW(GapProfile::load_file("/no/such/gap.yaml"), ConfigError);
 }
 

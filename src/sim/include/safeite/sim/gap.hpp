@@ -17,8 +17,8 @@
 //
 // Every number is fixed or drawn per run ({uniform: [lo, hi]}, whole numbers for latency) with the
 // seeded Rng passed down; draw() returns the resolved profile (every value fixed), which is what a
-// run records and applies. Each key draws from its own split stream, so adding a distribution to one
-// key changes no other key's draw. Values are checked where they are read (ConfigError naming the file
+// run records and applies. Each number draws from its own split stream, fixed by its key, so adding a
+// key or a distribution to one key changes no other key's draw. Values are checked where they are read (ConfigError naming the file
 // and key); names of bodies, joints and actuators when the profile meets a robot (named(), check_names).
 
 #include <array>
