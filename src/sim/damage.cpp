@@ -189,7 +189,8 @@ Damage Damage::with_gap(GapProfile gap) const {
 
 ModelPtr Damage::apply(const RobotModel& robot) const {
   if (empty()) return robot.model();
-  std::shared_ptr<mjModel> copy = copy_model(*robot.model());
+  // the robot's model, or with a gap's terrain of steps its MJCF recompiled with a heightfield ground
+  std::shared_ptr<mjModel> copy = gap_.base_model(robot);
   mjModel& m = *copy;
   bool inertia_changed = false;
   for (const Change& c : changes_) {

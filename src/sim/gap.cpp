@@ -89,11 +89,24 @@ GapProfile::Ground read_ground(const config::Node& n) {
   return g;
 }
 
+GapProfile::Steps read_steps(const config::Node& n) {
+  n.expect_keys({"height", "width", "seed"});
+  GapProfile::Steps s;
+  s.height = read_value(n.at("height"), Range::above_up_to(0, 0.05));  // m: small steps, not obstacles
+  s.width = read_value(n.at("width"), Range::closed(0.05, 2));         // m
+  const Range seeds = Range::count(0, 4294967295.0);
+  s.seed = n.has("seed") ? read_value(n.at("seed"), seeds) : GapValue{seeds.lo, seeds.hi, true};
+  return s;
+}
+
 GapProfile::Terrain read_terrain(const config::Node& n) {
-  n.expect_keys({"slope", "direction"});
+  n.expect_keys({"slope", "direction", "steps"});
   GapProfile::Terrain t;
-  t.slope = read_value(n.at("slope"), Range::closed(-30, 30));
+  t.where = n.origin() + ": " + n.path();
+  if (n.has("slope")) t.slope = read_value(n.at("slope"), Range::closed(-30, 30));
   if (n.has("direction")) t.direction = read_value(n.at("direction"), Range::closed(-180, 180));
+  if (n.has("steps")) t.steps = read_steps(n.at("steps"));
+  if (!n.has("slope") && !n.has("steps")) n.fail("expected slope and/or steps");
   return t;
 }
 
@@ -155,12 +168,17 @@ void for_each_value(P& p, F f) {
   if (p.terrain) {
     f(slot, p.terrain->slope);
     f(slot + 1, p.terrain->direction);
+    if (p.terrain->steps) {
+      f(slot + 2, p.terrain->steps->height);
+      f(slot + 3, p.terrain->steps->width);
+      f(slot + 4, p.terrain->steps->seed);
+    }
   }
 }
 
 nlohmann::json value_json(const GapValue& v) {
   if (!v.fixed()) return {{"uniform", {v.lo, v.hi}}};
-  if (v.integer) return static_cast<int>(v.lo);
+  if (v.integer) return static_cast<std::int64_t>(v.lo);  // a steps seed needs more than an int
   return v.lo;
 }
 
@@ -293,6 +311,10 @@ nlohmann::json GapProfile::to_json() const {
   if (p_.terrain) {
     j["terrain"] = {{"slope", value_json(p_.terrain->slope)},
                     {"direction", value_json(p_.terrain->direction)}};
+    if (const auto& s = p_.terrain->steps) {
+      j["terrain"]["steps"] = {
+          {"height", value_json(s->height)}, {"width", value_json(s->width)}, {"seed", value_json(s->seed)}};
+    }
   }
   return j;
 }

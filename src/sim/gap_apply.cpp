@@ -3,6 +3,7 @@
 // model-editing API, and the intact MJCF stays the single source of truth.
 #include <cmath>
 
+#include "gap_terrain.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/sim/gap.hpp"
 
@@ -126,8 +127,15 @@ void apply_slope(mjModel& m, const GapProfile::Terrain& t) {
 void GapProfile::check_names(const RobotModel& robot) const {
   if (empty()) return;
   // applying to a scratch copy checks every name against the compiled model, with the same messages
-  std::shared_ptr<mjModel> scratch = copy_model(*robot.model());
-  draw(Rng(0)).apply(*scratch, robot);
+  const GapProfile drawn = draw(Rng(0));
+  std::shared_ptr<mjModel> scratch = drawn.base_model(robot);
+  drawn.apply(*scratch, robot);
+}
+
+std::shared_ptr<mjModel> GapProfile::base_model(const RobotModel& robot) const {
+  if (p_.terrain && p_.terrain->steps)
+    return detail::compile_with_steps(robot, *p_.terrain->steps, p_.terrain->where);
+  return copy_model(*robot.model());
 }
 
 void GapProfile::apply(mjModel& m, const RobotModel& robot) const {
@@ -138,6 +146,7 @@ void GapProfile::apply(mjModel& m, const RobotModel& robot) const {
   apply_scales(m, p_);
   if (p_.ground) apply_ground(m, robot, *p_.ground);
   if (p_.terrain) apply_slope(m, *p_.terrain);
+  if (p_.terrain && p_.terrain->steps) detail::fill_steps(m, *p_.terrain->steps);
   // derived constants (subtree masses, dof_M0, invweights, ...) follow the new masses and armatures
   if (p_.mass || p_.joint_armature) {
     DataPtr d = make_data(m);

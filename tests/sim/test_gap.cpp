@@ -3,6 +3,7 @@
 // a damage; bad profiles are refused naming the file and key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -102,6 +103,45 @@ TEST(Gap, OnASlopeTheGroundCarriesTheNormalPartOfTheWeight) {
   EXPECT_NEAR(flat.mean_force, 1.0, 0.002);
   EXPECT_NEAR(slope.mean_force, std::cos(10 * M_PI / 180), 0.002);
   EXPECT_LT(slope.lateral_speed, flat.lateral_speed);
+}
+
+// terrain.steps: the ground geom becomes a heightfield of square steps (same geoms, bodies and joints,
+// same indices), drawn from the profile's seed; the reference gait still walks on 2 cm steps, differently.
+TEST(Gap, StepsMakeTheGroundAHeightfieldOfSquareSteps) {
+  const mjModel& m0 = *icub().model();
+  const std::string steps = "terrain: {steps: {height: 0.02, width: 0.25, seed: 7}}";
+  const ModelPtr m = applied(steps);
+  EXPECT_EQ(m->ngeom, m0.ngeom);
+  EXPECT_EQ(m->nbody, m0.nbody);
+  EXPECT_EQ(m->nq, m0.nq);
+  const int floor = id(m0, mjOBJ_GEOM, "floor");
+  EXPECT_EQ(id(*m, mjOBJ_GEOM, "floor"), floor);
+  EXPECT_EQ(m->geom_type[floor], mjGEOM_HFIELD);
+  EXPECT_EQ(m0.geom_type[floor], mjGEOM_PLANE);
+  ASSERT_EQ(m->nhfield, 1);
+  EXPECT_DOUBLE_EQ(m->hfield_size[2], 0.02);
+  const int ncol = m->hfield_ncol[0];
+  const float* h = m->hfield_data;
+  // 0.25 m steps at 2.5 cm a sample: 10 x 10 samples share a height, the next square has its own
+  EXPECT_EQ(h[0], h[9]);
+  EXPECT_EQ(h[0], h[9 * ncol + 9]);
+  EXPECT_NE(h[0], h[10]);
+  EXPECT_NE(h[0], h[10 * ncol]);
+  const std::vector<float> data(h, h + m->nhfielddata);
+  EXPECT_GE(*std::min_element(data.begin(), data.end()), 0.0f);
+  EXPECT_LE(*std::max_element(data.begin(), data.end()), 1.0f);
+  const ModelPtr again = applied(steps),
+                 other = applied("terrain: {steps: {height: 0.02, width: 0.25, seed: 8}}");
+  EXPECT_EQ(std::vector<float>(again->hfield_data, again->hfield_data + again->nhfielddata), data);
+  EXPECT_NE(std::vector<float>(other->hfield_data, other->hfield_data + other->nhfielddata), data);
+  const auto x = icub().config().reference;
+  const EvaluationResult flat = Evaluator(icub()).evaluate(x), rough = Evaluator(icub(), m).evaluate(x);
+  ASSERT_TRUE(rough.valid) << rough.reason;
+  EXPECT_NE(rough.speed, flat.speed);
+  // without a seed, the steps' seed is drawn per run and recorded
+  const GapProfile drawn = gap("terrain: {steps: {height: 0.01, width: 0.2}}").draw_for_run(3);
+  EXPECT_TRUE(drawn.resolved());
+  EXPECT_TRUE(drawn.to_json()["terrain"]["steps"]["seed"].is_number_integer()) << drawn.to_json().dump();
 }
 
 TEST(Gap, LatencyDelaysTheCommands) {
@@ -227,6 +267,9 @@ TEST(Gap, BadProfilesAreRefusedNamingTheFileAndKey) {
   has(error_of("actuator_gain: {scale: 2, actuators: [jet]}"), "unknown actuator 'jet'");
   has(error_of("ground: {solref: [0.02]}"), "ground.solref: expected a list of 2 numbers");
   has(error_of("terrain: {slope: 45}"), "terrain.slope: expected [-30, 30], got 45");
+  has(error_of("terrain: {steps: {height: 0.5, width: 0.2}}"),
+      "terrain.steps.height: expected (0, 0.05], got 0.5");
+  has(error_of("terrain: {direction: 30}"), "terrain: expected slope and/or steps");
   has(error_of("sensor_noise: {speed_std: 2}"), "sensor_noise.speed_std");
   has(error_of("description: nothing"), "expected at least one perturbation");
   // found by fuzz_gap: text a log header records must be valid UTF-8 (fuzz/regressions/gap/)

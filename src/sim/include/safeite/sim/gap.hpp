@@ -14,12 +14,14 @@
 //   sensor_noise: {speed_std: 0.05, safety_std: 0.05}  # relative, on top of the robot's trial noise
 //   ground: {solref: [0.03, 1], solimp: [0.9, 0.95, 0.001, 0.5, 2]}  # compliance of the ground geoms
 //   terrain: {slope: 3, direction: 0}               # degrees: uphill towards +x rotated by direction
+//   terrain: {steps: {height: 0.01, width: 0.2}}    # m: a heightfield of small square steps
 //
 // Every number is fixed or drawn per run ({uniform: [lo, hi]}, whole numbers for latency) with the
 // seeded Rng passed down; draw() returns the resolved profile (every value fixed), which is what a
 // run records and applies. Each number draws from its own split stream, fixed by its key, so adding a
-// key or a distribution to one key changes no other key's draw. Values are checked where they are read (ConfigError naming the file
-// and key); names of bodies, joints and actuators when the profile meets a robot (named(), check_names).
+// key or a distribution to one key changes no other key's draw. Values are checked where they are read
+// (ConfigError naming the file and key); names of bodies, joints and actuators when the profile meets a robot
+// (named(), check_names).
 
 #include <array>
 #include <cstdint>
@@ -90,8 +92,11 @@ class GapProfile {
   const std::string& source() const { return source_; }  // the file it came from ("" inline)
   bool empty() const;
 
-  // Applies the model perturbations (everything but latency and sensor noise) to `m`, a copy of
-  // the robot's (possibly damaged) model; recomputes the derived constants. Needs resolved().
+  // The model a damage and this gap are applied to: a copy of the robot's, or with `terrain.steps`
+  // the robot's MJCF compiled again with a heightfield ground (same geoms, bodies and joints).
+  std::shared_ptr<mjModel> base_model(const RobotModel& robot) const;
+  // Applies the model perturbations (everything but latency and sensor noise) to `m`, base_model()'s
+  // copy after a damage's changes; recomputes the derived constants. Needs resolved().
   void apply(mjModel& m, const RobotModel& robot) const;
   // Control steps between a controller's command and the actuator (resolved profile).
   int latency_steps() const;
@@ -108,9 +113,18 @@ class GapProfile {
     std::optional<std::array<GapValue, 2>> solref;
     std::optional<std::array<GapValue, 5>> solimp;
   };
+  // Small square steps of a heightfield ground: each `width` m square at a height uniform in
+  // [0, height] m, the heights drawn from `seed` (itself drawn per run unless given).
+  struct Steps {
+    GapValue height;  // m
+    GapValue width;   // m
+    GapValue seed;    // whole number
+  };
   struct Terrain {
     GapValue slope = GapValue::at(0.0);      // degrees
     GapValue direction = GapValue::at(0.0);  // degrees, uphill direction from world +x
+    std::optional<Steps> steps;
+    std::string where;  // "<file>: terrain" for error messages
   };
   struct Perturbations {
     std::optional<GapScale> mass, friction, joint_damping, joint_armature, actuator_gain, torque_limit;
