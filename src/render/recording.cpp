@@ -19,7 +19,8 @@ Recording record_gait(const sim::RobotModel& robot, const sim::Damage& damage,
   check_range("fps", options.fps, recording_fps());
   if (!(options.seconds <= 0)) check_range("seconds", options.seconds, recording_seconds());
   Recording rec;
-  rec.damage = damage.name();
+  // the title names the gap too: "locked_hip + gap-hard"
+  rec.damage = damage.gap().empty() ? damage.name() : damage.name() + " + " + damage.gap().name();
   rec.model = damage.apply(robot);
   rec.fps = options.fps;
   rec.seconds = options.seconds > 0 ? options.seconds : robot.config().episode.duration;

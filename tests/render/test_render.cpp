@@ -13,6 +13,7 @@
 #include "safeite/render/image.hpp"
 #include "safeite/render/recording.hpp"
 #include "safeite/render/scene_renderer.hpp"
+#include "safeite/sim/threaded_evaluator.hpp"
 
 namespace safeite::render {
 namespace {
@@ -47,6 +48,20 @@ TEST(Recording, FramesFollowTheEpisode) {
   EXPECT_THROW(record_gait(icub(), sim::Damage(), icub().config().reference, {1.0, 0.0}), InvalidArgument);
   EXPECT_THROW(record_gait(icub(), sim::Damage(), icub().config().reference, {0.001, 10.0}), InvalidArgument);
   EXPECT_THROW(record_gait(icub(), sim::Damage(), {0.5}, {1.0, 10.0}), InvalidArgument);
+}
+
+// A recording across a gap profile runs on the gap's model with its latency, the title naming both.
+TEST(Recording, AcrossAGapTheTitleNamesItAndTheEpisodeIsTheEvaluators) {
+  const sim::GapProfile gap =
+      sim::GapProfile::parse("name: slow\nlatency: {steps: 3}\nmass: {scale: 1.2}\n", "g");
+  const sim::Damage damage = sim::Damage::named(icub(), "locked_hip").with_gap(gap);
+  const Recording rec = record_gait(icub(), damage, icub().config().reference, {1.0, 10.0});
+  EXPECT_EQ(rec.damage, "locked_hip + slow");
+  sim::ThreadedEvaluator batch(icub(), damage, 1);
+  batch.set_duration(1.0);
+  EXPECT_EQ(rec.result.speed, batch.evaluate({icub().config().reference}).front().speed);
+  EXPECT_DOUBLE_EQ(rec.model->body_mass[1],
+                   1.2 * sim::Damage::named(icub(), "locked_hip").apply(icub())->body_mass[1]);
 }
 
 TEST(Render, RobotIsVisibleAndRendersAreIdentical) {

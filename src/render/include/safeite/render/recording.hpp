@@ -26,7 +26,7 @@ struct RecordOptions {
 };
 
 struct Recording {
-  std::string damage;   // "intact" or the damage's name
+  std::string damage;   // "intact" or the damage's name, with " + <gap>" across a gap profile
   sim::ModelPtr model;  // the (damaged) model the episode ran on
   sim::EvaluationResult result;
   sim::StepTrace trace;
