@@ -94,7 +94,9 @@ void setup_experiment(CLI::App& app) {
       "Run the paper's comparison end to end: build (or reuse) the maps, run every damage x algorithm x map "
       "x\n"
       "replicate adaptation in parallel (each run's trial log kept under DIR/logs), write DIR/runs.csv and\n"
-      "DIR/curves.csv, then the report (figures, table, paired Wilcoxon tests). docs/experiment.md.");
+      "DIR/curves.csv, then the report (figures, table, paired Wilcoxon tests). docs/experiment.md.\n"
+      "With `gaps:` in the config, every damage also runs once per reality-gap profile "
+      "(docs/reality-gap.md).");
   cmd->add_option("--config", o->config,
                   "Experiment preset: a YAML file, or a built-in name (" +
                       safeite::app::builtin_list("experiments") + ")")
