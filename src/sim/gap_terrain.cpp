@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
@@ -69,7 +70,14 @@ std::shared_ptr<mjModel> compile_with_steps(const RobotModel& robot, const GapPr
     throw IoError(where + ": cannot hold the model in MuJoCo's virtual file system");
   std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), file)], xml.data(), xml.size());
   char error[1024] = {0};
-  mjModel* m = mj_loadXML(file, vfs.get(), error, sizeof error);
+  // The experiment's runs make their models on several threads, and MuJoCo's XML loader keeps the
+  // last parsed model in a global (mj_saveLastXML): one compile at a time.
+  static std::mutex compile;
+  mjModel* m = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(compile);
+    m = mj_loadXML(file, vfs.get(), error, sizeof error);
+  }
   if (m == nullptr)
     throw ConfigError(where + ": " + c.model_file + " with a heightfield ground does not compile: " + error);
   m->nconmax = std::max(m->nconmax, kMinContacts);

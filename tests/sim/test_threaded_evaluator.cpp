@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <thread>
+
 #include "safeite/core/error.hpp"
 #include "safeite/core/rng.hpp"
 #include "safeite/sim/threaded_evaluator.hpp"
@@ -75,6 +78,21 @@ TEST(ThreadedEvaluator, BadInputs) {
   EXPECT_TRUE(batch.evaluate({}).empty());
   const Damage bad = Damage::parse("name: x\nchanges:\n  - {type: passive_joint, joint: nope}\n", "inline");
   EXPECT_THROW(ThreadedEvaluator(icub(), bad, 1), ConfigError);
+}
+
+// A gap's terrain of steps recompiles the MJCF: experiment runs do it on several threads at once, and
+// every model comes out the same (label threads: also under ThreadSanitizer).
+TEST(ThreadedEvaluator, GapStepsModelsAreMadeOnSeveralThreadsAlike) {
+  const Damage damage = Damage().with_gap(
+      GapProfile::parse("name: s\nterrain: {steps: {height: 0.01, width: 0.2, seed: 4}}\n", "s.yaml"));
+  std::vector<ModelPtr> models(4);
+  std::vector<std::thread> threads;
+  for (auto& m : models) threads.emplace_back([&] { m = damage.apply(icub()); });
+  for (auto& t : threads) t.join();
+  for (const auto& m : models) {
+    ASSERT_EQ(m->nhfielddata, models[0]->nhfielddata);
+    EXPECT_TRUE(std::equal(m->hfield_data, m->hfield_data + m->nhfielddata, models[0]->hfield_data));
+  }
 }
 
 }  // namespace
