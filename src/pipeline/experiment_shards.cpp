@@ -25,7 +25,12 @@ bool parse_int(const std::string& s, int& value) {
   return ec == std::errc() && end == s.data() + s.size() && !s.empty();
 }
 
-nlohmann::json run_key(const RunSpec& r) { return {r.damage, r.algorithm, r.map, r.replicate}; }
+// [damage, algorithm, map, replicate], and the gap last when the experiment has `gaps:`.
+nlohmann::json run_key(const RunSpec& r) {
+  nlohmann::json key = {r.damage, r.algorithm, r.map, r.replicate};
+  if (!r.gap.empty()) key.push_back(r.gap);
+  return key;
+}
 
 nlohmann::json run_keys(const std::vector<RunSpec>& runs) {
   nlohmann::json keys = nlohmann::json::array();
@@ -223,7 +228,7 @@ nlohmann::json merge_experiment(const std::string& dir, const std::vector<std::s
     if (!io::file_exists(other.resolved_config())) throw IoError(m + ": no experiment.yaml (not a shard's folder)");
     check_same_experiment(config, load_experiment_config(other.resolved_config()), m);
     for (const RunSpec& r : plan) {
-      const std::string from = other.run_log(r.damage, r.algorithm, r.map, r.replicate);
+      const std::string from = other.run_log(r.condition(), r.algorithm, r.map, r.replicate);
       if (io::file_exists(from)) merge_file(from, r.log, "run " + run_key(r).dump());
     }
     for (const auto& [key, j] : read_shard_records(m)) {

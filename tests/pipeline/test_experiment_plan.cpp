@@ -79,7 +79,11 @@ TEST(ExperimentShards, ParseShardTakesIOfNAndNamesWhatIsWrong) {
 // The shards partition the plan: every run in exactly one, in plan order, sizes within one.
 TEST(ExperimentShards, TheShardsPartitionThePlan) {
   std::vector<RunSpec> plan;
-  for (int i = 0; i < 23; ++i) plan.push_back(RunSpec{"d", "a", 1, i + 1, 0, "log" + std::to_string(i)});
+  for (int i = 0; i < 23; ++i) {
+    RunSpec r;
+    r.replicate = i + 1;
+    plan.push_back(r);
+  }
   for (int n : {1, 2, 5, 23, 30}) {
     std::vector<int> seen(plan.size(), 0);
     for (int i = 1; i <= n; ++i) {

@@ -139,6 +139,25 @@ TEST(ExperimentShards, ShardsRunInOtherFoldersAreCopiedInAndConflictsRefused) {
   EXPECT_NE(foreign.find("another experiment"), std::string::npos) << foreign;
 }
 
+// With `gaps:` each (damage, gap) is its own run: the shards' keys and the merged tables hold the gap.
+TEST(ExperimentShards, AnExperimentWithGapsMergesToTheSingleProcessRun) {
+  const std::string dir = scratch("shards_gaps");
+  write_text(dir + "/map.yaml", testing::map_config_yaml(40, 20));
+  write_text(dir + "/experiment.yaml",
+             "maps:\n  config: map.yaml\n  seeds: [5]\n  paths: [map.h5]\n"
+             "damages: [intact]\nalgorithms: [site]\nreplicates: 2\nseed: 3\ntrials: 3\nnoise: true\n"
+             "gaps: [nominal, gap-test]\n");
+  const ExperimentConfig c = load_experiment_config(dir + "/experiment.yaml");
+  const Reference want = single_run(c, dir);
+  const std::string out = dir + "/sharded";
+  for (int i = 1; i <= 2; ++i) run(c, out, Shard{i, 2});
+  const std::string record = io::read_file(ExperimentLayout(out).shard_record(1, 2));
+  EXPECT_NE(record.find("gap-test"), std::string::npos) << record;
+  merge_experiment(out, {});
+  expect_same_tables(want, out);
+  EXPECT_EQ(plan_runs(c, out).size(), 4u);
+}
+
 TEST(ExperimentShards, AShardNeverBuildsAMap) {
   const std::string dir = scratch("shards_no_map");
   const ExperimentConfig c = tiny_experiment(dir);

@@ -14,6 +14,10 @@ for p in munged slurmctld slurmd sbatch srun squeue scontrol; do
   command -v "$p" >/dev/null || { echo "skipped: $p not installed (apt-get install slurm-wlm munge)"; exit 77; }
 done
 [ "$(id -u)" = 0 ] || { echo "skipped: starting slurmd needs root"; exit 77; }
+# slurmd always starts its cgroup plugin: a root without a cgroup filesystem (a chroot whose /sys is
+# bound without its submounts) cannot run it.
+awk '$2 ~ "^/sys/fs/cgroup" {found = 1} END {exit !found}' /proc/self/mounts ||
+  { echo "skipped: slurmd needs a cgroup filesystem at /sys/fs/cgroup, and there is none here"; exit 77; }
 
 D=$(mktemp -d /tmp/safe-ite-slurm.XXXXXX)
 chmod 755 "$D"
@@ -37,14 +41,8 @@ die() {
   for f in "$D"/*.log "$D"/munge/*.log "$D"/work/*.out; do [ -f "$f" ] && { echo "== $f"; tail -15 "$f"; }; done
   exit 1
 }
-free_port() {
-  local p
-  for _ in $(seq 50); do
-    p=$((40000 + RANDOM % 20000))
-    ss -ltn | grep -q ":$p " || { echo $p; return; }
-  done
-  echo 0
-}
+# A port no one listens on (the kernel's choice; a race with another program is unlikely).
+free_port() { /usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
 
 # --- the cluster
 mkdir -p "$D/munge" "$D/state" "$D/spool" "$D/work"
@@ -56,7 +54,7 @@ host=$(hostname -s)
 cpus=$(nproc)
 cat > "$SLURM_CONF" <<CONF
 ClusterName=safeite-test
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 SlurmctldPort=$(free_port)
@@ -78,7 +76,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2
 MpiDefault=none
-NodeName=$host CPUs=$cpus State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 NodeHostname=$host CPUs=$cpus State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP OverSubscribe=FORCE:4
 CONF
 slurmctld -c -f "$SLURM_CONF" || die "slurmctld did not start"
