@@ -85,9 +85,12 @@ void run(const ExperimentOptions& o) {
   const bool root = mpi_launch().rank == 0;  // under mpirun only rank 0 talks to the user
   if (!o.quiet && !o.json && root) {
     std::printf(
-        "experiment %s: %zu damages x %zu algorithms x %zu maps x %d replicates = %zu runs of %d trials%s\n",
-        o.config.c_str(), config.damages.size(), config.algorithms.size(), config.map_seeds.size(),
-        config.replicates, pipeline::plan_runs(config, o.out).size(), config.trials,
+        "experiment %s: %s%zu damages x %zu algorithms x %zu maps x %d replicates = %zu runs of %d "
+        "trials%s\n",
+        o.config.c_str(),
+        config.gaps.empty() ? "" : (std::to_string(config.gaps.size()) + " gaps x ").c_str(),
+        config.damages.size(), config.algorithms.size(), config.map_seeds.size(), config.replicates,
+        pipeline::plan_runs(config, o.out).size(), config.trials,
         shard.active() ? (", shard " + o.shard + ": " + std::to_string(runs.size()) + " of them").c_str()
                        : "");
     std::fflush(stdout);

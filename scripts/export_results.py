@@ -146,14 +146,16 @@ def export_log_summary(dir_, out, without_logs=False):
         return
     with open(os.path.join(dir_, "runs.csv"), newline="") as f:
         runs = list(csv.DictReader(f))
-    lines = ["damage,algorithm,map,replicate,best_speed"]
+    gaps = bool(runs) and "gap" in runs[0]  # an experiment with `gaps:`: logs in logs/<damage>+<gap>/
+    lines = ["damage,algorithm,map,replicate,best_speed" + (",gap" if gaps else "")]
     for r in runs:
-        log = os.path.join(dir_, "logs", r["damage"], r["algorithm"], f"map{r['map']}_rep{r['replicate']}.jsonl")
+        condition = r["damage"] + ("+" + r["gap"] if gaps and r["gap"] else "")
+        log = os.path.join(dir_, "logs", condition, r["algorithm"], f"map{r['map']}_rep{r['replicate']}.jsonl")
         if not os.path.exists(log):
             fail(f"{log} not found (runs.csv names it)")
         best, _ = hexapod_md.read_log(log)
         lines.append(f"{r['damage']},{r['algorithm']},{r['map']},{r['replicate']},"
-                     + ("" if best != best else repr(float(best))))
+                     + ("" if best != best else repr(float(best))) + ("," + r["gap"] if gaps else ""))
     with open(os.path.join(out, "log_summary.csv"), "w") as f:
         f.write("\n".join(lines) + "\n")
 

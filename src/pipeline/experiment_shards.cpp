@@ -53,8 +53,10 @@ void check_same_experiment(const ExperimentConfig& a, const ExperimentConfig& b,
                       " (its experiment.yaml differs in more than paths): shards of one experiment only");
   }
   for (int k = 1; k <= static_cast<int>(a.map_seeds.size()); ++k) {
-    const std::string diff = map_config_difference(map_build_config(a, k, 0), map_build_config(b, k, 0), true);
-    if (!diff.empty()) throw ConfigError(where + ": map " + std::to_string(k) + " has another config (" + diff + ")");
+    const std::string diff =
+        map_config_difference(map_build_config(a, k, 0), map_build_config(b, k, 0), true);
+    if (!diff.empty())
+      throw ConfigError(where + ": map " + std::to_string(k) + " has another config (" + diff + ")");
   }
 }
 
@@ -103,8 +105,8 @@ std::string shard_list(const std::vector<int>& shards, int count) {
 }
 
 // The one shard count of `records`, every shard of it present, each with the plan's runs.
-int check_shards(const std::map<std::pair<int, int>, nlohmann::json>& records, const std::vector<RunSpec>& plan,
-                 const std::string& dir) {
+int check_shards(const std::map<std::pair<int, int>, nlohmann::json>& records,
+                 const std::vector<RunSpec>& plan, const std::string& dir) {
   if (records.empty()) {
     throw StateError(ExperimentLayout(dir).shards_dir() +
                      ": no shard record (run `safe-ite experiment --shard I/N` for every I first)");
@@ -190,7 +192,8 @@ Shard parse_shard(const std::string& text) {
     throw InvalidArgument("--shard '" + text + "': N must be between 1 and " + std::to_string(kMaxShards));
   }
   if (s.index < 1 || s.index > s.count) {
-    throw InvalidArgument("--shard '" + text + "': I must be between 1 and N (" + std::to_string(s.count) + ")");
+    throw InvalidArgument("--shard '" + text + "': I must be between 1 and N (" + std::to_string(s.count) +
+                          ")");
   }
   return s;
 }
@@ -198,7 +201,8 @@ Shard parse_shard(const std::string& text) {
 std::vector<RunSpec> select_shard(const std::vector<RunSpec>& runs, Shard s) {
   if (!s.active()) return runs;
   std::vector<RunSpec> out;
-  for (std::size_t i = static_cast<std::size_t>(s.index - 1); i < runs.size(); i += static_cast<std::size_t>(s.count))
+  for (std::size_t i = static_cast<std::size_t>(s.index - 1); i < runs.size();
+       i += static_cast<std::size_t>(s.count))
     out.push_back(runs[i]);
   return out;
 }
@@ -225,7 +229,8 @@ nlohmann::json merge_experiment(const std::string& dir, const std::vector<std::s
   const std::vector<RunSpec> plan = plan_runs(config, dir);
   for (const std::string& m : more) {
     const ExperimentLayout other(m);
-    if (!io::file_exists(other.resolved_config())) throw IoError(m + ": no experiment.yaml (not a shard's folder)");
+    if (!io::file_exists(other.resolved_config()))
+      throw IoError(m + ": no experiment.yaml (not a shard's folder)");
     check_same_experiment(config, load_experiment_config(other.resolved_config()), m);
     for (const RunSpec& r : plan) {
       const std::string from = other.run_log(r.condition(), r.algorithm, r.map, r.replicate);

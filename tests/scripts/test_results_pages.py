@@ -150,6 +150,26 @@ def check_maps_from(tmp, root, fake):
     check(r.returncode == 1 and "maps.seeds" in r.stderr, f"--maps-from with other maps: {r.returncode} {r.stderr}")
 
 
+def check_gap_logs(tmp, fake):
+    """With a gap column (an experiment with `gaps:`) the logs are under logs/<damage>+<gap>/, and
+    log_summary.csv keeps the gap."""
+    live = os.path.join(tmp, "live", "gaps")
+    make_experiment(live, "paper.yaml")
+    with open(os.path.join(live, "runs.csv")) as f:
+        lines = f.read().splitlines()
+    with open(os.path.join(live, "runs.csv"), "w") as f:
+        f.write("\n".join([lines[0] + ",gap"] + [x + ",gap-easy" for x in lines[1:]]) + "\n")
+    logs = os.path.join(live, "logs")
+    for damage in os.listdir(logs):
+        os.rename(os.path.join(logs, damage), os.path.join(logs, damage + "+gap-easy"))
+    out = os.path.join(tmp, "export-gaps")
+    export_results.export(live, out, safe_ite=fake)
+    with open(os.path.join(out, "log_summary.csv")) as f:
+        summary = f.read().splitlines()
+    check(summary[0] == "damage,algorithm,map,replicate,best_speed,gap" and len(summary) == len(lines)
+          and all(x.endswith(",gap-easy") for x in summary[1:]), f"log_summary.csv with gaps: {summary[:3]}")
+
+
 def run(root, *extra):
     return subprocess.run([sys.executable, os.path.join(SCRIPTS, "results_pages.py"), "--root", root, *extra],
                           capture_output=True, text=True)
@@ -216,6 +236,7 @@ def main():
         root = os.path.join(tmp, "root")
         check_export(tmp, root, fake)
         check_maps_from(tmp, root, fake)
+        check_gap_logs(tmp, fake)
         check_pages(root)
     for f in failures:
         print("FAIL:", f)
