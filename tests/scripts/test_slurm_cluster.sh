@@ -34,6 +34,7 @@ stop_cluster() {
   rm -rf "$D"
 }
 trap stop_cluster EXIT
+trap "exit 1" INT TERM  # a ctest timeout (SIGTERM) stops the cluster too, through the EXIT trap
 fail=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok (${SECONDS}s): $1"; fi; }
 die() {
