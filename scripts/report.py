@@ -675,7 +675,8 @@ def plot_maps(summary, path):
         axes[0][-1].legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.suptitle("One line per map: each map's median over its replicates (shares: the mean)", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=130, bbox_inches="tight")
+    # 16 maps x 14 algorithms make a large figure: a lower resolution keeps the committed PNG under 1 MiB
+    fig.savefig(path, dpi=130 if len(maps) <= 8 else 80, bbox_inches="tight")
     plt.close(fig)
 
 
