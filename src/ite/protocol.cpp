@@ -15,13 +15,20 @@ namespace {
 
 using nlohmann::json;
 
+// `text` as valid UTF-8, each invalid byte as U+FFFD: a bridge may send any bytes, and what it sent
+// ends up in error messages and in the trial log, which is JSON and needs UTF-8. nlohmann's own
+// replacement, so that what comes out is exactly what its dump() accepts.
+std::string valid_utf8(const std::string& text) {
+  return json::parse(json(text).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
+}
+
 // A short, printable excerpt of a bad line for error messages.
 std::string excerpt(const std::string& line) {
   constexpr std::size_t kMax = 80;
   std::string out;
   for (char c : line.substr(0, kMax)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
   if (line.size() > kMax) out += "...";
-  return "'" + out + "'";
+  return "'" + valid_utf8(out) + "'";
 }
 
 const char* type_name(const json& value) {
@@ -131,7 +138,7 @@ std::string value_problem(const json& value, const std::string& what, const Rang
 }
 
 // The answer as a failed trial: the problem and the raw answer (at most kMaxKept bytes, cut at a
-// character boundary, control characters as '?') in its message.
+// character boundary, control characters as '?', invalid UTF-8 as U+FFFD) in its message.
 Observation refused(const std::string& line, const std::string& problem) {
   constexpr std::size_t kMaxKept = 4096;
   std::size_t n = std::min(line.size(), kMaxKept);
@@ -140,6 +147,7 @@ Observation refused(const std::string& line, const std::string& problem) {
   for (char& c : kept) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
   }
+  kept = valid_utf8(kept);
   if (n < line.size()) kept += "... (" + std::to_string(line.size()) + " bytes)";
   Observation obs;
   obs.ok = false;

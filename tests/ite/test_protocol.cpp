@@ -154,6 +154,21 @@ TEST(Protocol, UnusableValuesAreAFailedTrialThatKeepsTheRawAnswer) {
   }
 }
 
+// Found by fuzz_bridge: bytes after a NUL end the JSON for the parser but stay in the raw answer,
+// and a bridge may send bytes that are not UTF-8; the trial log (JSON) must still hold the message.
+TEST(Protocol, ARawAnswerThatIsNotUtf8IsKeptAsValidUtf8) {
+  const std::string tail = std::string("\0Infinity{\"x", 12) + "\xff\xfe\xc3";
+  const Observation obs =
+      parse_answer(std::string(R"({"speed": 1e308, "safety": [1], "ok": true})") + tail, request(), 1);
+  ASSERT_FALSE(obs.ok);
+  EXPECT_NO_THROW((void)nlohmann::json(obs.message).dump()) << obs.message;
+  EXPECT_NE(obs.message.find("\xEF\xBF\xBD"), std::string::npos) << "invalid bytes become U+FFFD";
+
+  const std::string what = error_of("{\"speed\": \xff}");
+  EXPECT_NE(what.find("not JSON"), std::string::npos) << what;
+  EXPECT_NO_THROW((void)nlohmann::json(what).dump()) << what;
+}
+
 TEST(Protocol, BoundsAreInsideAndDigitsBeyondADoubleAreRounded) {
   Observation obs = parse_answer(R"({"speed": 100, "safety": [1e9, -1e9], "ok": true})", request(), 2);
   EXPECT_TRUE(obs.ok) << obs.message;
