@@ -62,6 +62,12 @@ void add_run_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
   cmd->add_option("--map", o->map, "Behavior-performance map (HDF5) from `safe-ite map build`")
       ->required()
       ->check(CLI::ExistingFile);
+  cmd->add_option("--extra-map", o->extra_maps,
+                  "Another map for an algorithm that weighs several (site-multi, site-multi-budget); repeat\n"
+                  "for more. Same descriptor space and measures as --map (the cells may differ), whose\n"
+                  "thresholds and robot the run keeps; e.g. maps built under gap profiles\n"
+                  "(docs/reality-gap.md)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--algo", o->algo, algorithm_help(defaults.algorithm))
       ->check(CLI::IsMember(ite::algorithm_names()));
   cmd->add_option("--damage", o->damage,

@@ -37,12 +37,17 @@ def find_safe_ite(given=None):
     return None
 
 
-def registry_from_binary(safe_ite):
-    """`safe-ite algorithms --json` as a dict, None when there is no binary or it fails."""
+def registry_from_binary(safe_ite, fingerprint_of=()):
+    """`safe-ite algorithms --json` as a dict, None when there is no binary or it fails. With
+    `fingerprint_of` (an experiment's algorithms), its defaults_fingerprint is over those: the one
+    the experiment recorded."""
     if not safe_ite:
         return None
+    command = [safe_ite, "algorithms", "--json"]
+    if fingerprint_of:
+        command += ["--fingerprint-of", ",".join(fingerprint_of)]
     try:
-        r = subprocess.run([safe_ite, "algorithms", "--json"], capture_output=True, text=True, timeout=60)
+        r = subprocess.run(command, capture_output=True, text=True, timeout=60)
     except (OSError, subprocess.SubprocessError):
         return None
     if r.returncode != 0:
@@ -60,7 +65,7 @@ def read_registry(dir_, safe_ite=None):
         with open(path) as f:
             return json.load(f), "algorithms.json"
     binary = find_safe_ite(safe_ite)
-    reg = registry_from_binary(binary)
+    reg = registry_from_binary(binary, experiment_list(dir_, "algorithms"))
     return (reg, f"`{os.path.basename(binary)} algorithms --json`") if reg else (None, "the names (no registry)")
 
 

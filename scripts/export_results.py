@@ -225,7 +225,7 @@ def export(dir_, out, transfer="", safe_ite=None, max_curves_mb=1.0, maps_from="
         if not same and os.path.exists(os.path.join(dir_, f)):
             shutil.copyfile(os.path.join(dir_, f), os.path.join(out, f))
     export_curves(dir_, out, max_curves_mb)
-    registry = algorithm_info.registry_from_binary(binary)
+    registry = algorithm_info.registry_from_binary(binary, [str(a) for a in exp.get("algorithms") or []])
     if registry is None:
         fail("no safe-ite binary answered `algorithms --json` (give --safe-ite PATH): the titles and the "
              "defaults' fingerprint are part of the export")

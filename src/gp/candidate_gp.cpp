@@ -220,4 +220,11 @@ double CandidateGp::observation_value(Eigen::Index i) const {
   return values_[static_cast<std::size_t>(i)];
 }
 
+double CandidateGp::log_marginal_likelihood() const {
+  if (n_ == 0) return 0.0;
+  const double n = static_cast<double>(n_);
+  return -0.5 * beta_.head(n_).squaredNorm() - l_.diagonal().head(n_).array().log().sum() -
+         0.5 * n * std::log(2.0 * M_PI);
+}
+
 }  // namespace safeite::gp

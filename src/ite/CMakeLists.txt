@@ -38,6 +38,7 @@ safeite_add_library(NAME ite
     rules/site_priors.cpp
     rules/site_stop_b.cpp
     rules/cbo.cpp
+    rules/site_multi.cpp
     map_prior.cpp
     stopping.cpp
     summary.cpp

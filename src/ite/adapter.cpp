@@ -13,10 +13,19 @@ Adapter::Adapter(Adapter&&) noexcept = default;
 Adapter& Adapter::operator=(Adapter&&) noexcept = default;
 
 Adapter::Adapter(MapPrior prior, AdaptConfig config, std::uint64_t seed)
-    : prior_(std::move(prior)), config_(std::move(config)), seed_(seed) {
+    : Adapter(std::move(prior), {}, std::move(config), seed) {}
+
+Adapter::Adapter(MapPrior prior, std::vector<MapPrior> more_maps, AdaptConfig config, std::uint64_t seed)
+    : prior_(std::move(prior)), more_maps_(std::move(more_maps)), config_(std::move(config)), seed_(seed) {
   prior_.validate();
   config_.validate();
   algorithm_ = &find_algorithm(config_.algorithm);
+  if (!more_maps_.empty() && !algorithm_->multi_map) {
+    throw InvalidArgument("adaptation: " + config_.algorithm + " adapts on one map; " +
+                          std::to_string(more_maps_.size() + 1) +
+                          " maps were given (site-multi weighs several)");
+  }
+  for (const MapPrior& m : more_maps_) m.validate();
   const auto m = static_cast<std::size_t>(prior_.num_constraints());
   thresholds_ = config_.thresholds.empty() ? prior_.thresholds : config_.thresholds;
   if (thresholds_.size() != m) {
@@ -39,16 +48,21 @@ Adapter::Adapter(MapPrior prior, AdaptConfig config, std::uint64_t seed)
                      : (best > 0 ? best : std::max(1e-6, prior_.speed.cwiseAbs().maxCoeff()));
   double length_scale = config_.length_scale;
   if (algorithm_->candidates) {
-    CandidateSet set = algorithm_->candidates(
-        RuleSetup{prior_, config_, thresholds_, constraint_scale_, speed_scale_, seed_});
+    CandidateSet set = algorithm_->candidates(setup(prior_));
     set.candidates.validate();
     if (set.length_scale > 0) length_scale = set.length_scale;
     own_candidates_ = std::move(set.candidates);
   }
   build_models(length_scale);
   tried_.assign(static_cast<std::size_t>(candidates().size()), false);
-  rule_ =
-      algorithm_->make(RuleSetup{candidates(), config_, thresholds_, constraint_scale_, speed_scale_, seed_});
+  rule_ = algorithm_->make(setup(candidates()));
+}
+
+RuleSetup Adapter::setup(const MapPrior& cand) const {
+  RuleSetup s{cand, config_, thresholds_, constraint_scale_, speed_scale_, seed_, {}};
+  s.maps.push_back(&prior_);
+  for (const MapPrior& m : more_maps_) s.maps.push_back(&m);
+  return s;
 }
 
 // The speed GP and one GP per constraint over the candidates, each with the candidates' values as its
@@ -145,12 +159,15 @@ void Adapter::choose() {
   p.params = cand.solutions[static_cast<std::size_t>(c)];
   p.descriptor = cand.descriptors[static_cast<std::size_t>(c)];
   p.acquisition = sel.score;
-  p.p_feasible = std::exp(log_pf(c));
   p.feasibility_only = sel.feasibility_only;
   p.threshold_fallback = sel.threshold_fallback;
-  p.predictions["speed"] = {speed.mean(c) * speed_scale_, std::sqrt(speed.variance(c)) * speed_scale_};
+  // What the choice was made on: the rule's own predictions if it has them (site-multi's mixture).
+  const RulePredictions* own = rule_->predictions();
+  p.p_feasible = std::exp(own ? own->log_pf(c) : log_pf(c));
+  const gp::Posterior& speed_at = own ? own->speed : speed;
+  p.predictions["speed"] = {speed_at.mean(c) * speed_scale_, std::sqrt(speed_at.variance(c)) * speed_scale_};
   for (std::size_t i = 0; i < constraints.size(); ++i) {
-    const auto& post = *constraints[i];
+    const auto& post = own ? own->constraints.at(i) : *constraints[i];
     p.predictions[prior_.safety_names[i]] = {thresholds_[i] - post.mean(c) * constraint_scale_[i],
                                              std::sqrt(post.variance(c)) * constraint_scale_[i]};
   }
@@ -230,9 +247,11 @@ void Adapter::update_stop() {
     if (!t.ok || (safe_only && !t.safe)) continue;
     if (!in.best_observation || t.speed > *in.best_observation) in.best_observation = t.speed;
   }
-  const Eigen::VectorXd& mean = speed_gp_->posterior().mean;
+  const RulePredictions* own = rule_->predictions();
+  const Eigen::VectorXd& mean = own ? own->speed.mean : speed_gp_->posterior().mean;
   if (safe_only && config_.stopping.max_over == MaxOver::kPredictedSafe && !constraint_gps_.empty()) {
-    const Eigen::VectorXd log_pf = bo::log_probability_of_feasibility(constraint_posteriors(), mean.size());
+    const Eigen::VectorXd log_pf =
+        own ? own->log_pf : bo::log_probability_of_feasibility(constraint_posteriors(), mean.size());
     const double log_half = std::log(0.5);
     std::optional<double> best;
     for (Eigen::Index c = 0; c < mean.size(); ++c) {

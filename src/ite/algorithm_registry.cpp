@@ -171,11 +171,13 @@ json describe_algorithms() {
   return out;
 }
 
-std::string defaults_fingerprint() {
+std::string defaults_fingerprint() { return defaults_fingerprint(algorithm_names()); }
+
+std::string defaults_fingerprint(const std::vector<std::string>& names) {
   json all = json::object();
-  for (const auto& name : algorithm_names()) {
+  for (const auto& name : names) {
     AdaptConfig c;
-    c.algorithm = name;
+    c.algorithm = parse_algorithm(name);
     all[name] = to_json(c);
   }
   return io::hex64(io::fnv1a64(all.dump()));

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/io.hpp"
 
 namespace safeite::ite {
 
@@ -82,6 +83,17 @@ MapPrior map_prior_from_archive(const qd::Archive& archive, const std::vector<st
     prior.cells.push_back(static_cast<std::int64_t>(cell));
     ++row;
   }
+  std::string layout =
+      std::string(qd::archive_type_name(archive.config().type)) + ";" + std::to_string(archive.num_cells());
+  for (const qd::GridDimension& g : dims) {
+    layout += ";" + g.name + ":" + std::to_string(g.bins) + ":" +
+              io::hex64(io::fnv1a64(std::string_view(reinterpret_cast<const char*>(&g.lower), 8))) + ":" +
+              io::hex64(io::fnv1a64(std::string_view(reinterpret_cast<const char*>(&g.upper), 8)));
+  }
+  const std::vector<double>& c = archive.centroids();
+  layout += ";" + io::hex64(io::fnv1a64(
+                      std::string_view(reinterpret_cast<const char*>(c.data()), c.size() * sizeof(double))));
+  prior.grid_id = io::hex64(io::fnv1a64(layout));
   prior.validate();
   return prior;
 }

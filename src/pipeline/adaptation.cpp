@@ -118,11 +118,23 @@ Adaptation open_adaptation(const AdaptRequest& o) {
   const ite::RevalidationPlan plan = resolve_revalidation_plan(o);
   Adaptation a;
   a.map = load_map_for_adaptation(o.map);
-  ite::Adapter adapter(make_map_prior(a.map, measures, cfg.thresholds), cfg, o.seed);
+  ite::MapPrior prior = make_map_prior(a.map, measures, cfg.thresholds);
+  // The other maps take this map's measures and thresholds: the thresholds judge the robot's trials.
+  std::vector<ite::MapPrior> more;
+  nlohmann::json header_extra = nlohmann::json::object();
+  for (const std::string& path : o.extra_maps) {
+    MapForAdaptation m = load_map_for_adaptation(path);
+    check_same_descriptors(a.map, m);
+    more.push_back(make_map_prior(m, prior.safety_names, prior.thresholds));
+    header_extra["extra_maps"].push_back({{"path", path}, {"hash", m.hash}});
+    a.extra_maps.push_back(std::move(m));
+  }
+  ite::Adapter adapter = more.empty() ? ite::Adapter(std::move(prior), cfg, o.seed)
+                                      : ite::Adapter(std::move(prior), std::move(more), cfg, o.seed);
   nlohmann::json robot_json;
   a.robot = make_robot(o, a, adapter, robot_json);
   a.session = std::make_unique<AdaptationSession>(std::move(adapter), *a.robot, robot_json, o.seed,
-                                                  nlohmann::json::object(), plan);
+                                                  header_extra, plan);
   if (o.log.empty())
     throw InvalidArgument("--log LOG.jsonl is required (with --resume to continue that log)");
   if (o.resume) {

@@ -183,8 +183,13 @@ ExperimentConfig load_experiment_config(const std::string& path) {
             "must be a built-in gap profile name of the robot (it names a log folder), not a file");
     });
   }
-  c.algorithms = parse_names(root, "algorithms", "algorithm", "an",
-                             [](const std::string& a) { (void)ite::find_algorithm(a); });
+  c.algorithms = parse_names(root, "algorithms", "algorithm", "an", [](const std::string& a) {
+    if (ite::find_algorithm(a).multi_map) {
+      throw InvalidArgument(a +
+                            " weighs several maps per run, and an experiment gives each "
+                            "run one map: run it with `safe-ite adapt --extra-map`");
+    }
+  });
   c.replicates = root.get_in<int>("replicates", Range::count(1, kMaxReplicates), 20);
   c.seed = parse_base_seed(root, c);
   c.trials = root.get_in<int>("trials", limits::trials(), 30);

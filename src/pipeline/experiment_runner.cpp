@@ -218,7 +218,7 @@ std::string progress_text(std::size_t done, std::size_t total, std::size_t skipp
 }
 
 // The runs' timing and tallies, then the CSV files and timing.json.
-void finish_experiment(nlohmann::json& result, const std::vector<RunSpec>& runs,
+void finish_experiment(nlohmann::json& result, const ExperimentConfig& c, const std::vector<RunSpec>& runs,
                        const std::vector<RunAction>& actions, const ExperimentRequest& request, int threads) {
   std::size_t skipped = 0, resumed = 0, revalidated = 0;
   for (RunAction a : actions) {
@@ -233,12 +233,12 @@ void finish_experiment(nlohmann::json& result, const std::vector<RunSpec>& runs,
   result["runs_run"] = runs.size() - skipped;
   result["finished"] = ite::utc_timestamp();
   result["machine"] = machine_json(threads);
-  // The fingerprint of every algorithm's defaults (`safe-ite algorithms --json`): what a frozen
-  // benchmark checks its held-out run against (scripts/report.py copies it into summary.json as
-  // `defaults_fingerprint`).
+  // The fingerprint of the defaults of the algorithms it ran (`safe-ite algorithms --json
+  // --fingerprint-of ...`): what a frozen benchmark checks its held-out run against (scripts/report.py
+  // copies it into summary.json as `defaults_fingerprint`). An algorithm added later leaves it as it was.
   result["software"] = {{"version", kVersion},
                         {"git_commit", kGitCommit},
-                        {"defaults_fingerprint", ite::defaults_fingerprint()}};
+                        {"defaults_fingerprint", ite::defaults_fingerprint(c.algorithms)}};
   if (request.shard.active()) {  // `safe-ite experiment merge` writes the tables once every shard is done
     write_shard_record(request.out, request.shard, runs, result);
     return;
@@ -313,7 +313,7 @@ nlohmann::json run_experiment_mpi(const ExperimentConfig& c, const ExperimentReq
   progress.finish();
   clock.record(result);  // the CPU time of rank 0 only
   result["mpi_ranks"] = session.size();
-  finish_experiment(result, runs, actions, request, threads);
+  finish_experiment(result, c, runs, actions, request, threads);
   return result;
 }
 #endif
@@ -349,7 +349,7 @@ nlohmann::json run_experiment(const ExperimentConfig& c, const ExperimentRequest
   }
   progress.finish();
   clock.record(result);
-  finish_experiment(result, runs, actions, request, threads);
+  finish_experiment(result, c, runs, actions, request, threads);
   return result;
 }
 

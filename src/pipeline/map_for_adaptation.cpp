@@ -55,4 +55,28 @@ ite::MapPrior make_map_prior(const MapForAdaptation& map, std::vector<std::strin
   return ite::map_prior_from_archive(map.file->archive, measures, thresholds, map.hash);
 }
 
+void check_same_descriptors(const MapForAdaptation& map, const MapForAdaptation& other) {
+  const qd::Archive& a = map.file->archive;
+  const qd::Archive& b = other.file->archive;
+  const auto& da = a.config().dimensions;
+  const auto& db = b.config().dimensions;
+  auto refuse = [&](const std::string& what) {
+    throw InvalidArgument(other.path + ": not in the descriptor space of " + map.path + " (" + what +
+                          "); the maps weighed together must describe behaviors the same way");
+  };
+  if (da.size() != db.size())
+    refuse(std::to_string(db.size()) + " descriptor dimensions, not " + std::to_string(da.size()));
+  for (std::size_t i = 0; i < da.size(); ++i) {
+    if (da[i].name != db[i].name || da[i].lower != db[i].lower || da[i].upper != db[i].upper) {
+      refuse("dimension " + std::to_string(i + 1) + " is " + db[i].name + " [" + std::to_string(db[i].lower) +
+             ", " + std::to_string(db[i].upper) + "], not " + da[i].name + " [" +
+             std::to_string(da[i].lower) + ", " + std::to_string(da[i].upper) + "]");
+    }
+  }
+  if (a.solution_dim() != b.solution_dim()) {
+    refuse("controllers of " + std::to_string(b.solution_dim()) + " parameters, not " +
+           std::to_string(a.solution_dim()));
+  }
+}
+
 }  // namespace safeite::pipeline

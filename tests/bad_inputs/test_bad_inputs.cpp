@@ -822,6 +822,17 @@ std::vector<Case> catalogue() {
                "exp.yaml: seed: expected 0..18446744073709551614 (the last run's seed is seed + 1), got "
                "18446744073709551615",
                1, experiment_edited("replicates: 1", "replicates: 2\nseed: 18446744073709551615")});
+  c.push_back(
+      {"experiment_site_multi", experiment,
+       "exp.yaml: algorithms[1]: site-multi weighs several maps per run, and an experiment gives each run "
+       "one map",
+       1, experiment_edited("algorithms: [site]", "algorithms: [site, site-multi]")});
+  c.push_back({"adapt_extra_map_for_site",
+               {"adapt", "--map", "map.h5", "--extra-map", "map.h5", "--algo", "site", "--damage", "intact",
+                "--log", "l.jsonl"},
+               "adaptation: site adapts on one map; 2 maps were given",
+               1,
+               [](const fs::path& dir, const fs::path& fx) { copy_in(fx, dir, "map.h5"); }});
   c.push_back({"experiment_trials_huge", experiment, "exp.yaml: trials: expected 1..1000, got 1e9", 1,
                experiment_edited("trials: 2", "trials: 1e9")});
   c.push_back({"experiment_replicates_huge", experiment, "exp.yaml: replicates: expected 1..1000, got 1e6", 1,

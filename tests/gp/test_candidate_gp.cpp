@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <cmath>
+
 #include "safeite/core/error.hpp"
 #include "safeite/gp/candidate_gp.hpp"
 #include "safeite/gp/gaussian_process.hpp"
@@ -73,6 +76,46 @@ TEST(CandidateGp, IncrementalEqualsFullRefit) {
     EXPECT_LT((a.mean - b.mean).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LT((a.variance - b.variance).cwiseAbs().maxCoeff(), 1e-9);
   }
+}
+
+// The log marginal likelihood is log N(y; M(X), K(X, X) + (s_n^2 + jitter s_f^2) I), computed here densely
+// from the definition; after remove_last_observation it is the shorter history's again.
+TEST(CandidateGp, LogMarginalLikelihoodIsTheDenseGaussianDensity) {
+  Rng rng(14);
+  const Map map = random_map(rng, 60, 3);
+  const Kernel kernel = Kernel::matern52(0.3, 0.9);
+  const GpOptions options{0.02, 1e-10};
+  CandidateGp gp(kernel, map.cells, map.prior, options);
+  EXPECT_EQ(gp.log_marginal_likelihood(), 0.0);
+  std::vector<Eigen::Index> cells;
+  Eigen::VectorXd y(12);
+  for (Eigen::Index t = 0; t < y.size(); ++t) {
+    cells.push_back(static_cast<Eigen::Index>(rng.below(60)));
+    y[t] = rng.normal();
+    gp.observe(cells.back(), y[t]);
+  }
+  auto dense = [&](Eigen::Index n) {
+    Eigen::MatrixXd k(n, n);
+    Eigen::VectorXd r(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      r[i] = y[i] - map.prior[cells[static_cast<std::size_t>(i)]];
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double d2 = (map.cells.row(cells[static_cast<std::size_t>(i)]) -
+                           map.cells.row(cells[static_cast<std::size_t>(j)]))
+                              .squaredNorm();
+        const double a = std::sqrt(5.0 * d2) / 0.3;
+        k(i, j) = 0.9 * (1 + a + a * a / 3) * std::exp(-a);
+      }
+      k(i, i) += 0.02 + 1e-10 * 0.9;
+    }
+    const Eigen::LLT<Eigen::MatrixXd> llt(k);
+    const Eigen::MatrixXd l = llt.matrixL();
+    return -0.5 * r.dot(llt.solve(r)) - l.diagonal().array().log().sum() -
+           0.5 * static_cast<double>(n) * std::log(2 * M_PI);
+  };
+  EXPECT_NEAR(gp.log_marginal_likelihood(), dense(12), 1e-8);
+  gp.remove_last_observation();
+  EXPECT_NEAR(gp.log_marginal_likelihood(), dense(11), 1e-8);
 }
 
 // With an offset variance s0^2, one observation far from every candidate (correlation ~0 in the

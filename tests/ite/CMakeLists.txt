@@ -34,5 +34,5 @@ endforeach()
 # The adaptation algorithms on synthetic maps; IT&E's and MO-IT&E's choices against a reference GP and
 # EHVI written in the test (test_adapter_reference.cpp); the baselines and ablations against choices
 # recomputed from their logs (test_baselines.cpp).
-safeite_add_test(NAME test_adapter SOURCES test_adapter.cpp test_adapter_reference.cpp test_baselines.cpp LIBS safeite::ite
+safeite_add_test(NAME test_adapter SOURCES test_adapter.cpp test_adapter_reference.cpp test_baselines.cpp test_site_multi.cpp LIBS safeite::ite
                  LABELS unit)

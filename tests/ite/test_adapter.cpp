@@ -477,7 +477,7 @@ TEST(Adapter, SafeOptOnlyTriesCellsInItsSafeSet) {
 
 TEST(Adapter, AlgorithmNamesAreOneList) {
   for (const auto& name : algorithm_names()) EXPECT_EQ(parse_algorithm(name), name);
-  EXPECT_EQ(algorithm_names().size(), 14u);
+  EXPECT_EQ(algorithm_names().size(), 16u);
   try {
     parse_algorithm("safe-opt");
     FAIL();

@@ -246,7 +246,7 @@ TEST(AlgorithmRegistry, CrossChecksBindTheirAlgorithmsAndExplicitValues) {
   };
   AdaptConfig c;
   c.stopping.max_trials = 1;
-  for (const std::string& name : {"site", "ite", "site-budget", "cbo"}) {
+  for (const char* name : {"site", "ite", "site-budget", "cbo"}) {
     c.algorithm = name;
     EXPECT_EQ(error_of(c), "") << name;
   }

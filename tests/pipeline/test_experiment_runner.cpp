@@ -35,7 +35,7 @@ using testing::tiny_experiment;
 using testing::write_text;
 
 nlohmann::json run(const ExperimentConfig& c, const std::string& out, bool resume, int threads = 2) {
-  return run_experiment(c, ExperimentRequest{out, threads, resume, /*quiet=*/true});
+  return run_experiment(c, ExperimentRequest{out, threads, resume, /*quiet=*/true, false, {}});
 }
 
 // Every file under `dir`, relative to it.
@@ -83,9 +83,11 @@ TEST(ExperimentRunner, RunsEveryPlannedRunOnceIntoItsOwnLog) {
   EXPECT_EQ(j["runs_run"], 8);
   EXPECT_EQ(j["runs_skipped"], 0);
   EXPECT_EQ(j["maps"][0]["action"], "built");
-  // timing.json names the algorithm defaults the runs used (scripts/report.py: summary.json).
+  // timing.json names the defaults of the algorithms the runs used (scripts/report.py: summary.json),
+  // not those of every registered one.
   const nlohmann::json timing = nlohmann::json::parse(io::read_file(ExperimentLayout(out).timing_json()));
-  EXPECT_EQ(timing["software"]["defaults_fingerprint"], ite::defaults_fingerprint());
+  EXPECT_EQ(timing["software"]["defaults_fingerprint"], ite::defaults_fingerprint(c.algorithms));
+  EXPECT_NE(timing["software"]["defaults_fingerprint"], ite::defaults_fingerprint());
 
   std::set<std::string> logs;
   for (const RunSpec& r : plan) {
@@ -156,7 +158,8 @@ TEST(ExperimentRunner, MapsOnlyBuildsTheMapsAndTheRunsFollowOnResume) {
   const std::string dir = scratch("runner_maps_only");
   const ExperimentConfig c = tiny_experiment(dir);
   const std::string out = dir + "/out";
-  const nlohmann::json first = run_experiment(c, ExperimentRequest{out, 2, false, true, /*maps_only=*/true});
+  const nlohmann::json first =
+      run_experiment(c, ExperimentRequest{out, 2, false, true, /*maps_only=*/true, {}});
   EXPECT_EQ(first["maps_only"], true);
   EXPECT_EQ(first["maps"][0]["action"], "built");
   EXPECT_FALSE(first.contains("runs"));

@@ -39,7 +39,7 @@ REGISTRY = {"algorithms": [{"name": "ite", "title": "IT&E"}, {"name": "site", "t
 FAKE_SAFE_ITE = """#!%s
 import json, sys
 import h5py
-if sys.argv[1:] == ["algorithms", "--json"]:
+if sys.argv[1:3] == ["algorithms", "--json"] and sys.argv[3:4] in ([], ["--fingerprint-of"]):
     print(json.dumps(%r))
 elif sys.argv[1:3] == ["map", "show"]:
     with h5py.File(sys.argv[3]) as f:

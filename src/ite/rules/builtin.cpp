@@ -18,6 +18,9 @@ AlgorithmInfo site_speed_prior_algorithm();
 AlgorithmInfo site_safety_prior_algorithm();
 AlgorithmInfo site_stop_b_algorithm();
 AlgorithmInfo cbo_algorithm();
+// Several maps (issue 24).
+AlgorithmInfo site_multi_algorithm();
+AlgorithmInfo site_multi_budget_algorithm();
 
 const std::vector<AlgorithmFactory>& builtin_algorithms() {
   // The order of `safe-ite algorithms`, of --help and of the experiment tables' defaults.
@@ -37,6 +40,9 @@ const std::vector<AlgorithmFactory>& builtin_algorithms() {
       site_safety_prior_algorithm,
       site_stop_b_algorithm,
       cbo_algorithm,
+      // several maps
+      site_multi_algorithm,
+      site_multi_budget_algorithm,
   };
   return all;
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "budget.hpp"
 #include "constrained.hpp"
 #include "safeite/bo/expected_improvement.hpp"
 #include "safeite/bo/risk_budget.hpp"
@@ -17,12 +18,7 @@ namespace {
 class RiskBudgetRule final : public SelectionRule {
  public:
   RiskBudgetRule(const AdaptConfig& c)
-      : budget_(c.get<double>("budget"), c.stopping.max_trials, c.get<double>("budget_spending"),
-                c.get<std::string>("budget_accounting") == "predicted" ? bo::RiskAccounting::kPredicted
-                                                                       : bo::RiskAccounting::kObserved,
-                c.get<double>("budget_floor"), c.get<double>("budget_tolerance"),
-                c.get<bool>("budget_calibration")),
-        ei_within_cap_(c.get<std::string>("budget_acquisition") == "ei") {}
+      : budget_(risk_budget_from(c)), ei_within_cap_(c.get<std::string>("budget_acquisition") == "ei") {}
 
   Choice choose(const ChoiceInput& in) override {
     const double cap = budget_.cap(in.trial);
@@ -42,21 +38,7 @@ class RiskBudgetRule final : public SelectionRule {
   // The charge is the predicted P(unsafe); the record gets the budget's state as "risk_budget" (the
   // cap is logged there, not in "extra").
   void observe(const Choice& choice, double p_feasible, TrialRecord& r) override {
-    const double charge = 1.0 - p_feasible;
-    budget_.charge(charge, r.ok && !r.safe);
-    const double cap = choice.extra.at("risk_cap").get<double>();
-    r.extra.erase("risk_cap");
-    const double charged = std::clamp(charge, 0.0, 1.0);
-    for (double v : {budget_.total(), cap, charged, budget_.expected(), budget_.remaining()}) {
-      if (!std::isfinite(v) || v < 0)
-        throw NumericError("site-budget: a risk budget figure is not a finite number >= 0");
-    }
-    r.fields["risk_budget"] = {{"total", budget_.total()},
-                               {"cap", cap},
-                               {"charged", charged},
-                               {"expected", budget_.expected()},
-                               {"unsafe", budget_.unsafe_observed()},
-                               {"remaining", budget_.remaining()}};
+    charge_risk_budget(budget_, choice, p_feasible, r, "site-budget");
   }
 
  private:
@@ -96,6 +78,33 @@ OptionSection budget_section() {
 }
 
 }  // namespace
+
+bo::RiskBudget risk_budget_from(const AdaptConfig& c) {
+  return bo::RiskBudget(
+      c.get<double>("budget"), c.stopping.max_trials, c.get<double>("budget_spending"),
+      c.get<std::string>("budget_accounting") == "predicted" ? bo::RiskAccounting::kPredicted
+                                                             : bo::RiskAccounting::kObserved,
+      c.get<double>("budget_floor"), c.get<double>("budget_tolerance"), c.get<bool>("budget_calibration"));
+}
+
+void charge_risk_budget(bo::RiskBudget& budget, const Choice& choice, double p_feasible, TrialRecord& r,
+                        const std::string& algorithm) {
+  const double charge = 1.0 - p_feasible;
+  budget.charge(charge, r.ok && !r.safe);
+  const double cap = choice.extra.at("risk_cap").get<double>();
+  r.extra.erase("risk_cap");
+  const double charged = std::clamp(charge, 0.0, 1.0);
+  for (double v : {budget.total(), cap, charged, budget.expected(), budget.remaining()}) {
+    if (!std::isfinite(v) || v < 0)
+      throw NumericError(algorithm + ": a risk budget figure is not a finite number >= 0");
+  }
+  r.fields["risk_budget"] = {{"total", budget.total()},
+                             {"cap", cap},
+                             {"charged", charged},
+                             {"expected", budget.expected()},
+                             {"unsafe", budget.unsafe_observed()},
+                             {"remaining", budget.remaining()}};
+}
 
 AlgorithmInfo site_budget_algorithm() {
   AlgorithmInfo a;

@@ -59,6 +59,10 @@ class CandidateGp {
   // Posterior at arbitrary inputs (rows of xq, m x d) with their prior mean values (m), in matrix form.
   Posterior predict(const Eigen::MatrixXd& xq, const Eigen::VectorXd& prior_mean) const;
 
+  // log p(y | X) under this GP's prior (mean M, kernel, noise): -|beta|^2 / 2 - sum log L_ii - n log(2 pi) /
+  // 2, O(n); 0 without observations. MLEI (Pautrat et al. 2018) weighs several priors by it.
+  double log_marginal_likelihood() const;
+
   const Kernel& kernel() const { return kernel_; }
   const GpOptions& options() const { return options_; }
   const Eigen::VectorXd& prior_mean() const { return prior_; }

@@ -62,6 +62,11 @@ class Adapter {
   // `seed`: the run's seed, the one its log header records (RuleSetup::seed); only the rules that draw
   // random numbers read it.
   Adapter(MapPrior prior, AdaptConfig config, std::uint64_t seed = 0);
+  // The same with more maps for an algorithm that weighs several (site-multi, AlgorithmInfo::multi_map):
+  // `prior` is the adaptation's own map (its thresholds and speed units), `more_maps` the others, over
+  // the same descriptor space and with the same safety measures. Throws InvalidArgument for an
+  // algorithm that takes one map.
+  Adapter(MapPrior prior, std::vector<MapPrior> more_maps, AdaptConfig config, std::uint64_t seed = 0);
   ~Adapter();
   Adapter(Adapter&&) noexcept;
   Adapter& operator=(Adapter&&) noexcept;
@@ -82,7 +87,8 @@ class Adapter {
   Summary summary() const;
 
   const AdaptConfig& config() const { return config_; }
-  const MapPrior& prior() const { return prior_; }  // the map
+  const MapPrior& prior() const { return prior_; }                       // the map
+  const std::vector<MapPrior>& more_maps() const { return more_maps_; }  // site-multi's other maps
   // What the models are over and a proposal's candidate indexes: the map's elites (prior()), unless
   // the algorithm brings its own candidates (cbo).
   const MapPrior& candidates() const { return own_candidates_ ? *own_candidates_ : prior_; }
@@ -105,8 +111,10 @@ class Adapter {
   std::vector<const gp::Posterior*> constraint_posteriors() const;
   void update_stop();
   void build_models(double length_scale);
+  RuleSetup setup(const MapPrior& candidates) const;
 
   MapPrior prior_;
+  std::vector<MapPrior> more_maps_;
   std::optional<MapPrior> own_candidates_;  // AlgorithmInfo::candidates; none: the map's elites
   AdaptConfig config_;
   std::uint64_t seed_ = 0;

@@ -72,6 +72,9 @@ struct AlgorithmInfo {
   // ... and, if set, the candidates the models are over instead of the map's elites. Called with the
   // map as setup.prior (and the run's seed); make() then gets the returned candidates as its prior.
   std::function<CandidateSet(const RuleSetup&)> candidates;
+  // Whether the algorithm takes more maps than the adaptation's own (RuleSetup::maps; site-multi). The
+  // Adapter refuses more maps for any other.
+  bool multi_map = false;
 
   // This algorithm's sections and the ones it uses, by name.
   std::vector<std::string> section_names() const;
@@ -111,5 +114,8 @@ std::string algorithms_text();
 // default config of each): an experiment records it, so that a held-out run can show which frozen
 // defaults it ran with.
 std::string defaults_fingerprint();
+// The same over the algorithms `names` only (in any order; each must be registered): what an
+// experiment records, so that adding an algorithm leaves the fingerprint of the others' runs as it was.
+std::string defaults_fingerprint(const std::vector<std::string>& names);
 
 }  // namespace safeite::ite

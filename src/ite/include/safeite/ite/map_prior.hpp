@@ -22,6 +22,9 @@ struct MapPrior {
   std::vector<std::vector<double>> descriptors;  // N unscaled descriptors, as stored in the map
   std::vector<std::int64_t> cells;               // N archive cell indices
   std::string map_hash;                          // fingerprint of the map file, for trial logs
+  // Fingerprint of the archive's cell layout (type, dimensions, bins, bounds, a CVT's centroids): two
+  // maps with the same one index the same behaviors by the same cell. Empty: unknown.
+  std::string grid_id;
 
   Eigen::Index size() const { return speed.size(); }
   Eigen::Index num_constraints() const { return static_cast<Eigen::Index>(safety_names.size()); }

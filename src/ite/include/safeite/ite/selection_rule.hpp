@@ -32,6 +32,9 @@ struct RuleSetup {
   const std::vector<double>& constraint_scale;  // force margin per constraint-GP unit, one per constraint
   double speed_scale = 1.0;                     // speed GP units: speed / speed_scale
   std::uint64_t seed = 0;                       // the run's seed (the log header's)
+  // Every map of the run, the adaptation's own map first (site-multi; AlgorithmInfo::multi_map). Other
+  // algorithms run on one map, and have it here too.
+  std::vector<const MapPrior*> maps;
 
   // The run's random numbers for `stream` (e.g. the algorithm's name): Rng(mix_seed(seed,
   // fnv1a64(stream))). They depend on the seed and the stream only, and differ from the simulated
@@ -64,6 +67,15 @@ struct Choice {
   nlohmann::json extra = nlohmann::json::object();
 };
 
+// The predictions a rule acts on when they are not the Adapter's models' (site-multi weighs one set of
+// models per map): over every candidate, in GP units. The Adapter then logs these at the choice (the
+// predictions and p_feasible of the trial record) and its stop rule reads them.
+struct RulePredictions {
+  gp::Posterior speed;                     // mean and variance (a mixture's: its first two moments)
+  std::vector<gp::Posterior> constraints;  // one per constraint, the same
+  Eigen::VectorXd log_pf;                  // log P(every constraint holds), of the mixture itself
+};
+
 class SelectionRule {
  public:
   virtual ~SelectionRule() = default;
@@ -77,6 +89,8 @@ class SelectionRule {
     (void)p_feasible;
     (void)record;
   }
+  // The rule's own predictions, up to date after every observe() (nullptr: the Adapter's models).
+  virtual const RulePredictions* predictions() const { return nullptr; }
 };
 
 }  // namespace safeite::ite

@@ -21,6 +21,9 @@ namespace safeite::pipeline {
 
 struct AdaptRequest {
   std::string map;
+  // --extra-map: more maps for an algorithm that weighs several (site-multi), in the same descriptor
+  // space and with the same measures as `map`, whose thresholds and robot the run keeps.
+  std::vector<std::string> extra_maps;
   std::string config;  // YAML with `adapt:`, `safety_measures` and `revalidation` (may be empty)
   std::string algo;    // empty: the config's
   std::optional<int> trials;
@@ -57,6 +60,7 @@ ite::RevalidationPlan resolve_revalidation_plan(const AdaptRequest& request);
 // An adaptation ready to run: the map, the robot and the session on its log.
 struct Adaptation {
   MapForAdaptation map;
+  std::vector<MapForAdaptation> extra_maps;
   std::unique_ptr<sim::RobotModel> sim_robot;  // the simulated robot's model (sim mode)
   std::unique_ptr<ite::Robot> robot;
   std::unique_ptr<AdaptationSession> session;

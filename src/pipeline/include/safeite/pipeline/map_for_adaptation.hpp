@@ -37,4 +37,9 @@ sim::RobotModel load_robot_for(const MapForAdaptation& map, const std::string& o
 ite::MapPrior make_map_prior(const MapForAdaptation& map, std::vector<std::string> measures,
                              std::vector<double> thresholds);
 
+// Checks that `other` can be weighed beside `map` (site-multi): the same descriptor dimensions (names,
+// bounds) and controller length; their cells may differ. InvalidArgument naming both files and the
+// first difference.
+void check_same_descriptors(const MapForAdaptation& map, const MapForAdaptation& other);
+
 }  // namespace safeite::pipeline
