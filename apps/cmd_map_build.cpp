@@ -3,9 +3,13 @@
 // --resume, a live progress line and JSON-lines statistics.
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "safeite/core/error.hpp"
@@ -27,7 +31,20 @@ struct BuildOptions {
   bool overwrite = false;
   bool quiet = false;
   bool json = false;
+  std::string gap;                        // --gap
+  std::vector<std::string> gap_profiles;  // --gap-profiles
 };
+
+// Where --gap-profiles puts the map of `profile`: maps/m.h5 -> maps/m.<name>.h5, the name being the
+// built-in profile's, "nominal", or a profile file's stem.
+std::string profile_map_path(const std::string& out, const std::string& profile) {
+  const std::string stem =
+      out.size() > 3 && out.compare(out.size() - 3, 3, ".h5") == 0 ? out.substr(0, out.size() - 3) : out;
+  std::string name = std::filesystem::path(profile).filename().string();
+  if (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0) name.resize(name.size() - 5);
+  if (name == "none" || name.empty()) name = "nominal";
+  return stem + "." + name + ".h5";
+}
 
 void print_summary(const nlohmann::json& j) {
   std::printf("map:                 %s\n", j["map"].get<std::string>().c_str());
@@ -53,15 +70,19 @@ void print_summary(const nlohmann::json& j) {
   if (j["interrupted"].get<bool>()) std::printf("interrupted: resume with --resume\n");
 }
 
-void run_build(const BuildOptions& o) {
+pipeline::MapBuildOverrides overrides_of(const BuildOptions& o) {
   pipeline::MapBuildOverrides overrides;
   if (o.evals > 0) overrides.evaluations = o.evals;
   if (o.threads >= 0) overrides.threads = o.threads;
   overrides.seed = o.seed;
   if (o.checkpoint_every > 0) overrides.checkpoint_every = o.checkpoint_every;
-  const pipeline::MapBuildConfig config =
-      pipeline::apply_overrides(pipeline::load_map_build_config(o.config), overrides);
+  if (!o.gap.empty()) overrides.gap = o.gap;
+  return overrides;
+}
 
+void run_build(const BuildOptions& o) {
+  const pipeline::MapBuildConfig config =
+      pipeline::apply_overrides(pipeline::load_map_build_config(o.config), overrides_of(o));
   const nlohmann::json j = pipeline::build_map(config, {o.out, o.resume, o.overwrite, o.quiet});
   if (j.contains("mpi_worker")) return;
   if (o.json) {
@@ -69,6 +90,39 @@ void run_build(const BuildOptions& o) {
   } else {
     print_summary(j);
   }
+}
+
+// --gap-profiles: one map per profile, one after another with the same config and seed (on threads,
+// or on every MPI rank in turn). Every profile is checked before the first build starts.
+void run_builds(const BuildOptions& o) {
+  const pipeline::MapBuildConfig base = pipeline::load_map_build_config(o.config);
+  const sim::RobotModel robot = sim::RobotModel::load(base.robot);
+  std::vector<pipeline::MapBuildConfig> configs;
+  std::set<std::string> outs;
+  for (const std::string& profile : o.gap_profiles) {
+    pipeline::MapBuildOverrides overrides = overrides_of(o);
+    overrides.gap = profile;
+    configs.push_back(pipeline::apply_overrides(base, overrides));
+    try {
+      (void)pipeline::map_conditions(configs.back(), robot);
+    } catch (const Error& e) {
+      throw InvalidArgument("--gap-profiles " + profile + ": " + e.what());
+    }
+    if (!outs.insert(profile_map_path(o.out, profile)).second)
+      throw InvalidArgument("--gap-profiles names " + profile + " twice (one map each)");
+  }
+  nlohmann::json all = nlohmann::json::array();
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    const std::string out = profile_map_path(o.out, o.gap_profiles[i]);
+    const nlohmann::json j = pipeline::build_map(configs[i], {out, o.resume, o.overwrite, o.quiet});
+    if (j.contains("mpi_worker")) continue;
+    if (!o.json) {
+      std::printf("== %s (%s)\n", out.c_str(), o.gap_profiles[i].c_str());
+      print_summary(j);
+    }
+    all.push_back(j);
+  }
+  if (o.json && !all.empty()) std::cout << nlohmann::json{{"maps", all}}.dump(2) << "\n";
 }
 
 // The built-in map configs (configs/map_*.yaml; the other built-in configs are robot files).
@@ -86,7 +140,8 @@ void setup(CLI::App& map) {
   auto opts = std::make_shared<BuildOptions>();
   CLI::App* cmd = map.add_subcommand(
       "build",
-      "Build a behavior-performance map with MAP-Elites on the intact simulated robot.\n"
+      "Build a behavior-performance map with MAP-Elites on the intact simulated robot (or on it across a\n"
+      "reality-gap profile, --gap; several maps, one per profile, with --gap-profiles).\n"
       "The output map is also the checkpoint (written atomically every --checkpoint-every evaluations);\n"
       "continue an interrupted or finished build with --resume (and a larger --evals).\n"
       "Under mpirun, rank 0 runs MAP-Elites and the other ranks evaluate (docs/cluster.md).\n"
@@ -106,13 +161,29 @@ void setup(CLI::App& map) {
   cmd->add_option("--checkpoint-every", opts->checkpoint_every,
                   "Evaluations between checkpoints (overrides the config)")
       ->transform(app::in_range<std::uint64_t>(limits::evaluations()));
+  cmd->add_option(
+      "--gap", opts->gap,
+      "Build on the robot across this reality-gap profile (a built-in one such as gap-medium, or a\n"
+      "profile file; 'nominal': none) at its mean, without its sensor noise; overrides the\n"
+      "config's `gap` (docs/reality-gap.md)");
+  cmd->add_option(
+         "--gap-profiles", opts->gap_profiles,
+         "One map per profile (comma-separated, e.g. nominal,gap-medium,gap-hard), one after another\n"
+         "with the same config and seed: --out maps/m.h5 writes maps/m.nominal.h5,\n"
+         "maps/m.gap-medium.h5, ...; the maps of `adapt --algo site-multi --extra-map`")
+      ->delimiter(',')
+      ->excludes("--gap");
   cmd->add_flag("--resume", opts->resume, "Continue the build stored in --out");
   cmd->add_flag("--overwrite", opts->overwrite, "Replace an existing --out instead of refusing");
   cmd->add_flag("--quiet", opts->quiet, "No live progress line");
   cmd->add_flag("--json", opts->json, "Print the final summary as JSON");
   cmd->callback([opts] {
     if (opts->resume && opts->overwrite) throw InvalidArgument("--resume and --overwrite exclude each other");
-    run_build(*opts);
+    if (opts->gap_profiles.empty()) {
+      run_build(*opts);
+    } else {
+      run_builds(*opts);
+    }
   });
 }
 

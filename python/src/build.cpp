@@ -33,7 +33,8 @@ py::dict progress_dict(const qd::RunProgress& p, const qd::ArchiveStats& s) {
 
 py::object build(const std::string& config, const std::string& out, std::optional<std::uint64_t> evals,
                  std::optional<int> threads, const py::object& progress, std::optional<std::uint64_t> seed,
-                 std::optional<std::uint64_t> checkpoint_every, bool resume, bool overwrite) {
+                 std::optional<std::uint64_t> checkpoint_every, bool resume, bool overwrite,
+                 std::optional<std::string> gap) {
   if (resume && overwrite) throw InvalidArgument("resume and overwrite exclude each other");
   // the ranges of `safe-ite map build`'s flags
   if (threads) check_range("threads", *threads, limits::threads());
@@ -49,6 +50,7 @@ py::object build(const std::string& config, const std::string& out, std::optiona
   r.threads = threads;
   r.seed = seed;
   r.checkpoint_every = checkpoint_every;
+  r.gap = gap;
   r.resume = resume;
   r.overwrite = overwrite;
   // A Python exception raised in a callback (KeyboardInterrupt from the signal handler, or one of
@@ -88,10 +90,12 @@ void bind_build(py::module_& m) {
   m.def("build_map", &build, py::arg("config"), py::arg("out"), py::arg("evals") = py::none(),
         py::arg("threads") = py::none(), py::arg("progress") = py::none(), py::arg("seed") = py::none(),
         py::arg("checkpoint_every") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
+        py::arg("gap") = py::none(),
         R"(Builds a map as `safe-ite map build` does: config is a map YAML file or a built-in name
 (map_icub_crawler); out is the map, also the checkpoint (with <stem>.config.yaml and
 <stem>.stats.jsonl). evals, threads, seed and checkpoint_every override the config's (threads 0:
-every core). progress(dict) is called after every batch. Ctrl-C stops at the next batch boundary,
+every core); gap builds on the robot across a reality-gap profile at its mean ('gap-medium', a
+file, or 'nominal'; `map build --gap`). progress(dict) is called after every batch. Ctrl-C stops at the next batch boundary,
 writes the final checkpoint and raises KeyboardInterrupt (continue with resume=True). Returns
 the summary of `safe-ite map build --json`.)");
 }

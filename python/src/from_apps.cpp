@@ -37,7 +37,7 @@ std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::RobotModel& robot, 
 
 nlohmann::json build_map(const BuildRequest& r) {
   const pipeline::MapBuildConfig config = pipeline::apply_overrides(
-      pipeline::load_map_build_config(r.config), {r.evals, r.threads, r.seed, r.checkpoint_every});
+      pipeline::load_map_build_config(r.config), {r.evals, r.threads, r.seed, r.checkpoint_every, r.gap});
   pipeline::MapBuildRequest request;
   request.out = r.out;
   request.resume = r.resume;

@@ -45,6 +45,7 @@ struct BuildRequest {
   std::string out;
   std::optional<std::uint64_t> evals, seed, checkpoint_every;
   std::optional<int> threads;
+  std::optional<std::string> gap;  // a reality-gap profile to build on ("nominal": none)
   bool resume = false, overwrite = false;
   std::function<bool()> should_stop;
   std::function<void(const qd::RunProgress&, const qd::ArchiveStats&)> on_progress;

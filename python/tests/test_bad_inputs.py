@@ -164,6 +164,9 @@ def test_adapter_logs(small_map, tmp_path):
 
 
 def test_build_map_bad_calls(small_map_config, tmp_path):
+    with pytest.raises(ValueError, match="unknown gap profile 'gap-extreme'"):
+        safeite.build_map(str(small_map_config), str(tmp_path / "m.h5"), gap="gap-extreme")
+    assert not (tmp_path / "m.h5").exists()
     with pytest.raises(ValueError, match="resume and overwrite"):
         safeite.build_map(str(small_map_config), str(tmp_path / "m.h5"), resume=True, overwrite=True)
     with pytest.raises(ValueError, match="threads"):

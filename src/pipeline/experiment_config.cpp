@@ -91,7 +91,7 @@ void parse_map_overrides(const config::Node& maps, MapBuildConfig& mb) {
 
 void parse_maps(const config::Node& maps, const std::string& path, ExperimentConfig& c) {
   maps.expect_keys({"config", "seeds", "count", "evaluations", "initial_batch", "episode_duration", "paths",
-                    "threshold", "threshold_percentile"});
+                    "threshold", "threshold_percentile", "gap_profiles"});
   c.threshold_rule = maps.get<std::string>("threshold", c.threshold_rule);
   if (maps.has("threshold_percentile")) {
     c.threshold_percentile = maps.get_in<double>("threshold_percentile", Range::closed(0, 100));
@@ -135,6 +135,44 @@ std::vector<std::string> parse_names(const config::Node& root, const std::string
   return names;
 }
 
+// maps.gap_profiles (the maps of site-multi and the oracle runs) and oracle:, once the gaps and the
+// algorithms are known.
+void parse_multi_map(const config::Node& root, ExperimentConfig& c, const sim::RobotModel& robot) {
+  const config::Node maps = root.at("maps");
+  if (maps.has("gap_profiles")) {
+    c.gap_profiles = parse_names(maps, "gap_profiles", "gap profile", "a", [&](const std::string& g) {
+      if (g == "nominal" || g == "none")
+        throw InvalidArgument("the nominal map is always there: list gap profiles only");
+      (void)sim::GapProfile::named(robot, g);
+      if (g.find_first_of("/+") != std::string::npos || g.find(".yaml") != std::string::npos)
+        throw InvalidArgument(
+            "must be a built-in gap profile name of the robot (it names a map file), not a file");
+    });
+  }
+  for (std::size_t i = 0; i < c.algorithms.size(); ++i) {
+    if (ite::find_algorithm(c.algorithms[i]).multi_map && c.gap_profiles.empty()) {
+      root.at("algorithms")
+          .at(i)
+          .fail(c.algorithms[i] +
+                " weighs several maps per run: list the profiles to build them under in maps.gap_profiles");
+    }
+  }
+  if (!root.has("oracle")) return;
+  c.oracle = parse_names(root, "oracle", "algorithm", "an", [&](const std::string& a) {
+    if (ite::find_algorithm(a).multi_map)
+      throw InvalidArgument(a + " weighs several maps; an oracle run has one");
+  });
+  if (c.gaps.empty())
+    root.at("oracle").fail("needs gaps: (an oracle run adapts on the map of its run's gap)");
+  for (std::size_t i = 0; i < c.gaps.size(); ++i) {
+    const std::string& g = c.gaps[i];
+    if (g != "nominal" &&
+        std::find(c.gap_profiles.begin(), c.gap_profiles.end(), g) == c.gap_profiles.end()) {
+      root.at("gaps").at(i).fail("has no map for oracle runs: add " + g + " to maps.gap_profiles");
+    }
+  }
+}
+
 void parse_adapt(const config::Node& root, ExperimentConfig& c) {
   if (root.has("adapt")) {
     const auto adapt = root.at("adapt");
@@ -163,7 +201,7 @@ void parse_adapt(const config::Node& root, ExperimentConfig& c) {
 ExperimentConfig load_experiment_config(const std::string& path) {
   const auto root = config::Node::load_file(path);
   root.expect_keys({"maps", "damages", "gaps", "algorithms", "replicates", "seed", "trials", "noise",
-                    "safety_measures", "adapt", "revalidation"});
+                    "safety_measures", "adapt", "revalidation", "oracle"});
   ExperimentConfig c;
   c.file = path;
   parse_maps(root.at("maps"), path, c);
@@ -183,15 +221,11 @@ ExperimentConfig load_experiment_config(const std::string& path) {
             "must be a built-in gap profile name of the robot (it names a log folder), not a file");
     });
   }
-  c.algorithms = parse_names(root, "algorithms", "algorithm", "an", [](const std::string& a) {
-    if (ite::find_algorithm(a).multi_map) {
-      throw InvalidArgument(a +
-                            " weighs several maps per run, and an experiment gives each "
-                            "run one map: run it with `safe-ite adapt --extra-map`");
-    }
-  });
+  c.algorithms = parse_names(root, "algorithms", "algorithm", "an",
+                             [](const std::string& a) { (void)ite::find_algorithm(a); });
   c.replicates = root.get_in<int>("replicates", Range::count(1, kMaxReplicates), 20);
   c.seed = parse_base_seed(root, c);
+  parse_multi_map(root, c, robot);
   c.trials = root.get_in<int>("trials", limits::trials(), 30);
   c.noise = root.get<bool>("noise", true);
   c.safety_measures = root.get<std::vector<std::string>>("safety_measures", {});
@@ -202,17 +236,27 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   return c;
 }
 
-std::string map_path(const ExperimentConfig& c, const std::string& out, int map) {
-  if (!c.map_paths.empty()) return c.map_paths.at(static_cast<std::size_t>(map - 1));
-  return absolute(ExperimentLayout(out).map(map));
+std::string map_path(const ExperimentConfig& c, const std::string& out, int map, const std::string& profile) {
+  const std::string path = !c.map_paths.empty() ? c.map_paths.at(static_cast<std::size_t>(map - 1))
+                                                : absolute(ExperimentLayout(out).map(map));
+  if (profile.empty() || profile == "nominal") return path;
+  const bool h5 = path.size() > 3 && path.compare(path.size() - 3, 3, ".h5") == 0;
+  return (h5 ? path.substr(0, path.size() - 3) : path) + "." + profile + ".h5";
 }
 
-MapBuildConfig map_build_config(const ExperimentConfig& c, int map, int threads) {
+MapBuildConfig map_build_config(const ExperimentConfig& c, int map, int threads, const std::string& profile) {
   MapBuildConfig mc = c.map_build;
   mc.seed = c.map_seeds.at(static_cast<std::size_t>(map - 1));
   mc.threads = threads;
+  mc.gap = profile == "nominal" ? "" : profile;
   mc.yaml = to_yaml(mc);
   return mc;
+}
+
+std::vector<std::string> map_variants(const ExperimentConfig& c) {
+  std::vector<std::string> v{""};
+  v.insert(v.end(), c.gap_profiles.begin(), c.gap_profiles.end());
+  return v;
 }
 
 namespace {
@@ -230,10 +274,12 @@ std::string resolved_yaml(const ExperimentConfig& c, const std::string& out, boo
   maps["paths"] = paths;
   if (c.threshold_rule != "per_map") maps["threshold"] = c.threshold_rule;  // absent: older folders resume
   if (c.threshold_percentile >= 0) maps["threshold_percentile"] = c.threshold_percentile;
+  if (!c.gap_profiles.empty()) maps["gap_profiles"] = c.gap_profiles;  // absent: older folders resume
   root["maps"] = maps;
   root["damages"] = c.damages;
   if (!c.gaps.empty()) root["gaps"] = c.gaps;  // absent without gaps: older folders resume
   root["algorithms"] = c.algorithms;
+  if (!c.oracle.empty()) root["oracle"] = c.oracle;
   root["replicates"] = c.replicates;
   root["seed"] = c.seed;
   root["trials"] = c.trials;
@@ -248,6 +294,8 @@ std::string resolved_yaml(const ExperimentConfig& c, const std::string& out, boo
   for (auto* seq : {"seeds", "paths"}) root["maps"][seq].SetStyle(YAML::EmitterStyle::Flow);
   for (auto* seq : {"damages", "algorithms", "safety_measures"}) root[seq].SetStyle(YAML::EmitterStyle::Flow);
   if (!c.gaps.empty()) root["gaps"].SetStyle(YAML::EmitterStyle::Flow);
+  if (!c.oracle.empty()) root["oracle"].SetStyle(YAML::EmitterStyle::Flow);
+  if (!c.gap_profiles.empty()) root["maps"]["gap_profiles"].SetStyle(YAML::EmitterStyle::Flow);
   return "# Resolved by safe-ite experiment from " + absolute(c.file) + "\n" + config::to_yaml(root) + "\n";
 }
 

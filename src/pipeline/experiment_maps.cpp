@@ -12,8 +12,8 @@
 namespace safeite::pipeline {
 
 void check_experiment_map(const ExperimentConfig& c, int k, const std::string& path,
-                          const qd::ArchiveFile& file, bool resuming) {
-  const MapBuildConfig wanted = map_build_config(c, k, 0);
+                          const qd::ArchiveFile& file, bool resuming, const std::string& profile) {
+  const MapBuildConfig wanted = map_build_config(c, k, 0, profile);
   if (file.metadata.seed != wanted.seed) {
     throw ConfigError(c.file + ": maps: " + path + " was built with seed " +
                       std::to_string(file.metadata.seed) + ", not map " + std::to_string(k) + "'s seed " +
@@ -53,37 +53,41 @@ bool continues(const qd::ArchiveFile& file, const MapBuildConfig& mc) {
 void check_existing_maps(const ExperimentConfig& c, const std::string& out) {
   std::optional<sim::RobotModel> robot;
   for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
-    const std::string path = map_path(c, out, k);
-    if (!io::file_exists(path)) continue;
-    const qd::ArchiveFile file = qd::load_archive(path);
-    check_experiment_map(c, k, path, file, continues(file, map_build_config(c, k, 0)));
-    if (!robot) robot.emplace(sim::RobotModel::load(c.map_build.robot));
-    check_map_robot(path, file.metadata, *robot, c.map_build.robot);
+    for (const std::string& profile : map_variants(c)) {
+      const std::string path = map_path(c, out, k, profile);
+      if (!io::file_exists(path)) continue;
+      const qd::ArchiveFile file = qd::load_archive(path);
+      check_experiment_map(c, k, path, file, continues(file, map_build_config(c, k, 0, profile)), profile);
+      if (!robot) robot.emplace(sim::RobotModel::load(c.map_build.robot));
+      check_map_robot(path, file.metadata, *robot, c.map_build.robot);
+    }
   }
 }
 
 void check_maps_ready(const ExperimentConfig& c, const std::string& out) {
   for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
-    const std::string path = map_path(c, out, k);
-    const bool missing = !io::file_exists(path);
-    if (missing || continues(qd::load_archive(path), map_build_config(c, k, 0))) {
-      throw StateError("map " + std::to_string(k) + ": " + path +
-                       (missing ? " does not exist" : " is not finished") +
+    for (const std::string& profile : map_variants(c)) {
+      const std::string path = map_path(c, out, k, profile);
+      const bool missing = !io::file_exists(path);
+      if (!missing && !continues(qd::load_archive(path), map_build_config(c, k, 0, profile))) continue;
+      throw StateError("map " + std::to_string(k) + (profile.empty() ? "" : " (" + profile + ")") + ": " +
+                       path + (missing ? " does not exist" : " is not finished") +
                        "; a shard never builds maps: build them first with `safe-ite experiment --config " +
                        c.file + " --out " + out + " --maps-only`");
     }
   }
 }
 
-nlohmann::json prepare_map(const ExperimentConfig& c, const std::string& path, int k, int threads,
-                           bool quiet) {
-  const MapBuildConfig mc = map_build_config(c, k, threads);
+nlohmann::json prepare_map(const ExperimentConfig& c, const std::string& path, int k, int threads, bool quiet,
+                           const std::string& profile) {
+  const MapBuildConfig mc = map_build_config(c, k, threads, profile);
   nlohmann::json j = {{"map", k}, {"path", path}, {"seed", mc.seed}};
+  if (!profile.empty()) j["gap_profile"] = profile;
   bool resume = false;
   if (io::file_exists(path)) {
     const qd::ArchiveFile file = qd::load_archive(path);
     resume = continues(file, mc);
-    check_experiment_map(c, k, path, file, resume);
+    check_experiment_map(c, k, path, file, resume, profile);
     if (!resume) {
       log::info("map {}: reusing {} ({} filled cells)", k, path, file.archive.size());
       j["action"] = "reused";

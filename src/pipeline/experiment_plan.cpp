@@ -1,5 +1,7 @@
 #include "safeite/pipeline/experiment_plan.hpp"
 
+#include <utility>
+
 #include "safeite/core/experiment_layout.hpp"
 
 namespace safeite::pipeline {
@@ -14,10 +16,14 @@ std::vector<RunSpec> plan_runs(const ExperimentConfig& c, const std::string& out
   const std::vector<std::string> gaps = c.gaps.empty() ? std::vector<std::string>{""} : c.gaps;
   for (const auto& g : gaps) {
     for (const auto& d : c.damages) {
-      for (const auto& a : c.algorithms) {
+      std::vector<std::pair<std::string, bool>> labels;
+      for (const auto& a : c.algorithms) labels.emplace_back(a, false);
+      for (const auto& a : c.oracle) labels.emplace_back(a + "-oracle", true);
+      for (const auto& [a, oracle] : labels) {
         for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
           for (int r = 1; r <= c.replicates; ++r) {
             RunSpec spec{d, g, a, k, r, replicate_seed(c.seed, k, r), ""};
+            spec.oracle = oracle;
             spec.log = layout.run_log(spec.condition(), a, k, r);
             runs.push_back(spec);
           }

@@ -53,6 +53,8 @@ struct RunContext {
   std::map<std::string, sim::GapProfile> gaps;  // as loaded: each run draws its own
   std::vector<MapForAdaptation> maps;
   std::vector<ite::MapPrior> priors;  // one per map, copied by each run's Adapter
+  // maps.gap_profiles: per map, the prior of each profile's map (thresholds: the nominal map's)
+  std::vector<std::map<std::string, ite::MapPrior>> profile_priors;
   sim::NoiseConfig noise;
 };
 
@@ -100,24 +102,48 @@ std::unique_ptr<RunContext> load_context(const ExperimentConfig& c, const std::s
     ctx->priors.push_back(make_map_prior(m, c.safety_measures, c.adapt.thresholds));
   }
   set_thresholds(c, ctx->priors);
+  for (int k = 1; k <= static_cast<int>(c.map_seeds.size()); ++k) {
+    const ite::MapPrior& nominal = ctx->priors.at(static_cast<std::size_t>(k - 1));
+    std::map<std::string, ite::MapPrior> by_profile;
+    for (const std::string& profile : c.gap_profiles) {
+      const MapForAdaptation m = load_map_for_adaptation(map_path(c, out, k, profile));
+      check_map_robot(m.path, m.file->metadata, robot, c.map_build.robot);
+      check_episode_length(c, m);
+      by_profile.emplace(profile, make_map_prior(m, nominal.safety_names, nominal.thresholds));
+    }
+    ctx->profile_priors.push_back(std::move(by_profile));
+  }
   return ctx;
 }
 
 RunAction run_one(const RunContext& ctx, const RunSpec& spec) {
   const ExperimentConfig& c = *ctx.config;
   ite::AdaptConfig cfg = c.adapt;
-  cfg.algorithm = ite::parse_algorithm(spec.algorithm);
+  cfg.algorithm = ite::parse_algorithm(spec.rule());
   const auto k = static_cast<std::size_t>(spec.map - 1);
-  const ite::MapPrior& prior = ctx.priors.at(k);
+  const auto& profiles = ctx.profile_priors.at(k);
+  // An oracle run adapts on the map built across its own gap; site-multi weighs the map and every
+  // profile's (maps.gap_profiles order).
+  const bool nominal_gap = spec.gap.empty() || spec.gap == "nominal";
+  const ite::MapPrior& prior = spec.oracle && !nominal_gap ? profiles.at(spec.gap) : ctx.priors.at(k);
   const double episode = ctx.maps.at(k).episode_duration;
-  ite::Adapter adapter(prior, cfg, spec.seed);
+  std::vector<ite::MapPrior> more;
+  if (ite::find_algorithm(cfg.algorithm).multi_map) {
+    for (const std::string& profile : c.gap_profiles) more.push_back(profiles.at(profile));
+  }
+  const std::size_t adapter_maps = 1 + more.size();
+  ite::Adapter adapter = more.empty() ? ite::Adapter(prior, cfg, spec.seed)
+                                      : ite::Adapter(prior, std::move(more), cfg, spec.seed);
   // the run's gap draw comes from its seed: paired runs share it, and a resume draws it again the same
   sim::Damage damage = ctx.damages.at(spec.damage);
   if (!spec.gap.empty()) damage = damage.with_gap(ctx.gaps.at(spec.gap).draw_for_run(spec.seed));
   SimRobot robot(*ctx.robot, damage, prior.safety_names, adapter.thresholds(), ctx.noise, spec.seed, episode);
-  const nlohmann::json extra = {{"experiment", fs::absolute(c.file).lexically_normal().string()},
-                                {"map", spec.map},
-                                {"replicate", spec.replicate}};
+  nlohmann::json extra = {{"experiment", fs::absolute(c.file).lexically_normal().string()},
+                          {"map", spec.map},
+                          {"replicate", spec.replicate}};
+  // Which map files the run adapted on, when not map k alone (absent: older logs resume).
+  if (spec.oracle && !nominal_gap) extra["map_profile"] = spec.gap;
+  if (adapter_maps > 1) extra["map_profiles"] = c.gap_profiles;
   AdaptationSession session(std::move(adapter), robot,
                             sim_robot_json(c.map_build.robot, spec.damage, c.noise, episode, damage.gap()),
                             spec.seed, extra, c.revalidation);
@@ -196,7 +222,10 @@ nlohmann::json prepare_experiment(const ExperimentConfig& c, const ExperimentReq
   const std::clock_t cpu_maps = std::clock();  // process CPU time (all threads): robust on a shared machine
   const int n_maps = static_cast<int>(c.map_seeds.size());
   for (int k = 1; k <= n_maps; ++k) {
-    result["maps"].push_back(prepare_map(c, map_path(c, request.out, k), k, threads, request.quiet));
+    for (const std::string& profile : map_variants(c)) {
+      result["maps"].push_back(
+          prepare_map(c, map_path(c, request.out, k, profile), k, threads, request.quiet, profile));
+    }
   }
   result["map_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_maps).count();
   result["map_cpu_s"] = static_cast<double>(std::clock() - cpu_maps) / CLOCKS_PER_SEC;
@@ -215,6 +244,14 @@ std::string progress_text(std::size_t done, std::size_t total, std::size_t skipp
   std::snprintf(line, sizeof line, "runs %zu/%zu (%zu skipped), %.2f runs/s, ETA %s", done, total, skipped,
                 rate, rate > 0 ? format_duration(left / rate).c_str() : "?");
   return line;
+}
+
+// The algorithms whose defaults the runs used: the experiment's, then the oracle runs' others.
+std::vector<std::string> fingerprinted(const ExperimentConfig& c) {
+  std::vector<std::string> names = c.algorithms;
+  for (const auto& a : c.oracle)
+    if (std::find(names.begin(), names.end(), a) == names.end()) names.push_back(a);
+  return names;
 }
 
 // The runs' timing and tallies, then the CSV files and timing.json.
@@ -238,7 +275,7 @@ void finish_experiment(nlohmann::json& result, const ExperimentConfig& c, const 
   // copies it into summary.json as `defaults_fingerprint`). An algorithm added later leaves it as it was.
   result["software"] = {{"version", kVersion},
                         {"git_commit", kGitCommit},
-                        {"defaults_fingerprint", ite::defaults_fingerprint(c.algorithms)}};
+                        {"defaults_fingerprint", ite::defaults_fingerprint(fingerprinted(c))}};
   if (request.shard.active()) {  // `safe-ite experiment merge` writes the tables once every shard is done
     write_shard_record(request.out, request.shard, runs, result);
     return;

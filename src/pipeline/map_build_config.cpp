@@ -32,7 +32,7 @@ ThresholdRule parse_threshold_rule(const config::Node& t) {
 
 MapBuildConfig parse_root(const config::Node& root, const std::string& file, bool resolve_robot) {
   root.expect_keys({"robot", "seed", "evaluations", "checkpoint_every", "stats_every", "threads",
-                    "episode_duration", "archive", "map_elites", "safety_threshold"});
+                    "episode_duration", "archive", "map_elites", "safety_threshold", "gap"});
   MapBuildConfig c;
   c.file = file;
   const std::string robot = root.get<std::string>("robot");
@@ -44,6 +44,12 @@ MapBuildConfig parse_root(const config::Node& root, const std::string& file, boo
   c.stats_every = root.get_in<std::uint64_t>("stats_every", limits::evaluations(), c.stats_every);
   c.threads = root.get_in<int>("threads", limits::threads(), c.threads);  // 0: every core
   c.episode_duration = root.get_in<double>("episode_duration", episode_duration_range(), c.episode_duration);
+  c.gap = root.get<std::string>("gap", "");
+  if (c.gap == "nominal" || c.gap == "none") c.gap.clear();
+  // A profile file is relative to the config, as the robot is; a built-in name has no '/' or '.yaml'.
+  const bool is_file = c.gap.find('/') != std::string::npos ||
+                       c.gap.size() > 5 && c.gap.compare(c.gap.size() - 5, 5, ".yaml") == 0;
+  if (resolve_robot && is_file) c.gap = resolve_relative(file, c.gap);
   c.archive = qd::parse_archive_config(root.at("archive"));
   if (root.has("map_elites")) c.map_elites = qd::parse_map_elites_config(root.at("map_elites"));
   if (root.has("safety_threshold")) c.threshold = parse_threshold_rule(root.at("safety_threshold"));
@@ -83,6 +89,7 @@ std::string to_yaml(const MapBuildConfig& c) {
   root["stats_every"] = c.stats_every;
   root["threads"] = c.threads;
   root["episode_duration"] = c.episode_duration;
+  if (!c.gap.empty()) root["gap"] = c.gap;  // absent: the nominal robot (and maps from before gaps)
   root["safety_threshold"]["measure"] = c.threshold.measure;
   root["safety_threshold"]["percentile"] = c.threshold.percentile;
   // The qd parts have their own canonical YAML (and parsers).
@@ -96,6 +103,8 @@ MapBuildConfig apply_overrides(MapBuildConfig config, const MapBuildOverrides& o
   if (overrides.threads) config.threads = *overrides.threads;
   if (overrides.seed) config.seed = *overrides.seed;
   if (overrides.checkpoint_every) config.checkpoint_every = *overrides.checkpoint_every;
+  if (overrides.gap)
+    config.gap = *overrides.gap == "nominal" || *overrides.gap == "none" ? "" : *overrides.gap;
   config.yaml = to_yaml(config);
   return config;
 }
@@ -108,6 +117,8 @@ std::string map_config_difference(const MapBuildConfig& a, const MapBuildConfig&
   if (a.episode_duration != b.episode_duration) {
     return "episode_duration: " + number(a.episode_duration) + " vs " + number(b.episode_duration);
   }
+  if (a.gap != b.gap)
+    return "gap: " + (a.gap.empty() ? "nominal" : a.gap) + " vs " + (b.gap.empty() ? "nominal" : b.gap);
   if (qd::to_yaml(a.archive) != qd::to_yaml(b.archive)) return "archive (grid, measures or replacement rule)";
   if (config::to_yaml(qd::to_yaml_node(a.map_elites)) != config::to_yaml(qd::to_yaml_node(b.map_elites))) {
     return "map_elites (batch sizes or variation)";

@@ -74,7 +74,9 @@ class RankEvaluation {
     int argc = 0;
     char** argv = nullptr;
     session_ = std::make_unique<qd::MpiSession>(argc, argv);
-    rank_evaluator_ = std::make_unique<sim::Evaluator>(robot);
+    const sim::Damage conditions = map_conditions(config, robot);
+    rank_evaluator_ = std::make_unique<sim::Evaluator>(robot, conditions.apply(robot));
+    rank_evaluator_->set_control_latency(conditions.gap().latency_steps());
     if (config.episode_duration > 0) rank_evaluator_->set_duration(config.episode_duration);
     auto function = [this, &robot, &config](const std::vector<double>& solution, std::uint64_t) {
       return to_evaluation(rank_evaluator_->evaluate(solution), robot, config.archive);
@@ -197,6 +199,7 @@ qd::RunSummary run_interruptible(qd::MapElites& me, qd::BatchEvaluator& evaluato
 nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o) {
   const sim::RobotModel robot = sim::RobotModel::load(config.robot);
   check_names(config, robot);
+  (void)map_conditions(config, robot);  // a bad gap profile is refused before any rank starts
   RankEvaluation ranks(config, o, robot);
   if (ranks.active() && ranks.rank() != 0) {
     ranks.serve();
@@ -209,7 +212,8 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o)
                           " evaluations; pass a larger --evals to continue it");
   }
   const qd::ArchiveMetadata metadata = map_metadata(config, robot);
-  SimMapEvaluator local(robot, config.archive, config.threads, config.episode_duration);
+  SimMapEvaluator local(robot, map_conditions(config, robot), config.archive, config.threads,
+                        config.episode_duration);
   qd::BatchEvaluator* evaluator = &local;
   if (ranks.active()) {
     evaluator = ranks.evaluator();
@@ -255,12 +259,18 @@ double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule
   return stats::percentile(std::move(values), rule.percentile);
 }
 
+sim::Damage map_conditions(const MapBuildConfig& c, const sim::RobotModel& robot) {
+  if (c.gap.empty()) return sim::Damage();
+  return sim::Damage().with_gap(sim::GapProfile::named(robot, c.gap).mean().without_sensor_noise());
+}
+
 qd::ArchiveMetadata map_metadata(const MapBuildConfig& c, const sim::RobotModel& robot) {
   qd::ArchiveMetadata m;
   m.config_yaml = c.yaml;
   m.robot_model_hash = robot.hash();
   m.seed = c.seed;
   m.extra["robot_name"] = robot.name();
+  if (!c.gap.empty()) m.extra["gap_profile"] = map_conditions(c, robot).gap().to_json().dump();
   return m;
 }
 

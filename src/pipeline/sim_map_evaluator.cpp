@@ -12,9 +12,9 @@ int resolve_threads(int threads) {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-SimMapEvaluator::SimMapEvaluator(const sim::RobotModel& robot, const qd::ArchiveConfig& archive, int threads,
-                                 double duration)
-    : robot_(robot), archive_(archive), batch_(robot, sim::Damage(), resolve_threads(threads)) {
+SimMapEvaluator::SimMapEvaluator(const sim::RobotModel& robot, const sim::Damage& conditions,
+                                 const qd::ArchiveConfig& archive, int threads, double duration)
+    : robot_(robot), archive_(archive), batch_(robot, conditions, resolve_threads(threads)) {
   if (duration > 0) batch_.set_duration(duration);
 }
 

@@ -277,6 +277,22 @@ GapProfile GapProfile::draw(const Rng& rng) const {
   return g;
 }
 
+GapProfile GapProfile::mean() const {
+  GapProfile g = *this;
+  for_each_value(g.p_, [](std::uint64_t, GapValue& v) {
+    const double mid = 0.5 * (v.lo + v.hi);
+    v.lo = v.hi = v.integer ? std::round(mid) : mid;
+  });
+  return g;
+}
+
+GapProfile GapProfile::without_sensor_noise() const {
+  GapProfile g = *this;
+  g.p_.speed_noise.reset();
+  g.p_.safety_noise.reset();
+  return g;
+}
+
 GapProfile GapProfile::draw_for_run(std::uint64_t seed) const {
   return draw(Rng(mix_seed(seed, kGapDrawIndex)));
 }

@@ -379,6 +379,15 @@ std::vector<Case> catalogue() {
                      edited_config("robot: " + kSrc + "/configs/icub_crawler.yaml", "robot: nowhere.yaml"))});
   c.push_back({"map_config_negative_evaluations", build, "evaluations", 1,
                write("c.yaml", edited_config("evaluations: 300", "evaluations: -3"))});
+  c.push_back({"map_config_gap_unknown", build, "unknown gap profile 'gap-extreme'", 1,
+               write("c.yaml", tiny_map_config() + "gap: gap-extreme\n")});
+  c.push_back({"map_config_gap_not_text", build, "c.yaml: gap:", 1,
+               write("c.yaml", tiny_map_config() + "gap: [gap-easy]\n")});
+  c.push_back({"map_gap_flag_unknown",
+               {"map", "build", "--config", "c.yaml", "--out", "new.h5", "--gap", "gap-extreme", "--quiet"},
+               "unknown gap profile 'gap-extreme'",
+               1,
+               write("c.yaml", tiny_map_config())});
   // ---- map build: flags and output files
   c.push_back({"map_evals_negative",
                {"map", "build", "--config", "c.yaml", "--out", "new.h5", "--evals", "-5"},
@@ -823,10 +832,21 @@ std::vector<Case> catalogue() {
                "18446744073709551615",
                1, experiment_edited("replicates: 1", "replicates: 2\nseed: 18446744073709551615")});
   c.push_back(
-      {"experiment_site_multi", experiment,
-       "exp.yaml: algorithms[1]: site-multi weighs several maps per run, and an experiment gives each run "
-       "one map",
+      {"experiment_site_multi_without_profiles", experiment,
+       "exp.yaml: algorithms[1]: site-multi weighs several maps per run: list the profiles to build them "
+       "under in maps.gap_profiles",
        1, experiment_edited("algorithms: [site]", "algorithms: [site, site-multi]")});
+  c.push_back({"experiment_oracle_without_gaps", experiment,
+               "exp.yaml: oracle: needs gaps: (an oracle run adapts on the map of its run's gap)", 1,
+               experiment_edited("algorithms: [site]", "algorithms: [site]\noracle: [site]")});
+  c.push_back({"experiment_oracle_gap_without_map", experiment,
+               "exp.yaml: gaps[1]: has no map for oracle runs: add gap-hard to maps.gap_profiles", 1,
+               experiment_edited("algorithms: [site]",
+                                 "algorithms: [site]\noracle: [site]\n"
+                                 "gaps: [nominal, gap-hard]")});
+  c.push_back({"experiment_gap_profiles_nominal", experiment,
+               "exp.yaml: maps.gap_profiles[0]: the nominal map is always there", 1,
+               experiment_edited("paths: [map.h5]", "paths: [map.h5]\n  gap_profiles: [nominal]")});
   c.push_back({"adapt_extra_map_for_site",
                {"adapt", "--map", "map.h5", "--extra-map", "map.h5", "--algo", "site", "--damage", "intact",
                 "--log", "l.jsonl"},

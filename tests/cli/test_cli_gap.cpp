@@ -88,5 +88,58 @@ TEST_F(Cli, MapTransferTakesAGap) {
   EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("gap"));
 }
 
+// `map build --gap-profiles`: one map per profile at maps/m.<profile>.h5, each built across its profile
+// (the stored config names it, the metadata holds the profile at its mean without sensor noise), the
+// nominal one equal to a plain build; an unknown profile is refused before any map is written; the
+// maps are site-multi's.
+TEST_F(Cli, MapBuildMakesOneMapPerGapProfile) {
+  const auto d = fresh("gap_profiles");
+  const std::string out = (d / "m.h5").string();
+  const std::string build =
+      kBin + " map build --config " + map_config_.string() + " --evals 200 --quiet --out ";
+  auto r = run(build + out + " --gap-profiles nominal,gap-medium --json", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["maps"].size(), 2u);
+  EXPECT_EQ(j["maps"][0]["map"], (d / "m.nominal.h5").string());
+  EXPECT_EQ(j["maps"][1]["map"], (d / "m.gap-medium.h5").string());
+  const auto nominal = safeite::qd::load_archive((d / "m.nominal.h5").string());
+  const auto medium = safeite::qd::load_archive((d / "m.gap-medium.h5").string());
+  EXPECT_EQ(nominal.metadata.config_yaml.find("gap:"), std::string::npos);
+  EXPECT_NE(medium.metadata.config_yaml.find("gap: gap-medium"), std::string::npos);
+  EXPECT_EQ(nominal.metadata.extra.count("gap_profile"), 0u);
+  ASSERT_EQ(medium.metadata.extra.count("gap_profile"), 1u);
+  const auto profile = nlohmann::json::parse(std::get<std::string>(medium.metadata.extra.at("gap_profile")));
+  EXPECT_EQ(profile["name"], "gap-medium");
+  EXPECT_FALSE(profile.contains("sensor_noise")) << profile.dump();
+  EXPECT_TRUE(profile["mass"]["scale"].is_number()) << "at its mean: " << profile.dump();
+  // The same seed and budget on another robot: other elites.
+  EXPECT_NE(nominal.archive.filled_cells(), medium.archive.filled_cells());
+  // The nominal map is the plain build's.
+  r = run(build + (d / "plain.h5").string(), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(safeite::qd::load_archive((d / "plain.h5").string()).archive.filled_cells(),
+            nominal.archive.filled_cells());
+  // site-multi on the two.
+  r = run(kBin + " adapt --map " + (d / "m.nominal.h5").string() + " --extra-map " +
+              (d / "m.gap-medium.h5").string() +
+              " --algo site-multi --damage combined --gap gap-medium --trials 3 --quiet --log " +
+              (d / "l.jsonl").string(),
+          d);
+  EXPECT_EQ(r.code, 0) << r.err;
+  // Refusals: an unknown profile (nothing written), --gap with --gap-profiles, a profile named twice.
+  r = run(build + (d / "x.h5").string() + " --gap-profiles nominal,gap-extreme", d);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("--gap-profiles gap-extreme"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "x.nominal.h5"));
+  r = run(build + (d / "x.h5").string() + " --gap gap-easy --gap-profiles nominal", d);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("excludes"), std::string::npos) << r.err;
+  r = run(build + (d / "x.h5").string() + " --gap-profiles gap-easy,gap-easy", d);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("twice"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "x.gap-easy.h5"));
+}
+
 }  // namespace
 }  // namespace cli

@@ -3,7 +3,8 @@
 
 Starts `safe-ite dashboard --port 0` on a log written by the real adaptation code
 (dashboard_fixture), opens the page, and checks the trial points drawn, that a trial appended
-to the log appears as a new point, that the heatmap renders, the experiment view of a synthetic
+to the log appears as a new point, that the heatmap renders, a site-multi log's map-weights chart,
+the experiment view of a synthetic
 experiment folder, and that the browser console stays free of errors. With --screenshots DIR it
 also saves the screenshots of docs/dashboard.md. Loopback only; every wait is bounded.
 Exit 77 (CTest: skipped) when chromium, chromedriver or selenium is missing.
@@ -113,6 +114,29 @@ def first_lines(src, n):
         return [line for line in f if '"type":"summary"' not in line.replace(" ", "")][:n]
 
 
+def weights_view(driver, args, work):
+    """A site-multi log: the map-weights panel appears with one line per map; the models panel says why
+    it has no posterior (site-multi's models are over its own candidates)."""
+    mp, log = os.path.join(work, "map.h5"), os.path.join(work, "multi.jsonl")
+    subprocess.run([args.fixture, "map", mp], check=True)
+    subprocess.run([args.fixture, "log", mp, log, "5", "20", "site-multi"], check=True)
+    proc, url = start_dashboard(args.safe_ite, ["--log", log, "--map", mp])
+    try:
+        driver.get(url)
+        check(wait_for(lambda: driver.execute_script("return document.body.dataset.ready") == "1", 30),
+              "the site-multi page is ready")
+        shown = wait_for(lambda: driver.find_element("id", "weights-panel").is_displayed(), 10)
+        check(bool(shown), "the map-weights panel is shown for a site-multi log")
+        lines = wait_for(lambda: count(driver, "#chart-weights g.mark-line path") == 2 and 2, 10)
+        check(lines == 2, "one weight line per map (got %r)" % lines)
+        errors = console_errors(driver)
+        check(not errors, "no console errors on the site-multi page %s" % errors)
+    finally:
+        driver.get("about:blank")
+        console_errors(driver)
+        proc.terminate()
+
+
 def adaptation_view(driver, args, work, shots):
     mp, log = os.path.join(work, "map.h5"), os.path.join(work, "run.jsonl")
     subprocess.run([args.fixture, "map", mp], check=True)
@@ -141,6 +165,7 @@ def adaptation_view(driver, args, work, shots):
         check(cells > 10, "the heatmap renders (%d squares)" % cells)
         check(count(driver, "#chart-map g.tried_cells_marks path") == 6, "6 tried cells marked on the map")
         check(driver.find_element("id", "proposal").is_displayed(), "the next proposal is shown")
+        check(not driver.find_element("id", "weights-panel").is_displayed(), "no map-weights panel for sIT&E")
         proposal = driver.find_element("id", "proposal").text
         check("trial 7" in proposal, "it is trial 7's: " + proposal)
         if shots:
@@ -229,6 +254,7 @@ def main():
         driver = browser(profile)
         try:
             adaptation_view(driver, args, args.work, args.screenshots)
+            weights_view(driver, args, args.work)
             experiment_view(driver, args, args.work, args.screenshots)
         finally:
             driver.quit()

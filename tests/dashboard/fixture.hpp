@@ -48,7 +48,17 @@ inline void write_log(const std::string& map_path, const std::string& log, int t
   ite::AdaptConfig cfg;
   cfg.algorithm = ite::parse_algorithm(algorithm);
   cfg.stopping.max_trials = budget;
-  ite::Adapter adapter(ite::map_prior_from_archive(file.archive, {"safety"}, {kThreshold}, hash), cfg);
+  const ite::MapPrior prior = ite::map_prior_from_archive(file.archive, {"safety"}, {kThreshold}, hash);
+  // site-multi: a second map that predicts the robot below (its weight grows trial after trial).
+  std::vector<ite::MapPrior> more;
+  if (ite::find_algorithm(cfg.algorithm).multi_map) {
+    ite::MapPrior robot_like = prior;
+    robot_like.speed = 0.7 * prior.speed.array() + 0.01;
+    robot_like.safety.array() += 0.25;
+    robot_like.map_hash = "robot-like";
+    more.push_back(std::move(robot_like));
+  }
+  ite::Adapter adapter = more.empty() ? ite::Adapter(prior, cfg) : ite::Adapter(prior, std::move(more), cfg);
   const nlohmann::json config = {{"adapt", ite::to_json(cfg)},
                                  {"safety_measures", {"safety"}},
                                  {"thresholds", {kThreshold}},
@@ -68,8 +78,8 @@ inline void write_log(const std::string& map_path, const std::string& log, int t
     const auto candidate = p.candidate;
     ite::Observation o;
     o.ok = true;
-    o.speed = 0.7 * adapter.prior().speed(candidate) + 0.01;
-    o.safety = {adapter.prior().safety(candidate, 0) + 0.25};
+    o.speed = 0.7 * adapter.candidates().speed(candidate) + 0.01;
+    o.safety = {adapter.candidates().safety(candidate, 0) + 0.25};
     o.wall_time = 3.0;
     writer->append_trial(adapter.tell(o));
   }

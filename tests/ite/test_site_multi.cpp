@@ -57,8 +57,9 @@ MapPrior make_map(int side, double offset, bool like_robot, const std::string& g
   for (int i = 0; i < n; ++i) {
     const double x0 = (i / side + 0.5 + offset) / side, x1 = (i % side + 0.5 + offset) / side;
     p.inputs.row(i) << x0, x1;
-    p.speed(i) = like_robot ? robot_speed(x0, x1)
-                            : 0.3 * std::exp(-((x0 - 0.3) * (x0 - 0.3) + (x1 - 0.7) * (x1 - 0.7)) / 0.08) + 0.02;
+    p.speed(i) = like_robot
+                     ? robot_speed(x0, x1)
+                     : 0.3 * std::exp(-((x0 - 0.3) * (x0 - 0.3) + (x1 - 0.7) * (x1 - 0.7)) / 0.08) + 0.02;
     p.safety(i, 0) = like_robot ? robot_safety(x0, x1) : 0.8 + 1.0 * x0;
     p.solutions.push_back({x0, x1, 0.5});
     p.descriptors.push_back({x0, x1});
@@ -92,13 +93,14 @@ double log_density(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const Eig
   const Eigen::LLT<Eigen::MatrixXd> llt(k);
   const Eigen::MatrixXd l = llt.matrixL();
   const Eigen::VectorXd r = y - m;
-  return -0.5 * r.dot(llt.solve(r)) - l.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * std::log(2 * M_PI);
+  return -0.5 * r.dot(llt.solve(r)) - l.diagonal().array().log().sum() -
+         0.5 * static_cast<double>(n) * std::log(2 * M_PI);
 }
 
 // Map k's value at the union candidate with input x from map `src`, row r: recomputed here (same grid:
 // the same cell's elite; else the nearest elite).
-Eigen::Index row_for(const MapPrior& mk, std::size_t k, const std::vector<const MapPrior*>& maps, std::size_t src,
-                     Eigen::Index r) {
+Eigen::Index row_for(const MapPrior& mk, std::size_t k, const std::vector<const MapPrior*>& maps,
+                     std::size_t src, Eigen::Index r) {
   if (src == k) return r;
   if (maps[src]->grid_id == mk.grid_id) {
     for (Eigen::Index i = 0; i < mk.size(); ++i)
@@ -117,16 +119,17 @@ Eigen::Index row_for(const MapPrior& mk, std::size_t k, const std::vector<const 
 }
 
 struct Recomputed {
-  std::vector<double> weights;    // after the trials
-  Eigen::VectorXd log_score;      // the mixture's log ECI (log P(safe) while no trial was safe)
+  std::vector<double> weights;  // after the trials
+  Eigen::VectorXd log_score;    // the mixture's log ECI (log P(safe) while no trial was safe)
   std::vector<bool> tried;
 };
 
 // From the trials only: each map's dense GPs (GaussianProcess, fitted from scratch) with that map's
 // values as prior mean, the weights from the log densities, and the mixture ECI over the union.
 // most_likely: the score's weights are all on the map of highest weight (the first on a tie).
-Recomputed recompute(const std::vector<const MapPrior*>& maps, const MultiMapCandidates& u, double speed_scale,
-                     const std::vector<TrialRecord>& trials, std::size_t n, bool most_likely = false) {
+Recomputed recompute(const std::vector<const MapPrior*>& maps, const MultiMapCandidates& u,
+                     double speed_scale, const std::vector<TrialRecord>& trials, std::size_t n,
+                     bool most_likely = false) {
   const MapPrior& c = u.candidates;
   const auto k = static_cast<Eigen::Index>(n);
   Recomputed out;
@@ -189,10 +192,12 @@ Recomputed recompute(const std::vector<const MapPrior*>& maps, const MultiMapCan
   for (Eigen::Index q = 0; q < c.size(); ++q) {
     double s = 0;
     for (std::size_t m = 0; m < maps.size(); ++m) {
-      const double pf = 0.5 * std::erfc(-(margin[m].mean(q) / std::sqrt(margin[m].variance(q))) / std::sqrt(2.0));
-      const double ei = std::isfinite(incumbent)
-                            ? bo::expected_improvement(speed[m].mean(q), std::sqrt(speed[m].variance(q)), incumbent)
-                            : 1.0;
+      const double pf =
+          0.5 * std::erfc(-(margin[m].mean(q) / std::sqrt(margin[m].variance(q))) / std::sqrt(2.0));
+      const double ei =
+          std::isfinite(incumbent)
+              ? bo::expected_improvement(speed[m].mean(q), std::sqrt(speed[m].variance(q)), incumbent)
+              : 1.0;
       s += w[m] * ei * pf;
     }
     out.log_score(q) = std::log(s);
@@ -253,7 +258,8 @@ void expect_run_matches(const TwoMaps& m, const Adapter& a, const std::vector<Tr
     ASSERT_EQ(logged.size(), 2u);
     for (std::size_t k = 0; k < 2; ++k) {
       EXPECT_NEAR(logged[k].get<double>(), after.weights[k], 1e-6) << "trial " << t + 1 << " map " << k;
-      EXPECT_NEAR(trials[t].extra.at("map_weights")[k].get<double>(), before.weights[k], 1e-6) << "trial " << t + 1;
+      EXPECT_NEAR(trials[t].extra.at("map_weights")[k].get<double>(), before.weights[k], 1e-6)
+          << "trial " << t + 1;
     }
     Eigen::Index best = -1, chosen = -1;
     for (Eigen::Index q = 0; q < u.candidates.size(); ++q) {
@@ -263,7 +269,8 @@ void expect_run_matches(const TwoMaps& m, const Adapter& a, const std::vector<Tr
     }
     ASSERT_GE(chosen, 0);
     EXPECT_FALSE(before.tried[static_cast<std::size_t>(chosen)]) << "trial " << t + 1;
-    EXPECT_GE(before.log_score(chosen), before.log_score(best) - 1e-7 * std::max(1.0, std::abs(before.log_score(best))))
+    EXPECT_GE(before.log_score(chosen),
+              before.log_score(best) - 1e-7 * std::max(1.0, std::abs(before.log_score(best))))
         << "trial " << t + 1;
     EXPECT_EQ(trials[t].extra.at("map").get<std::size_t>(), u.source[static_cast<std::size_t>(chosen)].first);
     same += chosen == best;

@@ -20,6 +20,7 @@
 #include "safeite/pipeline/experiment_results.hpp"
 #include "safeite/pipeline/experiment_runner.hpp"
 #include "safeite/pipeline/map_for_adaptation.hpp"
+#include "safeite/qd/archive_file.hpp"
 
 namespace safeite::pipeline {
 namespace {
@@ -380,6 +381,53 @@ TEST(ExperimentRunner, GapsGiveEachRunItsDrawnProfileAndAGapColumn) {
               "logs/intact/site/map1_rep" + std::to_string(i + 1) + ".jsonl");
     EXPECT_EQ(outcome_of(plain_plan[i].log), outcome_of(plan[i].log)) << "nominal is no gap";
   }
+}
+
+// maps.gap_profiles builds each map again across each profile (map.<profile>.h5, its stored config naming
+// the profile); site-multi weighs the map and those, an oracle run adapts on the map of its run's gap:
+// under the nominal gap that is the map itself, so site-oracle is site there, trial for trial.
+TEST(ExperimentRunner, GapProfileMapsFeedSiteMultiAndTheOracleRuns) {
+  const std::string dir = scratch("runner_multi");
+  write_text(dir + "/map.yaml", testing::map_config_yaml(40, 20));
+  write_text(dir + "/experiment.yaml",
+             "maps:\n  config: map.yaml\n  seeds: [5]\n  paths: [map.h5]\n  gap_profiles: [gap-test]\n"
+             "damages: [intact]\ngaps: [nominal, gap-test]\nalgorithms: [site, site-multi]\noracle: [site]\n"
+             "replicates: 1\nseed: 3\ntrials: 3\nnoise: true\n");
+  const ExperimentConfig c = load_experiment_config(dir + "/experiment.yaml");
+  const std::string out = dir + "/out";
+  const nlohmann::json j = run(c, out, false);
+  ASSERT_EQ(j["maps"].size(), 2u);
+  EXPECT_EQ(j["maps"][1]["gap_profile"], "gap-test");
+  const auto stored = qd::load_archive(dir + "/map.gap-test.h5");
+  EXPECT_NE(stored.metadata.config_yaml.find("gap: gap-test"), std::string::npos);
+  const std::vector<RunSpec> plan = plan_runs(c, out);
+  ASSERT_EQ(plan.size(), 6u);  // 2 gaps x (site, site-multi, site-oracle)
+  std::map<std::string, std::string> logs;
+  for (const RunSpec& r : plan) {
+    logs[r.gap + "/" + r.algorithm] = r.log;
+    const ite::TrialLogContents log = ite::read_trial_log(r.log);
+    ASSERT_EQ(log.trials.size(), 3u) << r.log;
+    if (r.algorithm == "site-multi") {
+      EXPECT_EQ(log.header.extra["map_profiles"], nlohmann::json::array({"gap-test"}));
+      for (const auto& t : log.trials) EXPECT_EQ(t.fields.at("map_weights").size(), 2u) << r.log;
+    }
+    if (r.algorithm == "site-oracle" && r.gap == "gap-test") {
+      EXPECT_EQ(log.header.extra["map_profile"], "gap-test");
+      EXPECT_EQ(log.header.map_hash, load_map_for_adaptation(dir + "/map.gap-test.h5").hash);
+    }
+  }
+  EXPECT_EQ(outcome_of(logs["nominal/site-oracle"]), outcome_of(logs["nominal/site"]))
+      << "under the nominal gap the oracle map is the map";
+  EXPECT_NE(ite::read_trial_log(logs["gap-test/site-oracle"]).header.map_hash,
+            ite::read_trial_log(logs["gap-test/site"]).header.map_hash);
+  const auto rows = lines_of(ExperimentLayout(out).runs_csv());
+  std::set<std::string> algorithms;
+  for (std::size_t i = 1; i < rows.size(); ++i) algorithms.insert(fields_of(rows[i])[1]);
+  EXPECT_EQ(algorithms, (std::set<std::string>{"site", "site-multi", "site-oracle"}));
+  // A rerun reuses the profile maps and every run.
+  const nlohmann::json again = run(c, out, true);
+  EXPECT_EQ(again["maps"][1]["action"], "reused");
+  EXPECT_EQ(again["runs_skipped"], 6);
 }
 
 // A run with a gap killed after its first trial resumes with the same draw (the header check would

@@ -110,5 +110,27 @@ TEST(MapBuildConfig, BadStoredConfigIsAConfigError) {
   EXPECT_THROW(parse_map_build_config("colour: red\n", "stored"), ConfigError);
 }
 
+// `gap:` (map build --gap): a built-in name stays a name, a file is taken relative to the config, "nominal"
+// is no gap; it round-trips through the stored YAML, changes the map, and a config without it keeps
+// the YAML of maps made before gaps existed.
+TEST(MapBuildConfig, GapNamesTheConditionsTheMapIsBuiltUnder) {
+  const MapBuildConfig plain = load_map_build_config(kShipped);
+  EXPECT_EQ(plain.gap, "");
+  EXPECT_EQ(plain.yaml.find("gap"), std::string::npos);
+  MapBuildOverrides o;
+  o.gap = "gap-medium";
+  const MapBuildConfig medium = apply_overrides(plain, o);
+  EXPECT_EQ(medium.gap, "gap-medium");
+  const MapBuildConfig back = parse_map_build_config(medium.yaml, "stored");
+  EXPECT_EQ(back.gap, "gap-medium");
+  EXPECT_EQ(map_config_difference(medium, back, true), "");
+  EXPECT_EQ(map_config_difference(plain, medium, true), "gap: nominal vs gap-medium");
+  o.gap = "nominal";
+  EXPECT_EQ(apply_overrides(medium, o).gap, "");
+  const MapBuildConfig file =
+      parse_map_build_config(plain.yaml + "gap: profiles/g.yaml\n", "stored");  // stored: as written
+  EXPECT_EQ(file.gap, "profiles/g.yaml");
+}
+
 }  // namespace
 }  // namespace safeite::pipeline

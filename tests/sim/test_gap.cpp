@@ -35,6 +35,27 @@ std::string error_of(const std::string& body) {
   return "";
 }
 
+// mean(): every range at its middle (latency, a whole number, rounded), fixed numbers as they are;
+// without_sensor_noise() drops only the sensor noise.
+TEST(Gap, MeanIsTheMiddleOfEveryRangeAndSensorNoiseCanBeDropped) {
+  const GapProfile g = gap(
+      "mass: {scale: {uniform: [0.8, 1.0]}}\nfriction: {scale: 0.7}\nlatency: {steps: {uniform: [1, 4]}}\n"
+      "sensor_noise: {speed_std: {uniform: [0.0, 0.1]}}\n");
+  const GapProfile m = g.mean();
+  EXPECT_TRUE(m.resolved());
+  EXPECT_DOUBLE_EQ(m.perturbations().mass->factor.value(), 0.9);
+  EXPECT_DOUBLE_EQ(m.perturbations().friction->factor.value(), 0.7);
+  EXPECT_EQ(m.latency_steps(), 3);  // 2.5 rounded away from zero
+  EXPECT_DOUBLE_EQ(m.perturbations().speed_noise->value(), 0.05);
+  const GapProfile quiet = m.without_sensor_noise();
+  EXPECT_FALSE(quiet.perturbations().speed_noise.has_value());
+  EXPECT_FALSE(quiet.perturbations().safety_noise.has_value());
+  EXPECT_EQ(quiet.latency_steps(), 3);
+  EXPECT_DOUBLE_EQ(quiet.perturbations().mass->factor.value(), 0.9);
+  EXPECT_EQ(g.draw_for_run(5).to_json(), g.draw_for_run(5).to_json())
+      << "mean() leaves the profile as it was";
+}
+
 TEST(Gap, MassScalesEveryBodysMassAndInertiaOrTheNamedOnes) {
   const mjModel& m0 = *icub().model();
   const ModelPtr all = applied("mass: {scale: 1.2}");

@@ -191,6 +191,37 @@ function riskSpec() {
   };
 }
 
+// site-multi's map weights after each trial, one row per (trial, map); [] for other algorithms.
+function weightRows() {
+  const extra = (A.header && A.header.extra && A.header.extra.extra_maps) || [];
+  const name = (k) => k === 0 ? "map 1 (--map)" : "map " + (k + 1) + (extra[k - 1] ? " (" + extra[k - 1].path + ")" : "");
+  const rows = [];
+  for (const t of A.trials) {
+    if (!Array.isArray(t.map_weights)) continue;
+    t.map_weights.forEach((w, k) => rows.push({trial: t.trial, map: name(k), weight: w}));
+  }
+  return rows;
+}
+
+function weightsSpec() {
+  return {
+    width: "container", height: 200, data: {name: "weights"},
+    mark: {type: "line", point: true, interpolate: "step-after"},
+    encoding: {x: TRIAL_X,
+               y: {field: "weight", type: "quantitative", title: "weight", scale: {domain: [0, 1]}},
+               color: {field: "map", type: "nominal", title: "map"},
+               tooltip: [{field: "trial"}, {field: "map"}, {field: "weight", format: ".3f"}]},
+  };
+}
+
+async function drawWeights() {
+  const rows = weightRows();
+  $("weights-panel").hidden = rows.length === 0;
+  if (rows.length === 0) return;
+  if (!views.weights) await embed("weights", "#chart-weights", weightsSpec());
+  await replaceData("weights", "weights", rows);
+}
+
 function mapValues() {
   // One row per elite, with its coordinates on the chosen axes and every colourable value.
   const m = A.map, models = A.models && A.models.available ? A.models : null;
@@ -399,7 +430,7 @@ async function pollLog() {
     drawCards(rows);
     drawTable(rows);
     await Promise.all([replaceData("speed", "trials", rows), replaceData("safety", "trials", rows),
-                       replaceData("risk", "trials", rows)]);
+                       replaceData("risk", "trials", rows), drawWeights()]);
   }
   await refreshModels();
 }
@@ -411,7 +442,7 @@ async function startAdaptation(info) {
                      embed("risk", "#chart-risk", riskSpec())]);
   const rows = trialRows();
   await Promise.all([replaceData("speed", "trials", rows), replaceData("safety", "trials", rows),
-                     replaceData("risk", "trials", rows)]);
+                     replaceData("risk", "trials", rows), drawWeights()]);
   if (info.map) {
     A.map = await getJSON("/api/map");
     A.models = await getJSON("/api/models");

@@ -37,8 +37,8 @@ double log_add(double a, double b) {
 void check_compatible(const MapPrior& first, const MapPrior& other, std::size_t k) {
   const std::string which = "site-multi: map " + std::to_string(k + 1) + " (" + other.map_hash + ")";
   if (other.inputs.cols() != first.inputs.cols()) {
-    throw InvalidArgument(which + " has " + std::to_string(other.inputs.cols()) + " descriptor dimensions, map 1 " +
-                          std::to_string(first.inputs.cols()));
+    throw InvalidArgument(which + " has " + std::to_string(other.inputs.cols()) +
+                          " descriptor dimensions, map 1 " + std::to_string(first.inputs.cols()));
   }
   if (other.solutions.at(0).size() != first.solutions.at(0).size()) {
     throw InvalidArgument(which + " has controllers of " + std::to_string(other.solutions[0].size()) +
@@ -86,7 +86,8 @@ MultiMapCandidates multi_map_candidates(const std::vector<const MapPrior*>& maps
   for (std::size_t k = 0; k < maps.size(); ++k) {
     const MapPrior& mk = *maps[k];
     std::unordered_map<std::int64_t, Eigen::Index> row_of_cell;
-    for (Eigen::Index r = 0; r < mk.size(); ++r) row_of_cell.emplace(mk.cells[static_cast<std::size_t>(r)], r);
+    for (Eigen::Index r = 0; r < mk.size(); ++r)
+      row_of_cell.emplace(mk.cells[static_cast<std::size_t>(r)], r);
     auto same_grid = [&](std::size_t src) { return !mk.grid_id.empty() && maps[src]->grid_id == mk.grid_id; };
     MultiMapCandidates::Values v{Eigen::VectorXd(n), Eigen::MatrixXd(n, m)};
     for (Eigen::Index j = 0; j < n; ++j) {
@@ -195,12 +196,14 @@ class MultiMapRule final : public SelectionRule {
     const gp::CandidateGp& s = in.speed_model;
     for (const MultiMapCandidates::Values& v : values_) {
       Models m;
-      m.speed = std::make_unique<gp::CandidateGp>(s.kernel(), in.prior.inputs, v.speed / speed_scale_, s.options());
+      m.speed =
+          std::make_unique<gp::CandidateGp>(s.kernel(), in.prior.inputs, v.speed / speed_scale_, s.options());
       for (std::size_t i = 0; i < thresholds_.size(); ++i) {
         const gp::CandidateGp& c = *in.constraint_models.at(i);
         const Eigen::VectorXd margin =
             (thresholds_[i] - v.safety.col(static_cast<Eigen::Index>(i)).array()) / constraint_scale_[i];
-        m.constraints.push_back(std::make_unique<gp::CandidateGp>(c.kernel(), in.prior.inputs, margin, c.options()));
+        m.constraints.push_back(
+            std::make_unique<gp::CandidateGp>(c.kernel(), in.prior.inputs, margin, c.options()));
       }
       models_.push_back(std::move(m));
     }
@@ -267,7 +270,8 @@ class MultiMapRule final : public SelectionRule {
     for (std::size_t k = 0; k < models_.size(); ++k) {
       const double log_w = std::log(w(static_cast<Eigen::Index>(k)));
       if (log_w == kMinusInf) continue;
-      for (Eigen::Index j = 0; j < n; ++j) predicted_.log_pf(j) = log_add(predicted_.log_pf(j), log_w + log_pf_[k](j));
+      for (Eigen::Index j = 0; j < n; ++j)
+        predicted_.log_pf(j) = log_add(predicted_.log_pf(j), log_w + log_pf_[k](j));
     }
   }
 
@@ -297,11 +301,13 @@ OptionSection multi_map_section() {
   OptionSection s;
   s.name = "multi_map";
   s.fields = {
-      Field::choice("multi_map_selection", "mixture", {"mixture", "most-likely"},
-                    "site-multi: ECI under the likelihood-weighted mixture of the maps, or under the most likely map"),
-      Field::choice("multi_map_likelihood", "all", {"all", "speed"},
-                    "site-multi: the maps' weights from every model's marginal likelihood, or the speed model's "
-                    "alone (MLEI's)"),
+      Field::choice(
+          "multi_map_selection", "mixture", {"mixture", "most-likely"},
+          "site-multi: ECI under the likelihood-weighted mixture of the maps, or under the most likely map"),
+      Field::choice(
+          "multi_map_likelihood", "all", {"all", "speed"},
+          "site-multi: the maps' weights from every model's marginal likelihood, or the speed model's "
+          "alone (MLEI's)"),
   };
   return s;
 }
@@ -320,7 +326,8 @@ AlgorithmInfo site_multi_algorithm() {
   a.name = "site-multi";
   a.title = "sIT&E (several maps)";
   a.description =
-      "sIT&E over several maps (e.g. nominal and reality-gap profiles): one set of GPs per map, the maps weighed "
+      "sIT&E over several maps (e.g. nominal and reality-gap profiles): one set of GPs per map, the maps "
+      "weighed "
       "by the trials' marginal likelihood (MLEI, Pautrat et al. 2018), ECI under their mixture";
   a.sections = {multi_map_section()};
   a.make = [](const RuleSetup& s) { return std::make_unique<MultiMapRule>(s, false); };

@@ -18,13 +18,20 @@ struct ExperimentConfig {
   MapBuildConfig map_build;              // its contents, with the overrides below applied
   std::vector<std::uint64_t> map_seeds;  // one map per seed
   std::vector<std::string> map_paths;    // one per map; empty: <out>/maps/map<k>.h5
-  std::vector<std::string> damages;      // names known to the robot (sim::Damage::named)
+  // maps.gap_profiles: for each map, one more map per profile, built with the same seed across that gap
+  // profile at its mean (MapBuildConfig::gap), at <map stem>.<profile>.h5: site-multi weighs the map
+  // and these; `oracle` runs use the one of their run's gap.
+  std::vector<std::string> gap_profiles;
+  std::vector<std::string> damages;  // names known to the robot (sim::Damage::named)
   // gaps: gap profile names of the robot (sim::GapProfile::named; "nominal" for none): each run adapts
   // on gap + damage. Empty (no `gaps:` key): no gap, and the folder's files are as they always were.
   std::vector<std::string> gaps;
   std::vector<std::string> algorithms;  // ite::algorithm_names()
-  int replicates = 20;                  // per map
-  std::uint64_t seed = 1;               // base of the replicate seeds (replicate_seed)
+  // oracle: algorithms also run on the map built under the run's own gap profile (each gap must be
+  // nominal or one of maps.gap_profiles), under the name "<algorithm>-oracle".
+  std::vector<std::string> oracle;
+  int replicates = 20;     // per map
+  std::uint64_t seed = 1;  // base of the replicate seeds (replicate_seed)
   int trials = 30;
   bool noise = true;                         // the robot file's per-trial noise
   std::vector<std::string> safety_measures;  // empty: the map's threshold measure
@@ -49,9 +56,15 @@ std::string to_yaml(const ExperimentConfig& config, const std::string& out);
 // The resolved config as an experiment folder made before re-validation existed has it (to_yaml
 // without the `revalidation` key): such a folder resumes, and its runs get their re-runs.
 std::string to_yaml_before_revalidation(const ExperimentConfig& config, const std::string& out);
-// Path of map k (1-based).
-std::string map_path(const ExperimentConfig& config, const std::string& out, int map);
-// The build config of map k (1-based): the experiment's map config with that map's seed.
-MapBuildConfig map_build_config(const ExperimentConfig& config, int map, int threads);
+// Path of map k (1-based); with a gap profile (one of maps.gap_profiles; "" or "nominal": the map
+// itself), the path of map k built across it: <stem>.<profile>.h5.
+std::string map_path(const ExperimentConfig& config, const std::string& out, int map,
+                     const std::string& profile = "");
+// The build config of map k (1-based): the experiment's map config with that map's seed (and the gap
+// profile, for one of maps.gap_profiles).
+MapBuildConfig map_build_config(const ExperimentConfig& config, int map, int threads,
+                                const std::string& profile = "");
+// "" and every maps.gap_profiles entry: the variants of each map, the nominal one first.
+std::vector<std::string> map_variants(const ExperimentConfig& config);
 
 }  // namespace safeite::pipeline

@@ -28,7 +28,10 @@ struct MapBuildConfig {
   std::uint64_t stats_every = 1000;
   int threads = 0;              // 0: every core
   double episode_duration = 0;  // s; 0: the robot file's value
-  qd::ArchiveConfig archive;    // dimension names must be contact group names or "safety"
+  // The simulated conditions the map is built under: a reality-gap profile of the robot (a built-in
+  // name or a file, docs/reality-gap.md) at its mean, without its sensor noise; "": the nominal robot.
+  std::string gap;
+  qd::ArchiveConfig archive;  // dimension names must be contact group names or "safety"
   qd::MapElitesConfig map_elites;
   ThresholdRule threshold;
   std::string yaml;  // the resolved config as YAML text (stored in the map)
@@ -55,6 +58,7 @@ struct MapBuildOverrides {
   std::optional<int> threads;                // --threads (0: every core)
   std::optional<std::uint64_t> seed;         // --seed
   std::optional<std::uint64_t> checkpoint_every;
+  std::optional<std::string> gap;  // --gap ("nominal": none)
 };
 
 // `config` with `overrides` applied and its `yaml` rewritten to match: the resolved config that a

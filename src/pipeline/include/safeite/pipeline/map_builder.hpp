@@ -11,6 +11,7 @@
 #include "safeite/qd/archive.hpp"
 #include "safeite/qd/archive_file.hpp"
 #include "safeite/qd/run.hpp"
+#include "safeite/sim/damage.hpp"
 #include "safeite/sim/robot_model.hpp"
 
 namespace safeite::pipeline {
@@ -39,6 +40,10 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& re
 double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule);
 // Metadata of a map built from `config` (config YAML, robot hash, seed, threshold keys).
 qd::ArchiveMetadata map_metadata(const MapBuildConfig& config, const sim::RobotModel& robot);
+// The robot a map is built on: nominal (an empty Damage), or across config.gap at the profile's mean
+// without its sensor noise (GapProfile::mean, without_sensor_noise). ConfigError for an unknown
+// profile or one naming elements the robot lacks.
+sim::Damage map_conditions(const MapBuildConfig& config, const sim::RobotModel& robot);
 // Adds safety_threshold, safety_threshold_measure and safety_threshold_percentile to `metadata`.
 void store_threshold(qd::ArchiveMetadata& metadata, const qd::Archive& archive, const ThresholdRule& rule);
 

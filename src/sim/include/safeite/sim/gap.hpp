@@ -85,6 +85,12 @@ class GapProfile {
   GapProfile draw(const Rng& rng) const;
   // The resolved profile of the run with this seed: draw(Rng(mix_seed(seed, kGapDrawIndex))).
   GapProfile draw_for_run(std::uint64_t seed) const;
+  // The resolved profile at the middle of every range (whole numbers rounded half away from zero):
+  // the typical robot of the profile, on which `map build --gap` builds its map.
+  GapProfile mean() const;
+  // The same profile without sensor noise: a map records what the simulator predicts, the noise
+  // belongs to the trials.
+  GapProfile without_sensor_noise() const;
   bool resolved() const;
 
   const std::string& name() const { return name_; }
