@@ -29,6 +29,7 @@ namespace {
 
 struct PyAdapter {
   std::shared_ptr<PyMap> map;
+  std::vector<std::shared_ptr<PyMap>> extra_maps;  // site-multi's other maps
   ite::AdaptConfig config;
   std::uint64_t seed = 0;
   std::vector<std::string> safety_names;
@@ -53,6 +54,8 @@ struct PyAdapter {
     ite::LogHeader h = ite::make_header(map->map.hash, config.algorithm, config_json, seed);
     h.robot = robot_name;
     h.revalidation = plan;
+    for (const auto& m : extra_maps)
+      h.extra["extra_maps"].push_back({{"path", m->map.path}, {"hash", m->map.hash}});
     return h;
   }
   // The summary line once the run is done; once the re-runs are logged too (or none is due) the log
@@ -217,7 +220,8 @@ void bind_records(py::module_& m) {
 PyAdapter make_adapter(std::shared_ptr<PyMap> map, const std::optional<std::string>& algorithm,
                        const py::object& config, std::uint64_t seed, const std::optional<int>& trials,
                        const std::optional<std::vector<std::string>>& safety_measures,
-                       const py::object& revalidation) {
+                       const py::object& revalidation,
+                       const std::optional<std::vector<std::shared_ptr<PyMap>>>& extra_maps) {
   PyAdapter a;
   a.plan = plan_arg(revalidation);
   std::vector<std::string> measures;
@@ -226,7 +230,17 @@ PyAdapter make_adapter(std::shared_ptr<PyMap> map, const std::optional<std::stri
   ite::MapPrior prior = map_prior(map->map, measures, a.config.thresholds);
   a.thresholds = prior.thresholds;
   a.safety_names = prior.safety_names;
-  a.adapter = std::make_unique<ite::Adapter>(std::move(prior), a.config, seed);
+  // The other maps take this map's measures and thresholds, as `safe-ite adapt --extra-map` does.
+  std::vector<ite::MapPrior> more;
+  for (const auto& m : extra_maps.value_or(std::vector<std::shared_ptr<PyMap>>{})) {
+    if (!m) throw InvalidArgument("extra_maps: expected safeite.Map objects, got None");
+    python::check_same_descriptors(map->map, m->map);
+    more.push_back(map_prior(m->map, prior.safety_names, prior.thresholds));
+    a.extra_maps.push_back(m);
+  }
+  a.adapter = more.empty()
+                  ? std::make_unique<ite::Adapter>(std::move(prior), a.config, seed)
+                  : std::make_unique<ite::Adapter>(std::move(prior), std::move(more), a.config, seed);
   a.map = std::move(map);
   a.seed = seed;
   return a;
@@ -330,6 +344,7 @@ void def_adapter_ask_tell(AdapterClass& cls) {
          py::init(&make_adapter), py::arg("map"), py::arg("algorithm") = py::none(),
          py::arg("config") = py::none(), py::arg("seed") = 0, py::arg("trials") = py::none(),
          py::arg("safety_measures") = py::none(), py::arg("revalidation") = py::none(),
+         py::arg("extra_maps") = py::none(),
          "map: a safeite.Map. algorithm: a name of safeite.algorithms() (default: the config's, else "
          "'site').\n"
          "config: the `adapt:` mapping of docs/adaptation.md as a dict. seed: the run's seed, recorded in\n"
@@ -338,7 +353,8 @@ void def_adapter_ask_tell(AdapterClass& cls) {
          "safety_measures: map measures used as constraints (default: the map's threshold measure).\n"
          "revalidation: {'noisy': N, 'noise_free': M}, the re-runs of the best safe trial's gait that\n"
          "revalidate() makes once the run is done (the CLI's sim default is {'noisy': 5, 'noise_free': 1});\n"
-         "None: none. Recorded in the log header.")
+         "None: none. Recorded in the log header.\n"
+         "extra_maps: more safeite.Map objects for site-multi (same descriptor space; `adapt --extra-map`).")
       .def(
           "ask",
           [](PyAdapter& a) {

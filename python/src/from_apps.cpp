@@ -35,6 +35,10 @@ std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::RobotModel& robot, 
   return std::make_unique<pipeline::SimRobot>(robot, d, safety_measures, thresholds, n, seed, duration);
 }
 
+void check_same_descriptors(const LoadedMap& map, const LoadedMap& other) {
+  pipeline::check_same_descriptors(map, other);
+}
+
 nlohmann::json build_map(const BuildRequest& r) {
   const pipeline::MapBuildConfig config = pipeline::apply_overrides(
       pipeline::load_map_build_config(r.config), {r.evals, r.threads, r.seed, r.checkpoint_every, r.gap});

@@ -40,6 +40,9 @@ std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::RobotModel& robot, 
                                                   const std::vector<double>& thresholds, bool noise,
                                                   std::uint64_t seed, double duration, nlohmann::json* info);
 
+// InvalidArgument unless `other` is in the descriptor space of `map` (site-multi's extra maps).
+void check_same_descriptors(const LoadedMap& map, const LoadedMap& other);
+
 struct BuildRequest {
   std::string config;  // map config YAML
   std::string out;

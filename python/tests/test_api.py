@@ -1,6 +1,7 @@
 """The API of safeite: maps, the robot, the adapter, the GP and acquisitions, against their
 definitions (numpy formulas, the map's own grid arithmetic)."""
 
+import json
 import math
 
 import numpy as np
@@ -339,3 +340,23 @@ def test_adapter_options_are_checked_with_their_ranges(small_map):
     record = a.tell(speed=0.1, safety=[1.0] * len(a.safety_names))
     assert set(record.fields["risk_budget"]) == {"total", "cap", "charged", "expected", "unsafe", "remaining"}
     assert "risk_cap" not in record.extra
+
+
+def test_site_multi_weighs_extra_maps(small_map, tmp_path):
+    # The same map twice: one candidate per controller, two sets of equal models, equal weights.
+    a = safeite.Adapter(small_map, algorithm="site-multi", trials=4, extra_maps=[small_map])
+    assert a.num_candidates == safeite.Adapter(small_map, algorithm="site", trials=4).num_candidates
+    log = tmp_path / "multi.jsonl"
+    a.log_to(str(log))
+    while not a.done:
+        p = a.ask()
+        r = a.tell(speed=0.1, safety=[1.0] * len(a.thresholds))
+        assert r.fields["map_weights"] == pytest.approx([0.5, 0.5])
+        assert r.extra["map"] == 0
+        assert p.trial == r.trial
+    a.close()
+    with open(log) as f:
+        header = json.loads(f.readline())
+    assert [m["hash"] for m in header["extra"]["extra_maps"]] == [small_map.hash]
+    with pytest.raises(ValueError, match="adapts on one map"):
+        safeite.Adapter(small_map, algorithm="site", extra_maps=[small_map])
