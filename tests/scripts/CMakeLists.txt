@@ -39,6 +39,10 @@ set_tests_properties(map_stats results_pages_generator results_pages_current PRO
 add_test(NAME benchmark_md
   COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_benchmark_md.py ${PROJECT_SOURCE_DIR}/scripts)
 set_tests_properties(benchmark_md PROPERTIES LABELS unit TIMEOUT 300)
+# The tables of a reality-gap experiment (scripts/gap_md.py) on a synthetic folder with known figures.
+add_test(NAME gap_md
+  COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_gap_md.py ${PROJECT_SOURCE_DIR}/scripts)
+set_tests_properties(gap_md PROPERTIES LABELS unit TIMEOUT 120)
 # The held-out benchmark's frozen defaults (docs/benchmark.md) against the code's, through the binary.
 add_test(NAME benchmark_frozen_defaults
   COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_frozen_defaults.py $<TARGET_FILE:safe-ite>
