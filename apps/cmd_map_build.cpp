@@ -13,6 +13,7 @@
 
 #include "command.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/core/mpi_launch.hpp"
 #include "safeite/pipeline/map_build_config.hpp"
 #include "safeite/pipeline/map_builder.hpp"
 
@@ -92,9 +93,15 @@ void run_build(const BuildOptions& o) {
   }
 }
 
-// --gap-profiles: one map per profile, one after another with the same config and seed (on threads,
-// or on every MPI rank in turn). Every profile is checked before the first build starts.
+// --gap-profiles: one map per profile, one after another with the same config and seed, on threads
+// (under mpirun: one profile per command). Every profile is checked before the first build starts.
 void run_builds(const BuildOptions& o) {
+  // One MPI session per process: a second build would need a second MPI_Init.
+  if (mpi_launch().launched && o.gap_profiles.size() > 1) {
+    throw InvalidArgument(
+        "--gap-profiles builds its maps on threads; under mpirun build one map per run: "
+        "`mpirun ... safe-ite map build --gap PROFILE --out ...` for each profile");
+  }
   const pipeline::MapBuildConfig base = pipeline::load_map_build_config(o.config);
   const sim::RobotModel robot = sim::RobotModel::load(base.robot);
   std::vector<pipeline::MapBuildConfig> configs;
@@ -169,8 +176,9 @@ void setup(CLI::App& map) {
   cmd->add_option(
          "--gap-profiles", opts->gap_profiles,
          "One map per profile (comma-separated, e.g. nominal,gap-medium,gap-hard), one after another\n"
-         "with the same config and seed: --out maps/m.h5 writes maps/m.nominal.h5,\n"
-         "maps/m.gap-medium.h5, ...; the maps of `adapt --algo site-multi --extra-map`")
+         "with the same config and seed, on threads (under mpirun: --gap, one map per run):\n"
+         "--out maps/m.h5 writes maps/m.nominal.h5, maps/m.gap-medium.h5, ...; the maps of\n"
+         "`adapt --algo site-multi --extra-map`")
       ->delimiter(',')
       ->excludes("--gap");
   cmd->add_flag("--resume", opts->resume, "Continue the build stored in --out");
