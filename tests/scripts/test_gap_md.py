@@ -2,7 +2,7 @@
 """scripts/gap_md.py on a synthetic gap experiment whose figures are known: 2 gaps x 2 maps x 2
 replicates of site, site-multi and site-oracle, and a second folder whose site-multi runs join as
 another label. Checks the table's cells, trials to 90% of the oracle, the paired comparisons and the
-refusals. Usage: test_gap_md.py SCRIPTS_DIR"""
+refusals; then scripts/map_weights.py on three small logs. Usage: test_gap_md.py SCRIPTS_DIR"""
 import csv
 import os
 import subprocess
@@ -85,6 +85,39 @@ with tempfile.TemporaryDirectory() as tmp:
     check(bad.returncode != 0 and "no run of site" in bad.stderr, "--also of a missing algorithm: " + bad.stderr)
     bad = run(tmp)
     check(bad.returncode != 0 and "runs.csv" in bad.stderr, "a folder without runs.csv: " + bad.stderr)
+
+# scripts/map_weights.py: two site-multi logs and one site log (no weights, left out).
+with tempfile.TemporaryDirectory() as tmp:
+    import json
+
+    def log(path, weights_per_trial, maps_of_trials):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w") as f:
+            extra = {"map": 1, "replicate": 2, "map_profiles": ["gap-easy"]}
+            f.write(json.dumps({"type": "header", "extra": extra}) + "\n")
+            for t, (w, m) in enumerate(zip(weights_per_trial, maps_of_trials), 1):
+                line = {"type": "trial", "trial": t, "extra": {"map": m}}
+                if w is not None:
+                    line["map_weights"] = w
+                f.write(json.dumps(line) + "\n")
+            f.write('{"type": "tri')  # a torn last line
+
+    log(os.path.join(tmp, "logs", "d+gap-easy", "site-multi", "map1_rep2.jsonl"), [[0.5, 0.5], [0.2, 0.8]], [0, 1])
+    log(os.path.join(tmp, "logs", "d+nominal", "site-multi", "map1_rep2.jsonl"), [[0.6, 0.4]], [1])
+    log(os.path.join(tmp, "logs", "d+nominal", "site", "map1_rep2.jsonl"), [None], [0])
+    r = subprocess.run([sys.executable, os.path.join(scripts, "map_weights.py"), tmp, "--summary"],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, "map_weights runs: " + r.stderr)
+    with open(os.path.join(tmp, "map_weights.csv")) as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == 2, f"two site-multi runs: {rows}")
+    easy = [x for x in rows if x["gap"] == "gap-easy"]
+    check(easy and easy[0]["most_likely"] == "gap-easy" and easy[0]["weight_gap-easy"] == "0.8" and
+          easy[0]["tried_from_nominal"] == "1" and easy[0]["trials"] == "2", f"the gap-easy run: {easy}")
+    check("gap-easy: most likely at the end gap-easy 1 (of 1); own profile's map 1 of 1" in r.stdout, r.stdout)
+    r = subprocess.run([sys.executable, os.path.join(scripts, "map_weights.py"), os.path.join(tmp, "logs")],
+                       capture_output=True, text=True)
+    check(r.returncode != 0 and "no logs/" in r.stderr, "a folder without logs/: " + r.stderr)
 
 if failures:
     print("\n".join("FAIL: " + f for f in failures))
