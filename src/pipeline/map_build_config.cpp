@@ -48,7 +48,7 @@ MapBuildConfig parse_root(const config::Node& root, const std::string& file, boo
   if (c.gap == "nominal" || c.gap == "none") c.gap.clear();
   // A profile file is relative to the config, as the robot is; a built-in name has no '/' or '.yaml'.
   const bool is_file = c.gap.find('/') != std::string::npos ||
-                       c.gap.size() > 5 && c.gap.compare(c.gap.size() - 5, 5, ".yaml") == 0;
+                       (c.gap.size() > 5 && c.gap.compare(c.gap.size() - 5, 5, ".yaml") == 0);
   if (resolve_robot && is_file) c.gap = resolve_relative(file, c.gap);
   c.archive = qd::parse_archive_config(root.at("archive"));
   if (root.has("map_elites")) c.map_elites = qd::parse_map_elites_config(root.at("map_elites"));

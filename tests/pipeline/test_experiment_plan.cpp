@@ -92,7 +92,9 @@ TEST(ExperimentShards, TheShardsPartitionThePlan) {
       EXPECT_GE(part.size(), plan.size() / n);
       for (std::size_t k = 0; k < part.size(); ++k) {
         ++seen.at(static_cast<std::size_t>(part[k].replicate - 1));
-        if (k > 0) EXPECT_LT(part[k - 1].replicate, part[k].replicate);
+        if (k > 0) {
+          EXPECT_LT(part[k - 1].replicate, part[k].replicate);
+        }
       }
     }
     for (int count : seen) EXPECT_EQ(count, 1) << n << " shards";

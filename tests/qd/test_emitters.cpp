@@ -247,6 +247,8 @@ TEST(CmaEmitter, CmaMeAndCmaMaeIlluminateThePlanarArm) {
     EXPECT_GT(s.coverage, 0.4) << type;
     const MapElites random_only = arm_run(c, 3, 100);
     EXPECT_GT(s.qd_score, 3 * random_only.archive().stats().qd_score) << type;
-    if (std::string(type) == "cma_mae") ASSERT_NE(me.thresholds(), nullptr);
+    if (std::string(type) == "cma_mae") {
+      ASSERT_NE(me.thresholds(), nullptr);
+    }
   }
 }
