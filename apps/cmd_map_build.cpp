@@ -39,12 +39,10 @@ struct BuildOptions {
 // Where --gap-profiles puts the map of `profile`: maps/m.h5 -> maps/m.<name>.h5, the name being the
 // built-in profile's, "nominal", or a profile file's stem.
 std::string profile_map_path(const std::string& out, const std::string& profile) {
-  const std::string stem =
-      out.size() > 3 && out.compare(out.size() - 3, 3, ".h5") == 0 ? out.substr(0, out.size() - 3) : out;
   std::string name = std::filesystem::path(profile).filename().string();
   if (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0) name.resize(name.size() - 5);
   if (name == "none" || name.empty()) name = "nominal";
-  return stem + "." + name + ".h5";
+  return pipeline::map_variant_path(out, name);
 }
 
 void print_summary(const nlohmann::json& j) {

@@ -13,6 +13,7 @@
 #include "safeite/core/experiment_layout.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/ite/algorithm_registry.hpp"
+#include "safeite/pipeline/map_builder.hpp"
 #include "safeite/pipeline/revalidation_config.hpp"
 #include "safeite/sim/damage.hpp"
 #include "safeite/sim/robot_model.hpp"
@@ -240,8 +241,7 @@ std::string map_path(const ExperimentConfig& c, const std::string& out, int map,
   const std::string path = !c.map_paths.empty() ? c.map_paths.at(static_cast<std::size_t>(map - 1))
                                                 : absolute(ExperimentLayout(out).map(map));
   if (profile.empty() || profile == "nominal") return path;
-  const bool h5 = path.size() > 3 && path.compare(path.size() - 3, 3, ".h5") == 0;
-  return (h5 ? path.substr(0, path.size() - 3) : path) + "." + profile + ".h5";
+  return map_variant_path(path, profile);
 }
 
 MapBuildConfig map_build_config(const ExperimentConfig& c, int map, int threads, const std::string& profile) {

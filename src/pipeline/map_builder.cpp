@@ -259,6 +259,10 @@ double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule
   return stats::percentile(std::move(values), rule.percentile);
 }
 
+std::string map_variant_path(const std::string& map_path, const std::string& name) {
+  return stem_path(map_path) + "." + name + ".h5";
+}
+
 sim::Damage map_conditions(const MapBuildConfig& c, const sim::RobotModel& robot) {
   if (c.gap.empty()) return sim::Damage();
   return sim::Damage().with_gap(sim::GapProfile::named(robot, c.gap).mean().without_sensor_noise());

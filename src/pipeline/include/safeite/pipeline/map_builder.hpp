@@ -36,6 +36,10 @@ struct MapBuildRequest {
 // batch boundary with a final checkpoint ("interrupted": true).
 nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& request);
 
+// Where a map built across gap profile `name` goes beside the map at `map_path`: maps/m.h5 ->
+// maps/m.<name>.h5 (`map build --gap-profiles`, an experiment's maps.gap_profiles).
+std::string map_variant_path(const std::string& map_path, const std::string& name);
+
 // The calibrated threshold (ThresholdRule) of an archive; throws InvalidArgument if it is empty.
 double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule);
 // Metadata of a map built from `config` (config YAML, robot hash, seed, threshold keys).
