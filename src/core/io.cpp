@@ -4,8 +4,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -74,8 +76,35 @@ void atomic_write_file(const std::string& path, std::string_view content) {
   fsync_directory_of(path);
 }
 
+namespace {
+// SOURCE_DATE_EPOCH (reproducible-builds.org): a fixed time for files that must be identical from
+// one run to the next. A malformed value falls back to the clock with a warning, because this is
+// read when a finished result is written, and refusing then would lose it.
+bool source_date_epoch(std::time_t& out) {
+  const char* text = std::getenv("SOURCE_DATE_EPOCH");
+  if (text == nullptr || *text == '\0') return false;
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(text, &end, 10);
+  const bool ok = errno == 0 && *end == '\0' && value >= 0 && value <= 253402300799LL;  // <= 9999-12-31
+  if (!ok) {
+    static std::atomic<bool> warned{false};
+    if (!warned.exchange(true)) {
+      std::fprintf(stderr,
+                   "safe-ite: warning: SOURCE_DATE_EPOCH='%s' is not a number of seconds from 1970 to 9999; "
+                   "using the current time\n",
+                   text);
+    }
+    return false;
+  }
+  out = static_cast<std::time_t>(value);
+  return true;
+}
+}  // namespace
+
 std::string utc_timestamp() {
-  const std::time_t now = std::time(nullptr);
+  std::time_t now = 0;
+  if (!source_date_epoch(now)) now = std::time(nullptr);
   std::tm tm{};
   gmtime_r(&now, &tm);
   char buf[32];

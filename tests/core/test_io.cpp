@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "safeite/core/error.hpp"
@@ -44,4 +45,19 @@ TEST(Io, HashIsStable) {
   EXPECT_EQ(io::hex64(io::fnv1a64("")), "cbf29ce484222325");
   EXPECT_EQ(io::hex64(io::fnv1a64("a")), "af63dc4c8601ec8c");
   EXPECT_NE(io::fnv1a64("model A"), io::fnv1a64("model B"));
+}
+
+// Reproducible files: SOURCE_DATE_EPOCH fixes the timestamp; a malformed value is not a crash.
+TEST(Io, SourceDateEpochFixesTheTimestamp) {
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+  EXPECT_EQ(io::utc_timestamp(), "2023-11-14T22:13:20Z");
+  ::setenv("SOURCE_DATE_EPOCH", "0", 1);
+  EXPECT_EQ(io::utc_timestamp(), "1970-01-01T00:00:00Z");
+  for (const char* bad : {"soon", "-5", "12x", "99999999999999999999"}) {
+    ::setenv("SOURCE_DATE_EPOCH", bad, 1);
+    const std::string now = io::utc_timestamp();
+    EXPECT_EQ(now.size(), 20u) << bad;
+    EXPECT_NE(now, "1970-01-01T00:00:00Z") << bad;
+  }
+  ::unsetenv("SOURCE_DATE_EPOCH");
 }

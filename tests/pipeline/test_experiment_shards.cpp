@@ -26,7 +26,10 @@ using testing::write_text;
 namespace fs = std::filesystem;
 
 nlohmann::json run(const ExperimentConfig& c, const std::string& out, Shard shard = {}) {
-  ExperimentRequest r{out, 2, /*resume=*/false, /*quiet=*/true};
+  ExperimentRequest r;
+  r.out = out;
+  r.threads = 2;
+  r.quiet = true;
   r.shard = shard;
   return run_experiment(c, r);
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "safeite/core/config.hpp"
@@ -93,7 +94,9 @@ TEST_F(EmitterCheckpointTest, ResumedRunEqualsTheUninterruptedOne) {
     ASSERT_EQ(a.emitters.size(), b.emitters.size());
     for (std::size_t i = 0; i < a.emitters.size(); ++i) EXPECT_TRUE(a.emitters[i] == b.emitters[i]) << i;
     EXPECT_TRUE(a.thresholds == b.thresholds);
-    // And the files the two write are the same content (same checksum).
+    // And the files the two write are the same content (same checksum): with the creation time
+    // fixed, since the two are written at different moments.
+    ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
     save_checkpoint(path("a.h5"), resumed, metadata());
     save_checkpoint(path("b.h5"), uninterrupted, metadata());
     H5::H5File fa(path("a.h5"), H5F_ACC_RDONLY), fb(path("b.h5"), H5F_ACC_RDONLY);
@@ -104,6 +107,7 @@ TEST_F(EmitterCheckpointTest, ResumedRunEqualsTheUninterruptedOne) {
       return text;
     };
     EXPECT_EQ(checksum(fa), checksum(fb));
+    ::unsetenv("SOURCE_DATE_EPOCH");
   }
 }
 

@@ -20,7 +20,8 @@ void atomic_write_file(const std::string& path, std::string_view content);
 // Calls fsync on an open file descriptor's file and on the directory of `path`.
 void fsync_directory_of(const std::string& path);
 
-// Current UTC time as "YYYY-MM-DDTHH:MM:SSZ" (map metadata, trial logs).
+// Current UTC time as "YYYY-MM-DDTHH:MM:SSZ" (map metadata, trial logs), or the time that
+// SOURCE_DATE_EPOCH names (seconds since 1970), so that reruns can write identical files.
 std::string utc_timestamp();
 
 bool file_exists(const std::string& path);
