@@ -20,6 +20,7 @@ from collections import OrderedDict, defaultdict
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import map_stats  # noqa: E402  (same folder)
+import pairwise_stats  # noqa: E402  (same folder)
 import report  # noqa: E402  (same folder)
 import results_md  # noqa: E402  (same folder)
 
@@ -80,6 +81,23 @@ class Folder:
             return -e["effect"], -e["ci_high"], -e["ci_low"], e["p_holm_over_damages"]
         return None
 
+    def ratio(self, d, a, b, metric):
+        """A speed's ratio of a's mean per-map median to b's, with its interval (None if not compared)."""
+        e = self.effects.get((d, a, b, metric))
+        if e and not math.isnan(e.get("ratio", math.nan)):
+            return e["ratio"], e["ratio_ci_low"], e["ratio_ci_high"]
+        e = self.effects.get((d, b, a, metric))
+        keys = ("ratio", "ratio_ci_low", "ratio_ci_high")
+        if e and not any(math.isnan(e.get(k, math.nan)) or e[k] <= 0 for k in keys):
+            return 1 / e["ratio"], 1 / e["ratio_ci_high"], 1 / e["ratio_ci_low"]
+        return None
+
+    def holm_floor(self, a, b, metric):
+        """The smallest Holm p over damages that any effect of a against b could reach on these maps."""
+        floors = [e["p_holm_smallest"] for (d, x, y, m), e in self.effects.items()
+                  if m == metric and {x, y} == {a, b} and not math.isnan(e.get("p_holm_smallest", math.nan))]
+        return min(floors) if floors else math.nan
+
 
 def verdict(effect):
     if effect is None or any(math.isnan(x) for x in effect[:3]):
@@ -99,12 +117,61 @@ def fmt_effect(f, effect, metric):
             f"{report.fmt_value(effect[2], m, True)}]")
 
 
-def ratio_vs(f, d, a, b):
+def ratio_vs(f, d, a, b, metric=SPEED):
     """Speed of a as a share of b's: the ratio of mean per-map medians, with its interval."""
-    e = f.effects.get((d, a, b, SPEED))
-    if not e or math.isnan(e.get("ratio", math.nan)):
+    r = f.ratio(d, a, b, metric)
+    if not r:
         return "-"
-    return f"{report.fmt_pct(e['ratio'])} [{report.fmt_pct(e['ratio_ci_low'])}, {report.fmt_pct(e['ratio_ci_high'])}]"
+    return f"{report.fmt_pct(r[0])} [{report.fmt_pct(r[1])}, {report.fmt_pct(r[2])}]"
+
+
+# docs/benchmark.md's decision 1: the four metrics of the headline, each against sIT&E with its interval
+# and the sign-flip test over maps, Holm-corrected over the damages.
+HEADLINE = [(UNSAFE, "unsafe trials"), (SPEED, "speed (measured)"), (REVAL, "speed (re-validated)"),
+            (RECOVERED, "recovered")]
+
+
+def vs_cell(f, d, a, b, metric):
+    """One headline cell: a against b, a speed as the ratio [95% CI], else the difference [95% CI],
+    then the Holm p over damages in brackets."""
+    e = f.effect(d, a, b, metric)
+    if e is None:
+        return "n/a"
+    shown = ratio_vs(f, d, a, b, metric) if f.metrics[metric]["kind"] == "speed" else "-"
+    if shown == "-":
+        shown = fmt_effect(f, e, metric)
+    return f"{shown} ({report.fmt_p(e[3])})"
+
+
+def holm_disagreements(f, against, algos, metrics):
+    """The verdict rule (95% interval) against the Holm-corrected sign-flip test: the page's lines."""
+    clear_not_holm, holm_not_clear, floor = [], [], []
+    for metric in metrics:
+        for d in f.summary["damages"]:
+            for a in algos:
+                if a == against or (d, a) not in f.cells:
+                    continue
+                e = f.effect(d, a, against, metric)
+                if e is None or math.isnan(e[3]):
+                    continue
+                floor.append(f.holm_floor(a, against, metric))
+                clear = verdict(e) in ("higher", "lower")
+                what = (f"{f.label(a)}, {dict(HEADLINE).get(metric, metric)}, "
+                        f"damage {results_md.DAMAGE_NUMBER.get(d, d)}")
+                if clear and e[3] >= 0.05:
+                    clear_not_holm.append(f"{what} ({report.fmt_p(e[3])})")
+                elif not clear and e[3] < 0.05:
+                    holm_not_clear.append(f"{what} ({report.fmt_p(e[3])})")
+    if floor and min(floor) >= 0.05:
+        return [f"With {len(f.summary['map_level']['maps'])} maps no Holm p over the damages can go below "
+                f"{report.fmt_p(min(floor))}: no per-damage difference here survives the correction, whatever "
+                f"its interval."]
+    return ["The verdicts of this page's tables follow docs/benchmark.md's decision 1 (the 95% interval); a "
+            "claim of a clear per-damage difference in the README and the discussion also needs a Holm p below "
+            "0.05. Where the two disagree against sIT&E:", "",
+            "- interval away from 0 but Holm p of 0.05 or more, so not claimed as a clear difference: "
+            + ("; ".join(clear_not_holm) or "none"),
+            "- Holm p below 0.05 but the interval holds 0: " + ("; ".join(holm_not_clear) or "none")]
 
 
 def provenance(f, what):
@@ -141,15 +208,18 @@ def percentile(x, q):
 
 
 def algorithms_table(f, h):
-    """Every algorithm per damage: medians, recovered share, and the map-level effect against sIT&E."""
+    """Every algorithm per damage: medians, recovered share, and the map-level effect against sIT&E on
+    docs/benchmark.md's four headline metrics, each with its interval and Holm p."""
     lines = [f"{h} Every algorithm against sIT&E", "",
              "Medians over all runs of a damage and algorithm (a run without a safe trial counts as speed 0); "
              "recovered: the share of runs whose deployed gait was safe again on re-test (docs/adaptation.md, "
-             "\"Re-validation\"). Against sIT&E: the map-level effect (mean over maps of the per-map difference "
-             "of medians) with its 95% hierarchical-bootstrap interval; speed as the ratio of the mean per-map "
-             "medians. Holm p: sign-flip test over maps, corrected over the four damages.", ""]
+             "\"Re-validation\"). Against sIT&E, on docs/benchmark.md's four headline metrics (decision 1): the "
+             "map-level effect (mean over maps of the per-map difference of medians; recovered: of shares) with "
+             "its 95% hierarchical-bootstrap interval, a speed shown as the ratio of the mean per-map medians "
+             "with that ratio's interval; in brackets the Holm p: sign-flip test over maps, corrected over the "
+             "four damages.", ""]
     head = ["question", "algorithm", "unsafe trials", "speed m/s (measured)", "speed m/s (re-validated)",
-            "recovered", "speed vs sIT&E [95% CI]", "unsafe trials vs sIT&E [95% CI]", "Holm p (unsafe)"]
+            "recovered"] + [f"{words} vs sIT&E [95% CI] (Holm p)" for _, words in HEADLINE]
     for d in f.summary["damages"]:
         lines += [f"**{results_md.DAMAGE_NUMBER.get(d, '?')}: {d}**", "", "| " + " | ".join(head) + " |",
                   "|---" * len(head) + "|"]
@@ -159,15 +229,15 @@ def algorithms_table(f, h):
                 if not c:
                     continue
                 if a == "site":
-                    vs = ["(reference)", "(reference)", ""]
+                    vs = ["(reference)"] * len(HEADLINE)
                 else:
-                    e = f.effect(d, a, "site", UNSAFE)
-                    vs = [ratio_vs(f, d, a, "site"), fmt_effect(f, e, UNSAFE), report.fmt_p(e[3]) if e else "n/a"]
+                    vs = [vs_cell(f, d, a, "site", m) for m, _ in HEADLINE]
                 lines.append(f"| {question} | {f.label(a)} | {c[UNSAFE][1]:.1f} | {c[SPEED][1]:.3f} | "
                              f"{results_md.fmt(c.get(REVAL, [math.nan] * 3)[1], 3)} | "
                              f"{report.fmt_pct(c.get(RECOVERED, math.nan))} | " + " | ".join(vs) + " |")
         lines.append("")
-    return lines[:-1]
+    algos = [a for _, group in GROUPS for a in group]
+    return lines + holm_disagreements(f, "site", algos, [m for m, _ in HEADLINE])
 
 
 def stop_b_table(f, h):
@@ -176,12 +246,16 @@ def stop_b_table(f, h):
         return []
     lines = [f"{h} site-budget against site-stop-b", "",
              "site-stop-b is sIT&E until B = 2 unsafe trials, then the safest untried cell: what site-budget "
-             "must beat. Effect: site-budget minus site-stop-b, map level, 95% interval.", "",
+             "must beat. Effect: site-budget minus site-stop-b, map level, 95% interval; in brackets the Holm p "
+             "(sign-flip test over maps, corrected over the four damages).", "",
              "| damage | speed (measured) | speed (re-validated) | unsafe trials | recovered | speed ratio |",
              "|---" * 6 + "|"]
     for d in f.summary["damages"]:
         metrics = (SPEED, REVAL, UNSAFE, RECOVERED)
-        cols = [fmt_effect(f, f.effect(d, "site-budget", "site-stop-b", m), m) for m in metrics]
+        cols = []
+        for m in metrics:
+            e = f.effect(d, "site-budget", "site-stop-b", m)
+            cols.append(f"{fmt_effect(f, e, m)} ({report.fmt_p(e[3])})" if e else "n/a")
         lines.append(f"| {d} | " + " | ".join(cols) + f" | {ratio_vs(f, d, 'site-budget', 'site-stop-b')} |")
     beats, wins, losses = stop_b_decision(f)
     lines += ["", "docs/benchmark.md's decision 2 (fixed before the held-out run): site-budget beats site-stop-b "
@@ -231,7 +305,8 @@ def keyed_curves(dir_):
 
 
 def curve_effect(curves, d, a, b, trial, options=report.DEFAULT_OPTIONS):
-    """The map-level effect of a minus b on best safe speed after `trial` trials, as Folder.effect gives it."""
+    """The map-level effect of a minus b on best safe speed after `trial` trials, as Folder.effect gives it,
+    but with the sign-flip test's uncorrected p last (budget_conclusions corrects it over the damages)."""
     va, vb = curves.get((d, a, trial)), curves.get((d, b, trial))
     if not va or not vb:
         return None
@@ -243,7 +318,16 @@ def curve_effect(curves, d, a, b, trial, options=report.DEFAULT_OPTIONS):
     groups = {m: (map_stats.np.array(x), map_stats.np.array(y)) for m, (x, y) in groups.items()}
     rng = map_stats.rng_for(options.seed, d, a, b, SPEED, trial)
     e = map_stats.compare(groups, "median", options.draws, options.level, rng)
-    return e["effect"], e["ci_low"], e["ci_high"], math.nan
+    return e["effect"], e["ci_low"], e["ci_high"], e["p_sign_flip"]
+
+
+def holm_over_damages(effects):
+    """effects: [effect or None] of one comparison, one per damage; the same with the p made Holm's."""
+    have = [i for i, e in enumerate(effects) if e is not None and not math.isnan(e[3])]
+    out = list(effects)
+    for i, p in zip(have, pairwise_stats.holm([effects[i][3] for i in have])):
+        out[i] = effects[i][:3] + (p,)
+    return out
 
 
 def budget_conclusions(f, h):
@@ -253,20 +337,28 @@ def budget_conclusions(f, h):
         return []
     lines = [f"{h} Trial budget: do the speed conclusions hold after 10 and 20 trials?", "",
              "The speed conclusions of the sensitivity section, judged the same way on the best safe speed "
-             "after 10, 20 and 30 trials of the same runs (curves.csv; unsafe trials by trial t are not in it).",
+             "after 10, 20 and 30 trials of the same runs (curves.csv); in brackets the sign-flip test's p over "
+             "maps, Holm-corrected over the damages of each conclusion and budget.",
+             "", f"**This check covers speed only** ({', '.join(k for k, _, _, m, _ in CONCLUSIONS if m == SPEED)}): "
+             "curves.csv holds each run's best safe speed after each trial but no per-trial unsafe counts, so "
+             "the unsafe-trial and recovered conclusions ("
+             + ", ".join(k for k, _, _, m, _ in CONCLUSIONS if m != SPEED) + ") are judged after 30 trials only.",
              "", "| conclusion | damage | " + " | ".join(f"after {b} trials" for b in BUDGETS) + " |",
              "|---" * (2 + len(BUDGETS)) + "|"]
     kept = defaultdict(lambda: [0, 0])
     for key, a, b, metric, words in CONCLUSIONS:
         if metric != SPEED:
             continue
-        for d in f.summary["damages"]:
-            effects = [curve_effect(curves, d, a, b, t) for t in BUDGETS]
+        damages = f.summary["damages"]
+        by_budget = [holm_over_damages([curve_effect(curves, d, a, b, t) for d in damages]) for t in BUDGETS]
+        for j, d in enumerate(damages):
+            effects = [by_budget[i][j] for i in range(len(BUDGETS))]
             final = verdict(effects[-1])
             cells = []
             for t, e in zip(BUDGETS, effects):
                 v = verdict(e)
-                cells.append(f"{fmt_effect(f, e, metric)} {v_short(v)}" + ("" if v == final else " (differs)"))
+                p = f" ({report.fmt_p(e[3])})" if e else ""
+                cells.append(f"{fmt_effect(f, e, metric)} {v_short(v)}{p}" + ("" if v == final else " (differs)"))
                 if t != BUDGETS[-1]:
                     kept[key][1] += 1
                     kept[key][0] += v == final
@@ -400,9 +492,10 @@ def reference_section(held, ref, h):
              "The main run puts EHVI's reference point at each map's highest safety value (`map_max`, our "
              "choice); experiments/benchmark-moite-20bw.yaml runs MO-IT&E at the paper's 20 BW on the same maps "
              "and seeds (its sIT&E runs are the main run's again, so each folder pairs MO-IT&E with sIT&E). "
-             "Medians over the runs; against sIT&E: map-level effect [95% CI].", "",
+             "Medians over the runs; against sIT&E on the four headline metrics: map-level effect [95% CI] "
+             "(Holm p over the damages), as in the first table.", "",
              "| damage | reference | unsafe trials | speed m/s (measured) | speed m/s (re-validated) | recovered | "
-             "speed vs sIT&E | unsafe trials vs sIT&E |", "|---" * 8 + "|"]
+             + " | ".join(f"{words} vs sIT&E" for _, words in HEADLINE) + " |", "|---" * (6 + len(HEADLINE)) + "|"]
     for d in held.summary["damages"]:
         for name, f in (("map_max (main run)", held), ("20 BW (the paper's)", ref)):
             c = f.cells.get((d, "moite"))
@@ -410,8 +503,8 @@ def reference_section(held, ref, h):
                 continue
             lines.append(f"| {d} | {name} | {c[UNSAFE][1]:.1f} | {c[SPEED][1]:.3f} | "
                          f"{results_md.fmt(c.get(REVAL, [math.nan] * 3)[1], 3)} | "
-                         f"{report.fmt_pct(c.get(RECOVERED, math.nan))} | {ratio_vs(f, d, 'moite', 'site')} | "
-                         f"{fmt_effect(f, f.effect(d, 'moite', 'site', UNSAFE), UNSAFE)} |")
+                         f"{report.fmt_pct(c.get(RECOVERED, math.nan))} | "
+                         + " | ".join(vs_cell(f, d, "moite", "site", m) for m, _ in HEADLINE) + " |")
     return lines
 
 

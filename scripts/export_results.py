@@ -42,6 +42,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import algorithm_info  # noqa: E402  (same folder)
+import experiment_layout  # noqa: E402  (same folder: the experiment folder's paths)
+from experiment_layout import ExperimentLayout  # noqa: E402
 
 FORMAT = "safe-ite-results"
 VERSION = 1
@@ -75,14 +77,6 @@ def copy_export(src, dst):
         shutil.copyfile(os.path.join(src, f), os.path.join(dst, f))
 
 
-def map_paths(dir_, exp):
-    maps = exp.get("maps") or {}
-    paths = maps.get("paths") or []
-    n = len(maps.get("seeds") or []) or len(paths)
-    return [paths[i] if i < len(paths) and paths[i] else os.path.join(dir_, "maps", f"map{i + 1}.h5")
-            for i in range(n)]
-
-
 def map_summary(path, safe_ite):
     """`safe-ite map show --json` of one map, else (no binary) its best objective and filled cells
     from scripts/map_file.py."""
@@ -101,7 +95,7 @@ def map_summary(path, safe_ite):
 
 
 def export_maps(dir_, out, exp, safe_ite):
-    for k, path in enumerate(map_paths(dir_, exp), start=1):
+    for k, path in enumerate(ExperimentLayout(dir_).map_paths(exp), start=1):
         if not os.path.exists(path) and os.path.exists(os.path.join(out, "maps", f"map{k}.json")):
             continue  # an exported folder exported again: its map summaries stay
         if not os.path.exists(path):
@@ -123,7 +117,7 @@ def copy_maps_from(src, out, exp):
     for key in ("paths", "seeds", "config", "evaluations"):
         if mine.get(key) != theirs.get(key):
             fail(f"--maps-from {src}: its maps.{key} ({theirs.get(key)}) is not this run's ({mine.get(key)})")
-    n = len(map_paths(src, {"maps": theirs}))
+    n = len(ExperimentLayout(src).map_paths({"maps": theirs}))
     for k in range(1, n + 1):
         for name in (f"map{k}.json", f"map{k}.build.json"):
             f = os.path.join(src, "maps", name)
@@ -136,21 +130,22 @@ def copy_maps_from(src, out, exp):
 
 def export_log_summary(dir_, out, without_logs=False):
     import hexapod_md  # read_log: the best speed of any successful trial, and of the safe ones
-    if not os.path.isdir(os.path.join(dir_, "logs")) and os.path.exists(os.path.join(out, "log_summary.csv")):
+    layout = ExperimentLayout(dir_)
+    if not os.path.isdir(layout.logs_dir()) and os.path.exists(os.path.join(out, "log_summary.csv")):
         return  # an exported folder exported again: its log summary stays
     if without_logs:
-        if os.path.isdir(os.path.join(dir_, "logs")):
-            fail(f"--without-logs: {os.path.join(dir_, 'logs')} exists (export its log summary instead)")
+        if os.path.isdir(layout.logs_dir()):
+            fail(f"--without-logs: {layout.logs_dir()} exists (export its log summary instead)")
         print("export_results: --without-logs: no log_summary.csv (the hexapod page needs it; the others do not)",
               file=sys.stderr)
         return
-    with open(os.path.join(dir_, "runs.csv"), newline="") as f:
+    with open(layout.runs_csv(), newline="") as f:
         runs = list(csv.DictReader(f))
     gaps = bool(runs) and "gap" in runs[0]  # an experiment with `gaps:`: logs in logs/<damage>+<gap>/
     lines = ["damage,algorithm,map,replicate,best_speed" + (",gap" if gaps else "")]
     for r in runs:
-        condition = r["damage"] + ("+" + r["gap"] if gaps and r["gap"] else "")
-        log = os.path.join(dir_, "logs", condition, r["algorithm"], f"map{r['map']}_rep{r['replicate']}.jsonl")
+        log = layout.run_log(experiment_layout.condition(r["damage"], r["gap"] if gaps else ""), r["algorithm"],
+                             r["map"], r["replicate"])
         if not os.path.exists(log):
             fail(f"{log} not found (runs.csv names it)")
         best, _ = hexapod_md.read_log(log)

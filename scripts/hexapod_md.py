@@ -28,6 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import map_file  # noqa: E402  (same folder: the map reader)
+from experiment_layout import ExperimentLayout  # noqa: E402  (same folder: the experiment folder's paths)
 import report  # noqa: E402  (same folder: the statistics, quartiles, fmt_q, fmt_p, fmt_a12)
 import trial_log  # noqa: E402  (same folder: the trial log reader)
 
@@ -62,13 +63,6 @@ def read_experiment(d):
     m = re.search(r"from (\S+)", first)
     exp["_preset"] = m.group(1) if m else path
     return exp
-
-
-def map_paths(d, exp):
-    paths = exp["maps"].get("paths") or []
-    n = len(exp["maps"].get("seeds") or []) or len(paths)
-    return [paths[i] if i < len(paths) and paths[i] else os.path.join(d, "maps", f"map{i + 1}.h5")
-            for i in range(n)]
 
 
 def read_map(path):
@@ -112,8 +106,8 @@ def exported(d):
 
 def read_maps(d, exp):
     if exported(d):
-        return [read_exported_map(d, k + 1) for k in range(len(map_paths(d, exp)))]
-    return [read_map(p) for p in map_paths(d, exp)]
+        return [read_exported_map(d, k + 1) for k in range(len(ExperimentLayout(d).map_paths(exp)))]
+    return [read_map(p) for p in ExperimentLayout(d).map_paths(exp)]
 
 
 def read_log(path):
@@ -158,7 +152,7 @@ def read_runs(d, maps):
                 best = summaries[key]
                 best_safe = float(r["best_safe_speed"]) if r["best_safe_speed"] != "" else math.nan
             else:
-                log = os.path.join(d, "logs", r["damage"], r["algorithm"], f"map{m}_rep{r['replicate']}.jsonl")
+                log = ExperimentLayout(d).run_log(r["damage"], r["algorithm"], m, r["replicate"])
                 if not os.path.exists(log):
                     fail(f"{log} not found (runs.csv names it)")
                 best, best_safe = read_log(log)

@@ -19,7 +19,8 @@ A CVT map (format version 3, archive_type "cvt") has no bins: it is drawn as pyr
 cvt_archive_heatmap draws one, a Voronoi diagram of the centroids (scipy.spatial.Voronoi), here of
 their projection onto 2 dimensions (--dims X,Y by name, default the first two; a 1-D CVT map uses
 its only dimension twice), each region coloured by its cell's elite, empty regions light grey,
-black dots at the filled cells' centroids.
+black dots at the filled cells' centroids. Distances are the archive's (each dimension divided by
+its range, docs/archive-format.md), so a 2-D map's regions are its cells even on unequal ranges.
 """
 import argparse
 import math
@@ -59,11 +60,12 @@ def draw_cvt(a, m, label):
     ix, iy = names.index(dims[0]), names.index(dims[1])
     lo, hi = np.array([lower[ix], lower[iy]]), np.array([upper[ix], upper[iy]])
     pts = centroids[:, [ix, iy]]
+    # The regions of the archive's rule: distances with each dimension divided by its range
+    # (docs/archive-format.md), so the diagram is made in [0, 1]^2 and scaled back to the axes' units.
     # Four far points close every region of the real centroids; the axes clip them to the box.
-    span = (hi - lo).max() * 10
-    mid = (lo + hi) / 2
-    far = mid + span * np.array([[-1, -1], [-1, 1], [1, -1], [1, 1]])
-    vor = Voronoi(np.vstack([pts, far]), qhull_options="Qbb Qc QJ" if ix == iy else "Qbb Qc")
+    far = 0.5 + 10 * np.array([[-1, -1], [-1, 1], [1, -1], [1, 1]])
+    vor = Voronoi(np.vstack([(pts - lo) / (hi - lo), far]), qhull_options="Qbb Qc QJ" if ix == iy else "Qbb Qc")
+    vertices = lo + vor.vertices * (hi - lo)
     finite = cell_value[np.isfinite(cell_value)]
     vmin, vmax = (finite.min(), finite.max()) if finite.size else (0.0, 1.0)
     cmap = plt.get_cmap(CMAP)
@@ -74,7 +76,7 @@ def draw_cvt(a, m, label):
             continue
         v = cell_value[i]
         colour = EMPTY if not np.isfinite(v) else cmap((v - vmin) / (vmax - vmin) if vmax > vmin else 0.5)
-        ax.fill(*vor.vertices[region].T, facecolor=colour, edgecolor="black", linewidth=0.3)
+        ax.fill(*vertices[region].T, facecolor=colour, edgecolor="black", linewidth=0.3)
     filled = np.isfinite(cell_value)
     ax.plot(pts[filled, 0], pts[filled, 1], "k.", markersize=1.5)
     ax.set_xlim(lo[0], hi[0])

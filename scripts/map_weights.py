@@ -8,14 +8,21 @@ Usage: map_weights.py DIR [--out DIR/map_weights.csv] [--summary]
 The maps are named as the logs' headers name them: "nominal" for the run's own map, then the
 experiment's maps.gap_profiles. --summary prints, per gap, how often each map was the most likely at
 the end (the figures docs/reality-gap.md quotes).
+
+The logs are the runs' logs of the folder (scripts/experiment_layout.py), read with
+scripts/trial_log.py: the cut last line of an interrupted run is ignored, and any other line that
+does not read stops the script with the file and line.
 """
 import argparse
 import collections
 import csv
-import glob
-import json
 import os
 import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from experiment_layout import ExperimentLayout  # noqa: E402  (same folder: the experiment folder's paths)
+import trial_log  # noqa: E402  (same folder: the trial log reader)
 
 
 def fail(msg):
@@ -23,38 +30,28 @@ def fail(msg):
 
 
 def read_log(path):
-    header, trials = None, []
-    with open(path) as f:
-        for line in f:
-            line = line.strip()
-            if not line:
-                continue
-            try:
-                j = json.loads(line)
-            except ValueError:
-                continue  # a torn last line of an interrupted run
-            if j.get("type") == "header":
-                header = j
-            elif j.get("type") == "trial":
-                trials.append(j)
-    return header, trials
+    """The header and trials of one run's log (scripts/trial_log.py: a cut last line of an
+    interrupted run is ignored; any other line that does not read is an error naming file and line)."""
+    try:
+        log = trial_log.read(path)
+    except trial_log.TrialLogError as e:
+        fail(str(e))
+    return log.header, log.trials
 
 
 def rows_of(dir_):
     rows = []
-    for path in sorted(glob.glob(os.path.join(dir_, "logs", "*", "*", "*.jsonl"))):
-        header, trials = read_log(path)
-        if not header or not trials or "map_weights" not in trials[-1]:
+    for run in ExperimentLayout(dir_).run_logs():
+        header, trials = read_log(run.path)
+        if not trials or "map_weights" not in trials[-1]:
             continue
         names = ["nominal"] + list((header.get("extra") or {}).get("map_profiles") or [])
         weights = trials[-1]["map_weights"]
         if len(names) != len(weights):
             names = ["map%d" % (k + 1) for k in range(len(weights))]
-        condition, algorithm = path.split(os.sep)[-3:-1]
-        damage, _, gap = condition.partition("+")
         tried = collections.Counter(names[t["extra"]["map"]] for t in trials)
         best = max(range(len(weights)), key=lambda k: weights[k])
-        row = {"gap": gap or "nominal", "damage": damage, "algorithm": algorithm,
+        row = {"gap": run.gap or "nominal", "damage": run.damage, "algorithm": run.algorithm,
                "map": (header.get("extra") or {}).get("map"), "replicate": (header.get("extra") or {}).get("replicate"),
                "trials": len(trials), "most_likely": names[best]}
         row.update({"weight_" + n: "%.6g" % w for n, w in zip(names, weights)})
@@ -69,7 +66,7 @@ def main(argv=None):
     p.add_argument("--out")
     p.add_argument("--summary", action="store_true")
     args = p.parse_args(argv)
-    if not os.path.isdir(os.path.join(args.dir, "logs")):
+    if not os.path.isdir(ExperimentLayout(args.dir).logs_dir()):
         fail(f"{args.dir}: no logs/ folder (an experiment output folder?)")
     rows = rows_of(args.dir)
     if not rows:

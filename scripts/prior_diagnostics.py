@@ -28,6 +28,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import algorithm_info  # noqa: E402  (the algorithms' order and titles)
+from experiment_layout import ExperimentLayout  # noqa: E402  (the experiment folder's paths)
 import report  # noqa: E402  (DAMAGE_ORDER, ordered)
 import trial_log  # noqa: E402  (the trial log reader)
 
@@ -89,8 +90,8 @@ def compute(dir_, transfer_dir):
         for k in maps:
             cells = truth[(k, d)]
             # The threshold of map k: the one every run on it used (from a trial log header).
-            logs = glob.glob(os.path.join(dir_, "logs", d, "*", f"map{k}_rep*.jsonl"))
-            header, _ = read_log(logs[0])
+            logs = ExperimentLayout(dir_).run_logs(condition_=d, map_=k)
+            header, _ = read_log(logs[0].path)
             thr = header["config"]["thresholds"][0]
             thresholds[k] = thr
             rows = list(cells.values())
@@ -127,8 +128,8 @@ def algorithm_trials(dir_, truth, thresholds, oracle, maps, d, a):
     shares = []
     for k in maps:
         cells, thr = truth[(k, d)], thresholds[k]
-        for path in sorted(glob.glob(os.path.join(dir_, "logs", d, a, f"map{k}_rep*.jsonl"))):
-            _, trials = read_log(path)
+        for run in ExperimentLayout(dir_).run_logs(condition_=d, algorithm=a, map_=k):
+            _, trials = read_log(run.path)
             best = None
             for t in trials:
                 if not t.get("ok", True):

@@ -1,9 +1,10 @@
 """The trial log of `safe-ite adapt` (JSON lines), read as the C++ reader reads it.
 
-One module for every Python reader (scripts/hexapod_md.py, scripts/prior_diagnostics.py, the
-safeite module's tests): the standard library only, so that it runs with any python3 and without
-the compiled module. Installed with the scripts (share/safe-ite/scripts); a script next to it
-imports it after `sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))`.
+One module for every Python reader (scripts/hexapod_md.py, scripts/prior_diagnostics.py,
+scripts/map_weights.py, the safeite module's tests): the standard library only, so that it runs
+with any python3 and without the compiled module. Installed with the scripts
+(share/safe-ite/scripts); a script next to it imports it after
+`sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))`.
 
 The format (src/ite/include/safeite/ite/trial_log.hpp, docs/robot-bridge.md): a header line
 {"type": "header", "format": "safe-ite-trial-log", "version": 1, ...}, one line per trial

@@ -14,10 +14,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "safeite/core/child_process.hpp"
 #include "safeite/core/rng.hpp"
 #include "safeite/sim/controller.hpp"
 #include "safeite/sim/robot_model.hpp"
@@ -42,19 +44,16 @@ struct Testspeed {
   double steps_per_s = -1, steps_per_cpu_s = -1;
 };
 
+// Not installed (or failing): no figures (-1). Its stderr is captured and not shown.
 Testspeed run_testspeed(const std::string& model) {
   Testspeed t;
-  const std::string cmd = "mujoco-testspeed '" + model + "' 20000 1 2>/dev/null";
   const double cpu0 = cpu_seconds(RUSAGE_CHILDREN);
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return t;
-  char line[512];
-  while (std::fgets(line, sizeof(line), pipe) != nullptr) {
-    const std::string s(line);
-    const auto pos = s.find("Steps per second");
-    if (pos != std::string::npos) t.steps_per_s = std::atof(s.substr(s.find(':', pos) + 1).c_str());
+  const ProcessOutput run = run_process({"mujoco-testspeed", model, "20000", "1"});
+  std::istringstream out(run.out);
+  for (std::string line; std::getline(out, line);) {
+    const auto pos = line.find("Steps per second");
+    if (pos != std::string::npos) t.steps_per_s = std::atof(line.substr(line.find(':', pos) + 1).c_str());
   }
-  pclose(pipe);
   if (t.steps_per_s > 0) t.steps_per_cpu_s = 20000 / (cpu_seconds(RUSAGE_CHILDREN) - cpu0);
   return t;
 }

@@ -7,7 +7,9 @@ for its value (viridis from the map's smallest to its largest value), at the pla
 layout gives it, and every empty cell a block of the empty colour. The layout is recomputed here
 (dims 1 and 2: blocks along x and y; dims 3 and 4: cells inside a block; one panel per bin of
 dim 5 after a first panel of the best over them), so a heatmap that flips or swaps axes, or scales
-its colours otherwise, fails.
+its colours otherwise, fails. A CVT map's Voronoi heatmap likewise: every pixel of the plot away
+from region edges must have the colour of the cell the archive's nearest-centroid rule gives its
+place (light grey for an empty cell), on a known 2-D map and on a built 5-D map's projection.
 """
 import csv
 import json
@@ -189,6 +191,136 @@ def test_heatmap_of_a_measure(tmp_path):
     rgb = read_rgb(tmp_path / "m.png")
     assert heatmap_problems(rgb, expected_panels(bins, safety), 1.0, 2.0) == []
     assert heatmap_problems(rgb, expected_panels(bins, values), 0.05, 0.45) != []
+
+
+# The CVT (Voronoi) heatmap: each region the colour of its cell's value, at the place the archive's
+# nearest-centroid rule gives it (distances in units of each dimension's range, docs/archive-format.md).
+
+def known_cvt_map(path, lower, upper, centroids, values):
+    """A 2-D CVT map over [lower, upper] with these centroids (row i = cell i) and the objective
+    values[i] in cell i (empty where absent), written as docs/archive-format.md lays a map out (no
+    checksum: what scripts/map_file.py reads; safe-ite itself would refuse the file)."""
+    cells = sorted(values)
+    s = lambda xs: np.array([x.encode() for x in xs])  # noqa: E731  (fixed-length strings)
+    with h5py.File(path, "w") as f:
+        f.attrs["format"], f.attrs["format_version"] = np.bytes_(b"safe-ite-map"), np.int32(3)
+        g = f.create_group("grid")
+        g.attrs["archive_type"], g.attrs["num_cells"] = np.bytes_(b"cvt"), np.uint64(len(centroids))
+        g["names"], g["lower"], g["upper"] = s(NAMES[:2]), np.array(lower, float), np.array(upper, float)
+        g["centroids"], g["measure_names"] = np.array(centroids, float), s(["speed", "safety"])
+        e = f.create_group("elites")
+        e["cell"] = np.array(cells, dtype=np.uint64)
+        e["descriptor"] = np.array([centroids[c] for c in cells], float)
+        e["objective"] = np.array([values[c] for c in cells])
+        e["measures"] = np.column_stack([e["objective"][()], np.ones(len(cells))])
+        e["solution"] = np.full((len(cells), 2), 0.5)
+        f.create_group("metadata").attrs["evaluations"] = np.uint64(len(cells))
+
+
+def nearest_cells(points, centroids, lower, upper):
+    """The archive's rule: the nearest centroid, each dimension divided by its range."""
+    scale = np.asarray(upper, float) - np.asarray(lower, float)
+    d2 = (((points[:, None, :] - centroids[None, :, :]) / scale) ** 2).sum(axis=-1)
+    return d2.argmin(axis=1)
+
+
+def cvt_heatmap_problems(rgb, centroids, lower, upper, values, vmin, vmax):
+    """What in the Voronoi picture differs from the cells (an empty list: it is right). The data-to-pixel
+    mapping is fitted from the blocks of the filled cells whose colour no other cell has (a region's
+    block against the centre of the region the rule gives); then every pixel of the plot away from
+    region edges, dots and the frame must have its cell's colour (light grey when it is empty)."""
+    cmap, lower, upper = plt.get_cmap("viridis"), np.asarray(lower, float), np.asarray(upper, float)
+    colour = {c: np.round(np.array(cmap((v - vmin) / (vmax - vmin))[:3]) * 255) for c, v in values.items()}
+    # The centre of each cell's region inside the plotted box, from a fine grid of descriptors.
+    u = np.linspace(0, 1, 301)
+    grid = lower + np.stack(np.meshgrid(u, u), axis=-1).reshape(-1, 2) * (upper - lower)
+    owner = nearest_cells(grid, centroids, lower, upper)
+    places, blocks, problems = [], [], []
+    for c in values:
+        if any(np.abs(colour[c] - colour[o]).max() <= 6 for o in values if o != c) or (owner == c).mean() < 0.02:
+            continue  # a colour another cell shares, or a region too small to find as a block
+        seen = blobs(rgb, colour[c])
+        if len(seen) != 1:
+            problems.append(f"cell {c} (value {values[c]:.4f}): {len(seen)} blocks of colour {colour[c]}, expected 1")
+            continue
+        places.append(grid[owner == c].mean(axis=0))
+        blocks.append(seen[0][:2])
+    if problems or len(places) < 3:
+        return problems or [f"only {len(places)} cells to place the picture by"]
+    places, blocks = np.array(places), np.array(blocks)
+    fx, fy = np.polyfit(places[:, 0], blocks[:, 0], 1), np.polyfit(places[:, 1], blocks[:, 1], 1)
+    worst = max(np.abs(np.polyval(fx, places[:, 0]) - blocks[:, 0]).max(),
+                np.abs(np.polyval(fy, places[:, 1]) - blocks[:, 1]).max())
+    if worst > 4.0:
+        problems.append(f"regions off their cells' places by up to {worst:.1f} px")
+    if fx[0] < 5 or fy[0] > -5:
+        problems.append(f"x goes {fx[0]:+.1f} px per unit (expected to the right), y {fy[0]:+.1f} (expected upwards)")
+    if problems:
+        return problems
+    # Every other pixel of the box: its cell by the rule, unless a pixel 6 px away has another cell.
+    (x0, x1), (y1, y0) = np.polyval(fx, [lower[0], upper[0]]), np.polyval(fy, [lower[1], upper[1]])
+    ys, xs = np.mgrid[int(y0) + 6:int(y1) - 5:2, int(x0) + 6:int(x1) - 5:2]
+    xs, ys = xs.ravel(), ys.ravel()
+
+    def cells_at(px, py):
+        return nearest_cells(np.column_stack([(px - fx[1]) / fx[0], (py - fy[1]) / fy[0]]), centroids, lower, upper)
+
+    cell = cells_at(xs, ys)
+    keep = np.ones(len(xs), bool)
+    for dx, dy in ((6, 0), (-6, 0), (0, 6), (0, -6), (4, 4), (4, -4), (-4, 4), (-4, -4)):
+        keep &= cells_at(xs + dx, ys + dy) == cell
+    dots = np.column_stack([np.polyval(fx, centroids[:, 0]), np.polyval(fy, centroids[:, 1])])
+    for c in values:
+        keep &= np.hypot(xs - dots[c, 0], ys - dots[c, 1]) > 6
+    xs, ys, cell = xs[keep], ys[keep], cell[keep]
+    want = np.array([colour[c] if c in values else EMPTY_RGB for c in cell])
+    wrong = np.abs(rgb[ys, xs] - want).max(axis=1) > 3
+    if len(xs) < 1000 or wrong.any():
+        problems.append(f"{int(wrong.sum())} of {len(xs)} pixels not their cell's colour, e.g. cells "
+                        f"{sorted(set(cell[wrong].tolist()))[:8]}")
+    empty_seen = {int(c) for c in set(cell.tolist()) if c not in values}
+    missing = sorted(set(range(len(centroids))) - set(values) - empty_seen)
+    if missing:
+        problems.append(f"empty cells with no pixel checked: {missing}")
+    return problems
+
+
+def test_heatmap_cvt_colours_and_places(tmp_path):
+    """A 2-D CVT map of 14 cells on unequal ranges (so the rule's scaled distances matter), 4 of them
+    empty; the check also sees a flipped or mirrored picture and colours scaled from 0."""
+    rng = np.random.default_rng(4)
+    lower, upper = [0.0, 1.0], [1.0, 5.0]
+    lattice = np.array([(i + 0.5, j + 0.5) for i in range(4) for j in range(4)][:14]) / 4.0
+    centroids = lower + np.clip(lattice + rng.uniform(-0.08, 0.08, lattice.shape), 0.02, 0.98) * (
+        np.array(upper) - lower)
+    filled = [c for c in range(len(centroids)) if c not in {0, 5, 10, 13}]
+    values = distinct_values(filled, rng)
+    known_cvt_map(tmp_path / "m.h5", lower, upper, centroids, values)
+    heatmap(tmp_path / "m.h5", tmp_path / "m.png")
+    rgb = read_rgb(tmp_path / "m.png")
+    v = list(values.values())
+    assert cvt_heatmap_problems(rgb, centroids, lower, upper, values, min(v), max(v)) == []
+    assert cvt_heatmap_problems(rgb[::-1], centroids, lower, upper, values, min(v), max(v)) != []
+    assert cvt_heatmap_problems(rgb[:, ::-1], centroids, lower, upper, values, min(v), max(v)) != []
+    assert cvt_heatmap_problems(rgb, centroids, lower, upper, values, 0.0, max(v)) != []
+    # --dims chooses the axes: swapped, the picture is the transposed map.
+    heatmap(tmp_path / "m.h5", tmp_path / "t.png", "--dims", f"{NAMES[1]},{NAMES[0]}")
+    assert cvt_heatmap_problems(read_rgb(tmp_path / "t.png"), centroids[:, ::-1], lower[::-1], upper[::-1],
+                                values, min(v), max(v)) == []
+
+
+def test_heatmap_cvt_of_a_built_map_through_map_show(small_cvt_map_path, tmp_path):
+    """The 5-D CVT map `safe-ite map build` wrote (30 centroids), through `map show --heatmap
+    --heatmap-dims`: the Voronoi regions of its centroids projected onto safety and left_arm."""
+    run_cli("map", "show", small_cvt_map_path, "--heatmap", tmp_path / "m.png", "--heatmap-dims", "safety,left_arm")
+    with map_file.open_map(small_cvt_map_path) as m:
+        dims = [m.names.index("safety"), m.names.index("left_arm")]
+        cell_value = m.per_cell(m.objectives)
+        centroids, lower, upper = m.centroids[:, dims], m.lower[dims], m.upper[dims]
+    values = {c: v for c, v in enumerate(cell_value) if np.isfinite(v)}
+    assert 3 <= len(values) < len(centroids)  # some cells are empty
+    v = list(values.values())
+    assert cvt_heatmap_problems(read_rgb(tmp_path / "m.png"), centroids, lower, upper, values, min(v), max(v)) == []
 
 
 # The map reader (scripts/map_file.py).

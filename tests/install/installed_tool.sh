@@ -60,9 +60,9 @@ cmp reference.json link.json && cmp reference.json link_path.json && cmp referen
 # the Python module installed in the prefix, when this build has one: its built-in robot
 module=$(find "$prefix/lib" -path '*-packages/safeite/__init__.py' -print -quit)
 if [ -n "$module" ]; then
-  PYTHONPATH=$(dirname "$(dirname "$module")") /usr/bin/python3 -c "
+  PYTHONPATH=$(dirname "$(dirname "$module")") /usr/bin/python3 -W error::DeprecationWarning -c "
 import safeite
-robot = safeite.Robot()
+robot = safeite.RobotModel()
 assert robot.path.startswith('$prefix/share/safe-ite/'), robot.path
 print('python module: built-in robot', robot.path)"
 fi

@@ -49,7 +49,9 @@ add_test(NAME qd_heatmap_script
           sh ${CMAKE_CURRENT_BINARY_DIR}/crawler5d.h5 ${CMAKE_CURRENT_BINARY_DIR}/crawler5d.png)
 set_tests_properties(qd_heatmap_script PROPERTIES LABELS unit TIMEOUT 120)
 
-# The Voronoi heatmap of a CVT map (scipy.spatial.Voronoi), on a projection chosen by --dims.
+# The Voronoi heatmap of a CVT map (scipy.spatial.Voronoi), on a projection chosen by --dims: it
+# draws. Its colours and regions are checked from the pixels, against the cells the archive assigns,
+# by the ctest python_map_scripts (python/tests/test_map_scripts.py).
 add_test(NAME qd_heatmap_script_cvt
   COMMAND sh -c "\"$<TARGET_FILE:qd_write_example_map>\" \"$1\" crawler5d_cvt && \"${SAFEITE_PYTHON}\" \"${PROJECT_SOURCE_DIR}/scripts/map_heatmap.py\" \"$1\" \"$2\" --dims safety,contact_left_arm && test -s \"$2\""
           sh ${CMAKE_CURRENT_BINARY_DIR}/crawler5d_cvt.h5 ${CMAKE_CURRENT_BINARY_DIR}/crawler5d_cvt.png)

@@ -61,3 +61,8 @@ if(SAFEITE_WITH_MPI)  # its map job is an MPI job
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_cluster.sh $<TARGET_FILE:safe-ite> ${PROJECT_SOURCE_DIR})
   set_tests_properties(slurm_cluster PROPERTIES LABELS "slurm;mpi" TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()
+
+# scripts/experiment_layout.py, the scripts' experiment folder, against the C++ ExperimentLayout's names.
+add_test(NAME experiment_layout_py
+  COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_experiment_layout.py ${PROJECT_SOURCE_DIR}/scripts)
+set_tests_properties(experiment_layout_py PROPERTIES LABELS unit TIMEOUT 60)

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """scripts/benchmark_md.py on synthetic folders whose effects are known by construction: the
 conclusions' signs (a report comparison b - a is swapped back to a - b), the verdicts, the survival
-counts of the sensitivity section and the trial-budget table.
+counts of the sensitivity section, the trial-budget table, the four headline metrics against sIT&E
+with their Holm p, and the list of intervals that the Holm correction does not confirm.
 
 Usage: test_benchmark_md.py SCRIPTS_DIR"""
+import copy
 import csv
 import json
 import os
@@ -106,6 +108,8 @@ def main():
     c2 = [x for x in lines if x.startswith("| C2: ") and "| locked_hip |" in x]
     check(len(c2) == 1 and "+0.033 [+0.033, +0.033] **higher**" in c2[0] and "+0.100 [+0.100, +0.100]" in c2[0],
           f"C2 after 10 and 30 trials: {c2}")
+    # 4 maps of one sign: sign-flip p 2 / 2^4, doubled by Holm over the 2 damages
+    check(len(c2) == 1 and c2[0].count("**higher** (0.250)") == 3, f"C2's Holm p at each budget: {c2}")
     check("- C2: the 30-trial verdict already holds in 4 of 4 (budget, damage) pairs" in lines, "\n".join(lines))
 
     args = types.SimpleNamespace(dev=os.path.join(tmp, "benchmark-dev"),
@@ -134,8 +138,39 @@ def main():
     args.heldout, args.moite_20bw = args.dev, os.path.join(tmp, "moite-20bw")
     held = benchmark_md.page(args)
     check("| locked_hip | map_max (main run) | 8.0 | " in held, "MO-IT&E at map_max:\n" + held)
-    check("| locked_hip | 20 BW (the paper's) | 21.0 | " in held and "| +16.0 [+16.0, +16.0] |" in held,
-          "MO-IT&E at 20 BW and its unsafe trials against sIT&E")
+    check("| locked_hip | 20 BW (the paper's) | 21.0 | " in held and "| +16.0 [+16.0, +16.0] (0.250) |" in held,
+          "MO-IT&E at 20 BW and its unsafe trials against sIT&E, with the Holm p")
+    # docs/benchmark.md's decision 1: all four metrics against sIT&E, each with its interval and Holm p
+    # (2 damages x 4 maps: every sign-flip p is at least 2 / 2^4, Holm over 2 damages doubles it)
+    for metric in ("unsafe trials", "speed (measured)", "speed (re-validated)", "recovered"):
+        check(f"| {metric} vs sIT&E [95% CI] (Holm p) |" in held, f"headline column for {metric}")
+    ite_row = [x for x in held.split("**2: locked_hip**")[1].split("\n")
+               if x.startswith("| the paper's comparison | ITE |")]
+    check(len(ite_row) == 1 and "| +15.0 [+15.0, +15.0] (0.250) |" in ite_row[0]
+          and "| -100 pp [-100 pp, -100 pp] (0.250) |" in ite_row[0] and ite_row[0].count("(0.250)") == 4,
+          f"IT&E against sIT&E on the four metrics: {ite_row}")
+    check("With 4 maps no Holm p over the damages can go below 0.250: no per-damage difference here survives"
+          in held, "4 maps: no difference survives Holm")
+    check("**This check covers speed only** (C2, C4, C7)" in held and "(C1, C3, C5, C6, C8) are judged after 30 "
+          "trials only" in held, "the trial-budget check says it covers speed only")
+    # a speed ratio swapped: sIT&E over IT&E is the inverse of IT&E over sIT&E
+    r = dev.ratio("locked_hip", "ite", "site", benchmark_md.SPEED)
+    rs = dev.ratio("locked_hip", "site", "ite", benchmark_md.SPEED)
+    check(r and rs and abs(r[0] * rs[0] - 1) < 1e-9 and abs(r[1] * rs[2] - 1) < 1e-9, f"swapped ratio: {r} {rs}")
+    # with more maps: a clear interval whose Holm p is 0.05 or more is listed as not claimed, and the reverse
+    many = copy.copy(dev)
+    many.effects = copy.deepcopy(dev.effects)
+    for e in many.effects.values():
+        e["p_holm_smallest"] = 0.001
+        e["p_holm_over_damages"] = 0.001 if benchmark_md.verdict((e["effect"], e["ci_low"], e["ci_high"])) != \
+            "no clear difference" else 0.5
+    many.effects[("locked_hip", "ite", "site", benchmark_md.UNSAFE)]["p_holm_over_damages"] = 0.2
+    many.effects[("locked_hip", "random-mapsafe", "site", benchmark_md.UNSAFE)]["p_holm_over_damages"] = 0.01
+    lines = benchmark_md.holm_disagreements(many, "site", benchmark_md.CURVE_ALGORITHMS,
+                                            [benchmark_md.UNSAFE, benchmark_md.SPEED])
+    check("- interval away from 0 but Holm p of 0.05 or more, so not claimed as a clear difference: ITE, unsafe "
+          "trials, damage 2 (0.200)" in lines and "- Holm p below 0.05 but the interval holds 0: RANDOM-MAPSAFE, "
+          "unsafe trials, damage 2 (0.010)" in lines, "Holm disagreements:\n" + "\n".join(lines))
 
     if failures:
         print("\n".join(failures))

@@ -94,7 +94,7 @@ with tempfile.TemporaryDirectory() as tmp:
         os.makedirs(os.path.dirname(path), exist_ok=True)
         with open(path, "w") as f:
             extra = {"map": 1, "replicate": 2, "map_profiles": ["gap-easy"]}
-            f.write(json.dumps({"type": "header", "extra": extra}) + "\n")
+            f.write(json.dumps({"type": "header", "format": "safe-ite-trial-log", "version": 1, "extra": extra}) + "\n")
             for t, (w, m) in enumerate(zip(weights_per_trial, maps_of_trials), 1):
                 line = {"type": "trial", "trial": t, "extra": {"map": m}}
                 if w is not None:
@@ -118,6 +118,23 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([sys.executable, os.path.join(scripts, "map_weights.py"), os.path.join(tmp, "logs")],
                        capture_output=True, text=True)
     check(r.returncode != 0 and "no logs/" in r.stderr, "a folder without logs/: " + r.stderr)
+    # Files that are not runs' logs (by their names) are not read; a run's log with a bad line
+    # before its last (not a cut last line) is an error naming the file and line, not skipped.
+    with open(os.path.join(tmp, "logs", "d+nominal", "site-multi", "notes.jsonl"), "w") as f:
+        f.write("not a log\n")
+    r = subprocess.run([sys.executable, os.path.join(scripts, "map_weights.py"), tmp],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, "a file not named as a run's log is left alone: " + r.stderr)
+    bad = os.path.join(tmp, "logs", "d+nominal", "site-multi", "map2_rep1.jsonl")
+    log(bad, [[0.6, 0.4], [0.5, 0.5]], [1, 0])
+    with open(bad) as f:
+        lines = f.read().split("\n")
+    lines[1] = lines[1][:10]  # trial 1 torn in the middle of the log
+    with open(bad, "w") as f:
+        f.write("\n".join(lines))
+    r = subprocess.run([sys.executable, os.path.join(scripts, "map_weights.py"), tmp],
+                       capture_output=True, text=True)
+    check(r.returncode != 0 and bad + ": line 2: not JSON" in r.stderr, "a corrupt line is an error: " + r.stderr)
 
 if failures:
     print("\n".join("FAIL: " + f for f in failures))
