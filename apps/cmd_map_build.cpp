@@ -3,17 +3,15 @@
 // --resume, a live progress line and JSON-lines statistics.
 
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
 #include "safeite/core/error.hpp"
-#include "safeite/core/mpi_launch.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/pipeline/map_build_config.hpp"
 #include "safeite/pipeline/map_builder.hpp"
 
@@ -36,36 +34,30 @@ struct BuildOptions {
   std::vector<std::string> gap_profiles;  // --gap-profiles
 };
 
-// Where --gap-profiles puts the map of `profile`: maps/m.h5 -> maps/m.<name>.h5, the name being the
-// built-in profile's, "nominal", or a profile file's stem.
-std::string profile_map_path(const std::string& out, const std::string& profile) {
-  std::string name = std::filesystem::path(profile).filename().string();
-  if (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0) name.resize(name.size() - 5);
-  if (name == "none" || name.empty()) name = "nominal";
-  return pipeline::map_variant_path(out, name);
-}
-
 void print_summary(const nlohmann::json& j) {
+  const auto fixed = [&j](const char* key, int digits, double scale = 1.0) {
+    return format_fixed(scale * j[key].get<double>(), digits);
+  };
   std::printf("map:                 %s\n", j["map"].get<std::string>().c_str());
-  std::printf("evaluations:         %llu (%llu this run, %.1f evals/s, %.0f s)\n",
+  std::printf("evaluations:         %llu (%llu this run, %s evals/s, %s s)\n",
               static_cast<unsigned long long>(j["evaluations"].get<std::uint64_t>()),
               static_cast<unsigned long long>(j["evaluations_this_run"].get<std::uint64_t>()),
-              j["evals_per_s"].get<double>(), j["wall_time_s"].get<double>());
-  const double invalid = static_cast<double>(j["invalid_evaluations"].get<std::uint64_t>());
+              fixed("evals_per_s", 1).c_str(), fixed("wall_time_s", 0).c_str());
+  const std::uint64_t invalid = j["invalid_evaluations"].get<std::uint64_t>();
   const double total = std::max(1.0, static_cast<double>(j["evaluations"].get<std::uint64_t>()));
-  std::printf("invalid evaluations: %.0f (%.1f%%)\n", invalid, 100.0 * invalid / total);
+  std::printf("invalid evaluations: %llu (%s%%)\n", static_cast<unsigned long long>(invalid),
+              format_fixed(100.0 * static_cast<double>(invalid) / total, 1).c_str());
   for (const auto& [reason, count] : j["invalid_reasons"].items()) {
     std::printf("  %-18s %llu\n", reason.c_str(),
                 static_cast<unsigned long long>(count.get<std::uint64_t>()));
   }
-  std::printf("filled cells:        %zu of %zu (coverage %.1f%%)\n", j["filled_cells"].get<std::size_t>(),
-              j["cells"].get<std::size_t>(), 100.0 * j["coverage"].get<double>());
-  std::printf("QD-score:            %.3f\n", j["qd_score"].get<double>());
-  if (!j["best_speed_m_per_s"].is_null()) {
-    std::printf("best speed:          %.3f m/s\n", j["best_speed_m_per_s"].get<double>());
-  }
+  std::printf("filled cells:        %zu of %zu (coverage %s%%)\n", j["filled_cells"].get<std::size_t>(),
+              j["cells"].get<std::size_t>(), fixed("coverage", 1, 100.0).c_str());
+  std::printf("QD-score:            %s\n", fixed("qd_score", 3).c_str());
+  if (!j["best_speed_m_per_s"].is_null())
+    std::printf("best speed:          %s m/s\n", fixed("best_speed_m_per_s", 3).c_str());
   if (j.contains("safety_threshold"))
-    std::printf("safety threshold:    %.3f\n", j["safety_threshold"].get<double>());
+    std::printf("safety threshold:    %s\n", fixed("safety_threshold", 3).c_str());
   if (j["interrupted"].get<bool>()) std::printf("interrupted: resume with --resume\n");
 }
 
@@ -91,43 +83,25 @@ void run_build(const BuildOptions& o) {
   }
 }
 
-// --gap-profiles: one map per profile, one after another with the same config and seed, on threads
-// (under mpirun: one profile per command). Every profile is checked before the first build starts.
+// --gap-profiles: one map per profile (pipeline::build_maps), every profile checked first.
 void run_builds(const BuildOptions& o) {
-  // One MPI session per process: a second build would need a second MPI_Init.
-  if (mpi_launch().launched && o.gap_profiles.size() > 1) {
-    throw InvalidArgument(
-        "--gap-profiles builds its maps on threads; under mpirun build one map per run: "
-        "`mpirun ... safe-ite map build --gap PROFILE --out ...` for each profile");
+  const pipeline::MapBuildConfig base =
+      pipeline::apply_overrides(pipeline::load_map_build_config(o.config), overrides_of(o));
+  std::vector<pipeline::ProfileMapBuild> maps;
+  try {
+    maps = pipeline::plan_profile_maps(base, o.gap_profiles, o.out);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(std::string("--gap-profiles: ") + e.what());
   }
-  const pipeline::MapBuildConfig base = pipeline::load_map_build_config(o.config);
-  const sim::RobotModel robot = sim::RobotModel::load(base.robot);
-  std::vector<pipeline::MapBuildConfig> configs;
-  std::set<std::string> outs;
-  for (const std::string& profile : o.gap_profiles) {
-    pipeline::MapBuildOverrides overrides = overrides_of(o);
-    overrides.gap = profile;
-    configs.push_back(pipeline::apply_overrides(base, overrides));
-    try {
-      (void)pipeline::map_conditions(configs.back(), robot);
-    } catch (const Error& e) {
-      throw InvalidArgument("--gap-profiles " + profile + ": " + e.what());
-    }
-    if (!outs.insert(profile_map_path(o.out, profile)).second)
-      throw InvalidArgument("--gap-profiles names " + profile + " twice (one map each)");
-  }
-  nlohmann::json all = nlohmann::json::array();
-  for (std::size_t i = 0; i < configs.size(); ++i) {
-    const std::string out = profile_map_path(o.out, o.gap_profiles[i]);
-    const nlohmann::json j = pipeline::build_map(configs[i], {out, o.resume, o.overwrite, o.quiet});
-    if (j.contains("mpi_worker")) continue;
-    if (!o.json) {
-      std::printf("== %s (%s)\n", out.c_str(), o.gap_profiles[i].c_str());
-      print_summary(j);
-    }
-    all.push_back(j);
-  }
-  if (o.json && !all.empty()) std::cout << nlohmann::json{{"maps", all}}.dump(2) << "\n";
+  const nlohmann::json all =
+      pipeline::build_maps(maps, {o.out, o.resume, o.overwrite, o.quiet},
+                           [&](const pipeline::ProfileMapBuild& map, const nlohmann::json& j) {
+                             if (o.json) return;
+                             std::printf("== %s (%s)\n", map.out.c_str(), map.profile.c_str());
+                             print_summary(j);
+                           });
+  if (all.contains("mpi_worker")) return;
+  if (o.json) std::cout << all.dump(2) << "\n";
 }
 
 // The built-in map configs (configs/map_*.yaml; the other built-in configs are robot files).

@@ -14,6 +14,7 @@
 
 #include "command.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/pipeline/transfer.hpp"
 #include "safeite/qd/archive_config.hpp"
@@ -37,20 +38,25 @@ void print_text(const std::string& damage, const json& j) {
   };
   const auto cell = [](const json& c) {
     if (c.is_null()) return std::string("none");
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%.3f m/s, safety %.2f (cell %llu; map: %.3f m/s, safety %.2f)",
-                  c["speed"].get<double>(), c["safety"].get<double>(),
-                  static_cast<unsigned long long>(c["cell"].get<std::size_t>()), c["map_speed"].get<double>(),
-                  c["map_safety"].get<double>());
-    return std::string(buf);
+    return format_fixed(c["speed"].get<double>(), 3) + " m/s, safety " +
+           format_fixed(c["safety"].get<double>(), 2) + " (cell " +
+           std::to_string(c["cell"].get<std::size_t>()) +
+           "; map: " + format_fixed(c["map_speed"].get<double>(), 3) + " m/s, safety " +
+           format_fixed(c["map_safety"].get<double>(), 2) + ")";
   };
-  std::printf("damage %s: %zu cells, %zu valid after the damage, threshold %.3f\n", damage.c_str(),
-              j["cells"].get<std::size_t>(), j["valid"].get<std::size_t>(), j["threshold"].get<double>());
-  std::printf("  speed rank correlation map vs damaged: %s; median safety shift %+.3f\n",
+  std::printf("damage %s: %zu cells, %zu valid after the damage, threshold %s\n", damage.c_str(),
+              j["cells"].get<std::size_t>(), j["valid"].get<std::size_t>(),
+              format_fixed(j["threshold"].get<double>(), 3).c_str());
+  std::string shift = "n/a";
+  if (!j["safety_shift_median"].is_null()) {
+    shift = format_fixed(j["safety_shift_median"].get<double>(), 3);
+    if (shift[0] != '-') shift = "+" + shift;
+  }
+  std::printf("  speed rank correlation map vs damaged: %s; median safety shift %s\n",
               j["speed_rank_correlation"].is_null()
                   ? "n/a"
-                  : std::to_string(j["speed_rank_correlation"].get<double>()).c_str(),
-              j["safety_shift_median"].is_null() ? NAN : j["safety_shift_median"].get<double>());
+                  : format_fixed(j["speed_rank_correlation"].get<double>(), 3).c_str(),
+              shift.c_str());
   std::printf("  map-safe cells: %zu, still safe: %s; map-unsafe cells: %zu, now safe: %s; safe now: %zu\n",
               j["map_safe_cells"].get<std::size_t>(), pct(j["map_safe_still_safe"]).c_str(),
               j["map_unsafe_cells"].get<std::size_t>(), pct(j["map_unsafe_now_safe"]).c_str(),

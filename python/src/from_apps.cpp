@@ -31,7 +31,8 @@ std::unique_ptr<ite::Robot> simulated_trial_robot(const sim::RobotModel& robot, 
                                                   std::uint64_t seed, double duration, nlohmann::json* info) {
   const sim::NoiseConfig n = noise ? robot.config().noise : sim::NoiseConfig{};
   const sim::Damage d = sim::Damage::named(robot, damage, gap, seed);
-  if (info) *info = pipeline::sim_robot_json(robot.config().file, damage, noise, duration, d.gap());
+  if (info)
+    *info = pipeline::sim_robot_json(robot.config().file, damage, noise, duration, d.gap(), robot.hash());
   return std::make_unique<pipeline::SimRobot>(robot, d, safety_measures, thresholds, n, seed, duration);
 }
 

@@ -12,6 +12,7 @@
 #include "assets.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/core/range.hpp"
 #include "safeite/core/version.hpp"
 #include "safeite/dashboard/adaptation_view.hpp"
 #include "safeite/dashboard/experiment_view.hpp"
@@ -36,16 +37,17 @@ void send_error(httplib::Response& res, int status, const std::string& message) 
   send_json(res, {{"error", message}}, status);
 }
 
-// A query parameter as a non-negative integer; nullopt (and a 400) if it is anything else.
+// A query parameter as a count (0..2^64-1: a generation, a record index); nullopt (and a 400 naming
+// the parameter: "query parameter 'since': expected 0..18446744073709551615, got 'abc'") if it is
+// anything else.
 std::optional<std::uint64_t> count_param(const httplib::Request& req, const char* name,
                                          httplib::Response& res) {
   if (!req.has_param(name)) return 0;
-  const std::string v = req.get_param_value(name);
-  if (v.empty() || v.size() > 15 || v.find_first_not_of("0123456789") != std::string::npos) {
-    send_error(res, 400, std::string("query parameter '") + name + "' must be a non-negative integer");
-    return std::nullopt;
-  }
-  return std::stoull(v);
+  std::string problem;
+  const std::optional<std::uint64_t> v =
+      try_parse_number<std::uint64_t>(req.get_param_value(name), Range::at_least(0), &problem);
+  if (!v) send_error(res, 400, std::string("query parameter '") + name + "': " + problem);
+  return v;
 }
 
 std::string strip_port(const std::string& host) {

@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "line_channel.hpp"
 #include "safeite/core/child_process.hpp"
 #include "safeite/core/error.hpp"
+#include "safeite/core/range.hpp"
 
 namespace safeite::ite {
 
@@ -175,16 +177,20 @@ std::unique_ptr<BridgeRobot> BridgeRobot::connect(const std::string& endpoint, c
     host = rest.substr(0, colon);
     port = rest.substr(colon + 1);
   }
-  const bool digits =
-      !port.empty() && port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos;
-  if (host.empty() || !digits || std::stoi(port) < 1 || std::stoi(port) > 65535) {
-    throw InvalidArgument("bridge endpoint '" + endpoint +
-                          "' must look like tcp://HOST:PORT with PORT in 1..65535");
+  const Range ports = Range::count(1, 65535);
+  if (host.empty()) {
+    throw InvalidArgument("bridge endpoint '" + endpoint + "' must look like tcp://HOST:PORT with PORT in " +
+                          range_text<int>(ports));
+  }
+  std::string problem;
+  const std::optional<int> port_number = try_parse_number<int>(port, ports, &problem);
+  if (!port_number) {
+    throw InvalidArgument("bridge endpoint '" + endpoint + "': PORT (tcp://HOST:PORT): " + problem);
   }
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   impl->target = endpoint;
-  const int fd = detail::connect_tcp(host, port, options.connect_timeout_s);
+  const int fd = detail::connect_tcp(host, std::to_string(*port_number), options.connect_timeout_s);
   impl->channel = std::make_unique<LineChannel>(fd, fd, true);
   return std::unique_ptr<BridgeRobot>(new BridgeRobot(std::move(impl)));
 }

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "safeite/core/format.hpp"
+
 namespace safeite::ite {
 
 Summary summarize(const std::vector<TrialRecord>& trials, const std::string& stop_reason) {
@@ -31,8 +33,9 @@ std::string to_text(const Summary& s) {
                 s.failed_trials);
   out += line;
   if (s.best_safe) {
-    std::snprintf(line, sizeof line, "best safe speed: %.4f m/s (cell %lld, trial %d)\n", s.best_safe->speed,
-                  static_cast<long long>(s.best_safe->cell), s.best_safe->trial);
+    std::snprintf(line, sizeof line, "best safe speed: %s m/s (cell %lld, trial %d)\n",
+                  format_fixed(s.best_safe->speed, 4).c_str(), static_cast<long long>(s.best_safe->cell),
+                  s.best_safe->trial);
   } else {
     std::snprintf(line, sizeof line, "best safe speed: none (no safe trial in %d)\n", s.trials);
   }

@@ -10,15 +10,26 @@
 namespace safeite::pipeline {
 
 nlohmann::json sim_robot_json(const std::string& robot_path, const std::string& damage, bool noise,
-                              double episode_duration, const sim::GapProfile& gap) {
+                              double episode_duration, const sim::GapProfile& gap,
+                              const std::string& model_hash) {
   nlohmann::json j = {{"mode", "sim"},
                       {"robot", robot_path},
                       {"damage", damage},
                       {"noise", noise},
                       {"episode_duration", episode_duration}};  // 0: the robot file's
   if (!gap.empty()) j["gap"] = gap.to_json();
+  if (!model_hash.empty()) j["model_hash"] = model_hash;
   return j;
 }
+
+namespace {
+
+bool has_model_hash(const nlohmann::json& config) {
+  return config.is_object() && config.contains("robot") && config["robot"].is_object() &&
+         config["robot"].contains("model_hash");
+}
+
+}  // namespace
 
 AdaptationSession::AdaptationSession(ite::Adapter adapter, ite::Robot& robot,
                                      const nlohmann::json& robot_json, std::uint64_t seed,
@@ -43,6 +54,15 @@ void AdaptationSession::create(const std::string& path) {
 
 std::size_t AdaptationSession::resume(const std::string& path) {
   if (log_) throw StateError(path + ": the session already has a log (" + log_->path() + ")");
+  if (has_model_hash(header_.config)) {
+    // A log from before headers recorded the robot's model hash continues with its header as it was.
+    try {
+      if (!has_model_hash(ite::read_trial_log(path).header.config))
+        header_.config["robot"].erase("model_hash");
+    } catch (const Error&) {
+      // unreadable: TrialLogWriter::resume says why
+    }
+  }
   auto resumed = ite::TrialLogWriter::resume(path, header_);
   if (!resumed.contents.warning.empty()) log::warn("{}", resumed.contents.warning);
   std::size_t replayed = 0;

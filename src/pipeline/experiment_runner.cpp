@@ -14,6 +14,7 @@
 
 #include "safeite/core/error.hpp"
 #include "safeite/core/experiment_layout.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/core/mpi_launch.hpp"
@@ -144,9 +145,10 @@ RunAction run_one(const RunContext& ctx, const RunSpec& spec) {
   // Which map files the run adapted on, when not map k alone (absent: older logs resume).
   if (spec.oracle && !nominal_gap) extra["map_profile"] = spec.gap;
   if (adapter_maps > 1) extra["map_profiles"] = c.gap_profiles;
-  AdaptationSession session(std::move(adapter), robot,
-                            sim_robot_json(c.map_build.robot, spec.damage, c.noise, episode, damage.gap()),
-                            spec.seed, extra, c.revalidation);
+  AdaptationSession session(
+      std::move(adapter), robot,
+      sim_robot_json(c.map_build.robot, spec.damage, c.noise, episode, damage.gap(), ctx.robot->hash()),
+      spec.seed, extra, c.revalidation);
   const AdaptationSession::Start start = session.open(spec.log);
   if (start == AdaptationSession::Start::kFinished) return RunAction::kSkipped;
   session.run();
@@ -240,10 +242,9 @@ nlohmann::json maps_only_result(nlohmann::json result) {
 std::string progress_text(std::size_t done, std::size_t total, std::size_t skipped, double elapsed) {
   const double rate = elapsed > 0 ? static_cast<double>(done - skipped) / elapsed : 0.0;
   const double left = static_cast<double>(total - done);
-  char line[160];
-  std::snprintf(line, sizeof line, "runs %zu/%zu (%zu skipped), %.2f runs/s, ETA %s", done, total, skipped,
-                rate, rate > 0 ? format_duration(left / rate).c_str() : "?");
-  return line;
+  return "runs " + std::to_string(done) + "/" + std::to_string(total) + " (" + std::to_string(skipped) +
+         " skipped), " + format_fixed(rate, 2) + " runs/s, ETA " +
+         (rate > 0 ? format_duration(left / rate) : "?");
 }
 
 // The algorithms whose defaults the runs used: the experiment's, then the oracle runs' others.

@@ -9,6 +9,7 @@
 
 #include "safeite/core/error.hpp"
 #include "safeite/core/experiment_layout.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/ite/trial_log.hpp"
 
@@ -37,14 +38,12 @@ nlohmann::json write_pick(const ExperimentLayout& layout, const std::string& for
 }
 
 std::string pick_markdown(const std::string& name, const TrialPick& pick, const nlohmann::json& j) {
-  std::vector<char> line(name.size() + j["label"].get<std::string>().size() + 512);
-  std::snprintf(line.data(), line.size(),
-                "**%s**: %s (logged %.3f m/s, %s; replayed %.3f m/s, safety %.2f BW)\n\n", name.c_str(),
-                j["label"].get<std::string>().c_str(), pick.speed, pick.safe ? "safe" : "unsafe",
-                j["speed"].is_number() ? j["speed"].get<double>() : 0.0,
-                j["safety"].is_number() ? j["safety"].get<double>() : 0.0);
-  return std::string(line.data()) + "![" + name + "](" + j["video"].get<std::string>() + ") ![force](" +
-         j["plot"].get<std::string>() + ")\n\n";
+  const double speed = j["speed"].is_number() ? j["speed"].get<double>() : 0.0;
+  const double safety = j["safety"].is_number() ? j["safety"].get<double>() : 0.0;
+  return "**" + name + "**: " + j["label"].get<std::string>() + " (logged " + format_fixed(pick.speed, 3) +
+         " m/s, " + (pick.safe ? "safe" : "unsafe") + "; replayed " + format_fixed(speed, 3) +
+         " m/s, safety " + format_fixed(safety, 2) + " BW)\n\n![" + name + "](" +
+         j["video"].get<std::string>() + ") ![force](" + j["plot"].get<std::string>() + ")\n\n";
 }
 
 std::vector<std::string> damages_of(const std::string& logs) {

@@ -6,6 +6,8 @@
 #include "safeite/core/error.hpp"
 #include "safeite/core/format.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/core/range.hpp"
+#include "safeite/ite/adapt_config.hpp"
 #include "safeite/ite/summary.hpp"
 #include "safeite/ite/trial_log.hpp"
 #include "safeite/pipeline/map_for_adaptation.hpp"
@@ -64,6 +66,15 @@ nlohmann::json recorded(const ite::LogHeader& h, const char* group, const char* 
   return g.is_object() && g.contains(key) ? g[key] : nlohmann::json(nullptr);
 }
 
+// A number of the log header, in `range`: InvalidArgument "<log>: header: <name>: expected <range>,
+// got <value>" otherwise.
+double header_number(const std::string& log, const std::string& name, const nlohmann::json& value,
+                     const Range& range) {
+  const std::string where = log + ": header: " + name;
+  if (!value.is_number()) throw InvalidArgument(where + ": expected a number, got " + value.dump());
+  return check_range(where, value.get<double>(), range);
+}
+
 Gait from_log(const GaitSourceOptions& o) {
   const ite::TrialLogContents log = ite::read_trial_log(o.log);
   int trial = o.trial;
@@ -78,11 +89,16 @@ Gait from_log(const GaitSourceOptions& o) {
                           " is not in the log (it has trials 1.." + std::to_string(log.trials.size()) + ")");
   }
   const ite::TrialRecord& rec = log.trials.at(static_cast<std::size_t>(trial - 1));
+  // The robot: --robot, else the recorded robot file (which must exist), else (a log that records
+  // none: a bridge's, an operator's) the built-in robot.
   std::string robot_path = o.robot;
   if (robot_path.empty()) {
     const auto r = recorded(log.header, "robot", "robot");
-    robot_path = r.is_string() && io::file_exists(r.get<std::string>()) ? r.get<std::string>()
-                                                                        : sim::default_robot_path();
+    robot_path = r.is_string() ? r.get<std::string>() : sim::default_robot_path();
+    if (r.is_string() && !io::file_exists(robot_path)) {
+      throw InvalidArgument(o.log + ": the log's robot file " + robot_path +
+                            " (header: robot.robot) is missing; name the robot with --robot FILE");
+    }
   }
   std::string damage = o.damage;
   if (damage.empty()) {
@@ -92,16 +108,29 @@ Gait from_log(const GaitSourceOptions& o) {
   std::optional<double> threshold = o.threshold;
   if (!threshold && log.header.config.is_object() && log.header.config.contains("thresholds")) {
     const auto& t = log.header.config["thresholds"];
-    if (t.is_array() && !t.empty() && t[0].is_number()) threshold = t[0].get<double>();
+    if (t.is_array() && !t.empty())
+      threshold = header_number(o.log, "thresholds[0]", t[0], ite::adapt_field("thresholds").range);
   }
+  // 0 (or absent): the robot file's episode length
   const auto seconds = recorded(log.header, "robot", "episode_duration");
+  const bool robot_default_seconds =
+      seconds.is_null() || (seconds.is_number() && seconds.get<double>() == 0.0);
   Gait g{sim::RobotModel::load(robot_path),
          rec.params,
          damage,
          threshold,
-         seconds.is_number() ? seconds.get<double>() : 0.0,
+         robot_default_seconds
+             ? 0.0
+             : header_number(o.log, "robot.episode_duration", seconds, sim::episode_seconds()),
          "",
          {}};
+  // Headers since model_hash was recorded name the model the trials ran on: the gait replays on it.
+  const auto hash = recorded(log.header, "robot", "model_hash");
+  if (hash.is_string() && hash.get<std::string>() != g.robot.hash()) {
+    throw InvalidArgument(o.log + ": the log was recorded on another robot model (hash " +
+                          hash.get<std::string>() + ") than " + robot_path + " (hash " + g.robot.hash() +
+                          ")");
+  }
   g.label = base_name(o.log) + " trial " + std::to_string(trial) + " (" + log.header.algorithm + ")";
   // the run's own draw, exactly as its header recorded it (no re-draw: the profile file may have moved)
   const auto gap = recorded(log.header, "robot", "gap");

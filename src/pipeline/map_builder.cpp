@@ -8,10 +8,13 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/core/log.hpp"
 #include "safeite/core/mpi_launch.hpp"
@@ -164,15 +167,14 @@ qd::MapElites open_map_elites(const MapBuildConfig& config, const MapBuildReques
 std::string progress_text(const qd::MapElites& m, const qd::RunProgress& p) {
   const auto s = m.archive().stats();
   const double left = static_cast<double>(p.max_evaluations - p.evaluations);
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "evals %llu/%llu  %.1f/s  cells %zu (%.1f%%)  QD %.2f  best %.3f m/s  invalid %.1f%%  ETA %s",
-                static_cast<unsigned long long>(p.evaluations),
-                static_cast<unsigned long long>(p.max_evaluations), p.evals_per_s, s.filled_cells,
-                100.0 * s.coverage, s.qd_score, s.filled_cells ? s.best_objective : 0.0,
-                100.0 * static_cast<double>(p.invalid_evaluations) / std::max<double>(1.0, p.evaluations),
-                format_duration(p.evals_per_s > 0 ? left / p.evals_per_s : -1).c_str());
-  return line;
+  const double invalid =
+      100.0 * static_cast<double>(p.invalid_evaluations) / std::max<double>(1.0, p.evaluations);
+  return "evals " + std::to_string(p.evaluations) + "/" + std::to_string(p.max_evaluations) + "  " +
+         format_fixed(p.evals_per_s, 1) + "/s  cells " + std::to_string(s.filled_cells) + " (" +
+         format_fixed(100.0 * s.coverage, 1) + "%)  QD " + format_fixed(s.qd_score, 2) + "  best " +
+         format_fixed(s.filled_cells ? s.best_objective : 0.0, 3) + " m/s  invalid " +
+         format_fixed(invalid, 1) + "%  ETA " +
+         format_duration(p.evals_per_s > 0 ? left / p.evals_per_s : -1);
 }
 
 // Runs MAP-Elites until done or asked to stop at a batch boundary: by SIGINT/SIGTERM (unless the
@@ -261,6 +263,55 @@ double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule
 
 std::string map_variant_path(const std::string& map_path, const std::string& name) {
   return stem_path(map_path) + "." + name + ".h5";
+}
+
+std::string profile_map_path(const std::string& out, const std::string& profile) {
+  std::string name = std::filesystem::path(profile).filename().string();
+  if (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0) name.resize(name.size() - 5);
+  if (name == "none" || name.empty()) name = "nominal";
+  return map_variant_path(out, name);
+}
+
+std::vector<ProfileMapBuild> plan_profile_maps(const MapBuildConfig& base,
+                                               const std::vector<std::string>& profiles,
+                                               const std::string& out) {
+  const sim::RobotModel robot = sim::RobotModel::load(base.robot);
+  std::vector<ProfileMapBuild> maps;
+  std::set<std::string> outs;
+  for (const std::string& profile : profiles) {
+    MapBuildOverrides across;
+    across.gap = profile;
+    ProfileMapBuild map{profile, profile_map_path(out, profile), apply_overrides(base, across)};
+    try {
+      (void)map_conditions(map.config, robot);
+    } catch (const Error& e) {
+      throw InvalidArgument("gap profile " + profile + ": " + e.what());
+    }
+    if (!outs.insert(map.out).second)
+      throw InvalidArgument("gap profile " + profile + " is named twice (one map each)");
+    maps.push_back(std::move(map));
+  }
+  return maps;
+}
+
+nlohmann::json build_maps(
+    const std::vector<ProfileMapBuild>& maps, const MapBuildRequest& request,
+    const std::function<void(const ProfileMapBuild&, const nlohmann::json&)>& on_built) {
+  if (request.use_mpi && mpi_launch().launched && maps.size() > 1) {
+    throw InvalidArgument(
+        "maps across several gap profiles are built on threads; under mpirun build one map per run: "
+        "`mpirun ... safe-ite map build --gap PROFILE --out ...` for each profile");
+  }
+  nlohmann::json all = nlohmann::json::array();
+  for (const ProfileMapBuild& map : maps) {
+    MapBuildRequest one = request;
+    one.out = map.out;
+    nlohmann::json j = build_map(map.config, one);
+    if (j.contains("mpi_worker")) return j;
+    if (on_built) on_built(map, j);
+    all.push_back(std::move(j));
+  }
+  return nlohmann::json{{"maps", all}};
 }
 
 sim::Damage map_conditions(const MapBuildConfig& c, const sim::RobotModel& robot) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/qd/map_summary.hpp"
 
@@ -128,8 +129,8 @@ std::string safety_text(const qd::ArchiveFile& file, const MapDescriptionOptions
   if (file.metadata.has_number("safety_threshold")) {
     appendf(s, "safety threshold: %.6g\n", file.metadata.number("safety_threshold"));
     if (!m.safety.empty()) {
-      appendf(s, "fastest 10%% of elites unsafe (%s > threshold): %.1f%%\n", o.safety_measure.c_str(),
-              100.0 * m.unsafe_share);
+      appendf(s, "fastest 10%% of elites unsafe (%s > threshold): %s%%\n", o.safety_measure.c_str(),
+              format_fixed(100.0 * m.unsafe_share, 1).c_str());
     }
   }
   return s;
@@ -146,8 +147,8 @@ std::string description_text(const std::string& path, const qd::ArchiveFile& fil
   } else {
     appendf(s, "grid:             %s\n", grid_text(archive).c_str());
   }
-  appendf(s, "filled cells:     %zu of %zu (coverage %.1f%%)\n", stats.filled_cells, stats.num_cells,
-          100.0 * stats.coverage);
+  appendf(s, "filled cells:     %zu of %zu (coverage %s%%)\n", stats.filled_cells, stats.num_cells,
+          format_fixed(100.0 * stats.coverage, 1).c_str());
   appendf(s, "QD-score:         %.6g (sum of objective - %g)\n", stats.qd_score,
           archive.config().qd_score_offset);
   appendf(s, "evaluations:      %llu (%llu invalid), seed %llu\n",

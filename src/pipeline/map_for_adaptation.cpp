@@ -3,6 +3,9 @@
 #include "safeite/core/config.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
+#include "safeite/core/range.hpp"
+#include "safeite/ite/robot.hpp"
+#include "safeite/pipeline/map_build_config.hpp"
 #include "safeite/pipeline/map_robot.hpp"
 
 namespace safeite::pipeline {
@@ -18,17 +21,22 @@ MapForAdaptation load_map_for_adaptation(const std::string& path) {
   if (auto it = extra.find("safety_threshold_measure"); it != extra.end()) {
     if (const auto* s = std::get_if<std::string>(&it->second)) m.threshold_measure = *s;
   }
-  if (m.file->metadata.has_number("safety_threshold"))
-    m.threshold = m.file->metadata.number("safety_threshold");
+  if (m.file->metadata.has_number("safety_threshold")) {
+    m.threshold = check_range(path + ": stored safety_threshold", m.file->metadata.number("safety_threshold"),
+                              ite::safety_range());
+  }
   if (!m.file->metadata.config_yaml.empty()) {
+    config::Node cfg;
     try {
-      const auto cfg = config::Node::parse(m.file->metadata.config_yaml, path + " (stored config)");
+      cfg = config::Node::parse(m.file->metadata.config_yaml, path + " (stored config)");
       if (cfg.has("robot")) m.robot_path = cfg.get<std::string>("robot");
-      if (cfg.has("episode_duration")) m.episode_duration = cfg.get<double>("episode_duration");
       m.has_config = true;
     } catch (const ConfigError&) {
       // a map from another tool: no robot path, the caller must name the robot
     }
+    // A stored episode length outside what a map build accepts is refused, not used.
+    if (m.has_config)
+      m.episode_duration = cfg.get_in<double>("episode_duration", episode_duration_range(), 0.0);
   }
   return m;
 }

@@ -1,8 +1,7 @@
 #include "safeite/render/gait_clip.hpp"
 
-#include <cstdio>
-
 #include "safeite/core/error.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/render/gait_plot.hpp"
 
 namespace safeite::render {
@@ -31,16 +30,15 @@ std::string gait_video_text(const GaitVideo& video, const std::string& out) {
   std::string s;
   for (const auto& r : video.recordings) {
     const std::string invalid = r.result.valid ? "" : " (invalid: " + r.result.reason + ")";
-    std::vector<char> buf(r.damage.size() + invalid.size() + 512);
-    std::snprintf(buf.data(), buf.size(), "%-28s speed %.3f m/s, safety %.3f BW%s\n", r.damage.c_str(),
-                  r.result.speed, r.result.safety, invalid.c_str());
-    s += buf.data();
+    std::string name = r.damage;
+    if (name.size() < 28) name.resize(28, ' ');  // the damages' names in one column
+    s += name + " speed " + format_fixed(r.result.speed, 3) + " m/s, safety " +
+         format_fixed(r.result.safety, 3) + " BW" + invalid + "\n";
   }
   const VideoStats& stats = video.stats;
-  std::vector<char> buf(out.size() + 512);
-  std::snprintf(buf.data(), buf.size(), "wrote %s: %zu frame%s, %dx%d, %.1f s of rendering\n", out.c_str(),
-                stats.frames, stats.frames == 1 ? "" : "s", stats.width, stats.height, stats.render_seconds);
-  return s + buf.data();
+  return s + "wrote " + out + ": " + std::to_string(stats.frames) + " frame" +
+         (stats.frames == 1 ? "" : "s") + ", " + std::to_string(stats.width) + "x" +
+         std::to_string(stats.height) + ", " + format_fixed(stats.render_seconds, 1) + " s of rendering\n";
 }
 
 Recording write_gait_clip(const sim::RobotModel& robot, const sim::Damage& damage,

@@ -2,12 +2,12 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/render/recording.hpp"
 
@@ -67,10 +67,8 @@ sim::EvaluationResult plot_gait(const sim::RobotModel& robot, const sim::Damage&
   scripts.find(kScript);
   const Recording rec = record_gait(robot, damage, params, {seconds, 1.0});
   if (options.title.empty()) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%s: speed %.3f m/s, safety %.2f BW%s", rec.damage.c_str(),
-                  rec.result.speed, rec.result.safety, rec.result.valid ? "" : " (invalid)");
-    options.title = buf;
+    options.title = rec.damage + ": speed " + format_fixed(rec.result.speed, 3) + " m/s, safety " +
+                    format_fixed(rec.result.safety, 2) + " BW" + (rec.result.valid ? "" : " (invalid)");
   }
   if (options.seconds <= 0) options.seconds = rec.seconds;
   write_gait_plot(rec.trace, png, options, scripts);

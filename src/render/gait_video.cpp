@@ -3,8 +3,10 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/range.hpp"
 #include "safeite/render/frame_writer.hpp"
 #include "safeite/render/gait_plot.hpp"
 #include "safeite/render/gl_context.hpp"
@@ -43,21 +45,19 @@ void check_request(const VideoRequest& r) {
 }  // namespace
 
 void parse_size(const std::string& text, const std::string& what, int& width, int& height) {
+  const Range pixels = Range::count(16, 4096);
   const auto x = text.find('x');
-  std::size_t used_w = 0, used_h = 0;
-  int w = 0, h = 0;
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    w = std::stoi(text.substr(0, x), &used_w);
-    h = std::stoi(text.substr(x + 1), &used_h);
-  } catch (const std::exception&) {
-    used_w = 0;
+  std::optional<int> w, h;
+  if (x != std::string::npos) {
+    w = try_parse_number<int>(text.substr(0, x), pixels, nullptr);
+    h = try_parse_number<int>(text.substr(x + 1), pixels, nullptr);
   }
-  if (used_w == 0 || used_w != x || used_h != text.size() - x - 1 || w < 16 || h < 16 || w > 4096 || h > 4096)
-    throw InvalidArgument(what + ": expected WIDTHxHEIGHT with 16..4096 pixels each (e.g. 640x480), got '" +
-                          text + "'");
-  width = w;
-  height = h;
+  if (!w || !h) {
+    throw InvalidArgument(what + ": expected WIDTHxHEIGHT with " + range_text<int>(pixels) +
+                          " pixels each (e.g. 640x480), got '" + text + "'");
+  }
+  width = *w;
+  height = *h;
 }
 
 VideoStats write_video(const sim::RobotModel& robot, const VideoRequest& request, const std::string& out) {

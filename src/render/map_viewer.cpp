@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <vector>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/format.hpp"
 #include "safeite/qd/map_summary.hpp"
 
 namespace safeite::render {
@@ -152,23 +152,17 @@ std::string MapViewer::footer() const {
   std::string s = "cell " + std::to_string(cell_) + " (";
   if (a.is_cvt()) {  // its centroid: a CVT cell has no bins
     const std::vector<double> c = a.cell_centre(cell_);
-    char v[32];
-    for (std::size_t d = 0; d < c.size(); ++d) {
-      std::snprintf(v, sizeof v, "%s%.2f", d ? "," : "", c[d]);
-      s += v;
-    }
+    for (std::size_t d = 0; d < c.size(); ++d) s += (d ? "," : "") + format_fixed(c[d], 2);
   } else {
     const std::vector<int> c = a.cell_coords(cell_);
     for (std::size_t d = 0; d < c.size(); ++d) s += (d ? "," : "") + std::to_string(c[d]);
   }
   const std::string& m = map_.threshold_measure;
-  std::vector<char> buf(m.size() + 160);
-  std::snprintf(buf.data(), buf.size(), ")  map: speed %.3f m/s, %s %.2f",
-                qd::has_measure(a, "speed") ? a.measures_data(cell_)[qd::measure_index(a, "speed")]
-                                            : a.objective(cell_),
-                m.c_str(),
-                qd::has_measure(a, m) ? a.measures_data(cell_)[qd::measure_index(a, m)] : std::nan(""));
-  s += buf.data();
+  const double speed = qd::has_measure(a, "speed") ? a.measures_data(cell_)[qd::measure_index(a, "speed")]
+                                                   : a.objective(cell_);
+  const double safety =
+      qd::has_measure(a, m) ? a.measures_data(cell_)[qd::measure_index(a, m)] : std::nan("");
+  s += ")  map: speed " + format_fixed(speed, 3) + " m/s, " + m + " " + format_fixed(safety, 2);
   s += "\ndimension " + a.config().dimensions[dim_].name + " (up/down, left/right)" +
        (paused_ ? "  PAUSED" : "");
   return s;

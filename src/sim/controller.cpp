@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "safeite/core/error.hpp"
+#include "safeite/core/range.hpp"
 
 namespace safeite::sim {
 
@@ -136,18 +137,8 @@ std::vector<double> parse_solution(const std::string& text, const std::string& w
     if (b == std::string::npos)
       throw InvalidArgument(what + ": empty value at position " + std::to_string(values.size()));
     item = item.substr(b, e - b + 1);
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size()) {
-      throw InvalidArgument(what + ": value " + std::to_string(values.size()) + " ('" + item +
-                            "') is not a number");
-    }
-    values.push_back(v);
+    values.push_back(
+        parse_number<double>(what + ": value " + std::to_string(values.size()), item, Range::probability()));
   }
   return values;
 }

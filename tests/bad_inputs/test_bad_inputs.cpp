@@ -144,6 +144,31 @@ std::vector<Case> number_cases() {
        "--seconds: expected [0.05, 600], got 1e6");
   flag("render_cell_negative", {"render", "--map", "map.h5", "--cell", "-1"},
        "--cell: expected 0..67108863, got -1", map_and("", ""));
+  c.push_back(
+      {"render_size_beyond_int",
+       {"render", "--reference", "--size", "99999999999x480", "--out", "x.png"},
+       "--size: expected WIDTHxHEIGHT with 16..4096 pixels each (e.g. 640x480), got '99999999999x480'"});
+  // a log header's numbers are checked where a gait is taken from the log
+  const auto header_value = [](const std::string& key, const std::string& value) {
+    return map_and_log("log.jsonl", [key, value](std::string s) {
+      // the header's last `key` (config.thresholds, not config.adapt.thresholds)
+      const std::string k = "\"" + key + "\":";
+      const auto at = s.rfind(k, s.find('\n'));
+      if (at == std::string::npos) throw std::runtime_error("log header has no " + k);
+      const auto from = s.find_first_not_of(" [", at + k.size());
+      return s.replace(from, s.find_first_of(",]}", from) - from, value);
+    });
+  };
+  c.push_back({"render_log_episode_duration_huge",
+               {"render", "--log", "log.jsonl", "--trial", "1", "--out", "x.png"},
+               "log.jsonl: header: robot.episode_duration: expected (0, 3600], got 5000",
+               1,
+               header_value("episode_duration", "5000")});
+  c.push_back({"render_log_threshold_beyond_safety",
+               {"render", "--log", "log.jsonl", "--trial", "1", "--out", "x.png"},
+               "log.jsonl: header: thresholds[0]: expected [-1000000000, 1000000000], got 1e+300",
+               1,
+               header_value("thresholds", "1e300")});
   flag("render_trial_huge", {"render", "--log", "full.jsonl", "--trial", "99999999999"},
        "--trial: expected 1..1000, got 99999999999");
   flag("render_threshold_nan", {"render", "--reference", "--threshold", "nan"},
@@ -291,15 +316,21 @@ std::vector<Case> catalogue() {
   c.push_back({"bad_log_level", {"--log-level", "loud", "eval", "--reference"}, "unknown log level 'loud'"});
   c.push_back({"eval_no_mode", {"eval"}, "exactly one of --params, --random, --reference"});
   c.push_back({"eval_params_wrong_count", {"eval", "--params", "0.5,0.5"}, "expected 37 values"});
-  c.push_back(
-      {"eval_params_above_one", {"eval", "--params", params(37, "1.5")}, "expected a value in [0, 1]"});
+  c.push_back({"eval_params_above_one",
+               {"eval", "--params", params(37, "1.5")},
+               "--params: value 0: expected [0, 1], got 1.5"});
   c.push_back({"eval_params_negative",
                {"eval", "--params", params(37, "0.5", "-0.1")},
-               "expected a value in [0, 1]"});
-  c.push_back({"eval_params_nan", {"eval", "--params", params(37, "nan")}, "is nan"});
+               "--params: value 36: expected [0, 1], got -0.1"});
+  c.push_back({"eval_params_nan",
+               {"eval", "--params", params(37, "nan")},
+               "--params: value 0: expected [0, 1], got nan"});
   c.push_back({"eval_params_not_a_number",
                {"eval", "--params", params(37, "0.5", "abc")},
-               "('abc') is not a number"});
+               "--params: value 36: expected [0, 1], got 'abc'"});
+  c.push_back({"eval_params_beyond_a_double",
+               {"eval", "--params", params(37, "0.5", "1e400")},
+               "--params: value 36: expected [0, 1], got 1e400"});
   c.push_back({"eval_params_empty_value", {"eval", "--params", "0.5,,0.5"}, "empty value"});
   c.push_back(
       {"eval_unknown_damage", {"eval", "--reference", "--damage", "nosuch"}, "unknown damage 'nosuch'"});
@@ -758,6 +789,15 @@ std::vector<Case> catalogue() {
                1,
                map_and("", ""),
                {"b.jsonl"}});
+  c.push_back(
+      {"bridge_tcp_port_beyond_int",
+       {"adapt", "--map", "map.h5", "--robot-mode", "bridge", "--robot-cmd", "tcp://127.0.0.1:99999999999",
+        "--log", "b.jsonl"},
+       "bridge endpoint 'tcp://127.0.0.1:99999999999': PORT (tcp://HOST:PORT): expected 1..65535, got "
+       "99999999999",
+       1,
+       map_and("", ""),
+       {"b.jsonl"}});
   c.push_back({"manual_end_of_input",
                {"adapt", "--map", "map.h5", "--robot-mode", "manual", "--trials", "2", "--log", "b.jsonl"},
                "end of input while asking for speed",

@@ -130,7 +130,7 @@ TEST_F(Cli, MapBuildMakesOneMapPerGapProfile) {
   // Refusals: an unknown profile (nothing written), --gap with --gap-profiles, a profile named twice.
   r = run(build + (d / "x.h5").string() + " --gap-profiles nominal,gap-extreme", d);
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.err.find("--gap-profiles gap-extreme"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--gap-profiles: gap profile gap-extreme: "), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "x.nominal.h5"));
   r = run(build + (d / "x.h5").string() + " --gap gap-easy --gap-profiles nominal", d);
   EXPECT_NE(r.code, 0);

@@ -4,7 +4,7 @@ safeite_add_test(NAME test_pipeline
   SOURCES test_map_build_config.cpp test_transfer.cpp test_adaptation_session.cpp test_experiment_plan.cpp
           test_eval.cpp test_map_description.cpp test_adaptation_report.cpp test_gp_benchmark.cpp
           test_experiment_videos.cpp test_gait_source.cpp test_plugin_rule.cpp test_benchmark_protocol.cpp
-          test_script_steps.cpp
+          test_script_steps.cpp test_map_for_adaptation.cpp
   LIBS safeite::pipeline
   LABELS unit)
 safeite_add_test(NAME test_pipeline_sim

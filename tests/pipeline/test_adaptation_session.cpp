@@ -147,6 +147,41 @@ TEST(AdaptationSession, RefusesToResumeAnotherRun) {
   EXPECT_THROW(same.run(), StateError) << "no log opened";
 }
 
+// Headers record the simulated robot's model hash; a log written before they did (no model_hash)
+// resumes with its header as it was; a log of another model does not resume.
+TEST(AdaptationSession, ALogFromBeforeModelHashesResumesAndAnotherModelsDoesNot) {
+  const std::string dir = scratch("model_hash");
+  const nlohmann::json hashed = sim_robot_json("r.yaml", "intact", false, 0.0, {}, "abc");
+  EXPECT_EQ(hashed["model_hash"], "abc");
+  EXPECT_FALSE(sim_robot_json("r.yaml", "intact", false, 0.0).contains("model_hash"));
+  nlohmann::json old = hashed;
+  old.erase("model_hash");
+  FakeRobot a;
+  {  // a session holds its log's lock until it ends
+    AdaptationSession before(ite::Adapter(synthetic_prior(), config(6)), a, old, 1);
+    before.create(dir + "/old.jsonl");
+  }
+  const auto lines = lines_of(dir + "/old.jsonl");
+  ASSERT_EQ(lines.size(), 1u);
+  FakeRobot b;
+  AdaptationSession now(ite::Adapter(synthetic_prior(), config(6)), b, hashed, 1);
+  EXPECT_EQ(now.open(dir + "/old.jsonl"), AdaptationSession::Start::kResumed);
+  now.run();
+  EXPECT_EQ(lines_of(dir + "/old.jsonl").front(), lines.front()) << "the old header is kept";
+  EXPECT_FALSE(ite::read_trial_log(dir + "/old.jsonl").header.config["robot"].contains("model_hash"));
+
+  FakeRobot c;
+  {
+    AdaptationSession first(ite::Adapter(synthetic_prior(), config(6)), c, hashed, 1);
+    first.create(dir + "/new.jsonl");
+  }
+  nlohmann::json other = hashed;
+  other["model_hash"] = "def";
+  AdaptationSession another(ite::Adapter(synthetic_prior(), config(6)), c, other, 1);
+  const std::string e = error_of([&] { another.resume(dir + "/new.jsonl"); });
+  EXPECT_NE(e.find("config differs (robot.model_hash)"), std::string::npos) << e;
+}
+
 // The summary line without its wall time.
 nlohmann::json summary_of(const std::string& path) {
   nlohmann::json j = ite::read_trial_log(path).summary.value_or(nullptr);

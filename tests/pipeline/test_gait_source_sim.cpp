@@ -2,6 +2,7 @@
 // trial of a log `adapt --video` shows, with the log's robot, damage and threshold.
 #include <gtest/gtest.h>
 
+#include "safeite/core/error.hpp"
 #include "safeite/pipeline/gait_source.hpp"
 #include "safeite/sim/robot_model.hpp"
 #include "trial_log_fixture.hpp"
@@ -28,6 +29,44 @@ TEST(BestSafeGait, TheFastestSafeTrialWithTheLogsRobotAndDamage) {
   ASSERT_TRUE(gait->threshold);
   EXPECT_DOUBLE_EQ(*gait->threshold, 1.5);
   EXPECT_NE(gait->label.find("trial 3"), std::string::npos) << gait->label;
+}
+
+// A log's recorded robot: its model hash (headers since it was recorded) must be the replaying
+// robot's; a recorded robot file that is missing is refused, not replaced by the built-in robot.
+TEST(LogGait, ReplaysOnTheRecordedRobotModelOnly) {
+  const sim::RobotModel robot = sim::RobotModel::load(sim::default_robot_path());
+  const auto log_with = [&](const std::string& name, const nlohmann::json& robot_json) {
+    return testing::write_fixture_log(name, {{"robot", robot_json}}, {{0.2, true, true, 0.3}},
+                                      robot.num_params());
+  };
+  GaitSourceOptions o;
+  o.trial = 1;
+  o.log = log_with("hashed.jsonl", {{"robot", sim::default_robot_path()}, {"model_hash", robot.hash()}});
+  EXPECT_EQ(resolve_gait(o).robot.hash(), robot.hash());
+
+  o.log = log_with("other_model.jsonl",
+                   {{"robot", sim::default_robot_path()}, {"model_hash", "0123456789abcdef"}});
+  std::string e;
+  try {
+    resolve_gait(o);
+  } catch (const InvalidArgument& x) {
+    e = x.what();
+  }
+  EXPECT_EQ(e, o.log + ": the log was recorded on another robot model (hash 0123456789abcdef) than " +
+                   sim::default_robot_path() + " (hash " + robot.hash() + ")");
+
+  o.log = log_with("missing_robot.jsonl", {{"robot", "/no/such/robot.yaml"}, {"model_hash", robot.hash()}});
+  e.clear();
+  try {
+    resolve_gait(o);
+  } catch (const InvalidArgument& x) {
+    e = x.what();
+  }
+  EXPECT_EQ(e, o.log +
+                   ": the log's robot file /no/such/robot.yaml (header: robot.robot) is missing; name the "
+                   "robot with --robot FILE");
+  o.robot = sim::default_robot_path();  // named: the recorded file is not needed
+  EXPECT_EQ(resolve_gait(o).robot.hash(), robot.hash());
 }
 
 }  // namespace

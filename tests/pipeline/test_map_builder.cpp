@@ -171,5 +171,43 @@ TEST(MapBuilder, RefusalsNameTheMapAndWhatToDo) {
   EXPECT_EQ(io::read_file(out), bytes) << "a refused build leaves the map as it was";
 }
 
+// build_maps across [nominal, gap-test]: planned first (paths, each config across its profile,
+// refusals before anything is written), then built one after another, each map the one that
+// build_map makes of its planned config.
+TEST(MapBuilder, BuildsOneMapPerGapProfile) {
+  const std::string dir = scratch("map_profiles");
+  const MapBuildConfig config = config_in(dir, 40, 20);
+  const std::string out = dir + "/m.h5";
+  const std::vector<ProfileMapBuild> maps = plan_profile_maps(config, {"nominal", "gap-test"}, out);
+  ASSERT_EQ(maps.size(), 2u);
+  EXPECT_EQ(maps[0].out, dir + "/m.nominal.h5");
+  EXPECT_EQ(maps[1].out, dir + "/m.gap-test.h5");
+  EXPECT_EQ(maps[0].config.gap, "");
+  EXPECT_EQ(maps[1].config.gap, "gap-test");
+  EXPECT_EQ(maps[0].config.yaml, config.yaml);
+  EXPECT_EQ(profile_map_path(out, "none"), dir + "/m.nominal.h5");
+  EXPECT_EQ(profile_map_path(out, "/p/my-gap.yaml"), dir + "/m.my-gap.h5");
+
+  std::string e = error_of([&] { plan_profile_maps(config, {"nominal", "gap-extreme"}, out); });
+  EXPECT_EQ(e.rfind("gap profile gap-extreme: ", 0), 0u) << e;
+  e = error_of([&] { plan_profile_maps(config, {"gap-test", "nominal", "none"}, out); });
+  EXPECT_EQ(e, "gap profile none is named twice (one map each)");
+
+  std::vector<std::string> built;
+  const nlohmann::json j =
+      build_maps(maps, quiet_request(out), [&](const ProfileMapBuild& m, const nlohmann::json& summary) {
+        built.push_back(m.profile);
+        EXPECT_EQ(summary["map"], m.out);
+      });
+  EXPECT_EQ(built, (std::vector<std::string>{"nominal", "gap-test"}));
+  ASSERT_EQ(j["maps"].size(), 2u);
+  EXPECT_FALSE(fs::exists(out));
+  const qd::ArchiveFile across = qd::load_archive(dir + "/m.gap-test.h5");
+  EXPECT_EQ(across.metadata.config_yaml, maps[1].config.yaml);
+  EXPECT_TRUE(across.metadata.extra.count("gap_profile"));
+  build_map(config, quiet_request(dir + "/plain.h5"));
+  expect_same_map(dir + "/plain.h5", dir + "/m.nominal.h5");
+}
+
 }  // namespace
 }  // namespace safeite::pipeline

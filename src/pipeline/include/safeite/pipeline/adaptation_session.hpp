@@ -20,9 +20,12 @@
 namespace safeite::pipeline {
 
 // What a log header records of a simulated robot; with a gap profile, its resolved draw as `gap`
-// (none without one, so the headers of runs without a gap are as they always were).
+// (none without one, so the headers of runs without a gap are as they always were); with
+// `model_hash` (sim::RobotModel::hash), "model_hash", so that a gait replayed from the log is
+// replayed on the same model (logs written before it have none: they resume, and replay unchecked).
 nlohmann::json sim_robot_json(const std::string& robot_path, const std::string& damage, bool noise,
-                              double episode_duration, const sim::GapProfile& gap = {});
+                              double episode_duration, const sim::GapProfile& gap = {},
+                              const std::string& model_hash = "");
 
 class AdaptationSession {
  public:
@@ -40,7 +43,8 @@ class AdaptationSession {
   // A new log at `path`; refuses a file that exists and is not empty.
   void create(const std::string& path);
   // Continues the run logged in `path` (IoError if its header differs, StateError if it is
-  // finished: its summary and every re-run of the plan are there). An interrupted run's trials are
+  // finished: its summary and every re-run of the plan are there; a header written before headers
+  // recorded robot.model_hash is taken without it). An interrupted run's trials are
   // replayed into the adapter: returns how many. A log whose trials are over but whose re-runs are
   // missing (killed during the re-validation, or written before re-validation existed) continues
   // with its re-runs: its trials are kept as logged, not replayed (returns 0).

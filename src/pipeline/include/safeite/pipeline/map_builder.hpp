@@ -6,6 +6,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "safeite/pipeline/map_build_config.hpp"
 #include "safeite/qd/archive.hpp"
@@ -39,6 +40,32 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& re
 // Where a map built across gap profile `name` goes beside the map at `map_path`: maps/m.h5 ->
 // maps/m.<name>.h5 (`map build --gap-profiles`, an experiment's maps.gap_profiles).
 std::string map_variant_path(const std::string& map_path, const std::string& name);
+
+// One map of a build across several reality-gap profiles (`map build --gap-profiles`).
+struct ProfileMapBuild {
+  std::string profile;    // as given: "nominal", a built-in profile ("gap-medium") or a profile file
+  std::string out;        // profile_map_path(out, profile)
+  MapBuildConfig config;  // the base config across `profile`
+};
+
+// Where the map across `profile` goes beside `out`: maps/m.h5 -> maps/m.<name>.h5, the name being
+// the built-in profile's, "nominal" (for "nominal" or "none") or a profile file's stem.
+std::string profile_map_path(const std::string& out, const std::string& profile);
+
+// The maps of `profiles`, each `base` across one profile, planned and checked before any is built:
+// InvalidArgument "gap profile <p>: <why>" for a profile the robot cannot take, "gap profile <p> is
+// named twice (one map each)" for two profiles that would write the same map.
+std::vector<ProfileMapBuild> plan_profile_maps(const MapBuildConfig& base,
+                                               const std::vector<std::string>& profiles,
+                                               const std::string& out);
+
+// Builds the planned maps one after another, each as build_map(map.config, request with out =
+// map.out), on threads; `on_built` sees each summary as it is done. Returns {"maps": [summaries]}
+// (worker ranks under mpirun: {"mpi_worker": rank}). Under mpirun (request.use_mpi) only one map:
+// a second build would need a second MPI session (InvalidArgument before anything is built).
+nlohmann::json build_maps(
+    const std::vector<ProfileMapBuild>& maps, const MapBuildRequest& request,
+    const std::function<void(const ProfileMapBuild&, const nlohmann::json&)>& on_built = {});
 
 // The calibrated threshold (ThresholdRule) of an archive; throws InvalidArgument if it is empty.
 double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule);

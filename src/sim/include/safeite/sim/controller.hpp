@@ -64,9 +64,10 @@ class PeriodicController {
   double ramp_;
 };
 
-// Parses a solution written as comma-separated numbers ("0.5,0.2,..."); InvalidArgument naming
-// `what` (e.g. "--params") and the position of a value that is empty or not a number. The range is
-// checked by PeriodicController::validate.
+// Parses a solution written as comma-separated numbers in [0, 1] ("0.5,0.2,..."); InvalidArgument
+// naming `what` (e.g. "--params") and the position of a value that is empty, not a number or outside
+// [0, 1] ("--params: value 3: expected [0, 1], got 1e400"). The count is checked by
+// PeriodicController::validate.
 std::vector<double> parse_solution(const std::string& text, const std::string& what);
 
 }  // namespace safeite::sim
