@@ -112,10 +112,19 @@ void add_robot_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
                   "built with)")
       ->transform(robot_file())
       ->check(CLI::ExistingFile);
-  cmd->add_option("--robot-mode", o->robot_mode,
-                  "Who runs the trials: sim (damaged simulated robot), bridge (--robot-cmd) or manual "
-                  "(operator)")
-      ->check(CLI::IsMember({"sim", "bridge", "manual"}))
+  cmd->add_option(
+         "--robot-mode", o->robot_mode,
+         "Who runs the trials: sim (damaged simulated robot), bridge (--robot-cmd), dds (a robot\n"
+         "or ROS 2 node on DDS: rt/safe_ite/trial_request and trial_result, docs/ros2.md) or manual\n"
+         "(operator)")
+      ->check(CLI::IsMember({"sim", "bridge", "dds", "manual"}))
+      ->capture_default_str();
+  cmd->add_option("--dds-domain", o->dds_domain, "DDS: the domain id of the robot's DDS participant")
+      ->transform(app::in_range<int>(limits::dds_domain()))
+      ->capture_default_str();
+  cmd->add_option("--connect-timeout", o->connect_timeout,
+                  "DDS: seconds to wait for the robot to appear on the domain, or to come back after it left")
+      ->transform(app::in_range<double>(ite::BridgeOptions::timeout_range()))
       ->capture_default_str();
   cmd->add_option("--robot-cmd", o->robot_cmd,
                   "Bridge: a shell command speaking JSON lines on stdin/stdout, or tcp://HOST:PORT "
@@ -126,7 +135,7 @@ void add_robot_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
   safeite::app::add_renamed_option(cmd, "--robot-config", "renamed; use --robot FILE|NAME");
   cmd->add_flag("--noise,!--no-noise", o->noise,
                 "Simulated robot with (default) or without the robot file's per-trial noise");
-  cmd->add_option("--timeout", o->timeout, "Bridge: seconds to wait for each trial's answer")
+  cmd->add_option("--timeout", o->timeout, "Bridge and DDS: seconds to wait for each trial's answer")
       ->transform(app::in_range<double>(ite::BridgeOptions::timeout_range()))
       ->capture_default_str();
 }

@@ -39,6 +39,16 @@ if(SAFEITE_WITH_MPI)
   endif()
 endif()
 
+if(SAFEITE_WITH_DDS)
+  # Only CycloneDDS's headers and its IDL compiler: libddsc is opened at run time (src/dds/link.cpp).
+  find_path(SAFEITE_DDS_INCLUDE_DIRS dds/dds.h)
+  find_program(SAFEITE_IDLC idlc)
+  if(NOT SAFEITE_DDS_INCLUDE_DIRS OR NOT SAFEITE_IDLC)
+    message(FATAL_ERROR "SAFEITE_WITH_DDS=ON needs CycloneDDS's headers and idlc: apt-get install cyclonedds-dev "
+                        "cyclonedds-tools (or run ./scripts/setup; or configure with -DSAFEITE_WITH_DDS=OFF)")
+  endif()
+endif()
+
 if(SAFEITE_BUILD_TESTS)
   safeite_require(GTest "libgtest-dev libgmock-dev")
 endif()

@@ -33,6 +33,7 @@ set(SAFEITE_GRAPH_EXTERNALS
   "pybind11|pybind11|pybind11"
   # run-time only (SAFEITE_RUNTIME_DEPENDS)
   "^EGL$|EGL|libEGL (dlopen)"
+  "^CycloneDDS$|CycloneDDS|CycloneDDS libddsc (dlopen)"
   "^ffmpeg$|ffmpeg|ffmpeg (child process)"
   "^scripts$|scripts|scripts/*.py (python3)")
 

@@ -1,6 +1,7 @@
 # Installs safe-ite in the Filesystem Hierarchy Standard layout (GNUInstallDirs):
 #   bin/safe-ite                          the CLI                                  (component runtime)
 #   share/safe-ite/{models,configs,experiments,scripts}  built-in robots, presets, Python report scripts
+#   share/safe-ite/{dds,ros2}             the DDS link's IDL and its ROS 2 message package
 #   share/doc/safe-ite/                   README, CHANGELOG, docs/                 (runtime)
 #   share/man/man1/safe-ite.1             the manual page, when help2man is installed (runtime)
 #   include/, lib/, lib/cmake/safe-ite/   headers, static libraries, CMake package (component dev)
@@ -52,6 +53,12 @@ endforeach()
 # The Slurm job scripts (docs/cluster.md): templates a user copies or submits as they are.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/slurm DESTINATION ${SAFEITE_INSTALL_DATADIR}/scripts
         USE_SOURCE_PERMISSIONS COMPONENT runtime)
+# The DDS robot link's messages (docs/ros2.md): the IDL safe-ite is built from, and the same
+# messages as a ROS 2 interface package to colcon-build in a ROS 2 workspace.
+install(FILES ${PROJECT_SOURCE_DIR}/src/dds/idl/safe_ite_msgs.idl DESTINATION ${SAFEITE_INSTALL_DATADIR}/dds
+        COMPONENT runtime)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/ros2/safe_ite_msgs DESTINATION ${SAFEITE_INSTALL_DATADIR}/ros2
+        COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md
   DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs COMPONENT runtime

@@ -33,9 +33,10 @@ if(SAFEITE_PYTHON_DEB_DEPENDS)  # the safeite Python module (python/CMakeLists.t
   string(APPEND CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS ", ${SAFEITE_PYTHON_DEB_DEPENDS}")
 endif()
 # mpirun for MPI runs; `safe-ite render` opens libEGL at run time (dlopen) and encodes with ffmpeg;
-# sbatch/srun for the Slurm job scripts (share/safe-ite/scripts/slurm, docs/cluster.md).
+# sbatch/srun for the Slurm job scripts (share/safe-ite/scripts/slurm, docs/cluster.md); CycloneDDS's
+# libddsc, opened at run time by --robot-mode dds and serve-robot --dds (docs/ros2.md).
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS
-    "openmpi-bin, ffmpeg, libegl1, libegl-mesa0, libgl1-mesa-dri, slurm-client")
+    "openmpi-bin, ffmpeg, libegl1, libegl-mesa0, libgl1-mesa-dri, slurm-client, libddsc0debian")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
     "A damaged robot finds a new, safe way to move in a handful of trials:\n"
     "MAP-Elites maps built in a MuJoCo simulation are the prior of Gaussian\n"

@@ -8,9 +8,13 @@ safeite_add_library(NAME pipeline
           map_for_adaptation.cpp sim_robot.cpp adaptation_session.cpp adaptation.cpp experiment_config.cpp
           experiment_plan.cpp experiment_maps.cpp experiment_runner.cpp experiment_results.cpp transfer.cpp
           eval.cpp map_description.cpp adaptation_report.cpp gp_benchmark.cpp gait_source.cpp
-          experiment_videos.cpp revalidation_config.cpp experiment_shards.cpp
+          experiment_videos.cpp revalidation_config.cpp experiment_shards.cpp serve_robot.cpp
   DEPS safeite::ite safeite::sim safeite::qd safeite::bo safeite::gp safeite::core)
 if(TARGET safeite::qd_mpi)
   target_link_libraries(safeite_pipeline PRIVATE safeite::qd_mpi)
   target_compile_definitions(safeite_pipeline PRIVATE SAFEITE_HAVE_MPI=1)
+endif()
+if(TARGET safeite::dds)
+  target_link_libraries(safeite_pipeline PUBLIC safeite::dds)
+  target_compile_definitions(safeite_pipeline PRIVATE SAFEITE_HAVE_DDS=1)
 endif()

@@ -10,6 +10,10 @@
 #include "safeite/pipeline/revalidation_config.hpp"
 #include "safeite/pipeline/sim_robot.hpp"
 #include "safeite/sim/damage.hpp"
+#ifdef SAFEITE_HAVE_DDS
+#include "safeite/dds/dds_robot.hpp"
+#include "safeite/dds/names.hpp"
+#endif
 
 namespace safeite::pipeline {
 
@@ -68,6 +72,24 @@ ite::RevalidationPlan resolve_revalidation_plan(const AdaptRequest& o) {
   return plan;
 }
 
+std::unique_ptr<ite::Robot> make_sim_robot(const AdaptRequest& o, const MapForAdaptation& map,
+                                           const std::vector<std::string>& safety_measures,
+                                           const std::vector<double>& thresholds,
+                                           std::unique_ptr<sim::RobotModel>& model,
+                                           nlohmann::json& robot_json) {
+  if (o.damage.empty()) throw InvalidArgument("the simulated robot needs --damage NAME|FILE (or 'intact')");
+  std::string robot_path;
+  model = std::make_unique<sim::RobotModel>(load_robot_for(map, o.robot_config, &robot_path));
+  // the gap is drawn from the run's seed, so a resume draws it again the same (the header checks it)
+  const sim::Damage damage = sim::Damage::named(*model, o.damage, o.gap, o.seed);
+  const sim::NoiseConfig noise = o.noise ? model->config().noise : sim::NoiseConfig{};
+  // The map's episode length, so that the trials measure what the map's elites were rated on.
+  robot_json =
+      sim_robot_json(robot_path, o.damage, o.noise, map.episode_duration, damage.gap(), model->hash());
+  return std::make_unique<SimRobot>(*model, damage, safety_measures, thresholds, noise, o.seed,
+                                    map.episode_duration);
+}
+
 namespace {
 
 // The robot of the request and what the log header records of it.
@@ -77,15 +99,7 @@ std::unique_ptr<ite::Robot> make_robot(const AdaptRequest& o, Adaptation& a, con
   const std::vector<std::string>& names = adapter.prior().safety_names;
   if (o.robot_mode == "sim") {
     if (o.damage.empty()) throw InvalidArgument("--robot-mode sim needs --damage NAME|FILE (or 'intact')");
-    std::string robot_path;
-    a.sim_robot = std::make_unique<sim::RobotModel>(load_robot_for(a.map, o.robot_config, &robot_path));
-    // the gap is drawn from the run's seed, so a resume draws it again the same (the header checks it)
-    const sim::Damage damage = sim::Damage::named(*a.sim_robot, o.damage, o.gap, o.seed);
-    const sim::NoiseConfig noise = o.noise ? a.sim_robot->config().noise : sim::NoiseConfig{};
-    // The map's episode length, so that the trials measure what the map's elites were rated on.
-    robot_json = sim_robot_json(robot_path, o.damage, o.noise, a.map.episode_duration, damage.gap());
-    return std::make_unique<SimRobot>(*a.sim_robot, damage, names, thresholds, noise, o.seed,
-                                      a.map.episode_duration);
+    return make_sim_robot(o, a.map, names, thresholds, a.sim_robot, robot_json);
   }
   if (!o.gap.empty())
     throw InvalidArgument("--gap perturbs the simulated robot: it needs --robot-mode sim, not " +
@@ -102,12 +116,28 @@ std::unique_ptr<ite::Robot> make_robot(const AdaptRequest& o, Adaptation& a, con
     robot_json["timeout_s"] = o.timeout;
     return ite::BridgeRobot::open(o.robot_cmd, bo);
   }
+  if (o.robot_mode == "dds") {
+#ifdef SAFEITE_HAVE_DDS
+    dds::DdsRobotOptions d;
+    d.domain = o.dds_domain;
+    d.safety_count = thresholds.size();
+    d.timeout_s = o.timeout;
+    d.connect_timeout_s = o.connect_timeout;
+    d.damage = o.damage;
+    robot_json["domain"] = o.dds_domain;
+    robot_json["timeout_s"] = o.timeout;
+    robot_json["topics"] = {dds::dds_topic_name(dds::kRequestTopic), dds::dds_topic_name(dds::kResultTopic)};
+    return std::make_unique<dds::DdsRobot>(d);
+#else
+    throw InvalidArgument("--robot-mode dds: this safe-ite was built without DDS (SAFEITE_WITH_DDS=OFF)");
+#endif
+  }
   if (o.robot_mode == "manual") {
     return std::make_unique<ite::ManualRobot>(o.operator_in ? *o.operator_in : std::cin,
                                               o.operator_out ? *o.operator_out : std::cerr, thresholds.size(),
                                               names);
   }
-  throw InvalidArgument("--robot-mode must be sim, bridge or manual, got '" + o.robot_mode + "'");
+  throw InvalidArgument("--robot-mode must be sim, bridge, dds or manual, got '" + o.robot_mode + "'");
 }
 
 }  // namespace

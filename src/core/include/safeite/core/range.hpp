@@ -86,6 +86,8 @@ inline Range evaluations() { return Range::count(1, kMaxEvaluations); }
 inline Range trials() { return Range::count(1, 1000); }
 // A TCP port; 0: any free port.
 inline Range port() { return Range::count(0, 65535); }
+// A DDS domain id: those the RTPS specification's default port mapping turns into valid UDP ports.
+inline Range dds_domain() { return Range::count(0, 232); }
 }  // namespace limits
 
 }  // namespace safeite

@@ -4,10 +4,11 @@
 // (safeite.algorithms()), the dashboard and help texts read names, descriptions and defaults
 // here; nothing else lists the algorithms.
 //
-// Adding an algorithm: one file in src/ite/rules/ that returns its AlgorithmInfo, one line in
-// src/ite/rules/builtin.cpp, and its tests. Code outside the library (a test, a user's program)
-// may register its own with register_algorithm() before it parses a config that names it.
-// Registration is not thread-safe: register at start-up, before any adaptation runs.
+// Adding an algorithm: one file in src/ite/rules/ that returns its AlgorithmInfo, its declaration
+// and list entry in src/ite/rules/builtin.cpp, the file in src/ite/CMakeLists.txt, and its tests. Code
+// outside the library (a test, a user's program) may register its own with register_algorithm() before it
+// parses a config that names it. Registration is not thread-safe: register at start-up, before any adaptation
+// runs.
 
 #include <functional>
 #include <map>

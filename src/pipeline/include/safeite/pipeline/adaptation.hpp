@@ -32,14 +32,16 @@ struct AdaptRequest {
   // --param KEY=VALUE, applied last, in order: any key of the `adapt:` mapping (an algorithm's option
   // or a model setting), e.g. "budget=2", "stopping.alpha=0.8".
   std::vector<std::string> params;
-  std::string robot_mode = "sim";        // --robot-mode: sim, bridge or manual
+  std::string robot_mode = "sim";        // --robot-mode: sim, bridge, dds or manual
   std::string damage;                    // sim: required; otherwise informative
   std::string gap;                       // sim: a gap profile name or file, drawn from `seed` ("": none)
   std::string robot_config;              // sim: robot YAML, --robot (empty: the map's)
   bool noise = true;                     // sim: the robot file's per-trial noise
   std::uint64_t seed = 0;                // sim: seed of the per-trial noise
   std::string robot_cmd;                 // bridge: command or tcp://HOST:PORT
-  double timeout = 300.0;                // bridge: s per trial
+  double timeout = 300.0;                // bridge, dds: s per trial
+  int dds_domain = 0;                    // dds: the DDS domain id (--dds-domain)
+  double connect_timeout = 10.0;         // dds: s for the robot to appear or come back
   std::istream* operator_in = nullptr;   // manual: where the operator answers (default std::cin)
   std::ostream* operator_out = nullptr;  // manual: where the prompts go (default std::cerr)
   // Re-runs of the recommended gait after the trials (--revalidate, --revalidate-noise-free); unset:
@@ -66,6 +68,16 @@ struct Adaptation {
   std::unique_ptr<AdaptationSession> session;
   std::size_t replayed = 0;  // trials replayed from a resumed log
 };
+
+// The damaged simulated robot of `map` for a request's damage, gap, robot file, noise and seed,
+// reporting the map's `safety_measures` and judging falls against `thresholds` (--robot-mode sim,
+// and `serve-robot`, whose trials must equal sim mode's). `model` receives the robot model, which
+// must outlive the robot; `robot_json` what a log header records of it.
+std::unique_ptr<ite::Robot> make_sim_robot(const AdaptRequest& request, const MapForAdaptation& map,
+                                           const std::vector<std::string>& safety_measures,
+                                           const std::vector<double>& thresholds,
+                                           std::unique_ptr<sim::RobotModel>& model,
+                                           nlohmann::json& robot_json);
 
 // Loads the map, makes the robot and opens the log (created, or resumed with its trials replayed).
 // Errors name the flag or file at fault.
