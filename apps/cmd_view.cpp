@@ -6,6 +6,7 @@
 //   d toggle the damage   b the best cell   q / esc quit
 //   mouse: left drag rotates, right drag or scroll zooms (the camera keeps tracking the torso)
 
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -33,6 +34,8 @@ struct ViewOptions {
   std::int64_t cell = -1;
   std::string robot;
   std::string damage;
+  std::string gap;
+  std::uint64_t seed = 0;
   double seconds = 0.0;
   std::string size = "960x720";
   int exit_after = 0;
@@ -42,15 +45,18 @@ struct ViewOptions {
 void run_view(const ViewOptions& o) {
   render::MapWindowOptions window;
   render::parse_size(o.size, "--size", window.width, window.height);
-  const std::string display = render::desktop_display();
   const pipeline::MapForAdaptation map = pipeline::load_map_for_adaptation(o.map);
   const sim::RobotModel robot = pipeline::load_robot_for(map, o.robot, nullptr);
   const std::string damage_name = !o.damage.empty()              ? o.damage
                                   : robot.damage_names().empty() ? "intact"
                                                                  : robot.damage_names().front();
+  // every input checked before the window needs a display
   render::MapViewer viewer(
       {o.map, &map.file->archive, map.episode_duration, map.threshold, map.threshold_measure}, robot,
-      sim::Damage::named(robot, damage_name), o.cell, o.seconds);
+      sim::Damage::named(robot, damage_name, o.gap, o.seed), o.cell, o.seconds);
+  const std::string display = render::desktop_display();
+  std::printf("view: %s: %s; 'd': %s\n", o.map.c_str(), viewer.condition(false).c_str(),
+              viewer.condition(true).c_str());
   window.title = "safe-ite view: " + o.map;
   window.keys = kKeys;
   window.exit_after = o.exit_after;
@@ -71,6 +77,12 @@ void setup_view(CLI::App& app) {
   cmd->add_option("--robot", o->robot, "Robot: a YAML file or a built-in name (default: the map's)")
       ->transform(app::builtin_or_file("configs"));
   cmd->add_option("--damage", o->damage, "Damage toggled with 'd' (default: the robot's first named damage)");
+  cmd->add_option("--gap", o->gap,
+                  "Reality-gap profile, on with and without the damage: a built-in one of the robot\n"
+                  "(gap-easy, gap-medium, gap-hard), 'nominal' or a profile YAML file, drawn from --seed");
+  cmd->add_option("--seed", o->seed, "With --gap: the seed of the profile's draw (as `adapt --seed`)")
+      ->transform(app::in_range<std::uint64_t>(limits::seed()))
+      ->capture_default_str();
   cmd->add_option("--seconds", o->seconds, "Episode length in s (default: the map's)")
       ->transform(app::in_range<double>(sim::episode_seconds()));
   cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();

@@ -13,7 +13,11 @@ namespace safeite::render {
 
 MapViewer::MapViewer(ViewedMap map, const sim::RobotModel& robot, sim::Damage damage, std::int64_t first_cell,
                      double seconds)
-    : map_(std::move(map)), robot_(robot), damage_(std::move(damage)), seconds_(seconds) {
+    : map_(std::move(map)),
+      robot_(robot),
+      damage_(std::move(damage)),
+      undamaged_(damage_.gap().empty() ? sim::Damage() : sim::Damage().with_gap(damage_.gap())),
+      seconds_(seconds) {
   const qd::Archive& a = *map_.archive;
   if (a.empty()) throw InvalidArgument(map_.name + ": the map has no filled cell");
   best_ = a.filled_cells().front();
@@ -34,7 +38,7 @@ const Recording& MapViewer::recording() {
     RecordOptions ro{seconds_ > 0 ? seconds_ : map_.episode_duration, 60.0};
     it = cache_
              .emplace(key, std::make_unique<Recording>(
-                               record_gait(robot_, damaged_ ? damage_ : sim::Damage(), params, ro)))
+                               record_gait(robot_, damaged_ ? damage_ : undamaged_, params, ro)))
              .first;
     player_ = std::make_unique<Player>(*it->second, robot_.speed_body_id());
   } else if (&player_->recording() != it->second.get()) {
@@ -73,7 +77,7 @@ void MapViewer::key(ViewerKey key) {
       step_cell(-1);
       break;
     case ViewerKey::kToggleDamage:
-      damaged_ = !damaged_ && !damage_.empty();
+      damaged_ = !damaged_ && !damage_.changes().empty();
       frame_ = 0;
       break;
     case ViewerKey::kBestCell:
@@ -96,12 +100,17 @@ void MapViewer::draw(SceneRenderer& renderer, const mjrRect& viewport) {
   player_->camera().elevation = std::clamp(player_->camera().elevation + elevation_, -89.0, 0.0);
   player_->camera().distance *= zoom_;
   Overlay overlay = frame_overlay(rec, frame_, map_.threshold);
-  overlay.title = damaged_ ? damage_.name() : std::string("intact");
+  overlay.title = condition(damaged_);
   overlay.footer = footer();
   renderer.draw(viewport, *rec.model, *player_, overlay);
   player_->camera().azimuth -= azimuth_;
   player_->camera().elevation -= elevation_;
   player_->camera().distance /= zoom_;
+}
+
+std::string MapViewer::condition(bool damaged) const {
+  const std::string robot = damaged && !damage_.changes().empty() ? damage_.name() : std::string("intact");
+  return damage_.gap().empty() ? robot : robot + " + " + damage_.gap().name();
 }
 
 void MapViewer::rotate(double dx, double dy) {

@@ -66,5 +66,25 @@ TEST(MapViewer, FramesPauseAndTheDamageTogglesOnlyWhenThereIsOne) {
                InvalidArgument);
 }
 
+TEST(MapViewer, AGapStaysOnWhenTheDamageIsToggledOff) {
+  const qd::Archive a = small_map();
+  const ViewedMap m{"m.h5", &a, 0.5, std::nullopt, "safety"};
+  MapViewer nominal(m, crawler(), sim::Damage::named(crawler(), "locked_hip"));
+  MapViewer gap(m, crawler(), sim::Damage::named(crawler(), "locked_hip", "gap-hard", 1));
+  EXPECT_EQ(nominal.condition(false), "intact");
+  EXPECT_EQ(gap.condition(false), "intact + gap-hard");
+  EXPECT_EQ(gap.condition(true), "locked_hip + gap-hard");
+  EXPECT_EQ(gap.recording().damage, "intact + gap-hard") << "shown intact, across the gap";
+  EXPECT_NE(gap.recording().qpos.back(), nominal.recording().qpos.back()) << "the gap changes the gait";
+  gap.key(ViewerKey::kToggleDamage);
+  EXPECT_TRUE(gap.damaged());
+  EXPECT_EQ(gap.recording().damage, "locked_hip + gap-hard");
+  // a gap without a damage: nothing to toggle, the gap stays
+  MapViewer only_gap(m, crawler(), sim::Damage::named(crawler(), "intact", "gap-hard", 1));
+  only_gap.key(ViewerKey::kToggleDamage);
+  EXPECT_FALSE(only_gap.damaged());
+  EXPECT_EQ(only_gap.recording().damage, "intact + gap-hard");
+}
+
 }  // namespace
 }  // namespace safeite::render

@@ -220,6 +220,16 @@ TEST_F(Render, ViewNeedsADisplayAndOpensAWindowUnderXvfb) {
   const Image im = read_png(shot.string());
   EXPECT_EQ(im.width, 200);
   EXPECT_GT(robot_pixels(im, 100, 75, 25), 40);
+  // across a gap: the intact and the damaged robot both across it; a bad profile fails before any window
+  const auto gap = run("xvfb-run -a -s '-screen 0 640x480x24' " + kBin + " view " + map_.string() +
+                           " --damage locked_hip --gap gap-medium --seed 3 --size 200x150 --exit-after 2",
+                       d);
+  ASSERT_EQ(gap.code, 0) << gap.err;
+  EXPECT_NE(gap.out.find("intact + gap-medium; 'd': locked_hip + gap-medium"), std::string::npos) << gap.out;
+  const auto bad =
+      run(kBin + " view " + map_.string() + " --gap no_such_gap", d, "env -u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(bad.code, 1) << bad.err;
+  EXPECT_NE(bad.err.find("no_such_gap"), std::string::npos) << bad.err;
 }
 
 }  // namespace

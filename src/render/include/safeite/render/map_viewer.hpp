@@ -43,7 +43,8 @@ enum class ViewerKey {
 
 class MapViewer {
  public:
-  // `first_cell` < 0: the best cell. InvalidArgument if the cell is empty or not in the map.
+  // `first_cell` < 0: the best cell. InvalidArgument if the cell is empty or not in the map. A gap of
+  // `damage` (Damage::with_gap) stays on when the damage is toggled off: the intact robot across it.
   MapViewer(ViewedMap map, const sim::RobotModel& robot, sim::Damage damage, std::int64_t first_cell = -1,
             double seconds = 0.0);
 
@@ -58,19 +59,24 @@ class MapViewer {
   std::size_t best_cell() const { return best_; }
   int dimension() const { return dim_; }
   bool damaged() const { return damaged_; }
+  // What the robot is shown as, damaged or not: "intact" or the damage's name, and " + <gap profile>"
+  // with a gap ("locked_hip + gap-hard", as Recording::damage).
+  std::string condition(bool damaged) const;
   bool paused() const { return paused_; }
   std::size_t frame() const { return frame_; }
   // Bottom left of the view: the cell, its coordinates and map measures, the dimension.
   std::string footer() const;
+  // The gait shown now (the cell, damaged or not), recorded on first use and cached.
+  const Recording& recording();
 
  private:
-  const Recording& recording();
   void step_cell(int direction);
   void step_cvt_cell(int direction);
 
   ViewedMap map_;
   const sim::RobotModel& robot_;
   sim::Damage damage_;
+  sim::Damage undamaged_;  // intact, across damage_'s gap
   double seconds_;
   std::map<std::pair<std::size_t, bool>, std::unique_ptr<Recording>> cache_;
   std::unique_ptr<Player> player_;
