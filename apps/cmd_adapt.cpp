@@ -76,7 +76,8 @@ void add_run_options(CLI::App* cmd, pipeline::AdaptRequest* o) {
                   "bridge and manual modes");
   cmd->add_option(
       "--gap", o->gap,
-      "Reality-gap profile of the simulated robot: a built-in one (gap-easy, gap-medium, gap-hard),\n"
+      "Reality-gap profile of the simulated robot: a built-in one (gap-easy, gap-medium, gap-hard, "
+      "gap-steps),\n"
       "'nominal' or a profile YAML file; drawn from --seed, recorded in the log's header (a resume\n"
       "draws it again the same; docs/reality-gap.md)");
   cmd->add_option("--trials", o->trials,

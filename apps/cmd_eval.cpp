@@ -58,11 +58,11 @@ void setup_eval(CLI::App& app) {
                   "Damage: 'intact', a named damage of the robot file, a damage YAML file, or 'all' for a\n"
                   "table of the intact robot and every named damage (`--reference --damage all` lists them)")
       ->capture_default_str();
-  cmd->add_option(
-      "--gap", o->gap,
-      "Reality-gap profile: a built-in one of the robot (gap-easy, gap-medium, gap-hard), 'nominal'\n"
-      "or a profile YAML file; its ranges are drawn from --seed and the drawn profile printed\n"
-      "(docs/reality-gap.md)");
+  cmd->add_option("--gap", o->gap,
+                  "Reality-gap profile: a built-in one of the robot (gap-easy, gap-medium, gap-hard, "
+                  "gap-steps), 'nominal'\n"
+                  "or a profile YAML file; its ranges are drawn from --seed and the drawn profile printed\n"
+                  "(docs/reality-gap.md)");
   cmd->add_option("--params", o->params,
                   "Controller parameters: comma-separated values in [0,1] (3 per joint + 1)");
   cmd->add_flag("--random", o->random, "Evaluate uniformly random controllers drawn from --seed");

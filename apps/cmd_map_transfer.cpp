@@ -98,10 +98,10 @@ void setup(CLI::App& parent) {
   cmd->add_option("--damage", opts->request.damage,
                   "A named damage of the robot, a damage YAML file, or 'all'")
       ->required();
-  cmd->add_option(
-      "--gap", opts->request.gap,
-      "Reality-gap profile applied with every damage: a built-in one (gap-easy, gap-medium, gap-hard)\n"
-      "or a profile YAML file, drawn from --seed (docs/reality-gap.md); 'nominal': none");
+  cmd->add_option("--gap", opts->request.gap,
+                  "Reality-gap profile applied with every damage: a built-in one (gap-easy, gap-medium, "
+                  "gap-hard, gap-steps)\n"
+                  "or a profile YAML file, drawn from --seed (docs/reality-gap.md); 'nominal': none");
   cmd->add_option("--seed", opts->request.seed, "With --gap: the seed of the profile's draw")
       ->transform(app::in_range<std::uint64_t>(limits::seed()))
       ->capture_default_str();

@@ -77,9 +77,10 @@ void setup_view(CLI::App& app) {
   cmd->add_option("--robot", o->robot, "Robot: a YAML file or a built-in name (default: the map's)")
       ->transform(app::builtin_or_file("configs"));
   cmd->add_option("--damage", o->damage, "Damage toggled with 'd' (default: the robot's first named damage)");
-  cmd->add_option("--gap", o->gap,
-                  "Reality-gap profile, on with and without the damage: a built-in one of the robot\n"
-                  "(gap-easy, gap-medium, gap-hard), 'nominal' or a profile YAML file, drawn from --seed");
+  cmd->add_option(
+      "--gap", o->gap,
+      "Reality-gap profile, on with and without the damage: a built-in one of the robot\n"
+      "(gap-easy, gap-medium, gap-hard, gap-steps), 'nominal' or a profile YAML file, drawn from --seed");
   cmd->add_option("--seed", o->seed, "With --gap: the seed of the profile's draw (as `adapt --seed`)")
       ->transform(app::in_range<std::uint64_t>(limits::seed()))
       ->capture_default_str();

@@ -24,10 +24,10 @@ void add_gait_source_options(CLI::App& cmd, pipeline::GaitSourceOptions& o) {
   cmd.add_option("--damage", o.damage,
                  "Damage: 'intact', a named damage of the robot or a damage YAML file (default: the log's, "
                  "else intact)");
-  cmd.add_option(
-      "--gap", o.gap,
-      "Reality-gap profile: a built-in one of the robot (gap-easy, gap-medium, gap-hard), 'nominal'\n"
-      "or a profile YAML file, drawn from --seed (default: the log's recorded draw, else none)");
+  cmd.add_option("--gap", o.gap,
+                 "Reality-gap profile: a built-in one of the robot (gap-easy, gap-medium, gap-hard, "
+                 "gap-steps), 'nominal'\n"
+                 "or a profile YAML file, drawn from --seed (default: the log's recorded draw, else none)");
   cmd.add_option("--seed", o.seed, "With --gap: the seed of the profile's draw (as `adapt --seed`)")
       ->transform(in_range<std::uint64_t>(limits::seed()))
       ->capture_default_str();

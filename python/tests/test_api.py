@@ -92,7 +92,7 @@ def test_robot_evaluate(robot):
 
 
 def test_gap_profiles(robot):
-    assert robot.gaps == ["gap-easy", "gap-hard", "gap-medium"]
+    assert robot.gaps == ["gap-easy", "gap-hard", "gap-medium", "gap-steps"]
     written = robot.gap_profile("gap-hard")
     assert written["mass"]["scale"] == {"uniform": [0.7, 1.3]}
     a, b, c = (robot.gap_profile("gap-hard", seed=s) for s in (1, 1, 2))

@@ -253,19 +253,26 @@ TEST(Gap, BuiltInProfilesExistForBothRobotsAndTheirNamesCheck) {
   const RobotModel hexapod = RobotModel::load(testing::source_path("configs/hexapod.yaml"));
   for (const RobotModel* r : {&icub(), &hexapod}) {
     EXPECT_EQ(GapProfile::builtin_names(*r),
-              (std::vector<std::string>{"gap-easy", "gap-hard", "gap-medium"}));
-    for (const char* level : {"gap-easy", "gap-medium", "gap-hard"}) {
+              (std::vector<std::string>{"gap-easy", "gap-hard", "gap-medium", "gap-steps"}));
+    for (const char* level : {"gap-easy", "gap-medium", "gap-hard", "gap-steps"}) {
       const GapProfile g = GapProfile::named(*r, level);
       EXPECT_EQ(g.name(), level);
       Evaluator(*r, Damage().with_gap(g.draw_for_run(1)).apply(*r));  // applies
     }
+    // gap-steps: the ground becomes a heightfield of drawn steps, nothing else changes
+    const GapProfile steps = GapProfile::named(*r, "gap-steps").draw_for_run(1);
+    const ModelPtr m = Damage().with_gap(steps).apply(*r);
+    EXPECT_EQ(m->nhfield, 1);
+    EXPECT_EQ(m->nbody, r->model()->nbody);
+    EXPECT_DOUBLE_EQ(m->body_mass[1], r->model()->body_mass[1]);
+    EXPECT_TRUE(Evaluator(*r, m).evaluate(r->config().reference).valid) << r->name() << " walks on the steps";
   }
   EXPECT_TRUE(GapProfile::named(icub(), "nominal").empty());
   try {
     GapProfile::named(icub(), "gap-huge");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("known: nominal, gap-easy, gap-hard, gap-medium"),
+    EXPECT_NE(std::string(e.what()).find("known: nominal, gap-easy, gap-hard, gap-medium, gap-steps"),
               std::string::npos);
   }
 }
