@@ -268,7 +268,7 @@ std::vector<Case> gap_cases() {
       {"eval_gap_unknown_name",
        {"eval", "--reference", "--gap", "gap-huge"},
        "unknown gap profile 'gap-huge': not a built-in profile of robot 'icub_crawler' (known: nominal, "
-       "gap-easy, gap-hard, gap-medium)"});
+       "gap-easy, gap-hard, gap-medium, gap-steps)"});
   c.push_back({"eval_gap_unknown_key", eval_gap, "g.yaml: unknown key 'frictoin'", 1,
                gap_file("frictoin: {scale: 0.8}\n")});
   c.push_back({"eval_gap_negative_scale", eval_gap, "g.yaml: mass.scale: expected [0.1, 10], got -1", 1,
