@@ -67,36 +67,55 @@ nlohmann::json summary_json(const qd::MapElites& me, const qd::RunSummary& run,
   return j;
 }
 
-// Under mpirun (and if the request allows it), the MPI session and the evaluator over the ranks;
-// otherwise nothing, and the build runs on threads. The one place of build_map that knows MPI.
+// Under mpirun (and if the request allows it), the MPI session and one evaluator over the ranks for
+// every map of the build; otherwise nothing, and the builds run on threads. The one place of
+// build_map that knows MPI. Several maps (one per gap profile) share one task farm, so one mpirun
+// builds them all: a task is the map's index followed by the solution, and each worker rank holds an
+// evaluator per map. (One farm also keeps the session's error handling: a failure on rank 0 stops
+// the workers once, whichever map they are serving.)
 class RankEvaluation {
  public:
-  RankEvaluation(const MapBuildConfig& config, const MapBuildRequest& request, const sim::RobotModel& robot) {
+  RankEvaluation(const std::vector<const MapBuildConfig*>& configs, const MapBuildRequest& request,
+                 const sim::RobotModel& robot) {
 #ifdef SAFEITE_HAVE_MPI
     if (!request.use_mpi || !mpi_launch().launched) return;
     int argc = 0;
     char** argv = nullptr;
     session_ = std::make_unique<qd::MpiSession>(argc, argv);
-    const sim::Damage conditions = map_conditions(config, robot);
-    rank_evaluator_ = std::make_unique<sim::Evaluator>(robot, conditions.apply(robot));
-    rank_evaluator_->set_control_latency(conditions.gap().latency_steps());
-    if (config.episode_duration > 0) rank_evaluator_->set_duration(config.episode_duration);
-    auto function = [this, &robot, &config](const std::vector<double>& solution, std::uint64_t) {
-      return to_evaluation(rank_evaluator_->evaluate(solution), robot, config.archive);
+    // on rank 0 too: with no worker rank (mpirun -np 1) it evaluates the tasks itself
+    for (const MapBuildConfig* config : configs) {
+      const sim::Damage conditions = map_conditions(*config, robot);
+      auto e = std::make_unique<sim::Evaluator>(robot, conditions.apply(robot));
+      e->set_control_latency(conditions.gap().latency_steps());
+      if (config->episode_duration > 0) e->set_duration(config->episode_duration);
+      rank_evaluators_.push_back(std::move(e));
+    }
+    auto function = [this, &robot, configs](const std::vector<double>& task, std::uint64_t) {
+      if (task.empty() || !(task[0] >= 0) || task[0] >= static_cast<double>(rank_evaluators_.size()))
+        throw Error("MPI map build: a task names no map of this build");
+      const auto k = static_cast<std::size_t>(task[0]);
+      const std::vector<double> solution(task.begin() + 1, task.end());
+      return to_evaluation(rank_evaluators_[k]->evaluate(solution), robot, configs[k]->archive);
     };
     evaluator_ = std::make_unique<qd::MpiEvaluator>(MPI_COMM_WORLD, function);
 #else
-    (void)config, (void)request, (void)robot;
+    (void)configs, (void)request, (void)robot;
 #endif
   }
-  bool active() const { return evaluator() != nullptr; }
+  bool active() const {
+#ifdef SAFEITE_HAVE_MPI
+    return evaluator_ != nullptr;
+#else
+    return false;
+#endif
+  }
   int rank() const {
 #ifdef SAFEITE_HAVE_MPI
     if (session_) return session_->rank();
 #endif
     return 0;
   }
-  // Worker ranks: evaluate until rank 0 is done.
+  // Worker ranks: evaluate until rank 0 is done with every map.
   void serve() {
 #ifdef SAFEITE_HAVE_MPI
     evaluator_->serve();
@@ -107,12 +126,13 @@ class RankEvaluation {
     if (evaluator_) evaluator_->shutdown();
 #endif
   }
-  qd::BatchEvaluator* evaluator() const {
+  // Rank 0: the evaluator of map `k` (its tasks carry k).
+  std::unique_ptr<qd::BatchEvaluator> evaluator(std::size_t k) {
 #ifdef SAFEITE_HAVE_MPI
-    return evaluator_.get();
-#else
-    return nullptr;
+    if (evaluator_) return std::make_unique<MapTasks>(*evaluator_, k);
 #endif
+    (void)k;
+    return nullptr;
   }
   int workers() const {
 #ifdef SAFEITE_HAVE_MPI
@@ -123,8 +143,27 @@ class RankEvaluation {
 
  private:
 #ifdef SAFEITE_HAVE_MPI
+  // Rank 0's view of the shared farm for one map: each solution is sent as {k, solution...}.
+  class MapTasks : public qd::BatchEvaluator {
+   public:
+    MapTasks(qd::MpiEvaluator& farm, std::size_t k) : farm_(farm), k_(static_cast<double>(k)) {}
+    void evaluate(const std::vector<std::vector<double>>& solutions, std::uint64_t first_eval_index,
+                  std::vector<qd::Evaluation>& results) override {
+      tasks_.resize(solutions.size());
+      for (std::size_t i = 0; i < solutions.size(); ++i) {
+        tasks_[i].assign(1, k_);
+        tasks_[i].insert(tasks_[i].end(), solutions[i].begin(), solutions[i].end());
+      }
+      farm_.evaluate(tasks_, first_eval_index, results);
+    }
+
+   private:
+    qd::MpiEvaluator& farm_;
+    double k_;
+    std::vector<std::vector<double>> tasks_;
+  };
   std::unique_ptr<qd::MpiSession> session_;
-  std::unique_ptr<sim::Evaluator> rank_evaluator_;
+  std::vector<std::unique_ptr<sim::Evaluator>> rank_evaluators_;
   std::unique_ptr<qd::MpiEvaluator> evaluator_;
 #endif
 };
@@ -196,18 +235,9 @@ qd::RunSummary run_interruptible(qd::MapElites& me, qd::BatchEvaluator& evaluato
   return qd::run_map_elites(me, evaluator, run);
 }
 
-}  // namespace
-
-nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o) {
-  const sim::RobotModel robot = sim::RobotModel::load(config.robot);
-  check_names(config, robot);
-  (void)map_conditions(config, robot);  // a bad gap profile is refused before any rank starts
-  RankEvaluation ranks(config, o, robot);
-  if (ranks.active() && ranks.rank() != 0) {
-    ranks.serve();
-    return {{"mpi_worker", ranks.rank()}};
-  }
-
+// Rank 0's build of map `k` of `ranks` (threads when MPI is not active).
+nlohmann::json build_one(const MapBuildConfig& config, const MapBuildRequest& o, const sim::RobotModel& robot,
+                         RankEvaluation& ranks, std::size_t k) {
   qd::MapElites me = open_map_elites(config, o, robot);
   if (me.evaluations() >= config.evaluations) {
     throw InvalidArgument("the map already has " + std::to_string(me.evaluations()) +
@@ -217,8 +247,9 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o)
   SimMapEvaluator local(robot, map_conditions(config, robot), config.archive, config.threads,
                         config.episode_duration);
   qd::BatchEvaluator* evaluator = &local;
-  if (ranks.active()) {
-    evaluator = ranks.evaluator();
+  const std::unique_ptr<qd::BatchEvaluator> on_ranks = ranks.evaluator(k);
+  if (on_ranks) {
+    evaluator = on_ranks.get();
     log::info("MPI: rank 0 runs MAP-Elites, {} worker ranks evaluate", ranks.workers());
   }
 
@@ -248,11 +279,26 @@ nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o)
   }
   progress.finish();
   stats.update(me, true);
-  ranks.shutdown();
 
   qd::ArchiveMetadata final_meta = metadata;
   store_threshold(final_meta, me.archive(), config.threshold);
   return summary_json(me, summary, final_meta, o.out);
+}
+
+}  // namespace
+
+nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& o) {
+  const sim::RobotModel robot = sim::RobotModel::load(config.robot);
+  check_names(config, robot);
+  (void)map_conditions(config, robot);  // a bad gap profile is refused before any rank starts
+  RankEvaluation ranks({&config}, o, robot);
+  if (ranks.active() && ranks.rank() != 0) {
+    ranks.serve();
+    return {{"mpi_worker", ranks.rank()}};
+  }
+  nlohmann::json j = build_one(config, o, robot, ranks, 0);
+  ranks.shutdown();
+  return j;
 }
 
 double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule) {
@@ -294,23 +340,54 @@ std::vector<ProfileMapBuild> plan_profile_maps(const MapBuildConfig& base,
   return maps;
 }
 
+namespace {
+
+// Whether the map of `map` is a checkpoint that already has its config's evaluations.
+bool finished(const ProfileMapBuild& map) {
+  if (!io::file_exists(map.out)) return false;
+  const qd::ArchiveFile file = qd::load_archive(map.out);
+  return file.is_checkpoint() && file.map_elites_state->evaluations >= map.config.evaluations;
+}
+
+}  // namespace
+
 nlohmann::json build_maps(
     const std::vector<ProfileMapBuild>& maps, const MapBuildRequest& request,
     const std::function<void(const ProfileMapBuild&, const nlohmann::json&)>& on_built) {
-  if (request.use_mpi && mpi_launch().launched && maps.size() > 1) {
-    throw InvalidArgument(
-        "maps across several gap profiles are built on threads; under mpirun build one map per run: "
-        "`mpirun ... safe-ite map build --gap PROFILE --out ...` for each profile");
+  if (maps.empty()) return nlohmann::json{{"maps", nlohmann::json::array()}};
+  // every map of a plan is the same robot's (plan_profile_maps: the base config across profiles)
+  const sim::RobotModel robot = sim::RobotModel::load(maps.front().config.robot);
+  std::vector<const MapBuildConfig*> configs;
+  for (const ProfileMapBuild& map : maps) {
+    if (map.config.robot != maps.front().config.robot)
+      throw InvalidArgument("build_maps: every map of one build needs the same robot file");
+    check_names(map.config, robot);
+    (void)map_conditions(map.config, robot);
+    configs.push_back(&map.config);
+  }
+  RankEvaluation ranks(configs, request, robot);
+  if (ranks.active() && ranks.rank() != 0) {
+    ranks.serve();
+    return {{"mpi_worker", ranks.rank()}};
   }
   nlohmann::json all = nlohmann::json::array();
-  for (const ProfileMapBuild& map : maps) {
+  for (std::size_t k = 0; k < maps.size(); ++k) {
     MapBuildRequest one = request;
-    one.out = map.out;
-    nlohmann::json j = build_map(map.config, one);
-    if (j.contains("mpi_worker")) return j;
-    if (on_built) on_built(map, j);
+    one.out = maps[k].out;
+    if (request.resume && finished(maps[k])) {
+      // a build cut during a later map resumes there; the maps done before are left as they are
+      log::info("{}: already has its {} evaluations; not built again", maps[k].out,
+                maps[k].config.evaluations);
+      continue;
+    }
+    if (request.resume && !io::file_exists(one.out)) one.resume = false;  // not started before the cut
+    nlohmann::json j = build_one(maps[k].config, one, robot, ranks, k);
+    if (on_built) on_built(maps[k], j);
+    const bool interrupted = j.value("interrupted", false);
     all.push_back(std::move(j));
+    if (interrupted) break;  // SIGINT/SIGTERM or should_stop ends the whole build, not one map
   }
+  ranks.shutdown();
   return nlohmann::json{{"maps", all}};
 }
 

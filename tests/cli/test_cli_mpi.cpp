@@ -19,6 +19,34 @@ TEST_F(Cli, MpiBuildWithThreeRanksEqualsTheThreadedBuild) {
             safeite::io::read_file((d / "threads.csv").string()));
 }
 
+// `mpirun -np 3 safe-ite map build --gap-profiles`: every profile's map in one MPI session (one task
+// farm, tasks naming their map), each equal to the threaded build's.
+TEST_F(Cli, MpiBuildOfSeveralGapProfilesEqualsTheThreadedBuild) {
+  const auto d = fresh("mpi_profiles");
+  const std::string env =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";
+  const std::string build =
+      " map build --config " + map_config_.string() + " --gap-profiles nominal,gap-medium --quiet";
+  const auto r = run(std::string(SAFEITE_MPIRUN) + " --oversubscribe -np 3 " + kBin + build + " --out " +
+                         (d / "mpi.h5").string(),
+                     d, env);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("== " + (d / "mpi.gap-medium.h5").string()), std::string::npos) << r.out;
+  ASSERT_EQ(run(kBin + build + " --out " + (d / "threads.h5").string(), d).code, 0);
+  for (const std::string profile : {"nominal", "gap-medium"}) {
+    const auto csv = [&](const std::string& stem) {
+      const auto out = d / (stem + "." + profile + ".csv");
+      EXPECT_EQ(run(kBin + " map export " + (d / (stem + "." + profile + ".h5")).string() + " --csv " +
+                        out.string(),
+                    d)
+                    .code,
+                0);
+      return safeite::io::read_file(out.string());
+    };
+    EXPECT_EQ(csv("mpi"), csv("threads")) << profile;
+  }
+}
+
 // `mpirun -np 3 safe-ite experiment`: rank 0 hands the runs to 2 worker ranks; the outcomes
 // (runs.csv without wall times) equal the threaded experiment's, and --resume skips every run.
 TEST_F(Cli, MpiExperimentEqualsTheThreadedOneAndResumes) {

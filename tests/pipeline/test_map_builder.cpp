@@ -209,5 +209,32 @@ TEST(MapBuilder, BuildsOneMapPerGapProfile) {
   expect_same_map(dir + "/plain.h5", dir + "/m.nominal.h5");
 }
 
+// A build of several maps stopped in the first: the later maps are not started; --resume finishes
+// the first and builds the rest, a second --resume finds every map done; each map is the one of an
+// uninterrupted build.
+TEST(MapBuilder, AStoppedBuildOfSeveralMapsResumesAtTheMapItWasCutIn) {
+  const std::string dir = scratch("map_profiles_stopped");
+  const MapBuildConfig config = config_in(dir, 80, 1000);
+  const std::vector<ProfileMapBuild> whole =
+      plan_profile_maps(config, {"nominal", "gap-test"}, dir + "/w.h5");
+  build_maps(whole, quiet_request(dir + "/w.h5"));
+  const std::vector<ProfileMapBuild> maps = plan_profile_maps(config, {"nominal", "gap-test"}, dir + "/m.h5");
+  MapBuildRequest stopped = quiet_request(dir + "/m.h5");
+  int batches = 0;
+  stopped.on_progress = [&](const qd::RunProgress&, const qd::ArchiveStats&) { ++batches; };
+  stopped.should_stop = [&] { return batches == 2; };
+  nlohmann::json j = build_maps(maps, stopped);
+  ASSERT_EQ(j["maps"].size(), 1u) << j.dump();
+  EXPECT_TRUE(j["maps"][0]["interrupted"].get<bool>());
+  EXPECT_FALSE(fs::exists(maps[1].out)) << "the map after the cut is not started";
+  j = build_maps(maps, quiet_request(dir + "/m.h5", true));
+  ASSERT_EQ(j["maps"].size(), 2u) << j.dump();
+  EXPECT_EQ(j["maps"][0]["evaluations_this_run"], 40);
+  j = build_maps(maps, quiet_request(dir + "/m.h5", true));
+  EXPECT_TRUE(j["maps"].empty()) << "every map done: nothing built again";
+  expect_same_map(maps[0].out, whole[0].out);
+  expect_same_map(maps[1].out, whole[1].out);
+}
+
 }  // namespace
 }  // namespace safeite::pipeline

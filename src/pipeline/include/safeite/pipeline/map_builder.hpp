@@ -60,9 +60,12 @@ std::vector<ProfileMapBuild> plan_profile_maps(const MapBuildConfig& base,
                                                const std::string& out);
 
 // Builds the planned maps one after another, each as build_map(map.config, request with out =
-// map.out), on threads; `on_built` sees each summary as it is done. Returns {"maps": [summaries]}
-// (worker ranks under mpirun: {"mpi_worker": rank}). Under mpirun (request.use_mpi) only one map:
-// a second build would need a second MPI session (InvalidArgument before anything is built).
+// map.out); `on_built` sees each summary as it is done. Returns {"maps": [summaries]}. On threads,
+// or under mpirun (request.use_mpi) over the ranks, all maps in one MPI session: worker ranks serve
+// every map and return {"mpi_worker": rank}. An interrupted map (SIGINT/SIGTERM, should_stop) ends
+// the build after its checkpoint: the later maps are not started. With request.resume, maps that
+// already have their config's evaluations are skipped (not in the summaries) and maps not started
+// are built from scratch, so resuming such a build continues at the map it was cut in.
 nlohmann::json build_maps(
     const std::vector<ProfileMapBuild>& maps, const MapBuildRequest& request,
     const std::function<void(const ProfileMapBuild&, const nlohmann::json&)>& on_built = {});
