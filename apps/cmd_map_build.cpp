@@ -148,7 +148,7 @@ void setup(CLI::App& map) {
   cmd->add_option(
          "--gap-profiles", opts->gap_profiles,
          "One map per profile (comma-separated, e.g. nominal,gap-medium,gap-hard), one after another\n"
-         "with the same config and seed, on threads (under mpirun: --gap, one map per run):\n"
+         "with the same config and seed, on threads or, under mpirun, over the ranks (one session):\n"
          "--out maps/m.h5 writes maps/m.nominal.h5, maps/m.gap-medium.h5, ...; the maps of\n"
          "`adapt --algo site-multi --extra-map`")
       ->delimiter(',')
