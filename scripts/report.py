@@ -158,6 +158,10 @@ def mann_whitney(a, b):
     return float(mannwhitneyu(a, b, alternative="two-sided").pvalue)
 
 
+# Up to this many algorithms (28 pairs) the pairwise tests cover every pair; beyond, only the map-level
+# comparisons: 14 algorithms make 91 pairs, a Holm family nobody asked about that is needlessly
+# conservative, and a summary.json over 1 MB.
+ALL_PAIRS_UP_TO = 8
 # The metrics of the paired tests: every run has a value (no safe trial: speed 0, nothing usable).
 PAIRED_METRICS = ("best_safe_speed_no_safe_as_0", "unsafe_trials")
 SECONDARY_LABEL = ("pairs of (map, replicate); the replicates share a map, so these p-values describe these maps "
@@ -286,18 +290,24 @@ def cell_of(groups, d, a, reval):
     return c
 
 
-def pairwise_family(groups, d, algos):
+def tested_pairs(algos, comparisons):
+    """The pairs of the pairwise tests: every pair of a few algorithms, else the map-level comparisons."""
+    if len(algos) <= ALL_PAIRS_UP_TO:
+        return "all pairs", [(a, b) for i, a in enumerate(algos) for b in algos[i + 1:]]
+    return "map-level comparisons", list(comparisons)
+
+
+def pairwise_family(groups, d, pairs):
     family = []
-    for i, a in enumerate(algos):
-        for b in algos[i + 1:]:
-            ga, gb = groups.get((d, a), []), groups.get((d, b), [])
-            if not ga or not gb:
-                continue
-            try:
-                t = pair_test(ga, gb)
-            except ValueError as e:
-                fail(f"runs.csv: damage {d}, {a} vs {b}: {e}")
-            family.append(OrderedDict([("damage", d), ("a", a), ("b", b)] + list(t.items())))
+    for a, b in pairs:
+        ga, gb = groups.get((d, a), []), groups.get((d, b), [])
+        if not ga or not gb:
+            continue
+        try:
+            t = pair_test(ga, gb)
+        except ValueError as e:
+            fail(f"runs.csv: damage {d}, {a} vs {b}: {e}")
+        family.append(OrderedDict([("damage", d), ("a", a), ("b", b)] + list(t.items())))
     for metric in PAIRED_METRICS:  # Holm within each family: this damage, this metric
         adjusted = pairwise_stats.holm([t[f"p_wilcoxon_{metric}"] for t in family])
         for t, p in zip(family, adjusted):
@@ -381,9 +391,15 @@ def summarize(rows, reval=None, algorithms=None, damage_order=(), options=DEFAUL
                       defaults_fingerprint_of_registry=algorithms.fingerprint,
                       revalidation=OrderedDict(run=has_revalidation(reval), columns=reval),
                       cells=[], tests=[], statistics=STATISTICS)
+    family, pairs = tested_pairs(algos, comparisons)
+    if family != "all pairs":  # absent: all pairs, as in every summary made before the key existed
+        out["pairwise_family"] = family
+        out["statistics"] = OrderedDict(STATISTICS, holm_family=(
+            f"per damage and metric: the tests of the map-level comparisons (more than {ALL_PAIRS_UP_TO} "
+            "algorithms)"))
     for d in damages:
         out["cells"] += [c for c in (cell_of(groups, d, a, reval) for a in algos) if c]
-        out["tests"] += pairwise_family(groups, d, algos)
+        out["tests"] += pairwise_family(groups, d, pairs)
     out["map_level"] = OrderedDict(
         statistics=map_level_statistics(options),
         bootstrap=OrderedDict(draws=options.draws, seed=options.seed, level=options.level),
@@ -522,10 +538,18 @@ def per_map_markdown(summary, h="##"):
     return lines[:-1]
 
 
+def family_label(summary):
+    """The pairs a Holm family holds; summaries made before pairwise_family existed tested all pairs."""
+    if summary.get("pairwise_family", "all pairs") == "all pairs":
+        return "all algorithm pairs"
+    return (f"the map-level comparisons only: with more than {ALL_PAIRS_UP_TO} algorithms not every pair is "
+            "tested")
+
+
 def pairwise_markdown(summary, h="##"):
     lines = [f"{h} Secondary: pairwise tests on pairs of (map, replicate)", "",
              f"These are {SECONDARY_LABEL}. Two-sided Wilcoxon signed-rank; p: the test's p-value; Holm p: corrected "
-             "within each damage and metric (all algorithm pairs); A12: Vargha-Delaney P(first > second) + "
+             f"within each damage and metric ({family_label(summary)}); A12: Vargha-Delaney P(first > second) + "
              "P(equal)/2 over all runs (0.5: no difference). Best safe speed counts a run without a safe trial as 0.",
              "",
              "| damage | pair | pairs | speed p | speed Holm p | speed A12 | unsafe p | unsafe Holm p | unsafe A12 |",

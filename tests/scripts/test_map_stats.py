@@ -289,12 +289,34 @@ def check_report(scripts):
         check(r.returncode == 1 and "no runs of 'nope'" in r.stderr, f"--compare unknown: {r.stderr}")
 
 
+def check_pairwise_family(scripts):
+    """Up to ALL_PAIRS_UP_TO algorithms every pair is tested; beyond, only the map-level comparisons."""
+    rng = np.random.default_rng(3)
+    base = tiny_rows(rng)
+    names = ["site", "ite"] + [f"alg{i}" for i in range(report.ALL_PAIRS_UP_TO - 1)]
+    for count, want_pairs in ((report.ALL_PAIRS_UP_TO, report.ALL_PAIRS_UP_TO * (report.ALL_PAIRS_UP_TO - 1) // 2),
+                              (report.ALL_PAIRS_UP_TO + 1, report.ALL_PAIRS_UP_TO)):
+        rows = [dict(r, algorithm=a) for a in names[:count] for r in base if r["algorithm"] == "site"]
+        with tempfile.TemporaryDirectory() as d:
+            write_folder(d, rows, list(rows[0].keys()))
+            _, s, _ = report.summarize_folder(d, report.DEFAULT_OPTIONS._replace(safe_ite="none"))
+        pairs = {(t["a"], t["b"]) for t in s["tests"]}
+        check(len(s["tests"]) == want_pairs * len(DAMAGES), f"{count} algorithms: {len(s['tests'])} tests")
+        if count > report.ALL_PAIRS_UP_TO:
+            check(pairs == {tuple(c) for c in s["map_level"]["comparisons"]}, f"tested pairs {sorted(pairs)}")
+            check(s.get("pairwise_family") == "map-level comparisons", "pairwise_family recorded")
+            check("map-level comparisons only" in report.markdown(s), "summary.md names the family")
+        else:
+            check("pairwise_family" not in s and "(all algorithm pairs)" in report.markdown(s), "all pairs")
+
+
 def main():
     warnings.simplefilter("ignore")
     check_sign_flip()
     check_bootstrap()
     check_holm()
     check_report(os.path.abspath(sys.argv[1]))
+    check_pairwise_family(os.path.abspath(sys.argv[1]))
     for f in failures:
         print("FAIL:", f)
     print("test_map_stats:", "ok" if not failures else f"{len(failures)} failures")
