@@ -2,7 +2,7 @@
 # the summed ground force (safety, BW), the joints' torque share (peak_torque_ratio) and the trunk's
 # tilt (max_tilt, deg). 3 CVT maps x 5 damages x 4 algorithms x 10 replicates = 600 adaptations.
 #   safe-ite experiment --config experiments/quadruped.yaml --out results/quadruped --threads 2
-# Cost: each map of 30,000 evaluations about 3 min on 2 idle cores (docs/performance.md).
+# Cost: each map of 30,000 evaluations 4.0 min on 2 idle cores, the 600 adaptations 75 s (docs/robot.md).
 #
 # Thresholds. The map stores one threshold (its safety_threshold: a percentile of one measure), so
 # with several safety measures every threshold is given here, absolute, in the order of
