@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "experiment_test_util.hpp"
 
@@ -81,6 +82,31 @@ TEST(ExperimentConfig, MissingMapConfigIsNamed) {
   expect_rejected("map_config",
                   replace(tiny_preset(), "/configs/map_icub_crawler.yaml", "/configs/nope.yaml"),
                   {"maps.config", "nope.yaml"});
+}
+
+// Every shipped preset (experiments/, with its sensitivity runs) and every map config (configs/map_*.yaml,
+// also those no preset names) passes validation: a dry run parses the map config too, emitters included.
+TEST(ExperimentConfig, EveryShippedPresetAndMapConfigIsValid) {
+  const std::string dir = scratch_dir("every_config");
+  const fs::path source(SAFEITE_SOURCE_DIR);
+  std::vector<fs::path> presets;
+  for (const auto& e : fs::recursive_directory_iterator(source / "experiments"))
+    if (e.path().extension() == ".yaml") presets.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(source / "configs")) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("map_", 0) != 0 || e.path().extension() != ".yaml") continue;
+    const std::string preset = dir + "/" + name;
+    write_text(preset, "maps: {config: " + e.path().string() +
+                           ", seeds: [1]}\ndamages: [intact]\nalgorithms: [ite]\nreplicates: 1\ntrials: 2\n");
+    presets.emplace_back(preset);
+  }
+  EXPECT_GE(presets.size(), 25U) << "the shipped presets and map configs were not found";
+  for (const auto& preset : presets) {
+    const CommandResult r =
+        run_safe_ite("experiment --dry-run --config " + preset.string() + " --out " + dir + "/out");
+    EXPECT_EQ(r.exit_code, 0) << preset << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/out")) << "a dry run writes nothing";
 }
 
 TEST(ExperimentConfig, ShippedPresetsAreValid) {
