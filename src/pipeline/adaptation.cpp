@@ -84,8 +84,8 @@ std::unique_ptr<ite::Robot> make_sim_robot(const AdaptRequest& o, const MapForAd
   const sim::Damage damage = sim::Damage::named(*model, o.damage, o.gap, o.seed);
   const sim::NoiseConfig noise = o.noise ? model->config().noise : sim::NoiseConfig{};
   // The map's episode length, so that the trials measure what the map's elites were rated on.
-  robot_json =
-      sim_robot_json(robot_path, o.damage, o.noise, map.episode_duration, damage.gap(), model->hash());
+  robot_json = sim_robot_json(robot_path, o.damage, o.noise, map.episode_duration, damage.gap(),
+                              model->hash(), model->config().physics.to_json());
   return std::make_unique<SimRobot>(*model, damage, safety_measures, thresholds, noise, o.seed,
                                     map.episode_duration);
 }

@@ -11,7 +11,7 @@ namespace safeite::pipeline {
 
 nlohmann::json sim_robot_json(const std::string& robot_path, const std::string& damage, bool noise,
                               double episode_duration, const sim::GapProfile& gap,
-                              const std::string& model_hash) {
+                              const std::string& model_hash, const nlohmann::json& physics) {
   nlohmann::json j = {{"mode", "sim"},
                       {"robot", robot_path},
                       {"damage", damage},
@@ -19,6 +19,7 @@ nlohmann::json sim_robot_json(const std::string& robot_path, const std::string& 
                       {"episode_duration", episode_duration}};  // 0: the robot file's
   if (!gap.empty()) j["gap"] = gap.to_json();
   if (!model_hash.empty()) j["model_hash"] = model_hash;
+  if (!physics.empty()) j["physics"] = physics;
   return j;
 }
 

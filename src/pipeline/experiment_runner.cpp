@@ -145,10 +145,10 @@ RunAction run_one(const RunContext& ctx, const RunSpec& spec) {
   // Which map files the run adapted on, when not map k alone (absent: older logs resume).
   if (spec.oracle && !nominal_gap) extra["map_profile"] = spec.gap;
   if (adapter_maps > 1) extra["map_profiles"] = c.gap_profiles;
-  AdaptationSession session(
-      std::move(adapter), robot,
-      sim_robot_json(c.map_build.robot, spec.damage, c.noise, episode, damage.gap(), ctx.robot->hash()),
-      spec.seed, extra, c.revalidation);
+  AdaptationSession session(std::move(adapter), robot,
+                            sim_robot_json(c.map_build.robot, spec.damage, c.noise, episode, damage.gap(),
+                                           ctx.robot->hash(), ctx.robot->config().physics.to_json()),
+                            spec.seed, extra, c.revalidation);
   const AdaptationSession::Start start = session.open(spec.log);
   if (start == AdaptationSession::Start::kFinished) return RunAction::kSkipped;
   session.run();

@@ -128,6 +128,7 @@ RobotCheckReport robot_check(const RobotCheckOptions& o) {
   const sim::RobotModel robot = sim::RobotModel::load(o.robot);
   RobotCheckReport rep;
   rep.robot = robot.name();
+  rep.physics = robot.config().physics.to_json();
   for (const auto& g : robot.config().contact_groups) rep.groups.push_back(g.name);
   std::vector<std::vector<double>> gaits;
   if (!robot.config().reference.empty()) gaits.push_back(robot.config().reference);
@@ -161,6 +162,7 @@ RobotCheckReport robot_check(const RobotCheckOptions& o) {
 nlohmann::json RobotCheckReport::to_json() const {
   const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json j{{"robot", robot}, {"groups", groups}, {"problems", problems}, {"ok", problems.empty()}};
+  if (!physics.empty()) j["physics"] = physics;
   j["cases"] = nlohmann::json::array();
   for (const auto& c : cases) {
     const Stats s = stats_of(c.results, groups.size());
@@ -179,6 +181,8 @@ nlohmann::json RobotCheckReport::to_json() const {
 
 std::string RobotCheckReport::text() const {
   std::ostringstream out;
+  if (!physics.empty())
+    out << "physics (overrides of the model's solver settings): " << physics.dump() << "\n";
   std::string initials;
   for (const auto& g : groups) initials += (initials.empty() ? "" : " ") + g.substr(0, 4);
   char line[512];

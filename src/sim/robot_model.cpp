@@ -218,6 +218,20 @@ double body_weight_of(const mjModel& m) {
                           m.opt.gravity[2] * m.opt.gravity[2]);
 }
 
+// The compiled MJCF model with the robot file's `physics:` settings applied, before any mjData.
+std::shared_ptr<mjModel> load_model(const config::Node& root, const std::string& yaml_path, RobotConfig& c) {
+  c.model_file = resolve(yaml_path, root.get<std::string>("model"));
+  std::shared_ptr<mjModel> model;
+  try {
+    model = load_mjcf(c.model_file);
+  } catch (const ConfigError& e) {
+    throw ConfigError(yaml_path + ": model: " + e.what());
+  }
+  if (root.has("physics")) c.physics = PhysicsOptions::from_config(root.at("physics"));
+  c.physics.apply(*model);
+  return model;
+}
+
 }  // namespace
 
 void check_episode_steps(const std::string& name, double seconds, double timestep) {
@@ -236,17 +250,12 @@ RobotModel RobotModel::load(const std::string& yaml_path) {
   const config::Node root = config::Node::load_file(yaml_path);
   root.expect_keys({"name", "model", "keyframe", "speed_body", "forward_axis", "ground_geoms", "frequency",
                     "controller", "joints", "contact_groups", "episode", "validity", "noise", "reference",
-                    "damages"});
+                    "damages", "physics"});
   RobotModel robot;
   RobotConfig& c = robot.config_;
   c.file = yaml_path;
   c.name = root.get<std::string>("name");
-  c.model_file = resolve(yaml_path, root.get<std::string>("model"));
-  try {
-    robot.model_ = load_mjcf(c.model_file);
-  } catch (const ConfigError& e) {
-    throw ConfigError(yaml_path + ": model: " + e.what());
-  }
+  robot.model_ = load_model(root, yaml_path, c);
   const mjModel& m = *robot.model_;
   robot.hash_ = io::hex64(io::fnv1a64(io::read_file(c.model_file), io::fnv1a64(io::read_file(yaml_path))));
 
@@ -305,6 +314,17 @@ RobotModel RobotModel::load(const std::string& yaml_path) {
 
   robot.body_weight_ = body_weight_of(m);
   if (!(robot.body_weight_ > 0)) root.fail("the model has no weight (zero mass or zero gravity)");
+  return robot;
+}
+
+RobotModel RobotModel::with_physics(const PhysicsOptions& physics) const {
+  if (physics.empty()) return *this;
+  RobotModel robot = *this;
+  robot.config_.physics = config_.physics.merged(physics);
+  std::shared_ptr<mjModel> model = copy_model(*model_);
+  physics.apply(*model);
+  robot.model_ = model;
+  robot.hash_ = io::hex64(io::fnv1a64(robot.config_.physics.to_json().dump(), io::fnv1a64(hash_)));
   return robot;
 }
 

@@ -307,6 +307,46 @@ std::vector<Case> gap_cases() {
   return c;
 }
 
+// The robot file's `physics:` block (docs/robot.md, "Physics settings"): every bad value refused
+// where the file is loaded, naming the file, the key and the value.
+std::vector<Case> physics_cases() {
+  std::vector<Case> c;
+  const std::vector<std::string> eval_robot = {"eval", "--reference", "--robot", "r.yaml"};
+  const auto physics = [](const std::string& block) {
+    return write("r.yaml", robot_copy("physics: " + block + "\n"));
+  };
+  c.push_back({"eval_robot_physics_iterations_zero", eval_robot,
+               "r.yaml: physics.iterations: expected 1..1000, got 0", 1, physics("{iterations: 0}")});
+  c.push_back({"eval_robot_physics_iterations_huge", eval_robot,
+               "r.yaml: physics.iterations: expected 1..1000, got 1e9", 1, physics("{iterations: 1e9}")});
+  c.push_back({"eval_robot_physics_tolerance_negative", eval_robot,
+               "r.yaml: physics.tolerance: expected [0, 1], got -1e-8", 1, physics("{tolerance: -1e-8}")});
+  c.push_back({"eval_robot_physics_iterations_fraction", eval_robot,
+               "r.yaml: physics.iterations: expected 1..1000, got 0.5", 1, physics("{iterations: 0.5}")});
+  c.push_back({"eval_robot_physics_noslip_tolerance_nan", eval_robot,
+               "r.yaml: physics.noslip_tolerance: expected [0, 1], got .nan", 1,
+               physics("{noslip_tolerance: .nan}")});
+  c.push_back({"eval_robot_physics_noslip_negative", eval_robot,
+               "r.yaml: physics.noslip_iterations: expected 0..1000, got -1", 1,
+               physics("{noslip_iterations: -1}")});
+  c.push_back({"eval_robot_physics_solver_unknown", eval_robot,
+               "r.yaml: physics.solver: unknown solver 'dantzig' (expected one of pgs, cg, newton)", 1,
+               physics("{solver: dantzig}")});
+  c.push_back({"eval_robot_physics_cone_unknown", eval_robot,
+               "r.yaml: physics.cone: unknown cone 'round' (expected one of pyramidal, elliptic)", 1,
+               physics("{cone: round}")});
+  c.push_back({"eval_robot_physics_timestep_not_offered", eval_robot,
+               "r.yaml: unknown key 'physics.timestep'", 1, physics("{timestep: 0.002}")});
+  c.push_back({"eval_robot_physics_not_a_mapping", eval_robot, "r.yaml: physics: expected a mapping", 1,
+               physics("fast")});
+  c.push_back({"robot_check_physics_solver_unknown",
+               {"robot", "check", "r.yaml"},
+               "r.yaml: physics.solver: unknown solver 'gauss'",
+               1,
+               physics("{solver: gauss}")});
+  return c;
+}
+
 // `robot init` and `robot check` (docs/your-robot.md): refused before any file is written.
 std::vector<Case> robot_init_cases() {
   std::vector<Case> c;
@@ -959,6 +999,7 @@ std::vector<Case> catalogue() {
   for (Case& n : number_cases()) c.push_back(std::move(n));
   for (Case& n : gap_cases()) c.push_back(std::move(n));
   for (Case& n : robot_init_cases()) c.push_back(std::move(n));
+  for (Case& n : physics_cases()) c.push_back(std::move(n));
   return c;
 }
 

@@ -10,6 +10,7 @@
 #include "safeite/core/io.hpp"
 #include "safeite/pipeline/adaptation_session.hpp"
 #include "safeite/pipeline/sim_robot.hpp"
+#include "safeite/sim/physics_options.hpp"
 
 namespace safeite::pipeline {
 namespace {
@@ -149,6 +150,18 @@ TEST(AdaptationSession, RefusesToResumeAnotherRun) {
 
 // Headers record the simulated robot's model hash; a log written before they did (no model_hash)
 // resumes with its header as it was; a log of another model does not resume.
+// The robot file's `physics:` overrides are in the header when set, and absent (as before) when not.
+TEST(AdaptationSession, TheHeaderRecordsPhysicsOverridesOnlyWhenSet) {
+  EXPECT_FALSE(sim_robot_json("r.yaml", "intact", false, 0.0, {}, "abc").contains("physics"));
+  EXPECT_FALSE(sim_robot_json("r.yaml", "intact", false, 0.0, {}, "abc", sim::PhysicsOptions{}.to_json())
+                   .contains("physics"));
+  sim::PhysicsOptions p;
+  p.solver = mjSOL_PGS;
+  p.iterations = 10;
+  const nlohmann::json j = sim_robot_json("r.yaml", "intact", false, 0.0, {}, "abc", p.to_json());
+  EXPECT_EQ(j["physics"].dump(), R"({"iterations":10,"solver":"pgs"})");
+}
+
 TEST(AdaptationSession, ALogFromBeforeModelHashesResumesAndAnotherModelsDoesNot) {
   const std::string dir = scratch("model_hash");
   const nlohmann::json hashed = sim_robot_json("r.yaml", "intact", false, 0.0, {}, "abc");

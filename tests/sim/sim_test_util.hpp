@@ -1,9 +1,14 @@
 #pragma once
 // Shared helpers of the sim tests: paths to the robots and common controllers.
 
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/sim/robot_model.hpp"
 
@@ -37,6 +42,30 @@ inline std::string write_temp(const std::string& name, const std::string& text) 
   const std::string path = dir + "/" + name;
   io::atomic_write_file(path, text);
   return path;
+}
+
+// The iCub YAML with one textual edit, written under the build tree with its model and damage paths
+// made absolute; returns its path.
+inline std::string edited_icub(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = io::read_file(icub_path());
+  const auto pos = text.find(from);
+  if (pos == std::string::npos) throw std::runtime_error("test setup: '" + from + "' not in the YAML");
+  text.replace(pos, from.size(), to);
+  text = std::regex_replace(text, std::regex("\\.\\./models/"), source_path("models/"));
+  text = std::regex_replace(text, std::regex("damages/"), source_path("configs/damages/"));
+  return write_temp(name, text);
+}
+
+// Loading `path` must throw a ConfigError naming the file and containing `fragment`.
+inline void expect_config_error(const std::string& path, const std::string& fragment) {
+  try {
+    RobotModel::load(path);
+    ADD_FAILURE() << "expected ConfigError mentioning '" << fragment << "'";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(fragment), std::string::npos) << what;
+    EXPECT_NE(what.find(path), std::string::npos) << "message should name the file: " << what;
+  }
 }
 
 }  // namespace safeite::sim::testing

@@ -1,7 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <regex>
-
 #include "safeite/core/error.hpp"
 #include "safeite/core/io.hpp"
 #include "safeite/sim/robot_model.hpp"
@@ -10,6 +8,8 @@
 namespace safeite::sim {
 namespace {
 
+using testing::edited_icub;
+using testing::expect_config_error;
 using testing::icub;
 using testing::write_temp;
 
@@ -79,28 +79,6 @@ TEST(RobotModel, InitialPostureHasHandsAndKneesOnTheFloor) {
 
 TEST(RobotModel, MissingFileIsConfigError) {
   EXPECT_THROW(RobotModel::load("/nonexistent/robot.yaml"), ConfigError);
-}
-
-// Loads the iCub YAML with one textual edit, written next to the original so relative paths resolve.
-std::string edited_icub(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = io::read_file(testing::icub_path());
-  const auto pos = text.find(from);
-  if (pos == std::string::npos) throw std::runtime_error("test setup: '" + from + "' not in the YAML");
-  text.replace(pos, from.size(), to);
-  text = std::regex_replace(text, std::regex("\\.\\./models/"), testing::source_path("models/"));
-  text = std::regex_replace(text, std::regex("damages/"), testing::source_path("configs/damages/"));
-  return write_temp(name, text);
-}
-
-void expect_config_error(const std::string& path, const std::string& fragment) {
-  try {
-    RobotModel::load(path);
-    ADD_FAILURE() << "expected ConfigError mentioning '" << fragment << "'";
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(fragment), std::string::npos) << what;
-    EXPECT_NE(what.find(path), std::string::npos) << "message should name the file: " << what;
-  }
 }
 
 TEST(RobotModel, EditedCopyStillLoads) {

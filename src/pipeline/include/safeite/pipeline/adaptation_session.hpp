@@ -22,10 +22,12 @@ namespace safeite::pipeline {
 // What a log header records of a simulated robot; with a gap profile, its resolved draw as `gap`
 // (none without one, so the headers of runs without a gap are as they always were); with
 // `model_hash` (sim::RobotModel::hash), "model_hash", so that a gait replayed from the log is
-// replayed on the same model (logs written before it have none: they resume, and replay unchecked).
+// replayed on the same model (logs written before it have none: they resume, and replay unchecked);
+// with the robot file's `physics:` overrides (sim::PhysicsOptions::to_json, not empty), "physics".
 nlohmann::json sim_robot_json(const std::string& robot_path, const std::string& damage, bool noise,
                               double episode_duration, const sim::GapProfile& gap = {},
-                              const std::string& model_hash = "");
+                              const std::string& model_hash = "",
+                              const nlohmann::json& physics = nlohmann::json::object());
 
 class AdaptationSession {
  public:

@@ -36,9 +36,11 @@ struct RobotCheckReport {
   std::string robot;  // the robot's name
   std::vector<std::string> groups;
   std::vector<RobotCheckCase> cases;
-  std::vector<std::string> problems;  // one line each; empty: nothing looks wrong
+  std::vector<std::string> problems;                  // one line each; empty: nothing looks wrong
+  nlohmann::json physics = nlohmann::json::object();  // the robot file's `physics:` overrides (set keys)
   nlohmann::json to_json() const;
-  std::string text() const;  // the table, then the problems (or "no problem found")
+  // The physics overrides if any, the table, then the problems (or "no problem found").
+  std::string text() const;
 };
 
 // Below this speed (m/s) in every valid gait the robot "does not move".

@@ -15,6 +15,7 @@
 #include "safeite/core/range.hpp"
 #include "safeite/sim/model_ptr.hpp"
 #include "safeite/sim/noise.hpp"
+#include "safeite/sim/physics_options.hpp"
 
 namespace safeite::sim {
 
@@ -108,6 +109,7 @@ struct RobotConfig {
   EpisodeConfig episode;
   ValidityConfig validity;
   NoiseConfig noise;                           // replicate noise of this robot (not used unless asked)
+  PhysicsOptions physics;                      // solver overrides applied to the model (empty: the MJCF's)
   std::vector<double> reference;               // reference gait, a solution in [0,1]^n
   std::map<std::string, std::string> damages;  // named damage -> YAML path (resolved)
   std::vector<std::string> damage_order;       // names in file order
@@ -115,8 +117,13 @@ struct RobotConfig {
 
 class RobotModel {
  public:
-  // Loads and validates a robot YAML file and compiles its MJCF model.
+  // Loads and validates a robot YAML file and compiles its MJCF model (with its `physics:`
+  // settings applied).
   static RobotModel load(const std::string& yaml_path);
+  // This robot on a copy of its model with `physics` applied over its own settings (a key set in
+  // both takes `physics`'s value); config().physics is the merged settings and hash() also covers
+  // them. Empty `physics`: this robot as it is. For comparing settings side by side (bench_physics).
+  RobotModel with_physics(const PhysicsOptions& physics) const;
 
   const RobotConfig& config() const { return config_; }
   const std::string& name() const { return config_.name; }
