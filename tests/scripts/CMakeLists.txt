@@ -25,6 +25,10 @@ set_tests_properties(dependency_graph PROPERTIES LABELS unit TIMEOUT 60 SKIP_RET
 # bootstrap against brute-force enumerations, Holm, the per-map medians of a tiny runs.csv.
 add_test(NAME map_stats
   COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_map_stats.py ${PROJECT_SOURCE_DIR}/scripts)
+# Runs of experiments that differ only in their maps merged for one report (scripts/merge_runs.py).
+add_test(NAME merge_runs
+  COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_merge_runs.py ${PROJECT_SOURCE_DIR}/scripts)
+set_tests_properties(merge_runs PROPERTIES LABELS unit TIMEOUT 60)
 # The committed-data pipeline (scripts/export_results.py, scripts/results_pages.py) on synthetic
 # experiment folders, with a stand-in safe-ite.
 add_test(NAME results_pages_generator
