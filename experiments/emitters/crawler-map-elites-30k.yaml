@@ -1,6 +1,6 @@
 # Issue 27's goal on the crawler, "a map that gives the same adaptation outcome with half the
 # evaluations": MAP-Elites at the crawler's usual 30,000 evaluations (the reference).
-# The three presets of experiments/emitters/ differ only in their maps (map config and budget); the
+# The three crawler presets of experiments/emitters/ differ only in their maps (map config and budget); the
 # same fresh map seeds (51-53, used by no other preset and by no choice: the emitters' settings are
 # the CMA-MAE paper's, untuned), damages, algorithms, replicates and adapt block (safe-ite.yaml's).
 #   safe-ite experiment --config experiments/emitters/crawler-map-elites-30k.yaml --out results/emitters-crawler-map-elites-30k --threads 2
