@@ -70,3 +70,8 @@ endif()
 add_test(NAME experiment_layout_py
   COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_experiment_layout.py ${PROJECT_SOURCE_DIR}/scripts)
 set_tests_properties(experiment_layout_py PROPERTIES LABELS unit TIMEOUT 60)
+
+# Map-building curves (QD-score, coverage, best elite) over the maps of experiment folders.
+add_test(NAME plot_map_curves
+  COMMAND ${SAFEITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_map_curves.py ${PROJECT_SOURCE_DIR}/scripts)
+set_tests_properties(plot_map_curves PROPERTIES LABELS unit TIMEOUT 60)
