@@ -58,6 +58,8 @@ void print_summary(const nlohmann::json& j) {
     std::printf("best speed:          %s m/s\n", fixed("best_speed_m_per_s", 3).c_str());
   if (j.contains("safety_threshold"))
     std::printf("safety threshold:    %s\n", fixed("safety_threshold", 3).c_str());
+  if (j.contains("physics"))
+    std::printf("physics overrides:   %s (the map is the robot file's)\n", j["physics"].dump().c_str());
   if (j["interrupted"].get<bool>()) std::printf("interrupted: resume with --resume\n");
 }
 

@@ -23,6 +23,22 @@ def test_build_map_equals_cli(small_map_config, small_map, tmp_path):
         small_map_config.with_suffix(".config.yaml").read_text()
 
 
+def test_build_map_with_physics_overrides_equals_cli(small_map, tmp_path):
+    """A map config's physics: block passes through build_map: the same map as the CLI's, built with
+    the overrides (recorded) and still the robot file's (its hash)."""
+    from conftest import map_config_text
+    config = tmp_path / "pgs.yaml"
+    config.write_text(map_config_text(100) + "physics: {solver: pgs, iterations: 10}\n")
+    safeite.build_map(str(config), str(tmp_path / "py.h5"), threads=2)
+    run_cli("map", "build", "--config", config, "--out", tmp_path / "cli.h5", "--quiet")
+    py, cli = safeite.Map.load(str(tmp_path / "py.h5")), safeite.Map.load(str(tmp_path / "cli.h5"))
+    for a in ("descriptors", "objectives", "measures", "solutions", "cells"):
+        np.testing.assert_array_equal(getattr(py, a), getattr(cli, a))
+    assert py.metadata["physics"] == '{"iterations":10,"solver":"pgs"}'
+    assert "physics: {iterations: 10, solver: pgs}" in py.metadata["config_yaml"]
+    assert py.metadata["robot_model_hash"] == small_map.metadata["robot_model_hash"]
+
+
 def test_evaluate_equals_cli(robot):
     params = np.linspace(0.1, 0.9, robot.num_params)
     text = ",".join(repr(float(v)) for v in params)

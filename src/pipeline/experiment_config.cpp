@@ -296,7 +296,15 @@ std::string resolved_yaml(const ExperimentConfig& c, const std::string& out, boo
   if (!c.gaps.empty()) root["gaps"].SetStyle(YAML::EmitterStyle::Flow);
   if (!c.oracle.empty()) root["oracle"].SetStyle(YAML::EmitterStyle::Flow);
   if (!c.gap_profiles.empty()) root["maps"]["gap_profiles"].SetStyle(YAML::EmitterStyle::Flow);
-  return "# Resolved by safe-ite experiment from " + absolute(c.file) + "\n" + config::to_yaml(root) + "\n";
+  // A comment, not a key: maps.config holds the block, and the folders that scripts/merge_runs.py
+  // pairs differ only there.
+  const std::string physics =
+      c.map_build.physics.empty()
+          ? ""
+          : "# maps.config's physics overrides for the map builds: " + physics_text(c.map_build.physics) +
+                " (the runs adapt on the robot file's own settings)\n";
+  return "# Resolved by safe-ite experiment from " + absolute(c.file) + "\n" + physics +
+         config::to_yaml(root) + "\n";
 }
 
 }  // namespace

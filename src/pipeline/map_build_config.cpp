@@ -32,7 +32,7 @@ ThresholdRule parse_threshold_rule(const config::Node& t) {
 
 MapBuildConfig parse_root(const config::Node& root, const std::string& file, bool resolve_robot) {
   root.expect_keys({"robot", "seed", "evaluations", "checkpoint_every", "stats_every", "threads",
-                    "episode_duration", "archive", "map_elites", "safety_threshold", "gap"});
+                    "episode_duration", "archive", "map_elites", "safety_threshold", "gap", "physics"});
   MapBuildConfig c;
   c.file = file;
   const std::string robot = root.get<std::string>("robot");
@@ -50,6 +50,7 @@ MapBuildConfig parse_root(const config::Node& root, const std::string& file, boo
   const bool is_file = c.gap.find('/') != std::string::npos ||
                        (c.gap.size() > 5 && c.gap.compare(c.gap.size() - 5, 5, ".yaml") == 0);
   if (resolve_robot && is_file) c.gap = resolve_relative(file, c.gap);
+  if (root.has("physics")) c.physics = sim::PhysicsOptions::from_config(root.at("physics"));
   c.archive = qd::parse_archive_config(root.at("archive"));
   if (root.has("map_elites")) c.map_elites = qd::parse_map_elites_config(root.at("map_elites"));
   if (root.has("safety_threshold")) c.threshold = parse_threshold_rule(root.at("safety_threshold"));
@@ -69,6 +70,17 @@ std::string number(double x) {
 }
 
 }  // namespace
+
+std::string physics_text(const sim::PhysicsOptions& physics) {
+  return physics.empty() ? "none" : physics.to_json().dump();
+}
+
+sim::PhysicsOptions stored_physics(const std::string& config_yaml, const std::string& origin) {
+  if (config_yaml.empty()) return {};
+  const config::Node root = config::Node::parse(config_yaml, origin);
+  if (!root.is_map() || !root.has("physics")) return {};
+  return sim::PhysicsOptions::from_config(root.at("physics"));
+}
 
 Range episode_duration_range() { return Range::closed(0, sim::kMaxEpisodeSeconds); }
 
@@ -90,6 +102,10 @@ std::string to_yaml(const MapBuildConfig& c) {
   root["threads"] = c.threads;
   root["episode_duration"] = c.episode_duration;
   if (!c.gap.empty()) root["gap"] = c.gap;  // absent: the nominal robot (and maps from before gaps)
+  if (!c.physics.empty()) {  // absent: the robot file's settings (and maps from before the key)
+    root["physics"] = YAML::Load(c.physics.to_json().dump());  // JSON is YAML
+    root["physics"].SetStyle(YAML::EmitterStyle::Flow);
+  }
   root["safety_threshold"]["measure"] = c.threshold.measure;
   root["safety_threshold"]["percentile"] = c.threshold.percentile;
   // The qd parts have their own canonical YAML (and parsers).
@@ -119,6 +135,8 @@ std::string map_config_difference(const MapBuildConfig& a, const MapBuildConfig&
   }
   if (a.gap != b.gap)
     return "gap: " + (a.gap.empty() ? "nominal" : a.gap) + " vs " + (b.gap.empty() ? "nominal" : b.gap);
+  if (a.physics.to_json() != b.physics.to_json())
+    return "physics: " + physics_text(a.physics) + " vs " + physics_text(b.physics);
   if (qd::to_yaml(a.archive) != qd::to_yaml(b.archive)) return "archive (grid, measures or replacement rule)";
   if (config::to_yaml(qd::to_yaml_node(a.map_elites)) != config::to_yaml(qd::to_yaml_node(b.map_elites))) {
     return "map_elites (batch sizes or variation)";

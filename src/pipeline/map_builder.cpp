@@ -79,18 +79,21 @@ class RankEvaluation {
     session_ = std::make_unique<qd::MpiSession>(argc, argv);
     // on rank 0 too: with no worker rank (mpirun -np 1) it evaluates the tasks itself
     for (const MapBuildConfig* config : configs) {
-      const sim::Damage conditions = map_conditions(*config, robot);
-      auto e = std::make_unique<sim::Evaluator>(robot, conditions.apply(robot));
+      // each map's own physics overrides; the Evaluator keeps a pointer, hence the unique_ptr
+      rank_robots_.push_back(std::make_unique<sim::RobotModel>(evaluated_robot(*config, robot)));
+      const sim::RobotModel& evaluated = *rank_robots_.back();
+      const sim::Damage conditions = map_conditions(*config, evaluated);
+      auto e = std::make_unique<sim::Evaluator>(evaluated, conditions.apply(evaluated));
       e->set_control_latency(conditions.gap().latency_steps());
       if (config->episode_duration > 0) e->set_duration(config->episode_duration);
       rank_evaluators_.push_back(std::move(e));
     }
-    auto function = [this, &robot, configs](const std::vector<double>& task, std::uint64_t) {
+    auto function = [this, configs](const std::vector<double>& task, std::uint64_t) {
       if (task.empty() || !(task[0] >= 0) || task[0] >= static_cast<double>(rank_evaluators_.size()))
         throw Error("MPI map build: a task names no map of this build");
       const auto k = static_cast<std::size_t>(task[0]);
       const std::vector<double> solution(task.begin() + 1, task.end());
-      return to_evaluation(rank_evaluators_[k]->evaluate(solution), robot, configs[k]->archive);
+      return to_evaluation(rank_evaluators_[k]->evaluate(solution), *rank_robots_[k], configs[k]->archive);
     };
     evaluator_ = std::make_unique<qd::MpiEvaluator>(MPI_COMM_WORLD, function);
 #else
@@ -158,12 +161,22 @@ class RankEvaluation {
     std::vector<std::vector<double>> tasks_;
   };
   std::unique_ptr<qd::MpiSession> session_;
+  std::vector<std::unique_ptr<sim::RobotModel>> rank_robots_;
   std::vector<std::unique_ptr<sim::Evaluator>> rank_evaluators_;
   std::unique_ptr<qd::MpiEvaluator> evaluator_;
 #endif
 };
 
+// A resume continues the physics the map was built with: a map of mixed physics would measure neither.
+void check_same_physics(const MapBuildConfig& config, const qd::ArchiveFile& file, const std::string& out) {
+  const sim::PhysicsOptions built = stored_physics(file.metadata.config_yaml, out + " (stored config)");
+  if (built.to_json() == config.physics.to_json()) return;
+  throw IoError(out + ": built with physics overrides " + physics_text(built) + ", not " +
+                physics_text(config.physics) + " (give the map config the map's physics: block to resume)");
+}
+
 // Never clobber a map by accident, never resume from something that is not our checkpoint.
+// `robot` is the robot file's (the map's hash is its).
 qd::MapElites open_map_elites(const MapBuildConfig& config, const MapBuildRequest& o,
                               const sim::RobotModel& robot) {
   if (!o.resume) {
@@ -186,6 +199,7 @@ qd::MapElites open_map_elites(const MapBuildConfig& config, const MapBuildReques
   qd::ArchiveFile file = qd::load_archive(o.out);
   if (!file.is_checkpoint()) throw IoError(o.out + ": not a checkpoint (it holds no MAP-Elites state)");
   check_map_robot(o.out, file.metadata, robot, config.robot);
+  check_same_physics(config, file, o.out);
   if (file.metadata.seed != config.seed) {
     throw IoError(o.out + ": built with seed " + std::to_string(file.metadata.seed) + ", not " +
                   std::to_string(config.seed) + " (pass the same --seed to resume)");
@@ -230,7 +244,7 @@ qd::RunSummary run_interruptible(qd::MapElites& me, qd::BatchEvaluator& evaluato
   return qd::run_map_elites(me, evaluator, run);
 }
 
-// Rank 0's build of map `k` of `ranks` (threads when MPI is not active).
+// Rank 0's build of map `k` of `ranks` (threads when MPI is not active); `robot` is the robot file's.
 nlohmann::json build_one(const MapBuildConfig& config, const MapBuildRequest& o, const sim::RobotModel& robot,
                          RankEvaluation& ranks, std::size_t k) {
   qd::MapElites me = open_map_elites(config, o, robot);
@@ -239,7 +253,12 @@ nlohmann::json build_one(const MapBuildConfig& config, const MapBuildRequest& o,
                           " evaluations; pass a larger --evals to continue it");
   }
   const qd::ArchiveMetadata metadata = map_metadata(config, robot);
-  SimMapEvaluator local(robot, map_conditions(config, robot), config.archive, config.threads,
+  const sim::RobotModel evaluated = evaluated_robot(config, robot);
+  if (!config.physics.empty()) {
+    log::info("evaluating with physics overrides {} over {}'s; the map stays that robot's (hash {})",
+              physics_text(config.physics), config.robot, robot.hash());
+  }
+  SimMapEvaluator local(evaluated, map_conditions(config, evaluated), config.archive, config.threads,
                         config.episode_duration);
   qd::BatchEvaluator* evaluator = &local;
   const std::unique_ptr<qd::BatchEvaluator> on_ranks = ranks.evaluator(k);
@@ -280,7 +299,9 @@ nlohmann::json build_one(const MapBuildConfig& config, const MapBuildRequest& o,
 
   qd::ArchiveMetadata final_meta = metadata;
   store_threshold(final_meta, me.archive(), config.threshold);
-  return summary_json(me, summary, final_meta, o.out);
+  nlohmann::json j = summary_json(me, summary, final_meta, o.out);
+  if (!config.physics.empty()) j["physics"] = config.physics.to_json();
+  return j;
 }
 
 }  // namespace
@@ -378,6 +399,10 @@ nlohmann::json build_maps(
   return nlohmann::json{{"maps", all}};
 }
 
+sim::RobotModel evaluated_robot(const MapBuildConfig& c, const sim::RobotModel& robot) {
+  return robot.with_physics(c.physics);
+}
+
 sim::Damage map_conditions(const MapBuildConfig& c, const sim::RobotModel& robot) {
   if (c.gap.empty()) return sim::Damage();
   return sim::Damage().with_gap(sim::GapProfile::named(robot, c.gap).mean().without_sensor_noise());
@@ -390,6 +415,7 @@ qd::ArchiveMetadata map_metadata(const MapBuildConfig& c, const sim::RobotModel&
   m.seed = c.seed;
   m.extra["robot_name"] = robot.name();
   if (!c.gap.empty()) m.extra["gap_profile"] = map_conditions(c, robot).gap().to_json().dump();
+  if (!c.physics.empty()) m.extra["physics"] = physics_text(c.physics);  // map show names it
   return m;
 }
 

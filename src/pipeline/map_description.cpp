@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdarg>
 #include <cstdio>
+#include <variant>
 #include <vector>
 
 #include "safeite/core/error.hpp"
@@ -155,6 +156,13 @@ std::string description_text(const std::string& path, const qd::ArchiveFile& fil
           static_cast<unsigned long long>(file.metadata.evaluations),
           static_cast<unsigned long long>(file.metadata.invalid_evaluations),
           static_cast<unsigned long long>(file.metadata.seed));
+  // map build's `physics:` (extra "physics"): the elites' measures are of these settings, not the robot
+  // file's
+  const auto physics = file.metadata.extra.find("physics");
+  if (physics != file.metadata.extra.end() && std::holds_alternative<std::string>(physics->second)) {
+    appendf(s, "physics:          built with overrides %s (adapts on the robot file's own)\n",
+            std::get<std::string>(physics->second).c_str());
+  }
   if (stats.filled_cells > 0) appendf(s, "best objective:   %.6g\n", stats.best_objective);
   if (!m.speed.empty())
     appendf(s, "best %s:%*s%.6g\n", o.speed_measure.c_str(),

@@ -344,6 +344,22 @@ std::vector<Case> physics_cases() {
                "r.yaml: physics.solver: unknown solver 'gauss'",
                1,
                physics("{solver: gauss}")});
+  // The same block in a map config (the map's evaluations only): the same parser, naming the map config.
+  const std::vector<std::string> build = {"map", "build", "--config", "c.yaml", "--out", "new.h5", "--quiet"};
+  const auto map_physics = [](const std::string& block) {
+    return write("c.yaml", tiny_map_config() + "physics: " + block + "\n");
+  };
+  c.push_back({"map_config_physics_iterations_zero", build,
+               "c.yaml: physics.iterations: expected 1..1000, got 0", 1, map_physics("{iterations: 0}")});
+  c.push_back({"map_config_physics_tolerance_above_one", build,
+               "c.yaml: physics.tolerance: expected [0, 1], got 2", 1, map_physics("{tolerance: 2}")});
+  c.push_back({"map_config_physics_solver_unknown", build,
+               "c.yaml: physics.solver: unknown solver 'dantzig' (expected one of pgs, cg, newton)", 1,
+               map_physics("{solver: dantzig}")});
+  c.push_back({"map_config_physics_timestep_not_offered", build, "c.yaml: unknown key 'physics.timestep'", 1,
+               map_physics("{timestep: 0.002}")});
+  c.push_back({"map_config_physics_not_a_mapping", build, "c.yaml: physics: expected a mapping", 1,
+               map_physics("[pgs]")});
   return c;
 }
 

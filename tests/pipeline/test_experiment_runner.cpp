@@ -448,6 +448,38 @@ TEST(ExperimentRunner, AKilledRunWithAGapResumesWithTheSameDraw) {
   EXPECT_EQ(ite::read_trial_log(plan[1].log).header.config, header);
 }
 
+// maps.config with `physics:` (issue 27): the maps are built with the overrides, stay the robot file's
+// and the runs adapt on the robot file; the resolved config says so in a comment (merge_runs.py pairs
+// folders that differ only in maps.config); an experiment without the block refuses that map.
+TEST(ExperimentRunner, MapsBuiltWithPhysicsOverridesAdaptOnTheRobotFile) {
+  const std::string dir = scratch("runner_physics");
+  (void)tiny_experiment(dir);
+  write_text(dir + "/map.yaml",
+             testing::map_config_yaml(40, 20) + "physics: {solver: pgs, iterations: 10}\n");
+  const ExperimentConfig c = load_experiment_config(dir + "/experiment.yaml");
+  const std::string out = dir + "/out";
+  EXPECT_NE(to_yaml(c, out).find("\n# maps.config's physics overrides for the map builds: "
+                                 R"({"iterations":10,"solver":"pgs"} (the runs adapt on the robot file's )"
+                                 "own settings)\n"),
+            std::string::npos)
+      << to_yaml(c, out);
+  const nlohmann::json j = run(c, out, false);
+  EXPECT_EQ(j["maps"][0]["build"]["physics"].dump(), R"({"iterations":10,"solver":"pgs"})");
+  EXPECT_EQ(j["runs_run"], 8);
+  const qd::ArchiveFile map = qd::load_archive(dir + "/map.h5");
+  EXPECT_EQ(map.metadata.robot_model_hash, sim::RobotModel::load(c.map_build.robot).hash());
+
+  write_text(dir + "/map.yaml", testing::map_config_yaml(40, 20));
+  const ExperimentConfig plain = load_experiment_config(dir + "/experiment.yaml");
+  EXPECT_EQ(to_yaml(plain, out).find("physics overrides"), std::string::npos);
+  const std::string e = error_of([&] { run(plain, dir + "/plain", false); });
+  EXPECT_NE(
+      e.find(
+          R"(was built with another map config than map 1's (physics: {"iterations":10,"solver":"pgs"} vs none)"),
+      std::string::npos)
+      << e;
+}
+
 TEST(ExperimentRunner, RefusalsNameTheFolderTheConfigOrTheRun) {
   const std::string dir = scratch("runner_refusals");
   const ExperimentConfig c = tiny_experiment(dir);

@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
+#include "common/error_of.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/pipeline/map_build_config.hpp"
 #include "safeite/qd/map_elites.hpp"
 
 namespace safeite::pipeline {
 namespace {
+
+using safeite::testing::error_of;
 
 const std::string kShipped = std::string(SAFEITE_SOURCE_DIR) + "/configs/map_icub_crawler.yaml";
 
@@ -130,6 +133,60 @@ TEST(MapBuildConfig, GapNamesTheConditionsTheMapIsBuiltUnder) {
   const MapBuildConfig file =
       parse_map_build_config(plain.yaml + "gap: profiles/g.yaml\n", "stored");  // stored: as written
   EXPECT_EQ(file.gap, "profiles/g.yaml");
+}
+
+// `physics:` (issue 27): the robot file's block and parser, stored in the resolved YAML (absent when
+// empty, so older maps' YAML stays as it was), read back by stored_physics, and a map difference.
+TEST(MapBuildConfig, PhysicsOverridesAreParsedStoredAndCompared) {
+  const MapBuildConfig plain = load_map_build_config(kShipped);
+  EXPECT_TRUE(plain.physics.empty());
+  EXPECT_EQ(plain.yaml.find("\nphysics:"), std::string::npos);
+  EXPECT_TRUE(stored_physics(plain.yaml, "stored").empty());
+  EXPECT_TRUE(stored_physics("", "stored").empty()) << "a map with no stored config";
+  const MapBuildConfig pgs = parse_map_build_config(
+      plain.yaml + "physics: {solver: PGS, iterations: 10, tolerance: 1e-6}\n", "m.yaml");
+  EXPECT_EQ(pgs.physics.solver, mjSOL_PGS);
+  EXPECT_EQ(pgs.physics.iterations, 10);
+  EXPECT_EQ(pgs.physics.tolerance, 1e-6);
+  EXPECT_FALSE(pgs.physics.cone.has_value()) << "a key left out keeps the robot file's";
+  EXPECT_NE(pgs.yaml.find("physics: {iterations: 10, solver: pgs, tolerance: 1e-06}\n"), std::string::npos)
+      << pgs.yaml;
+  const MapBuildConfig back = parse_map_build_config(pgs.yaml, "stored");
+  EXPECT_EQ(back.physics.to_json(), pgs.physics.to_json());
+  EXPECT_EQ(back.yaml, pgs.yaml);
+  EXPECT_EQ(stored_physics(pgs.yaml, "stored").to_json(), pgs.physics.to_json());
+  EXPECT_EQ(map_config_difference(pgs, back, true), "");
+  EXPECT_EQ(map_config_difference(plain, pgs, true),
+            R"(physics: none vs {"iterations":10,"solver":"pgs","tolerance":1e-06})");
+  EXPECT_EQ(apply_overrides(pgs, {}).yaml, pgs.yaml) << "the flags leave the block";
+  const MapBuildConfig empty = parse_map_build_config(plain.yaml + "physics: {}\n", "m.yaml");
+  EXPECT_EQ(empty.yaml, plain.yaml) << "an empty block is no block";
+}
+
+TEST(MapBuildConfig, BadPhysicsValuesAreRefusedNamingTheKey) {
+  const std::string plain = load_map_build_config(kShipped).yaml;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"{iterations: 0}", "m.yaml: physics.iterations: expected 1..1000, got 0"},
+      {"{iterations: 2.5}", "m.yaml: physics.iterations: expected 1..1000, got 2.5"},
+      {"{tolerance: -1}", "m.yaml: physics.tolerance: expected [0, 1], got -1"},
+      {"{noslip_iterations: 1001}", "m.yaml: physics.noslip_iterations: expected 0..1000, got 1001"},
+      {"{noslip_tolerance: .nan}", "m.yaml: physics.noslip_tolerance: expected [0, 1], got .nan"},
+      {"{solver: dantzig}",
+       "m.yaml: physics.solver: unknown solver 'dantzig' (expected one of pgs, cg, newton)"},
+      {"{cone: round}", "m.yaml: physics.cone: unknown cone 'round' (expected one of pyramidal, elliptic)"},
+      {"{timestep: 0.002}", "unknown key 'physics.timestep'"},
+      {"fast", "m.yaml: physics: expected a mapping"},
+  };
+  for (const auto& [block, message] : cases) {
+    SCOPED_TRACE(block);
+    const std::string e =
+        error_of<ConfigError>([&] { parse_map_build_config(plain + "physics: " + block + "\n", "m.yaml"); });
+    EXPECT_NE(e.find(message), std::string::npos) << e;
+  }
+  EXPECT_NE(error_of<ConfigError>([&] {
+              stored_physics("physics: {iterations: 0}\n", "m.h5 (stored config)");
+            }).find("m.h5 (stored config): physics.iterations"),
+            std::string::npos);
 }
 
 }  // namespace

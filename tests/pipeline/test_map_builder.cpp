@@ -5,12 +5,16 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <variant>
 
 #include "common/error_of.hpp"
 #include "pipeline_sim_fixture.hpp"
 #include "safeite/core/error.hpp"
 #include "safeite/pipeline/map_builder.hpp"
+#include "safeite/pipeline/map_robot.hpp"
 #include "safeite/qd/archive_file.hpp"
+#include "safeite/qd/map_summary.hpp"
+#include "safeite/sim/evaluator.hpp"
 
 namespace safeite::pipeline {
 namespace {
@@ -171,6 +175,73 @@ TEST(MapBuilder, RefusalsNameTheMapAndWhatToDo) {
   e = error_of([&] { build_map(other_grid, quiet_request(out, true)); });
   EXPECT_EQ(e.rfind(out + ": its grid or measures differ", 0), 0u) << e;
   EXPECT_EQ(io::read_file(out), bytes) << "a refused build leaves the map as it was";
+}
+
+// `physics:` in the map config (issue 27): the evaluations run on the robot with the overrides (each
+// elite's stored speed is a fresh episode's there, and PGS moves them from the robot file's), while
+// the map stays the robot file's (its hash: adapt takes it on that robot) and records the overrides.
+TEST(MapBuilder, PhysicsOverridesRunTheEvaluationsButTheMapStaysTheRobotFilesOwn) {
+  const std::string dir = scratch("map_physics");
+  write_text(dir + "/pgs.yaml", map_config_yaml(40, 20) + "physics: {solver: pgs, iterations: 10}\n");
+  const MapBuildConfig config = load_map_build_config(dir + "/pgs.yaml");
+  const nlohmann::json j = build_map(config, quiet_request(dir + "/pgs.h5"));
+  EXPECT_EQ(j["physics"].dump(), R"({"iterations":10,"solver":"pgs"})");
+  const qd::ArchiveFile file = qd::load_archive(dir + "/pgs.h5");
+  const sim::RobotModel robot = sim::RobotModel::load(config.robot);
+  const sim::RobotModel evaluated = evaluated_robot(config, robot);
+  EXPECT_EQ(evaluated.model()->opt.solver, mjSOL_PGS);
+  EXPECT_EQ(file.metadata.robot_model_hash, robot.hash());
+  EXPECT_NE(evaluated.hash(), robot.hash());
+  EXPECT_NO_THROW(check_map_robot(dir + "/pgs.h5", file.metadata, robot, config.robot));
+  EXPECT_EQ(std::get<std::string>(file.metadata.extra.at("physics")), R"({"iterations":10,"solver":"pgs"})");
+  EXPECT_EQ(file.metadata.config_yaml, config.yaml);
+  EXPECT_NE(io::read_file(dir + "/pgs.config.yaml").find("physics: {iterations: 10, solver: pgs}"),
+            std::string::npos);
+
+  const qd::Archive& a = file.archive;
+  ASSERT_GE(a.size(), 3u);
+  const std::size_t speed = qd::measure_index(a, "speed");
+  sim::Evaluator on_override(evaluated), on_file(robot);
+  on_override.set_duration(config.episode_duration);
+  on_file.set_duration(config.episode_duration);
+  int moved = 0;
+  for (const std::size_t cell : a.filled_cells()) {
+    const std::vector<double> x(a.solution_data(cell), a.solution_data(cell) + a.solution_dim());
+    const double stored = a.measures_data(cell)[speed];
+    EXPECT_EQ(on_override.evaluate(x).speed, stored) << "cell " << cell;
+    if (on_file.evaluate(x).speed != stored) ++moved;
+  }
+  EXPECT_GT(moved, 0) << "PGS with 10 iterations left every elite's speed as the robot file's physics has it";
+  write_text(dir + "/plain.yaml", map_config_yaml(40, 20));
+  build_map(load_map_build_config(dir + "/plain.yaml"), quiet_request(dir + "/plain.h5"));
+  EXPECT_FALSE(qd::load_archive(dir + "/plain.h5").archive == a) << "the same seed without the block";
+}
+
+// A resume keeps the physics a map was built with: another block (or none) is refused, the same goes on.
+TEST(MapBuilder, ResumeRefusesOtherPhysicsOverrides) {
+  const std::string dir = scratch("map_physics_resume");
+  write_text(dir + "/pgs.yaml", map_config_yaml(80, 20) + "physics: {solver: pgs, iterations: 10}\n");
+  write_text(dir + "/cg.yaml", map_config_yaml(80, 20) + "physics: {solver: cg}\n");
+  const MapBuildConfig pgs = load_map_build_config(dir + "/pgs.yaml");
+  const std::string out = dir + "/m.h5", plain_out = dir + "/plain.h5";
+  MapBuildConfig first = pgs;
+  first.evaluations = 40;
+  build_map(first, quiet_request(out));
+  build_map(config_in(dir, 40, 20), quiet_request(plain_out));
+  const std::string bytes = io::read_file(out);
+
+  std::string e = error_of([&] { build_map(config_in(dir, 80, 20), quiet_request(out, true)); });
+  EXPECT_EQ(e, out + R"(: built with physics overrides {"iterations":10,"solver":"pgs"}, not none )"
+                     "(give the map config the map's physics: block to resume)");
+  e = error_of([&] { build_map(load_map_build_config(dir + "/cg.yaml"), quiet_request(out, true)); });
+  EXPECT_NE(e.find(R"(not {"solver":"cg"})"), std::string::npos) << e;
+  e = error_of([&] { build_map(pgs, quiet_request(plain_out, true)); });
+  EXPECT_EQ(
+      e.rfind(plain_out + R"(: built with physics overrides none, not {"iterations":10,"solver":"pgs"})", 0),
+      0u)
+      << e;
+  EXPECT_EQ(io::read_file(out), bytes) << "a refused resume leaves the map as it was";
+  EXPECT_EQ(build_map(pgs, quiet_request(out, true))["evaluations"], 80);
 }
 
 // build_maps across [nominal, gap-test]: planned first (paths, each config across its profile,

@@ -61,6 +61,20 @@ TEST(MapDescription, TextSaysTheSameForAPerson) {
   EXPECT_EQ(describe_map("m.h5", two_elite_map(false), {}).text.find("threshold"), std::string::npos);
 }
 
+// A map built with physics overrides (map build's `physics:`) says so and which; other maps say nothing.
+TEST(MapDescription, PhysicsOverridesAreNamed) {
+  qd::ArchiveFile f = two_elite_map(true);
+  EXPECT_EQ(describe_map("m.h5", f, {}).text.find("physics"), std::string::npos);
+  f.metadata.extra["physics"] = std::string(R"({"iterations":10,"solver":"pgs"})");
+  const MapDescription d = describe_map("m.h5", f, {});
+  EXPECT_NE(
+      d.text.find("physics:          built with overrides {\"iterations\":10,\"solver\":\"pgs\"} (adapts on "
+                  "the robot file's own)\n"),
+      std::string::npos)
+      << d.text;
+  EXPECT_EQ(d.json["extra"]["physics"], R"({"iterations":10,"solver":"pgs"})");
+}
+
 TEST(MapDescription, AMissingMeasureIsAnErrorOnlyWhenNamed) {
   MapDescriptionOptions o;
   o.safety_measure = "torque";

@@ -35,7 +35,9 @@ struct MapBuildRequest {
 // Builds (or, with resume, continues) a map as `config` says; writes `out`, <stem>.config.yaml and
 // <stem>.stats.jsonl. Under mpirun every rank calls it: rank 0 returns the summary (the keys of
 // `safe-ite map build --json`), worker ranks {"mpi_worker": rank}. SIGINT/SIGTERM end it cleanly at a
-// batch boundary with a final checkpoint ("interrupted": true).
+// batch boundary with a final checkpoint ("interrupted": true). The evaluations run on
+// evaluated_robot(config, robot file) (the summary then has "physics"); resume refuses a map built
+// with other physics overrides.
 nlohmann::json build_map(const MapBuildConfig& config, const MapBuildRequest& request);
 
 // Where the maps across gap profiles go beside a map (core/map_paths.hpp).
@@ -69,8 +71,12 @@ nlohmann::json build_maps(
 
 // The calibrated threshold (ThresholdRule) of an archive; throws InvalidArgument if it is empty.
 double calibrate_threshold(const qd::Archive& archive, const ThresholdRule& rule);
-// Metadata of a map built from `config` (config YAML, robot hash, seed, threshold keys).
+// Metadata of a map built from `config` on the robot file `robot` (config YAML, that robot's hash even
+// with config.physics set, seed, gap profile, physics overrides as extra "physics").
 qd::ArchiveMetadata map_metadata(const MapBuildConfig& config, const sim::RobotModel& robot);
+// The robot a map's evaluations run on: the robot file's `robot` with config.physics applied over its
+// own settings (RobotModel::with_physics; `robot` itself when there is none).
+sim::RobotModel evaluated_robot(const MapBuildConfig& config, const sim::RobotModel& robot);
 // The robot a map is built on: nominal (an empty Damage), or across config.gap at the profile's mean
 // without its sensor noise (GapProfile::mean, without_sensor_noise). ConfigError for an unknown
 // profile or one naming elements the robot lacks.
