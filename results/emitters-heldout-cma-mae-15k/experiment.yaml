@@ -1,0 +1,18 @@
+# Resolved by safe-ite experiment from /work/main/experiments/emitters/heldout-cma-mae-15k.yaml
+maps:
+  config: /work/main/configs/map_icub_crawler_cma_mae.yaml
+  seeds: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009, 1010, 1011, 1012, 1013, 1014, 1015, 1016]
+  evaluations: 15000
+  initial_batch: 1000
+  episode_duration: 0
+  paths: [/work/main/results/emitters-heldout-cma-mae-15k/maps/map1.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map2.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map3.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map4.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map5.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map6.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map7.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map8.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map9.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map10.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map11.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map12.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map13.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map14.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map15.h5, /work/main/results/emitters-heldout-cma-mae-15k/maps/map16.h5]
+damages: [locked_shoulder, locked_hip, locked_shoulder_angled_elbow, combined]
+algorithms: [ite, site, site-budget, random-mapsafe]
+replicates: 5
+seed: 1
+trials: 30
+noise: true
+safety_measures: []
+adapt: {allow_repeats: false, budget: 2.0, budget_accounting: observed, budget_acquisition: eci, budget_calibration: true, budget_floor: 0.4, budget_spending: 1.0, budget_tolerance: 0.0, constraint_scale: [0.25], delta: 0.1, kappa: 0.05, kernel: squared_exponential, length_scale: 0.1, noise: 0.01, offset_variance: 0.0, reference: {speed: 0.0}, signal_variance: 1.0, speed_scale: 0.0, stopping: {alpha: 0.9, ratio_rule: false}, thresholds: []}
+revalidation: {noisy: 5, noise_free: 1}
+

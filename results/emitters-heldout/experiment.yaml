@@ -1,0 +1,4 @@
+# Merged by scripts/merge_runs.py (merged_from.json names the sources)
+algorithms: [ite@cma-mae-15k, site@cma-mae-15k, site-budget@cma-mae-15k, random-mapsafe@cma-mae-15k,
+  ite@map-elites-30k, site@map-elites-30k, site-budget@map-elites-30k, random-mapsafe@map-elites-30k]
+damages: [locked_shoulder, locked_hip, locked_shoulder_angled_elbow, combined]
