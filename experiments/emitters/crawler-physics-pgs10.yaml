@@ -7,7 +7,7 @@
 #   safe-ite experiment --config experiments/emitters/crawler-physics-pgs10.yaml --out results/emitters-crawler-physics-pgs10 --threads 2
 #   scripts/merge_runs.py --out results/emitters-crawler-physics map-elites-30k=results/emitters-crawler-map-elites-30k pgs10=results/emitters-crawler-physics-pgs10
 #   scripts/report.py results/emitters-crawler-physics --compare site@pgs10:site@map-elites-30k --compare ite@pgs10:ite@map-elites-30k
-# Results: not run yet (docs/performance.md, "Cheaper physics settings").
+# Results: docs/performance.md, "Cheaper physics settings" (unsafe trials move by up to 1.7; not kept).
 maps:
   config: ../../configs/map_icub_crawler_pgs10.yaml
   seeds: [51, 52, 53]
