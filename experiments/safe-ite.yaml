@@ -1,15 +1,20 @@
-# Our recommended setup: the paper's maps, damages and models, our choices where the paper leaves them
+# Our recommended setup: the paper's damages and models, our choices where the paper leaves them
 # open, and the algorithms beyond the paper (site-delta, site-budget, safeopt), against the paper's three.
 # 4 maps x 4 damages x 6 algorithms x 20 replicates = 1,920 adaptations of 30 trials.
 #   safe-ite experiment --config experiments/safe-ite.yaml --out results/safe-ite --threads 2
-# It can share the paper preset's maps: maps.paths: [../results/paper/maps/map1.h5, ...].
+# Its maps are CMA-MAE's at 15,000 evaluations (issue 27): 4 x 107 s to build on 2 idle cores
+# against about 4 x 280 s for MAP-Elites' 30,000, and the whole preset took 17 min 11 s end to end
+# (docs/performance.md, "The safe-ite.yaml preset on CMA-MAE maps", which also gives the outcome
+# against MAP-Elites' maps). Until 2026-12-25 it used the paper preset's MAP-Elites maps; those
+# runs are results/safe-ite-map-elites-30k, and docs/results.md compares the presets on them.
 # For a hard bound on failures the held-out benchmark (docs/results-benchmark.md) recommends site-stop-b
 # (sIT&E until 2 unsafe trials, then the safest cell): site-budget did not beat it there. site-budget stays
-# here so that this preset's committed runs (results/safe-ite) can be reproduced run for run.
+# here so that this preset's runs stay comparable with results/safe-ite-map-elites-30k run for run.
 # experiments/paper.yaml names the source of every paper choice; here the differences are:
 maps:
-  config: ../configs/map_icub_crawler.yaml
+  config: ../configs/map_icub_crawler_cma_mae.yaml   # CMA-MAE emitters (docs/qd.md), the paper's grid
   seeds: [1, 2, 3, 4]
+  evaluations: 15000            # half the paper preset's 30,000 (docs/performance.md)
 damages: [locked_shoulder, locked_hip, locked_shoulder_angled_elbow, combined]
 algorithms: [ite, moite, site, site-delta, site-budget, safeopt]
 replicates: 20

@@ -31,7 +31,9 @@ SKIP = 77  # CTest SKIP_RETURN_CODE
 # The pages made from committed data: the page, its generator, its folders (in the page's order)
 # and the people-written text it includes.
 PAGES = [
-    {"page": "docs/results.md", "script": "results_md", "folders": ["results/paper", "results/safe-ite"],
+    # safe-ite.yaml's runs on the paper preset's maps: the two presets compared on the same maps (its own
+    # maps became CMA-MAE's in 2026-12; results/safe-ite holds that run, docs/performance.md reports it)
+    {"page": "docs/results.md", "script": "results_md", "folders": ["results/paper", "results/safe-ite-map-elites-30k"],
      "discussion": "experiments/discussion.md", "preface": "experiments/results-preface.md"},
     {"page": "docs/results-hexapod.md", "script": "hexapod_md", "folders": ["results/hexapod"],
      "discussion": "experiments/hexapod-discussion.md"},

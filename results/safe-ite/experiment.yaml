@@ -1,11 +1,11 @@
-# Resolved by safe-ite experiment from /work/main/experiments/safe-ite.yaml
+# Resolved by safe-ite experiment from /work/runs/safe-ite-cma15.yaml
 maps:
-  config: /work/main/configs/map_icub_crawler.yaml
+  config: /work/main/configs/map_icub_crawler_cma_mae.yaml
   seeds: [1, 2, 3, 4]
-  evaluations: 30000
+  evaluations: 15000
   initial_batch: 1000
   episode_duration: 0
-  paths: [/work/main/results/safe-ite/maps/map1.h5, /work/main/results/safe-ite/maps/map2.h5, /work/main/results/safe-ite/maps/map3.h5, /work/main/results/safe-ite/maps/map4.h5]
+  paths: [/work/runs/safe-ite-cma15/maps/map1.h5, /work/runs/safe-ite-cma15/maps/map2.h5, /work/runs/safe-ite-cma15/maps/map3.h5, /work/runs/safe-ite-cma15/maps/map4.h5]
 damages: [locked_shoulder, locked_hip, locked_shoulder_angled_elbow, combined]
 algorithms: [ite, moite, site, site-delta, site-budget, safeopt]
 replicates: 20

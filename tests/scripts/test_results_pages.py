@@ -84,9 +84,14 @@ def without_data_line(text):
     return "\n".join(x for x in text.splitlines() if not x.startswith("- data: "))
 
 
+# The committed folder each scratch preset is exported to: the one results_pages.py reads
+FOLDER = {"paper": "paper", "safe-ite": os.path.basename(results_pages.PAGES[0]["folders"][1]), "hexapod": "hexapod"}
+
+
 def check_export(tmp, root, fake):
     live = {}
-    for name, preset in (("paper", "paper.yaml"), ("safe-ite", "safe-ite.yaml"), ("hexapod", "hexapod.yaml")):
+    for preset in ("paper.yaml", "safe-ite.yaml", "hexapod.yaml"):
+        name = FOLDER[preset.removesuffix(".yaml")]
         live[name] = os.path.join(tmp, "live", name)
         make_experiment(live[name], preset)
         files = export_results.export(live[name], os.path.join(root, "results", name), safe_ite=fake)
@@ -112,8 +117,8 @@ def check_export(tmp, root, fake):
     a = hexapod_md.page(live["hexapod"], "", report.DEFAULT_OPTIONS, "")
     b = hexapod_md.page(exported, "", report.DEFAULT_OPTIONS, "")
     check(a == b, "hexapod page: the export makes another page than the experiment folder")
-    a = results_page([live["paper"], live["safe-ite"]], root, os.path.join(root, "none.md"))
-    b = results_page([os.path.join(root, "results", n) for n in ("paper", "safe-ite")], root,
+    a = results_page([live["paper"], live[FOLDER["safe-ite"]]], root, os.path.join(root, "none.md"))
+    b = results_page([os.path.join(root, "results", FOLDER[n]) for n in ("paper", "safe-ite")], root,
                      os.path.join(root, "none.md"))
     check(without_data_line(a) == without_data_line(b), "results page: export and experiment folder differ")
     check("## Preset `paper.yaml`" in b and "Map-level effects" in b and "Per-map medians" in b,
@@ -218,9 +223,9 @@ def check_pages(root):
           f"--check after runs.csv changed: {r.returncode} {r.stderr[-400:]}")
     r = run(root, "--check", "--page", "docs/results-hexapod.md")
     check(r.returncode == 0, f"--page: only that page: {r.stderr}")
-    shutil.rmtree(os.path.join(root, "results", "safe-ite"))
+    shutil.rmtree(os.path.join(root, "results", FOLDER["safe-ite"]))
     r = run(root, "--check", "--page", "docs/results.md")
-    check(r.returncode == 1 and "results/safe-ite missing" in r.stderr, f"a missing folder: {r.stderr}")
+    check(r.returncode == 1 and f"results/{FOLDER['safe-ite']} missing" in r.stderr, f"a missing folder: {r.stderr}")
     shutil.rmtree(os.path.join(root, "results"))
     r = run(root, "--check")
     check(r.returncode == results_pages.SKIP and "skipped" in r.stdout, f"no data: {r.returncode} {r.stdout}")
