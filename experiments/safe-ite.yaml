@@ -3,7 +3,7 @@
 # 4 maps x 4 damages x 6 algorithms x 20 replicates = 1,920 adaptations of 30 trials.
 #   safe-ite experiment --config experiments/safe-ite.yaml --out results/safe-ite --threads 2
 # Its maps are CMA-MAE's at 15,000 evaluations (issue 27): 4 x 107 s to build on 2 idle cores
-# against about 4 x 280 s for MAP-Elites' 30,000, and the whole preset took 17 min 11 s end to end
+# against 4 x 220-230 s for MAP-Elites' 30,000, and the whole preset took 17 min 11 s end to end
 # (docs/performance.md, "The safe-ite.yaml preset on CMA-MAE maps", which also gives the outcome
 # against MAP-Elites' maps). Until 2026-12-25 it used the paper preset's MAP-Elites maps; those
 # runs are results/safe-ite-map-elites-30k, and docs/results.md compares the presets on them.
